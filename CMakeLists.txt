@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadecast VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SHADECAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHADECAST_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(SHADECAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency is a Debian package, found by its own CMake config (scripts/install-deps.sh).
+find_package(embree 3.13 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO config names /usr/include/opencv4 among its include folders
+# although libopenimageio-dev does not depend on OpenCV; CMake refuses a missing folder,
+# so keep only the folders that exist rather than pull in OpenCV's headers.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing)
+foreach(_dir IN LISTS _oiio_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _oiio_existing "${_dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
+find_package(tinyobjloader REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(shadecast_core STATIC
+  src/accel.cpp
+  src/camera.cpp
+  src/framebuffer.cpp
+  src/image_io.cpp
+  src/interpolation.cpp
+  src/lights.cpp
+  src/mesh_generator.cpp
+  src/mesh_loader.cpp
+  src/normals.cpp
+  src/prepass.cpp
+  src/render.cpp
+  src/scene.cpp
+  src/scene_info.cpp
+  src/scene_loader.cpp
+  src/transform.cpp
+)
+target_include_directories(shadecast_core PUBLIC include)
+target_link_libraries(shadecast_core
+  PUBLIC TBB::tbb fmt::fmt
+  PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+
+add_executable(shadecast src/main.cpp)
+target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11)
+set_target_properties(shadecast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(SHADECAST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

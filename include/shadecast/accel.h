@@ -1,0 +1,46 @@
+// The ray-intersection seam: the only unit that includes Embree. One device, one scene,
+// one triangle geometry per mesh over the mesh's own buffers (shared, not copied) and
+// one sphere geometry for all exact spheres, committed once. Callers trace packets of
+// up to 16 primary rays from a common origin and get plain Hit records back.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "shadecast/scene.h"
+
+namespace shadecast {
+
+struct Hit {
+  static constexpr uint32_t miss = 0xFFFFFFFFu;
+  uint32_t geom = miss;  // mesh index; meshes.size() means the spheres
+  uint32_t prim = 0;     // triangle (or sphere) index within it
+  float u = 0, v = 0;    // Embree's barycentrics: P = (1-u-v) p0 + u p1 + v p2
+  float t = 0;           // hit distance along the unit ray direction
+};
+
+class Accel {
+ public:
+  static constexpr int packet_size = 16;
+
+  // Builds the BVH over the scene's meshes and spheres. The scene must outlive the
+  // Accel: the triangle geometries read its buffers in place.
+  explicit Accel(const Scene& scene);
+  ~Accel();
+  Accel(const Accel&) = delete;
+  Accel& operator=(const Accel&) = delete;
+
+  // Traces `count` (<= 16) coherent primary rays from `origin` along unit `dirs`
+  // (rtcIntersect16 with the coherent flag; lanes past `count` are inactive).
+  void trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const;
+
+  uint32_t sphere_geometry() const { return sphere_geom_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  uint32_t sphere_geom_;
+};
+
+}  // namespace shadecast

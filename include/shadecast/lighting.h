@@ -1,0 +1,127 @@
+// The illumination equation, written once (shared/spec/illumination.md, from the
+// lecture "Modelos de Iluminação"):
+//
+//   I = ka Ia + sum_l f_rad,l f_ang,l I_l ( kd max(N.L, 0) + ks spec )
+//
+// Each term is a small pure function on plain values; illuminate() sums them. The
+// ray-cast shader, the Gouraud vertex pass, the flat face pass and the tests' reference
+// all call these, so they cannot drift apart. They are inline because they are the
+// inner loop of every pixel.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "shadecast/lights.h"
+#include "shadecast/material.h"
+#include "shadecast/scene_desc.h"
+
+namespace shadecast {
+
+// A point being lit: its position P, unit normal N (after the two-sided flip) and the
+// unit vector V from P toward the eye.
+struct SurfacePoint {
+  Vec3 position;
+  Vec3 normal;
+  Vec3 to_eye;
+};
+
+// Ambient reflection, ka * Ia (lecture: "Luz Ambiente").
+inline Rgb ambient_term(Rgb ka, Rgb ia) { return ka * ia; }
+
+// Radial attenuation 1 / (a0 + a1 d + a2 d^2) (lecture: "Atenuação radial de
+// intensidade"). The loader refuses a0 = a1 = a2 = 0 and negative coefficients, so the
+// denominator is positive for d > 0.
+inline float radial_attenuation(const Light& l, float d) {
+  return 1.0f / (l.a0 + d * (l.a1 + d * l.a2));
+}
+
+// Angular attenuation of a spot (lecture: "Atenuação Angular de Intensidade"):
+// cos^a_l(phi) inside the cone, 0 outside, where cos(phi) = V_obj . V_light and V_obj is
+// the unit vector from the light to P. A spot without a cone (cutoff 180) is a point
+// light: 1.
+inline float spot_attenuation(const Light& l, Vec3 light_to_point) {
+  if (!l.has_cone) return 1.0f;
+  const float c = dot(light_to_point, l.axis);
+  if (!(c >= l.cos_cutoff)) return 0.0f;
+  return std::pow(c, l.exponent);
+}
+
+// Lambert's cosine law, max(N.L, 0) (lecture: "Reflexão Difusa - Incidente").
+inline float diffuse_factor(Vec3 n, Vec3 l) { return std::max(dot(n, l), 0.0f); }
+
+// Phong's specular term (lecture: "O Modelo de Reflexão Especular de Phong"):
+// R = 2 (N.L) N - L; (V.R)^ns when V.R > 0 and N.L > 0, else 0.
+inline float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
+  const float nl = dot(n, l);
+  if (!(nl > 0)) return 0.0f;
+  const Vec3 r = (2 * nl) * n - l;
+  const float vr = dot(v, r);
+  if (!(vr > 0)) return 0.0f;
+  return std::pow(vr, ns);
+}
+
+// Blinn's specular term (OpenGL's fixed function): H = normalize(L + V);
+// (N.H)^ns when N.L > 0, else 0. As in OpenGL, N.H is clamped at 0 (it can be negative
+// when an interpolated normal faces away from V), and an undefined H (V = -L) gives 0.
+inline float specular_blinn(Vec3 n, Vec3 l, Vec3 v, float ns) {
+  if (!(dot(n, l) > 0)) return 0.0f;
+  const Vec3 h = normalize_or(l + v, Vec3{0, 0, 0});
+  const float nh = dot(n, h);
+  if (!(nh > 0)) return 0.0f;
+  return std::pow(nh, ns);
+}
+
+// One light's share of the sum, split into its diffuse and specular parts:
+//   diffuse  = f_rad f_ang I_l kd max(N.L, 0)
+//   specular = f_rad f_ang I_l ks spec
+struct LightShare {
+  Rgb diffuse;
+  Rgb specular;
+};
+
+inline LightShare light_share(const Light& light, const SurfacePoint& s, const Material& m,
+                              SpecularModel model) {
+  Vec3 l;
+  float attenuation = 1.0f;  // directional lights: no radial attenuation (the lecture)
+  if (light.type == LightType::directional) {
+    l = light.to_light;
+  } else {
+    const Vec3 d = light.position - s.position;
+    const float dist = length(d);
+    // A light exactly at P has no direction; take N (it lights P head-on).
+    l = normalize_or(d, s.normal);
+    attenuation = radial_attenuation(light, dist);
+    if (light.type == LightType::spot) attenuation *= spot_attenuation(light, -l);
+  }
+  const float diffuse = attenuation * diffuse_factor(s.normal, l);
+  const float spec = attenuation * (model == SpecularModel::phong
+                                        ? specular_phong(s.normal, l, s.to_eye, m.ns)
+                                        : specular_blinn(s.normal, l, s.to_eye, m.ns));
+  return {diffuse * (light.color * m.kd), spec * (light.color * m.ks)};
+}
+
+// The three sums of the equation. Their sum, total(), is the pixel's intensity; kept
+// apart so the per-term layers add up to the image exactly as the renderer added them.
+struct ShadeTerms {
+  Rgb ambient;
+  Rgb diffuse;
+  Rgb specular;
+
+  Rgb total() const { return ambient + diffuse + specular; }
+};
+
+inline ShadeTerms illuminate(const SurfacePoint& s, const Material& m, std::span<const Light> lights,
+                             Rgb ambient_light, SpecularModel model) {
+  ShadeTerms t;
+  t.ambient = ambient_term(m.ka, ambient_light);
+  for (const Light& light : lights) {
+    const LightShare share = light_share(light, s, m, model);
+    t.diffuse += share.diffuse;
+    t.specular += share.specular;
+  }
+  return t;
+}
+
+}  // namespace shadecast

@@ -1,0 +1,47 @@
+// A triangle mesh as the renderer sees it: indexed triangles over vertices that each
+// carry one position and one unit normal (what an OpenGL vertex buffer holds), plus a
+// material per triangle. The ray caster, the vertex pass and the rasterizer validation
+// all read these same buffers.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shadecast/material.h"
+#include "shadecast/vec3.h"
+
+namespace shadecast {
+
+struct Triangle {
+  uint32_t v[3];
+};
+
+struct Mesh {
+  std::string source;  // the OBJ file, for messages
+
+  // One entry per vertex, where a vertex is a distinct OBJ (v, vn, material) triple
+  // (all triangles that use a vertex share its material). `positions`
+  // keeps spare capacity for one more element: Embree reads vertex buffers with 16-byte
+  // loads, so the last 12-byte position needs 4 readable bytes after it.
+  std::vector<Vec3> positions;
+  // Unit vertex normals. A zero entry means "none given" until fill_vertex_normals()
+  // replaces it with the lecture's averaged normal.
+  std::vector<Vec3> normals;
+  // The OBJ `v` index each vertex came from: vertices at the same OBJ position share
+  // one averaged normal even when their `vn` differ.
+  std::vector<uint32_t> position_id;
+  uint32_t position_count = 0;  // number of OBJ `v` entries
+
+  std::vector<Triangle> triangles;
+  std::vector<uint32_t> material_ids;  // per triangle, into `materials`
+  std::vector<Material> materials;
+
+  // Derived by prepare_mesh() (normals.h): unit geometric normal per triangle (from the
+  // winding, counter-clockwise = front), zero for a zero-area triangle.
+  std::vector<Vec3> face_normals;
+
+  std::vector<std::string> warnings;  // what the loader accepted but wants said
+};
+
+}  // namespace shadecast

@@ -1,0 +1,34 @@
+// Renders a prepared scene into a Framebuffer: the pre-pass, then image tiles over
+// tbb::parallel_for, each tile traced in 4x4-pixel packets and shaded per sample.
+// Every pixel is computed from its own samples in a fixed order, so the image is the
+// same bit for bit for any thread count.
+#pragma once
+
+#include <functional>
+
+#include "shadecast/accel.h"
+#include "shadecast/framebuffer.h"
+#include "shadecast/scene.h"
+
+namespace shadecast {
+
+struct RenderOptions {
+  int threads = 0;  // 0: all cores
+  AovSet aovs;
+  // Called from worker threads after each finished tile (must be thread-safe).
+  std::function<void(size_t done, size_t total)> on_tile;
+};
+
+struct RenderTimes {
+  double prepass_s = 0;      // flat face pass / Gouraud vertex pass
+  double trace_shade_s = 0;  // primary rays and shading
+};
+
+Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
+                   RenderTimes* times = nullptr);
+
+// Global primitive index written to the `id` AOV: the triangles of the meshes in scene
+// order, then the spheres.
+uint32_t primitive_id(const Scene& scene, uint32_t geom, uint32_t prim);
+
+}  // namespace shadecast

@@ -1,0 +1,38 @@
+// The prepared scene: a SceneDesc with its meshes loaded, transformed into world space
+// and given their normals, its spheres placed, and its lights turned into per-frame
+// constants. Everything the renderer needs, in plain structs.
+#pragma once
+
+#include <vector>
+
+#include "shadecast/camera.h"
+#include "shadecast/lights.h"
+#include "shadecast/mesh.h"
+#include "shadecast/scene_desc.h"
+
+namespace shadecast {
+
+// An exact sphere: intersected exactly, lit per pixel with N = (P - c) / r whatever
+// the shading mode (the spec's ground truth for shading error).
+struct Sphere {
+  Vec3 center;
+  float radius;
+  Material material;
+};
+
+struct Scene {
+  SceneDesc desc;
+  Camera camera;
+  std::vector<Mesh> meshes;
+  std::vector<Sphere> spheres;
+  std::vector<Light> lights;
+
+  size_t triangle_count() const;
+};
+
+// Loads every mesh (OBJ + MTL), applies material overrides and transforms, computes
+// normals, and prepares lights. Throws InputError for bad meshes or a sphere under a
+// non-uniform scale (which would no longer be a sphere).
+Scene prepare_scene(SceneDesc desc);
+
+}  // namespace shadecast

@@ -1,0 +1,52 @@
+// Small value types: a 3-vector for geometry and an RGB triple for light.
+// Both are plain aggregates so the equation's terms can be written as pure functions
+// on them and unit-tested without Embree or TBB.
+#pragma once
+
+#include <cmath>
+
+namespace shadecast {
+
+struct Vec3 {
+  float x = 0, y = 0, z = 0;
+
+  constexpr float operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+};
+
+constexpr Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+constexpr Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+constexpr Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
+constexpr Vec3 operator*(float s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+constexpr Vec3 operator*(Vec3 a, float s) { return {s * a.x, s * a.y, s * a.z}; }
+constexpr bool operator==(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+constexpr float dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr Vec3 cross(Vec3 a, Vec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline float length(Vec3 a) { return std::sqrt(dot(a, a)); }
+
+// Unit vector along `a`. The caller guarantees a non-zero `a` (the loaders reject zero
+// directions; interpolated normals go through normalize_or instead).
+inline Vec3 normalize(Vec3 a) { return (1.0f / length(a)) * a; }
+
+// Unit vector along `a`, or `fallback` when `a` has no usable length (zero, denormal or
+// non-finite). This is the one guarded normalize: a zero interpolated normal falls back
+// to the geometric normal, as pbrt-v4 does in Triangle::InteractionFromIntersection.
+inline Vec3 normalize_or(Vec3 a, Vec3 fallback) {
+  const float len2 = dot(a, a);
+  if (!(len2 > 1e-30f) || !std::isfinite(len2)) return fallback;
+  return (1.0f / std::sqrt(len2)) * a;
+}
+
+struct Rgb {
+  float r = 0, g = 0, b = 0;
+};
+
+constexpr Rgb operator+(Rgb a, Rgb b) { return {a.r + b.r, a.g + b.g, a.b + b.b}; }
+constexpr Rgb operator*(Rgb a, Rgb b) { return {a.r * b.r, a.g * b.g, a.b * b.b}; }
+constexpr Rgb operator*(float s, Rgb a) { return {s * a.r, s * a.g, s * a.b}; }
+constexpr Rgb& operator+=(Rgb& a, Rgb b) { return a = a + b; }
+constexpr bool operator==(Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+
+}  // namespace shadecast

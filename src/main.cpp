@@ -1,0 +1,232 @@
+// The command line: `render`, `info` and `mesh`. Knows no part of the equation; it
+// wires the loader, the accelerator, the renderer and the writer together, reports
+// progress and stage times, and turns every error into one message and a non-zero exit.
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "shadecast/accel.h"
+#include "shadecast/error.h"
+#include "shadecast/image_io.h"
+#include "shadecast/mesh_generator.h"
+#include "shadecast/render.h"
+#include "shadecast/scene.h"
+#include "shadecast/scene_info.h"
+#include "shadecast/scene_loader.h"
+
+namespace sc = shadecast;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// A progress bar on stderr, shown only when stderr is a terminal and only once the
+// render has taken more than a second (short renders print nothing).
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled && ::isatty(2)) {
+    if (enabled_) thread_ = std::thread([this] { run(); });
+  }
+  ~Progress() { finish(); }
+  void update(size_t done, size_t total) {
+    done_.store(done, std::memory_order_relaxed);
+    total_.store(total, std::memory_order_relaxed);
+  }
+  void finish() {
+    if (!thread_.joinable()) return;
+    stop_ = true;
+    thread_.join();
+    if (shown_) std::fputs("\r\033[K", stderr);
+  }
+
+ private:
+  void run() {
+    const auto t0 = Clock::now();
+    while (!stop_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      const size_t total = total_.load();
+      if (stop_ || total == 0 || since(t0) < 1.0) continue;
+      const double f = double(done_.load()) / double(total);
+      const int width = 40, filled = int(f * width);
+      std::fprintf(stderr, "\rrendering [%s%s] %3d%%", std::string(filled, '#').c_str(),
+                   std::string(width - filled, ' ').c_str(), int(f * 100));
+      std::fflush(stderr);
+      shown_ = true;
+    }
+  }
+  bool enabled_;
+  std::atomic<bool> stop_{false};
+  std::atomic<size_t> done_{0}, total_{0};
+  bool shown_ = false;
+  std::thread thread_;
+};
+
+sc::AovSet parse_aovs(const std::string& list) {
+  sc::AovSet a;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item == "z") a.z = true;
+    else if (item == "n") a.n = true;
+    else if (item == "p") a.p = true;
+    else if (item == "id") a.id = true;
+    else if (!item.empty())
+      throw sc::InputError(fmt::format("--aov: unknown channel \"{}\" (expected z, n, p, id)", item));
+  }
+  return a;
+}
+
+struct RenderArgs {
+  std::string scene, output, preview, shading, specular, aov;
+  std::optional<int> width, height, supersample;
+  int threads = 0;
+  bool quiet = false, stats = false;
+};
+
+void check_output(const std::string& path, const char* option) {
+  if (!sc::is_supported_image_path(path))
+    throw sc::InputError(fmt::format("{}: {}: unknown image format (use .exr, .png or .jpg)", path, option));
+}
+
+void make_parent(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+int run_render(const RenderArgs& a) {
+  check_output(a.output, "-o");
+  if (!a.preview.empty()) check_output(a.preview, "--preview");
+  const sc::AovSet aovs = parse_aovs(a.aov);
+
+  auto t0 = Clock::now();
+  sc::SceneDesc desc = sc::load_scene(a.scene);
+  if (!a.shading.empty()) {
+    auto m = sc::parse_shading_mode(a.shading);
+    if (!m) throw sc::InputError(fmt::format("--shading: unknown mode \"{}\" (expected none, flat, gouraud or phong)", a.shading));
+    desc.shading = *m;
+  }
+  if (!a.specular.empty()) {
+    auto m = sc::parse_specular_model(a.specular);
+    if (!m) throw sc::InputError(fmt::format("--specular: unknown model \"{}\" (expected phong or blinn)", a.specular));
+    desc.specular_model = *m;
+  }
+  // --width or --height alone keeps the scene's aspect ratio.
+  const double aspect = double(desc.camera.width) / desc.camera.height;
+  if (a.width) desc.camera.width = *a.width;
+  if (a.height) desc.camera.height = *a.height;
+  if (a.width && !a.height) desc.camera.height = std::max(1, int(std::lround(*a.width / aspect)));
+  if (a.height && !a.width) desc.camera.width = std::max(1, int(std::lround(*a.height * aspect)));
+  if (a.supersample) desc.supersample = *a.supersample;
+  const sc::Scene scene = sc::prepare_scene(std::move(desc));
+  if (!a.quiet)
+    for (const auto& m : scene.meshes)
+      for (const auto& w : m.warnings) fmt::print(stderr, "shadecast: warning: {}: {}\n", m.source, w);
+  const double load_s = since(t0);
+
+  t0 = Clock::now();
+  const sc::Accel accel(scene);
+  const double bvh_s = since(t0);
+
+  Progress progress(!a.quiet);
+  sc::RenderOptions options;
+  options.threads = a.threads;
+  options.aovs = aovs;
+  options.on_tile = [&](size_t done, size_t total) { progress.update(done, total); };
+  sc::RenderTimes times;
+  const sc::Framebuffer fb = sc::render(scene, accel, options, &times);
+  progress.finish();
+
+  t0 = Clock::now();
+  make_parent(a.output);
+  sc::write_image(a.output, fb);
+  if (!a.preview.empty()) {
+    make_parent(a.preview);
+    sc::write_image(a.preview, fb);
+  }
+  const double write_s = since(t0);
+
+  if (a.stats) {
+    const double rays = double(fb.pixels()) * scene.desc.supersample * scene.desc.supersample;
+    fmt::print(stderr,
+               "load          {:9.3f} ms\n"
+               "bvh build     {:9.3f} ms\n"
+               "vertex pass   {:9.3f} ms\n"
+               "trace + shade {:9.3f} ms  ({:.2f} Mrays/s)\n"
+               "write         {:9.3f} ms\n",
+               load_s * 1e3, bvh_s * 1e3, times.prepass_s * 1e3, times.trace_shade_s * 1e3,
+               rays / times.trace_shade_s * 1e-6, write_s * 1e3);
+  }
+  if (!a.quiet) fmt::print(stderr, "wrote {}{}\n", a.output, a.preview.empty() ? "" : " and " + a.preview);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadecast: a ray-cast shader for the classic illumination model"};
+  app.require_subcommand(1);
+
+  RenderArgs r;
+  auto* render = app.add_subcommand("render", "Render a scene file to EXR (or a PNG/JPG preview)");
+  render->add_option("scene", r.scene, "Scene file (JSON)")->required();
+  render->add_option("-o,--output", r.output, "Output image: .exr (linear float) or .png/.jpg (sRGB preview)")->required();
+  render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
+  render->add_option("--shading", r.shading, "Override the shading mode: none, flat, gouraud, phong");
+  render->add_option("--specular", r.specular, "Override the specular model: phong, blinn");
+  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
+  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
+  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, 64));
+  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
+  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id");
+  render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
+  render->add_flag("--stats", r.stats, "Print the time of each stage");
+
+  std::string info_scene;
+  auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
+  info->add_option("scene", info_scene, "Scene file (JSON)")->required();
+
+  std::string shape, mesh_out;
+  size_t triangles = 1000;
+  float radius = 1, minor = 0.35f;
+  bool no_normals = false;
+  auto* mesh = app.add_subcommand("mesh", "Generate a test mesh as OBJ");
+  mesh->add_option("shape", shape, "sphere, torus or plane")->required()->check(CLI::IsMember({"sphere", "torus", "plane"}));
+  mesh->add_option("-n,--triangles", triangles, "At least this many triangles")->check(CLI::Range(size_t(1), size_t(1) << 28));
+  mesh->add_option("--radius", radius, "Sphere radius, torus major radius, plane half-size")->check(CLI::PositiveNumber);
+  mesh->add_option("--minor-radius", minor, "Torus tube radius")->check(CLI::PositiveNumber);
+  mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
+  mesh->add_option("-o,--output", mesh_out, "Output .obj")->required();
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*render) return run_render(r);
+    if (*info) {
+      const sc::Scene scene = sc::prepare_scene(sc::load_scene(info_scene));
+      fmt::print("{}", sc::describe_scene(scene));
+      return 0;
+    }
+    if (*mesh) {
+      sc::Mesh m = shape == "sphere" ? sc::make_uv_sphere(triangles, radius)
+                   : shape == "torus" ? sc::make_torus(triangles, radius, minor)
+                                      : sc::make_plane(triangles, radius);
+      make_parent(mesh_out);
+      sc::write_obj(m, mesh_out, !no_normals);
+      fmt::print(stderr, "wrote {} ({} triangles, {} vertices)\n", mesh_out, m.triangles.size(), m.positions.size());
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "shadecast: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

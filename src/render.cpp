@@ -1,0 +1,198 @@
+#include "shadecast/render.h"
+
+#include <atomic>
+#include <chrono>
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "shadecast/interpolation.h"
+#include "shadecast/lighting.h"
+#include "shadecast/prepass.h"
+
+namespace shadecast {
+namespace {
+
+constexpr int tile_size = 16;  // pixels; a tile is 4 x 4 packets of 4 x 4 rays
+constexpr int block = 4;       // a packet covers block x block pixels
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One shaded sample: its colour and what the AOVs record.
+struct Sample {
+  Rgb rgb;
+  Vec3 normal;
+  Vec3 position;
+};
+
+class Shader {
+ public:
+  Shader(const Scene& scene, const Prepass& pre, uint32_t sphere_geom)
+      : scene_(scene), pre_(pre), sphere_geom_(sphere_geom) {}
+
+  Sample shade(const Hit& h, Vec3 dir) const {
+    const Vec3 eye = scene_.camera.eye;
+    const Vec3 p = eye + h.t * dir;  // the ray's true hit point (spec)
+    const Vec3 v = -dir;
+    const bool two_sided = scene_.desc.two_sided;
+    if (h.geom == sphere_geom_) {
+      // Exact spheres: always lit per pixel with their exact normal, (P - c) / r
+      // renormalised (P carries the ray's rounding), whatever the shading mode.
+      const Sphere& s = scene_.spheres[h.prim];
+      Vec3 n = normalize_or(p - s.center, v);
+      if (two_sided && dot(n, v) < 0) n = -n;  // seen from inside
+      return {lit(p, n, v, s.material), n, p};
+    }
+
+    const Mesh& mesh = scene_.meshes[h.geom];
+    const Triangle& tri = mesh.triangles[h.prim];
+    const Vec3 p0 = mesh.positions[tri.v[0]], p1 = mesh.positions[tri.v[1]],
+               p2 = mesh.positions[tri.v[2]];
+    const Vec3 ng = mesh.face_normals[h.prim];
+    const bool flip = two_sided && faces_away(ng, p0, eye);
+    const Vec3 ng_seen = flip ? -ng : ng;
+    Barycentrics b = from_hit_uv(h.u, h.v);
+    if (scene_.desc.interpolation == Interpolation::screen) {
+      const Camera& c = scene_.camera;
+      b = to_screen_space(b, c.view_depth(p0), c.view_depth(p1), c.view_depth(p2));
+    }
+    const Material& m = mesh.materials[mesh.material_ids[h.prim]];
+
+    switch (scene_.desc.shading) {
+      case ShadingMode::none:
+        return {m.kd, ng_seen, p};
+      case ShadingMode::flat:
+        return {pre_.meshes[h.geom].face[h.prim], ng_seen, p};
+      case ShadingMode::gouraud: {
+        const MeshPrepass& mp = pre_.meshes[h.geom];
+        const std::vector<Rgb>& side = flip ? mp.vertex_back : mp.vertex_front;
+        const Rgb rgb = interpolate(side[tri.v[0]], side[tri.v[1]], side[tri.v[2]], b);
+        Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]],
+                              mesh.normals[tri.v[2]], b, ng);
+        return {rgb, flip ? -n : n, p};
+      }
+      case ShadingMode::phong: {
+        Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]],
+                              mesh.normals[tri.v[2]], b, ng);
+        if (flip) n = -n;
+        return {lit(p, n, v, m), n, p};
+      }
+    }
+    return {};
+  }
+
+ private:
+  Rgb lit(Vec3 p, Vec3 n, Vec3 v, const Material& m) const {
+    return illuminate({p, n, v}, m, scene_.lights, scene_.desc.ambient, scene_.desc.specular_model)
+        .total();
+  }
+
+  const Scene& scene_;
+  const Prepass& pre_;
+  uint32_t sphere_geom_;
+};
+
+void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, int x0, int y0,
+                 int x1, int y1, Framebuffer& fb) {
+  const int n = scene.desc.supersample;
+  const int aov_sample = n / 2;  // the sample nearest the pixel centre feeds the AOVs
+  const Camera& cam = scene.camera;
+  const Rgb bg = scene.desc.background;
+  Vec3 dirs[Accel::packet_size];
+  Hit hits[Accel::packet_size];
+  int px[Accel::packet_size], py[Accel::packet_size];
+  Rgb sum[Accel::packet_size];
+  int covered[Accel::packet_size];
+
+  for (int by = y0; by < y1; by += block) {
+    for (int bx = x0; bx < x1; bx += block) {
+      int count = 0;
+      for (int y = by; y < std::min(by + block, y1); ++y)
+        for (int x = bx; x < std::min(bx + block, x1); ++x) {
+          px[count] = x;
+          py[count] = y;
+          sum[count] = Rgb{};
+          covered[count] = 0;
+          ++count;
+        }
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
+          for (int k = 0; k < count; ++k)
+            dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
+          accel.trace_packet(cam.eye, dirs, count, hits);
+          const bool aov = fb.aovs.any() && i == aov_sample && j == aov_sample;
+          for (int k = 0; k < count; ++k) {
+            const size_t pixel = size_t(py[k]) * size_t(fb.width) + size_t(px[k]);
+            if (hits[k].geom == Hit::miss) {
+              sum[k] += bg;
+              continue;
+            }
+            const Sample s = shader.shade(hits[k], dirs[k]);
+            sum[k] += s.rgb;
+            ++covered[k];
+            if (aov) {
+              if (fb.aovs.z) fb.z[pixel] = hits[k].t;
+              if (fb.aovs.n) fb.normal[pixel] = s.normal;
+              if (fb.aovs.p) fb.position[pixel] = s.position;
+              if (fb.aovs.id) fb.id[pixel] = primitive_id(scene, hits[k].geom, hits[k].prim);
+            }
+          }
+        }
+      }
+      // Box filter: the mean of the n x n samples.
+      const float inv = 1.0f / float(n * n);
+      for (int k = 0; k < count; ++k) {
+        float* out = &fb.rgba[4 * (size_t(py[k]) * size_t(fb.width) + size_t(px[k]))];
+        out[0] = sum[k].r * inv;
+        out[1] = sum[k].g * inv;
+        out[2] = sum[k].b * inv;
+        out[3] = float(covered[k]) * inv;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+uint32_t primitive_id(const Scene& scene, uint32_t geom, uint32_t prim) {
+  uint32_t offset = 0;
+  for (uint32_t g = 0; g < geom && g < scene.meshes.size(); ++g)
+    offset += uint32_t(scene.meshes[g].triangles.size());
+  return offset + prim;
+}
+
+Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
+                   RenderTimes* times) {
+  Framebuffer fb(scene.camera.width, scene.camera.height, options.aovs);
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    auto t0 = std::chrono::steady_clock::now();
+    const Prepass pre = run_prepass(scene);
+    if (times) times->prepass_s = seconds_since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    const Shader shader(scene, pre, accel.sphere_geometry());
+    const int tiles_x = (fb.width + tile_size - 1) / tile_size;
+    const int tiles_y = (fb.height + tile_size - 1) / tile_size;
+    const size_t total = size_t(tiles_x) * size_t(tiles_y);
+    std::atomic<size_t> done{0};
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1),
+                      [&](const tbb::blocked_range2d<int>& r) {
+                        for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
+                          for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+                            render_tile(scene, accel, shader, tx * tile_size, ty * tile_size,
+                                        std::min((tx + 1) * tile_size, fb.width),
+                                        std::min((ty + 1) * tile_size, fb.height), fb);
+                            if (options.on_tile) options.on_tile(++done, total);
+                          }
+                      });
+    if (times) times->trace_shade_s = seconds_since(t0);
+  });
+  return fb;
+}
+
+}  // namespace shadecast

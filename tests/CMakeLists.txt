@@ -1,0 +1,23 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(shadecast_tests
+  main.cpp
+  reference.cpp
+  test_camera.cpp
+  test_cli.cpp
+  test_interpolation.cpp
+  test_lighting.cpp
+  test_mesh_generator.cpp
+  test_mesh_loader.cpp
+  test_normals.cpp
+  test_render.cpp
+  test_scene_loader.cpp
+)
+target_link_libraries(shadecast_tests PRIVATE shadecast_core Catch2::Catch2 OpenImageIO::OpenImageIO)
+target_compile_definitions(shadecast_tests PRIVATE
+  SHADECAST_BIN="$<TARGET_FILE:shadecast>"
+  SHADECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SHADECAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(shadecast_tests shadecast)
+catch_discover_tests(shadecast_tests)

@@ -1,0 +1,125 @@
+// The binary end to end: a render writes a readable EXR with the channels asked for;
+// bad input gives one message naming the file and field, a non-zero exit, and no
+// output file.
+#include <catch2/catch.hpp>
+
+#include <OpenImageIO/imageio.h>
+
+#include "helpers.h"
+
+using Catch::Matchers::Contains;
+
+namespace {
+
+const char* good_scene = R"({
+  "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 32, "height": 24},
+  "ambient": [0.1, 0.1, 0.1],
+  "objects": [{"mesh": "tri.obj"}],
+  "lights": [{"type": "point", "position": [2, 2, 4], "color": [1, 1, 1]}]
+})";
+const char* tri_obj = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n";
+
+}  // namespace
+
+TEST_CASE("render writes an EXR with RGBA and the requested AOVs", "[cli]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  const std::string scene = dir.write("s.json", good_scene);
+  const auto r = testing::run_shadecast("render " + scene + " -o " + dir.file("out/o.exr") +
+                                            " --aov z,n,id --preview " + dir.file("o.png") + " --quiet",
+                                        dir);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  auto in = OIIO::ImageInput::open(dir.file("out/o.exr"));
+  REQUIRE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  CHECK(spec.width == 32);
+  CHECK(spec.height == 24);
+  std::vector<std::string> names(spec.channelnames.begin(), spec.channelnames.end());
+  for (const char* c : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "id"})
+    CHECK(std::find(names.begin(), names.end(), c) != names.end());
+  CHECK(std::find(names.begin(), names.end(), "P.X") == names.end());
+  // The centre pixel is covered and lit above ambient.
+  std::vector<float> px(spec.width * spec.height * 4);
+  REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  const size_t c = (12 * 32 + 16) * 4;
+  CHECK(px[c + 3] == 1.0f);
+  CHECK(px[c] > 0.1f);
+  CHECK(std::filesystem::exists(dir.file("o.png")));
+  // No temporary file left behind.
+  for (auto& e : std::filesystem::directory_iterator(dir.file("out"))) CHECK(e.path().filename() == "o.exr");
+}
+
+TEST_CASE("command-line overrides apply", "[cli]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  const std::string scene = dir.write("s.json", good_scene);
+  const auto r = testing::run_shadecast("render " + scene + " -o " + dir.file("o.exr") +
+                                            " --width 16 --shading none --quiet", dir);
+  REQUIRE(r.exit_code == 0);
+  auto in = OIIO::ImageInput::open(dir.file("o.exr"));
+  REQUIRE(in);
+  CHECK(in->spec().width == 16);
+  CHECK(in->spec().height == 12);  // aspect kept
+  std::vector<float> px(16 * 12 * 4);
+  REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  const size_t c = (6 * 16 + 8) * 4;
+  CHECK(px[c] == Approx(0.8f));  // none: kd of the default material
+}
+
+TEST_CASE("bad input: one message with file and field, non-zero exit, no output", "[cli][errors]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  struct Case {
+    std::string scene_text, expect;
+  };
+  std::string typo = good_scene;
+  typo.replace(typo.find("\"ambient\""), 9, "\"ambiant\"");
+  std::string missing_mesh = good_scene;
+  missing_mesh.replace(missing_mesh.find("tri.obj"), 7, "nothere.obj");
+  std::string bad_json = good_scene;
+  bad_json.replace(bad_json.find("\"objects\""), 1, "");
+  const std::vector<Case> cases = {
+      {typo, "s.json: ambiant: unknown key"},
+      {missing_mesh, "nothere.obj: cannot open mesh file"},
+      {bad_json, "s.json:4:"},
+  };
+  for (const Case& c : cases) {
+    const std::string scene = dir.write("s.json", c.scene_text);
+    const auto r = testing::run_shadecast("render " + scene + " -o " + dir.file("o.exr"), dir);
+    INFO(r.output);
+    CHECK(r.exit_code != 0);
+    CHECK_THAT(r.output, Contains(c.expect));
+    CHECK_FALSE(std::filesystem::exists(dir.file("o.exr")));
+  }
+  // A bad OBJ (index out of range) names the OBJ and its line.
+  dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  const std::string scene = dir.write("s.json", good_scene);
+  const auto r = testing::run_shadecast("render " + scene + " -o " + dir.file("o.exr"), dir);
+  CHECK(r.exit_code != 0);
+  CHECK_THAT(r.output, Contains("tri.obj:4:"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("o.exr")));
+  // An unknown output format is refused before rendering.
+  dir.write("tri.obj", tri_obj);
+  const auto f = testing::run_shadecast("render " + scene + " -o " + dir.file("o.tga"), dir);
+  CHECK(f.exit_code != 0);
+  CHECK_THAT(f.output, Contains("unknown image format"));
+}
+
+TEST_CASE("info names counts and what the scene uses", "[cli]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  const std::string scene = dir.write("s.json", good_scene);
+  const auto r = testing::run_shadecast("info " + scene, dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Contains("triangles       1"));
+  CHECK_THAT(r.output, Contains("1 point, 0 directional, 0 spot"));
+}
+
+TEST_CASE("mesh writes an OBJ at the requested triangle count", "[cli]") {
+  testing::TempDir dir;
+  const auto r = testing::run_shadecast("mesh torus -n 800 -o " + dir.file("t.obj"), dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Contains("812 triangles"));  // 29 x 14 quads: the nearest grid >= 800
+  CHECK(std::filesystem::file_size(dir.file("t.obj")) > 1000);
+}
