@@ -17,6 +17,9 @@ add_compile_options(-Wall -Wextra)
 if(SHADECAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports a false -Wmaybe-uninitialized inside <regex> (used by CLI11) only
+  # when the code is instrumented; the plain build stays fully warning-free.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 # Every dependency is a Debian package, found by its own CMake config (scripts/install-deps.sh).

@@ -123,18 +123,15 @@ std::string first_line(std::string s) {
 Mesh build_mesh(const tinyobj::ObjReader& reader,
                 const std::function<std::unique_ptr<std::istream>()>& text,
                 const std::string& file) {
-  // tinyobjloader reports some real errors only as warnings; those that mean the
-  // scene would not be what the file says are errors here.
-  const std::string& warn = reader.Warning();
-  std::istringstream wl(warn);
+  // tinyobjloader's warnings (an mtllib file it cannot find, a usemtl name no MTL
+  // defines) are kept and printed: such faces get the default material, as other OBJ
+  // readers do, since real exporters often write `usemtl Default` with no MTL at all.
+  std::istringstream wl(reader.Warning());
   std::string w;
   Mesh mesh;
   mesh.source = file;
-  while (std::getline(wl, w)) {
-    if (w.find("not found") != std::string::npos)
-      throw InputError(fmt::format("{}: {}", file, w));
+  while (std::getline(wl, w))
     if (!w.empty()) mesh.warnings.push_back(w);
-  }
 
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3;
@@ -210,8 +207,13 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
       mesh.material_ids.insert(mesh.material_ids.end(), mesh.triangles.size() - before, id);
     }
   }
-  if (mesh.triangles.empty())
+  if (mesh.triangles.empty()) {
+    const auto head = text();
+    const int b0 = head->get(), b1 = head->get();
+    if ((b0 == 0xFE && b1 == 0xFF) || (b0 == 0xFF && b1 == 0xFE))
+      throw InputError(fmt::format("{}: the file is UTF-16 encoded; OBJ files must be ASCII or UTF-8", file));
     throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));
+  }
   if (uses_default) mesh.materials.push_back(Material{});
   mesh.positions.reserve(mesh.positions.size() + 1);  // Embree's 16-byte tail read
   return mesh;

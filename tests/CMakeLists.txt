@@ -13,6 +13,8 @@ add_executable(shadecast_tests
   test_normals.cpp
   test_render.cpp
   test_scene_loader.cpp
+  test_scenes.cpp
+  test_transform.cpp
 )
 target_link_libraries(shadecast_tests PRIVATE shadecast_core Catch2::Catch2 OpenImageIO::OpenImageIO)
 target_compile_definitions(shadecast_tests PRIVATE

@@ -99,6 +99,15 @@ TEST_CASE("MTL files are found beside the OBJ", "[mesh_loader]") {
   CHECK(m.materials[m.material_ids[0]].kd.g == Approx(0.7));
 }
 
+TEST_CASE("a missing MTL or material is a warning and the default material", "[mesh_loader]") {
+  testing::TempDir dir;
+  const std::string p = dir.write("m.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl Default\nf 1 2 3\n");
+  const Mesh m = load_obj(p);
+  REQUIRE_FALSE(m.warnings.empty());
+  CHECK_THAT(m.warnings[0], Contains("gone.mtl"));
+  CHECK(m.materials[m.material_ids[0]].kd.r == Approx(0.8));
+}
+
 TEST_CASE("bad OBJ files are refused with file and line", "[mesh_loader][errors]") {
   testing::TempDir dir;
   SECTION("missing file") {
@@ -124,9 +133,9 @@ TEST_CASE("bad OBJ files are refused with file and line", "[mesh_loader][errors]
     const std::string p = dir.write("empty.obj", "v 0 0 0\nv 1 0 0\n");
     CHECK_THROWS_WITH(load_obj(p), Contains("empty.obj") && Contains("no triangles"));
   }
-  SECTION("missing MTL file") {
-    const std::string p = dir.write("m.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    CHECK_THROWS_WITH(load_obj(p), Contains("m.obj") && Contains("gone.mtl"));
+  SECTION("UTF-16 text is named as such") {
+    const std::string p = dir.write("u16.obj", std::string("\xFE\xFF\0v\0 \0001", 7));
+    CHECK_THROWS_WITH(load_obj(p), Contains("u16.obj") && Contains("UTF-16"));
   }
   SECTION("negative coefficient in the MTL") {
     dir.write("n.mtl", "newmtl x\nKd 0.5 -0.1 0.5\n");

@@ -3,9 +3,10 @@
 //   come out right), falling back to a fan for self-intersecting ones;
 // - each corner keeps its own `vn` index; a vertex is a distinct (v, vn, material);
 // - per-face materials (Ka, Kd, Ks, Ns), OpenGL's default material where none is named;
-// - errors (a parse failure, an index out of range, a missing MTL file, a material
-//   name not in the MTL, a negative or non-finite coefficient, no triangles at all)
-//   throw InputError naming the file and, where there is one, the line.
+// - errors (a parse failure, an index out of range, a negative or non-finite
+//   coefficient, no triangles at all) throw InputError naming the file and, where
+//   there is one, the line; a missing MTL file or a material name no MTL defines is a
+//   warning (Mesh::warnings) and those faces get the default material.
 #pragma once
 
 #include <string>

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs everything shadecast builds and tests with, from Debian 12's own packages.
+# Run as root or with sudo available. Safe to run again.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake make pkg-config
+  # libraries, each found by CMake's find_package
+  libembree-dev libopenimageio-dev libtinyobjloader-dev libtbb-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev catch2
+  # oiiotool / iinfo, to look at and assemble EXR files
+  openimageio-tools
+)
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -q
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
