@@ -44,6 +44,7 @@ find_package(fmt REQUIRED)
 
 add_library(shadecast_core STATIC
   src/accel.cpp
+  src/atomic_file.cpp
   src/camera.cpp
   src/framebuffer.cpp
   src/image_io.cpp
@@ -57,6 +58,7 @@ add_library(shadecast_core STATIC
   src/scene.cpp
   src/scene_info.cpp
   src/scene_loader.cpp
+  src/sheet.cpp
   src/transform.cpp
 )
 target_include_directories(shadecast_core PUBLIC include)

@@ -11,6 +11,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev catch2
   # oiiotool / iinfo, to look at and assemble EXR files
   openimageio-tools
+  # the font `shadecast sheet` labels its panels with (OpenImageIO's render_text)
+  fonts-dejavu-core
 )
 
 sudo=""

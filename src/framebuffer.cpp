@@ -2,8 +2,13 @@
 
 namespace shadecast {
 
-Framebuffer::Framebuffer(int w, int h, AovSet a) : width(w), height(h), aovs(a) {
+
+Framebuffer::Framebuffer(int w, int h, AovSet a, const std::vector<std::string>& names)
+    : width(w), height(h), aovs(a), layer_set(a.layers(names.size())) {
   const size_t n = pixels();
+  layers.assign(n * layer_set.count(), Rgb{});
+  if (a.lights)
+    light_names = names;
   rgba.assign(4 * n, 0.0f);
   if (a.z) z.assign(n, miss_depth);
   if (a.n) normal.assign(n, Vec3{0, 0, 0});

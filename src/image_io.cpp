@@ -1,5 +1,7 @@
 #include "shadecast/image_io.h"
 
+#include "shadecast/atomic_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -8,7 +10,6 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 namespace shadecast {
 namespace {
@@ -31,13 +32,27 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec) {
   if (fb.aovs.n) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
   if (fb.aovs.p) names.insert(names.end(), {"P.X", "P.Y", "P.Z"});
   if (fb.aovs.id) names.push_back("id");
+  // Layers, in EXR's layer.channel naming so oiiotool and viewers list them as layers.
+  std::vector<size_t> layer_slots;  // which of fb.layers each written layer is
+  const char* terms[] = {"ambient", "diffuse", "specular"};
+  const bool wanted[] = {fb.aovs.ambient, fb.aovs.diffuse, fb.aovs.specular};
+  for (size_t t = 0; t < 3 && fb.layer_set.terms; ++t)
+    if (wanted[t]) layer_slots.push_back(t);
+  for (size_t l = 0; l < fb.layer_set.lights; ++l) layer_slots.push_back(fb.layer_set.light_offset() + l);
+  for (size_t slot : layer_slots) {
+    const std::string layer = slot < fb.layer_set.light_offset()
+        ? terms[slot]
+        : "light." + fb.light_names[slot - fb.layer_set.light_offset()];
+    for (const char* c : {".R", ".G", ".B"}) names.push_back(layer + c);
+  }
   spec = OIIO::ImageSpec(fb.width, fb.height, int(names.size()), OIIO::TypeDesc::FLOAT);
   spec.channelnames = names;
   spec.alpha_channel = 3;
   spec.z_channel = fb.aovs.z ? 4 : -1;
+  const int id_channel = fb.aovs.id ? int(std::find(names.begin(), names.end(), "id") - names.begin()) : -1;
   if (fb.aovs.id) {
     spec.channelformats.assign(names.size(), OIIO::TypeDesc::FLOAT);
-    spec.channelformats.back() = OIIO::TypeDesc::UINT32;
+    spec.channelformats[size_t(id_channel)] = OIIO::TypeDesc::UINT32;
   }
   spec.attribute("compression", "zip");
 
@@ -56,6 +71,12 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec) {
       put(px + c++, (*v)[i].z);
     }
     if (fb.aovs.id) px[c++] = fb.id[i];
+    const Rgb* layers = &fb.layers[i * fb.layer_set.count()];
+    for (size_t slot : layer_slots) {
+      put(px + c++, layers[slot].r);
+      put(px + c++, layers[slot].g);
+      put(px + c++, layers[slot].b);
+    }
   }
   return buf;
 }
@@ -76,6 +97,7 @@ float srgb_encode(float linear) {
 }
 
 bool is_supported_image_path(const std::string& path) { return kind_of(path) != Kind::unknown; }
+bool ends_with_exr(const std::string& path) { return kind_of(path) == Kind::exr; }
 
 void write_image(const std::string& path, const Framebuffer& fb) {
   const Kind kind = kind_of(path);
@@ -97,28 +119,13 @@ void write_image(const std::string& path, const Framebuffer& fb) {
     format = OIIO::TypeDesc::FLOAT;  // OIIO quantizes to the file's UINT8
   }
 
-  // Temporary name in the same folder (so rename is atomic), keeping the extension so
-  // OpenImageIO picks the format.
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() /
-      fmt::format(".{}.tmp{}{}", target.stem().string(), ::getpid(), target.extension().string());
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
-  bool ok = out->open(tmp.string(), spec) && out->write_image(format, data);
-  ok = out->close() && ok;
-  if (!ok) {
-    const std::string err = out->geterror();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot write image: {}", path, err));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot rename the finished image into place", path));
-  }
+  write_atomically(path, [&](const std::string& tmp) {
+    auto out = OIIO::ImageOutput::create(tmp);
+    if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
+    bool ok = out->open(tmp, spec) && out->write_image(format, data);
+    ok = out->close() && ok;
+    if (!ok) throw std::runtime_error(fmt::format("{}: cannot write image: {}", path, out->geterror()));
+  });
 }
 
 }  // namespace shadecast

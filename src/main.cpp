@@ -21,6 +21,7 @@
 #include "shadecast/scene.h"
 #include "shadecast/scene_info.h"
 #include "shadecast/scene_loader.h"
+#include "shadecast/sheet.h"
 
 namespace sc = shadecast;
 
@@ -79,8 +80,14 @@ sc::AovSet parse_aovs(const std::string& list) {
     else if (item == "n") a.n = true;
     else if (item == "p") a.p = true;
     else if (item == "id") a.id = true;
+    else if (item == "ambient") a.ambient = true;
+    else if (item == "diffuse") a.diffuse = true;
+    else if (item == "specular") a.specular = true;
+    else if (item == "terms") a.ambient = a.diffuse = a.specular = true;
+    else if (item == "lights") a.lights = true;
     else if (!item.empty())
-      throw sc::InputError(fmt::format("--aov: unknown channel \"{}\" (expected z, n, p, id)", item));
+      throw sc::InputError(fmt::format(
+          "--aov: unknown channel \"{}\" (expected z, n, p, id, ambient, diffuse, specular, terms, lights)", item));
   }
   return a;
 }
@@ -186,7 +193,7 @@ int main(int argc, char** argv) {
   render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
   render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, 64));
   render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
-  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id");
+  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the time of each stage");
 
@@ -206,6 +213,19 @@ int main(int argc, char** argv) {
   mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
   mesh->add_option("-o,--output", mesh_out, "Output .obj")->required();
 
+  std::string sheet_scene, sheet_out, sheet_modes;
+  bool sheet_terms = false, sheet_error = false;
+  std::optional<int> sheet_width;
+  int sheet_threads = 0;
+  auto* sheet = app.add_subcommand("sheet", "A labelled PNG of the scene per shading mode, per term, or its error");
+  sheet->add_option("scene", sheet_scene, "Scene file (JSON)")->required();
+  sheet->add_option("-o,--output", sheet_out, "Output .png or .jpg")->required();
+  sheet->add_option("--modes", sheet_modes, "Comma-separated shading modes (default none,flat,gouraud,phong; flat,gouraud,phong with --error)");
+  auto* terms_flag = sheet->add_flag("--terms", sheet_terms, "Panels ambient | diffuse | specular | final for the scene's mode");
+  sheet->add_flag("--error", sheet_error, "Per mode, the difference against Phong at 4x4 supersampling, false-coloured")->excludes(terms_flag);
+  sheet->add_option("--width", sheet_width, "Panel width (keeps the aspect ratio)")->check(CLI::Range(16, 8192));
+  sheet->add_option("--threads", sheet_threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -213,6 +233,33 @@ int main(int argc, char** argv) {
     if (*info) {
       const sc::Scene scene = sc::prepare_scene(sc::load_scene(info_scene));
       fmt::print("{}", sc::describe_scene(scene));
+      return 0;
+    }
+    if (*sheet) {
+      check_output(sheet_out, "-o");
+      if (sc::ends_with_exr(sheet_out)) throw sc::InputError(fmt::format("{}: -o: a sheet is a .png or .jpg", sheet_out));
+      sc::SheetOptions o;
+      o.kind = sheet_terms ? sc::SheetKind::terms : sheet_error ? sc::SheetKind::error : sc::SheetKind::modes;
+      if (sheet_error) o.modes = {sc::ShadingMode::flat, sc::ShadingMode::gouraud, sc::ShadingMode::phong};
+      if (!sheet_modes.empty()) {
+        o.modes.clear();
+        std::stringstream ss(sheet_modes);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+          auto m = sc::parse_shading_mode(item);
+          if (!m) throw sc::InputError(fmt::format("--modes: unknown mode \"{}\" (expected none, flat, gouraud or phong)", item));
+          o.modes.push_back(*m);
+        }
+      }
+      o.threads = sheet_threads;
+      sc::SceneDesc desc = sc::load_scene(sheet_scene);
+      if (sheet_width) {
+        desc.camera.height = std::max(1, int(std::lround(double(*sheet_width) * desc.camera.height / desc.camera.width)));
+        desc.camera.width = *sheet_width;
+      }
+      sc::Scene scene = sc::prepare_scene(std::move(desc));
+      make_parent(sheet_out);
+      for (const auto& p : sc::make_sheet(scene, o, sheet_out)) fmt::print("{}\n", p.label);
       return 0;
     }
     if (*mesh) {

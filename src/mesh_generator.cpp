@@ -1,5 +1,7 @@
 #include "shadecast/mesh_generator.h"
 
+#include "shadecast/atomic_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include <utility>
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 namespace shadecast {
 namespace {
@@ -104,29 +105,24 @@ Mesh make_plane(size_t triangles, float size) {
 }
 
 void write_obj(const Mesh& mesh, const std::string& path, bool with_normals) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error(fmt::format("{}: cannot create file", path));
   fmt::memory_buffer buf;
-  fmt::format_to(std::back_inserter(buf), "# {} triangles, written by shadecast mesh\n",
-                 mesh.triangles.size());
-  for (const Vec3& p : mesh.positions) fmt::format_to(std::back_inserter(buf), "v {:.9g} {:.9g} {:.9g}\n", p.x, p.y, p.z);
+  auto out = std::back_inserter(buf);
+  fmt::format_to(out, "# {} triangles, written by shadecast mesh\n", mesh.triangles.size());
+  for (const Vec3& p : mesh.positions) fmt::format_to(out, "v {:.9g} {:.9g} {:.9g}\n", p.x, p.y, p.z);
   if (with_normals)
-    for (const Vec3& n : mesh.normals) fmt::format_to(std::back_inserter(buf), "vn {:.9g} {:.9g} {:.9g}\n", n.x, n.y, n.z);
+    for (const Vec3& n : mesh.normals) fmt::format_to(out, "vn {:.9g} {:.9g} {:.9g}\n", n.x, n.y, n.z);
   for (const Triangle& t : mesh.triangles) {
     if (with_normals)
-      fmt::format_to(std::back_inserter(buf), "f {0}//{0} {1}//{1} {2}//{2}\n", t.v[0] + 1, t.v[1] + 1, t.v[2] + 1);
+      fmt::format_to(out, "f {0}//{0} {1}//{1} {2}//{2}\n", t.v[0] + 1, t.v[1] + 1, t.v[2] + 1);
     else
-      fmt::format_to(std::back_inserter(buf), "f {} {} {}\n", t.v[0] + 1, t.v[1] + 1, t.v[2] + 1);
+      fmt::format_to(out, "f {} {} {}\n", t.v[0] + 1, t.v[1] + 1, t.v[2] + 1);
   }
-  const bool ok = std::fwrite(buf.data(), 1, buf.size(), f) == buf.size();
-  if (std::fclose(f) != 0 || !ok) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(fmt::format("{}: cannot write file", path));
-  }
-  std::filesystem::rename(tmp, target);
+  write_atomically(path, [&](const std::string& tmp) {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw std::runtime_error(fmt::format("{}: cannot create file", path));
+    const bool ok = std::fwrite(buf.data(), 1, buf.size(), f) == buf.size();
+    if (std::fclose(f) != 0 || !ok) throw std::runtime_error(fmt::format("{}: cannot write file", path));
+  });
 }
 
 }  // namespace shadecast

@@ -5,33 +5,34 @@
 #include <tbb/parallel_for.h>
 
 #include "shadecast/interpolation.h"
-#include "shadecast/lighting.h"
 
 namespace shadecast {
 namespace {
 
-Rgb lit(const Scene& scene, Vec3 p, Vec3 n, const Material& m) {
+// Lights one item at P with normal N into out[0, stride): colour, then layers.
+void lit(const Scene& scene, const LayerSet& layers, Vec3 p, Vec3 n, const Material& m, Rgb* out) {
   const Vec3 v = normalize_or(scene.camera.eye - p, n);
-  return illuminate({p, n, v}, m, scene.lights, scene.desc.ambient, scene.desc.specular_model).total();
+  out[0] = shade_with_layers({p, n, v}, m, scene.lights, scene.desc.ambient, scene.desc.specular_model,
+                             layers, out + 1);
 }
 
 bool faces_away(const Scene& scene, const Mesh& mesh, size_t t) {
   return faces_away(mesh.face_normals[t], mesh.positions[mesh.triangles[t].v[0]], scene.camera.eye);
 }
 
-void flat_pass(const Scene& scene, const Mesh& mesh, MeshPrepass& out) {
-  out.face.resize(mesh.triangles.size());
+void flat_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, MeshPrepass& out) {
+  out.face.resize(mesh.triangles.size() * out.stride);
   const bool two_sided = scene.desc.two_sided;
   tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t t) {
     const Triangle& tri = mesh.triangles[t];
     const Vec3 c = centroid(mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]);
     Vec3 n = mesh.face_normals[t];
     if (two_sided && faces_away(scene, mesh, t)) n = -n;
-    out.face[t] = lit(scene, c, n, mesh.materials[mesh.material_ids[t]]);
+    lit(scene, layers, c, n, mesh.materials[mesh.material_ids[t]], &out.face[t * out.stride]);
   });
 }
 
-void gouraud_pass(const Scene& scene, const Mesh& mesh, MeshPrepass& out) {
+void gouraud_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, MeshPrepass& out) {
   // The loader splits vertices per material (mesh_loader.h), so every triangle that
   // uses a vertex has the same material: take it from the first one.
   const size_t nv = mesh.positions.size();
@@ -46,24 +47,26 @@ void gouraud_pass(const Scene& scene, const Mesh& mesh, MeshPrepass& out) {
       if (faces_away(scene, mesh, t)) any_away.store(true, std::memory_order_relaxed);
     });
   }
-  out.vertex_front.resize(nv);
-  if (any_away) out.vertex_back.resize(nv);
+  const size_t k = out.stride;
+  out.vertex_front.resize(nv * k);
+  if (any_away) out.vertex_back.resize(nv * k);
   tbb::parallel_for(size_t(0), nv, [&](size_t v) {
     if (material_of[v] == 0xFFFFFFFFu) return;  // used by no triangle
     const Material& m = mesh.materials[material_of[v]];
-    out.vertex_front[v] = lit(scene, mesh.positions[v], mesh.normals[v], m);
-    if (any_away) out.vertex_back[v] = lit(scene, mesh.positions[v], -mesh.normals[v], m);
+    lit(scene, layers, mesh.positions[v], mesh.normals[v], m, &out.vertex_front[v * k]);
+    if (any_away) lit(scene, layers, mesh.positions[v], -mesh.normals[v], m, &out.vertex_back[v * k]);
   });
 }
 
 }  // namespace
 
-Prepass run_prepass(const Scene& scene) {
+Prepass run_prepass(const Scene& scene, const LayerSet& layers) {
   Prepass pre;
   pre.meshes.resize(scene.meshes.size());
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
-    if (scene.desc.shading == ShadingMode::flat) flat_pass(scene, scene.meshes[i], pre.meshes[i]);
-    if (scene.desc.shading == ShadingMode::gouraud) gouraud_pass(scene, scene.meshes[i], pre.meshes[i]);
+    pre.meshes[i].stride = 1 + layers.count();
+    if (scene.desc.shading == ShadingMode::flat) flat_pass(scene, layers, scene.meshes[i], pre.meshes[i]);
+    if (scene.desc.shading == ShadingMode::gouraud) gouraud_pass(scene, layers, scene.meshes[i], pre.meshes[i]);
   }
   return pre;
 }

@@ -30,10 +30,11 @@ struct Sample {
 
 class Shader {
  public:
-  Shader(const Scene& scene, const Prepass& pre, uint32_t sphere_geom)
-      : scene_(scene), pre_(pre), sphere_geom_(sphere_geom) {}
+  Shader(const Scene& scene, const Prepass& pre, const LayerSet& layers, uint32_t sphere_geom)
+      : scene_(scene), pre_(pre), layers_(layers), sphere_geom_(sphere_geom) {}
 
-  Sample shade(const Hit& h, Vec3 dir) const {
+  // Shades one hit; writes its layers (layers.h) to layers_out[0, count()).
+  Sample shade(const Hit& h, Vec3 dir, Rgb* layers_out) const {
     const Vec3 eye = scene_.camera.eye;
     const Vec3 p = eye + h.t * dir;  // the ray's true hit point (spec)
     const Vec3 v = -dir;
@@ -44,7 +45,7 @@ class Shader {
       const Sphere& s = scene_.spheres[h.prim];
       Vec3 n = normalize_or(p - s.center, v);
       if (two_sided && dot(n, v) < 0) n = -n;  // seen from inside
-      return {lit(p, n, v, s.material), n, p};
+      return {lit(p, n, v, s.material, layers_out), n, p};
     }
 
     const Mesh& mesh = scene_.meshes[h.geom];
@@ -60,38 +61,45 @@ class Shader {
       b = to_screen_space(b, c.view_depth(p0), c.view_depth(p1), c.view_depth(p2));
     }
     const Material& m = mesh.materials[mesh.material_ids[h.prim]];
+    const size_t k = 1 + layers_.count();
 
     switch (scene_.desc.shading) {
       case ShadingMode::none:
+        unlit_layers(m.kd, layers_, layers_out);
         return {m.kd, ng_seen, p};
-      case ShadingMode::flat:
-        return {pre_.meshes[h.geom].face[h.prim], ng_seen, p};
+      case ShadingMode::flat: {
+        const Rgb* face = &pre_.meshes[h.geom].face[h.prim * k];
+        for (size_t j = 1; j < k; ++j) layers_out[j - 1] = face[j];
+        return {face[0], ng_seen, p};
+      }
       case ShadingMode::gouraud: {
         const MeshPrepass& mp = pre_.meshes[h.geom];
-        const std::vector<Rgb>& side = flip ? mp.vertex_back : mp.vertex_front;
-        const Rgb rgb = interpolate(side[tri.v[0]], side[tri.v[1]], side[tri.v[2]], b);
-        Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]],
-                              mesh.normals[tri.v[2]], b, ng);
-        return {rgb, flip ? -n : n, p};
+        const Rgb* side = (flip ? mp.vertex_back : mp.vertex_front).data();
+        const Rgb *c0 = side + tri.v[0] * k, *c1 = side + tri.v[1] * k, *c2 = side + tri.v[2] * k;
+        for (size_t j = 1; j < k; ++j) layers_out[j - 1] = interpolate(c0[j], c1[j], c2[j], b);
+        const Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]],
+                                    mesh.normals[tri.v[2]], b, ng);
+        return {interpolate(c0[0], c1[0], c2[0], b), flip ? -n : n, p};
       }
       case ShadingMode::phong: {
         Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]],
                               mesh.normals[tri.v[2]], b, ng);
         if (flip) n = -n;
-        return {lit(p, n, v, m), n, p};
+        return {lit(p, n, v, m, layers_out), n, p};
       }
     }
     return {};
   }
 
  private:
-  Rgb lit(Vec3 p, Vec3 n, Vec3 v, const Material& m) const {
-    return illuminate({p, n, v}, m, scene_.lights, scene_.desc.ambient, scene_.desc.specular_model)
-        .total();
+  Rgb lit(Vec3 p, Vec3 n, Vec3 v, const Material& m, Rgb* layers_out) const {
+    return shade_with_layers({p, n, v}, m, scene_.lights, scene_.desc.ambient,
+                             scene_.desc.specular_model, layers_, layers_out);
   }
 
   const Scene& scene_;
   const Prepass& pre_;
+  LayerSet layers_;
   uint32_t sphere_geom_;
 };
 
@@ -106,6 +114,8 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
   int px[Accel::packet_size], py[Accel::packet_size];
   Rgb sum[Accel::packet_size];
   int covered[Accel::packet_size];
+  const size_t nl = fb.layer_set.count();
+  std::vector<Rgb> layer_sum(Accel::packet_size * nl), layer_sample(nl);
 
   for (int by = y0; by < y1; by += block) {
     for (int bx = x0; bx < x1; bx += block) {
@@ -116,6 +126,7 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
           py[count] = y;
           sum[count] = Rgb{};
           covered[count] = 0;
+          for (size_t l = 0; l < nl; ++l) layer_sum[count * nl + l] = Rgb{};
           ++count;
         }
       for (int j = 0; j < n; ++j) {
@@ -124,15 +135,16 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
           for (int k = 0; k < count; ++k)
             dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
           accel.trace_packet(cam.eye, dirs, count, hits);
-          const bool aov = fb.aovs.any() && i == aov_sample && j == aov_sample;
+          const bool aov = fb.aovs.any_sampled() && i == aov_sample && j == aov_sample;
           for (int k = 0; k < count; ++k) {
             const size_t pixel = size_t(py[k]) * size_t(fb.width) + size_t(px[k]);
             if (hits[k].geom == Hit::miss) {
               sum[k] += bg;
               continue;
             }
-            const Sample s = shader.shade(hits[k], dirs[k]);
+            const Sample s = shader.shade(hits[k], dirs[k], layer_sample.data());
             sum[k] += s.rgb;
+            for (size_t l = 0; l < nl; ++l) layer_sum[k * nl + l] += layer_sample[l];
             ++covered[k];
             if (aov) {
               if (fb.aovs.z) fb.z[pixel] = hits[k].t;
@@ -151,6 +163,8 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
         out[1] = sum[k].g * inv;
         out[2] = sum[k].b * inv;
         out[3] = float(covered[k]) * inv;
+        Rgb* layers = &fb.layers[(size_t(py[k]) * size_t(fb.width) + size_t(px[k])) * nl];
+        for (size_t l = 0; l < nl; ++l) layers[l] = inv * layer_sum[k * nl + l];
       }
     }
   }
@@ -167,15 +181,17 @@ uint32_t primitive_id(const Scene& scene, uint32_t geom, uint32_t prim) {
 
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
                    RenderTimes* times) {
-  Framebuffer fb(scene.camera.width, scene.camera.height, options.aovs);
+  std::vector<std::string> light_names;
+  for (const Light& l : scene.lights) light_names.push_back(l.name);
+  Framebuffer fb(scene.camera.width, scene.camera.height, options.aovs, light_names);
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     auto t0 = std::chrono::steady_clock::now();
-    const Prepass pre = run_prepass(scene);
+    const Prepass pre = run_prepass(scene, fb.layer_set);
     if (times) times->prepass_s = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    const Shader shader(scene, pre, accel.sphere_geometry());
+    const Shader shader(scene, pre, fb.layer_set, accel.sphere_geometry());
     const int tiles_x = (fb.width + tile_size - 1) / tile_size;
     const int tiles_y = (fb.height + tile_size - 1) / tile_size;
     const size_t total = size_t(tiles_x) * size_t(tiles_y);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -355,8 +356,25 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
 
   const json& lights = r.required(root, "", "lights");
   if (!lights.is_array()) r.fail("lights", "must be an array");
-  for (size_t i = 0; i < lights.size(); ++i)
-    s.lights.push_back(read_light(r, lights[i], Reader::index("lights", i)));
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const std::string f = Reader::index("lights", i);
+    s.lights.push_back(read_light(r, lights[i], f));
+    // A light names its EXR layer (light.<name>.R): keep names to characters every EXR
+    // tool and shell takes, and unique (an unnamed light is named by its index).
+    const std::string& name = s.lights.back().name;
+    if (lights[i].contains("name")) {
+      if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+        r.fail(f + ".name", fmt::format("\"{}\" may only hold letters, digits, '_' and '-'", name));
+    }
+  }
+  std::unordered_map<std::string, size_t> named;
+  for (size_t i = 0; i < s.lights.size(); ++i) {
+    const std::string name = s.lights[i].name.empty() ? std::to_string(i) : s.lights[i].name;
+    auto [it, fresh] = named.try_emplace(name, i);
+    if (!fresh)
+      r.fail(Reader::index("lights", i) + ".name",
+             fmt::format("\"{}\" is already the name of lights[{}]", name, it->second));
+  }
   return s;
 }
 

@@ -7,6 +7,7 @@ add_executable(shadecast_tests
   test_camera.cpp
   test_cli.cpp
   test_interpolation.cpp
+  test_layers.cpp
   test_lighting.cpp
   test_mesh_generator.cpp
   test_mesh_loader.cpp
@@ -14,6 +15,7 @@ add_executable(shadecast_tests
   test_render.cpp
   test_scene_loader.cpp
   test_scenes.cpp
+  test_sheet.cpp
   test_transform.cpp
 )
 target_link_libraries(shadecast_tests PRIVATE shadecast_core Catch2::Catch2 OpenImageIO::OpenImageIO)

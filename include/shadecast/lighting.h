@@ -112,16 +112,25 @@ struct ShadeTerms {
   Rgb total() const { return ambient + diffuse + specular; }
 };
 
+// Sums the equation at `s`. `on_light(index, share)` sees each light's share as it is
+// added (the per-light layers use it); the sums do not depend on it.
+template <class OnLight>
 inline ShadeTerms illuminate(const SurfacePoint& s, const Material& m, std::span<const Light> lights,
-                             Rgb ambient_light, SpecularModel model) {
+                             Rgb ambient_light, SpecularModel model, OnLight&& on_light) {
   ShadeTerms t;
   t.ambient = ambient_term(m.ka, ambient_light);
-  for (const Light& light : lights) {
-    const LightShare share = light_share(light, s, m, model);
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const LightShare share = light_share(lights[i], s, m, model);
+    on_light(i, share);
     t.diffuse += share.diffuse;
     t.specular += share.specular;
   }
   return t;
+}
+
+inline ShadeTerms illuminate(const SurfacePoint& s, const Material& m, std::span<const Light> lights,
+                             Rgb ambient_light, SpecularModel model) {
+  return illuminate(s, m, lights, ambient_light, model, [](size_t, const LightShare&) {});
 }
 
 }  // namespace shadecast

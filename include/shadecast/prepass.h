@@ -6,11 +6,15 @@
 
 #include <vector>
 
+#include "shadecast/layers.h"
 #include "shadecast/scene.h"
 
 namespace shadecast {
 
+// Each item (face or vertex) holds `stride` values: its colour, then its layers
+// (layers.h). Item i's colour is at [i * stride].
 struct MeshPrepass {
+  size_t stride = 1;
   // flat: per triangle, lit at its centroid with its face normal on the side the eye
   // sees (the two-sided rule).
   std::vector<Rgb> face;
@@ -27,7 +31,8 @@ struct Prepass {
   std::vector<MeshPrepass> meshes;
 };
 
-// Runs the pass the scene's shading mode needs (nothing for none and phong).
-Prepass run_prepass(const Scene& scene);
+// Runs the pass the scene's shading mode needs (nothing for none and phong), with the
+// layers `layers` asks for.
+Prepass run_prepass(const Scene& scene, const LayerSet& layers = {});
 
 }  // namespace shadecast
