@@ -12,8 +12,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHADECAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADECAST_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SHADECAST_FUZZ "Build the libFuzzer targets in fuzz/ (clang, with ASan and UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
+if(SHADECAST_FUZZ)
+  # Every object coverage-instrumented for libFuzzer and checked by the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(SHADECAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -64,7 +70,7 @@ add_library(shadecast_core STATIC
 target_include_directories(shadecast_core PUBLIC include)
 target_link_libraries(shadecast_core
   PUBLIC TBB::tbb fmt::fmt
-  PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+  PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 
 add_executable(shadecast src/main.cpp)
 target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11)
@@ -73,4 +79,7 @@ set_target_properties(shadecast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 if(SHADECAST_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SHADECAST_FUZZ)
+  add_subdirectory(fuzz)
 endif()

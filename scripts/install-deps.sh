@@ -13,6 +13,8 @@ packages=(
   openimageio-tools
   # the font `shadecast sheet` labels its panels with (OpenImageIO's render_text)
   fonts-dejavu-core
+  # OBJ files nobody here wrote (good, odd and malformed), for tests/test_foreign_inputs.cpp
+  assimp-testmodels
 )
 
 sudo=""

@@ -5,10 +5,10 @@
 
 namespace shadecast {
 
-Camera Camera::from(const CameraDesc& d) {
+Camera Camera::from(const CameraDesc& d, DVec3 origin) {
   Camera c;
-  c.eye = d.position;
-  c.fwd = normalize(d.look_at - d.position);
+  c.eye = to_float(d.position - origin);
+  c.fwd = normalize(to_float(d.look_at - d.position));
   c.right = normalize(cross(c.fwd, d.up));
   c.up2 = cross(c.right, c.fwd);
   c.tan_half_fov = float(std::tan(double(d.fov_y) * std::numbers::pi / 360.0));

@@ -13,6 +13,11 @@
 
 #include "shadecast/error.h"
 
+// We link the double-precision build of tinyobjloader (tinyobjloader_double, whose
+// CMake target defines TINYOBJLOADER_USE_DOUBLE): coordinates far from the origin keep
+// their digits until they are made relative to the mesh's centre.
+static_assert(sizeof(tinyobj::real_t) == sizeof(double), "link tinyobjloader::tinyobjloader_double");
+
 namespace shadecast {
 namespace {
 
@@ -97,19 +102,19 @@ void triangulate(const std::vector<uint32_t>& poly, const std::vector<Vec3>& pos
 Material to_material(const tinyobj::material_t& m, const std::string& file) {
   auto channel = [&](const tinyobj::real_t* c, const char* key) {
     for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(c[i]) || c[i] < 0)
+      if (!std::isfinite(float(c[i])) || c[i] < 0)
         throw InputError(fmt::format("{}: material \"{}\": {} must be finite and >= 0 (got {})",
                                      file, m.name, key, c[i]));
-    return Rgb{c[0], c[1], c[2]};
+    return Rgb{float(c[0]), float(c[1]), float(c[2])};
   };
   Material out;
   out.ka = channel(m.ambient, "Ka");
   out.kd = channel(m.diffuse, "Kd");
   out.ks = channel(m.specular, "Ks");
-  if (!std::isfinite(m.shininess) || m.shininess < 0)
+  if (!std::isfinite(float(m.shininess)) || m.shininess < 0)
     throw InputError(fmt::format("{}: material \"{}\": Ns must be finite and >= 0 (got {})", file,
                                  m.name, m.shininess));
-  out.ns = m.shininess;
+  out.ns = float(m.shininess);
   return out;
 }
 
@@ -136,9 +141,18 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const size_t nv = attrib.vertices.size() / 3, nn = attrib.normals.size() / 3;
   mesh.position_count = static_cast<uint32_t>(nv);
-  for (size_t i = 0; i < attrib.vertices.size(); ++i)
-    if (!std::isfinite(attrib.vertices[i]))
-      throw InputError(fmt::format("{}: vertex {} has a non-finite coordinate", file, i / 3 + 1));
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  for (size_t i = 0; i < attrib.vertices.size(); ++i) {
+    const double c = attrib.vertices[i];
+    if (!std::isfinite(c) || std::fabs(c) > 1e37)
+      throw InputError(fmt::format("{}: vertex {} has a coordinate out of float's range ({})", file, i / 3 + 1, c));
+    const size_t axis = i % 3;
+    lo[axis] = i < 3 ? c : std::min(lo[axis], c);
+    hi[axis] = i < 3 ? c : std::max(hi[axis], c);
+  }
+  // Positions are stored relative to the bounding-box centre (Mesh::offset).
+  mesh.offset = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
 
   const auto& tmats = reader.GetMaterials();
   for (const auto& m : tmats) mesh.materials.push_back(to_material(m, file));
@@ -162,12 +176,13 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
     auto [it, fresh] = vertex_of.try_emplace(Key{uint32_t(v), uint32_t(vn + 1), material},
                                              uint32_t(mesh.positions.size()));
     if (fresh) {
-      mesh.positions.push_back({attrib.vertices[3 * v], attrib.vertices[3 * v + 1],
-                                attrib.vertices[3 * v + 2]});
+      mesh.positions.push_back({float(attrib.vertices[3 * v] - centre[0]),
+                                float(attrib.vertices[3 * v + 1] - centre[1]),
+                                float(attrib.vertices[3 * v + 2] - centre[2])});
       Vec3 n{0, 0, 0};
       if (vn >= 0) {
-        const Vec3 raw{attrib.normals[3 * vn], attrib.normals[3 * vn + 1],
-                       attrib.normals[3 * vn + 2]};
+        const Vec3 raw{float(attrib.normals[3 * vn]), float(attrib.normals[3 * vn + 1]),
+                       float(attrib.normals[3 * vn + 2])};
         // A `vn` of zero or non-finite length is "no normal": the averaged one is used.
         n = normalize_or(raw, Vec3{0, 0, 0});
       }

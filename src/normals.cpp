@@ -38,7 +38,7 @@ void prepare_mesh(Mesh& mesh) {
     if (!(mesh.normals[v] == Vec3{0, 0, 0})) continue;
     const uint32_t p = mesh.position_id[v];
     const Vec3 fallback = first[p] == Vec3{0, 0, 0} ? Vec3{0, 0, 1} : first[p];
-    mesh.normals[v] = normalize_or(sum[p], fallback);
+    mesh.normals[v] = normalize_or(sum[p], fallback, cancelled_length2);
   }
 }
 

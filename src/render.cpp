@@ -149,7 +149,7 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
             if (aov) {
               if (fb.aovs.z) fb.z[pixel] = hits[k].t;
               if (fb.aovs.n) fb.normal[pixel] = s.normal;
-              if (fb.aovs.p) fb.position[pixel] = s.position;
+              if (fb.aovs.p) fb.position[pixel] = to_float(scene.origin + to_double(s.position));
               if (fb.aovs.id) fb.id[pixel] = primitive_id(scene, hits[k].geom, hits[k].prim);
             }
           }
@@ -159,12 +159,13 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
       const float inv = 1.0f / float(n * n);
       for (int k = 0; k < count; ++k) {
         float* out = &fb.rgba[4 * (size_t(py[k]) * size_t(fb.width) + size_t(px[k]))];
-        out[0] = sum[k].r * inv;
-        out[1] = sum[k].g * inv;
-        out[2] = sum[k].b * inv;
+        const Rgb mean = finite_non_negative(inv * sum[k]);  // numerics.h: the last guard
+        out[0] = mean.r;
+        out[1] = mean.g;
+        out[2] = mean.b;
         out[3] = float(covered[k]) * inv;
         Rgb* layers = &fb.layers[(size_t(py[k]) * size_t(fb.width) + size_t(px[k])) * nl];
-        for (size_t l = 0; l < nl; ++l) layers[l] = inv * layer_sum[k * nl + l];
+        for (size_t l = 0; l < nl; ++l) layers[l] = finite_non_negative(inv * layer_sum[k * nl + l]);
       }
     }
   }

@@ -133,6 +133,18 @@ class Reader {
             number(j[2], index(field, 2))};
   }
 
+  // A point, kept in double (SceneDesc's points are DVec3).
+  DVec3 point(const json& j, const std::string& field) const {
+    array_of(j, field, 3);
+    DVec3 p;
+    double* c[3] = {&p.x, &p.y, &p.z};
+    for (size_t i = 0; i < 3; ++i) {
+      number(j[i], index(field, i));  // checks type and float range
+      *c[i] = j[i].get<double>();
+    }
+    return p;
+  }
+
   Vec3 direction(const json& j, const std::string& field) const {
     const Vec3 v = vec3(j, field);
     // Squared length in double: a direction like [1e-30, 0, 0] is tiny but usable.
@@ -163,8 +175,8 @@ CameraDesc read_camera(const Reader& r, const json& j) {
   r.require_object(j, f);
   r.only_keys(j, f, {"position", "look_at", "up", "fov_y", "width", "height"});
   CameraDesc c;
-  c.position = r.vec3(r.required(j, f, "position"), f + ".position");
-  c.look_at = r.vec3(r.required(j, f, "look_at"), f + ".look_at");
+  c.position = r.point(r.required(j, f, "position"), f + ".position");
+  c.look_at = r.point(r.required(j, f, "look_at"), f + ".look_at");
   c.up = r.direction(r.required(j, f, "up"), f + ".up");
   c.fov_y = r.number(r.required(j, f, "fov_y"), f + ".fov_y");
   if (!(c.fov_y > 0 && c.fov_y < 180))
@@ -172,7 +184,7 @@ CameraDesc read_camera(const Reader& r, const json& j) {
   c.width = r.positive_int(r.required(j, f, "width"), f + ".width", 1 << 16);
   c.height = r.positive_int(r.required(j, f, "height"), f + ".height", 1 << 16);
 
-  const Vec3 fwd = c.look_at - c.position;
+  const Vec3 fwd = to_float(c.look_at - c.position);
   if (!(dot(fwd, fwd) > 0)) r.fail(f + ".look_at", "must differ from camera.position");
   // right = normalize(cross(fwd, up)) in the spec's camera: it must exist.
   const Vec3 right = cross(normalize(fwd), normalize(c.up));
@@ -195,7 +207,7 @@ TransformDesc read_transform(const Reader& r, const json& j, const std::string& 
   r.require_object(j, f);
   r.only_keys(j, f, {"translate", "rotate_deg", "scale"});
   TransformDesc t;
-  if (j.contains("translate")) t.translate = r.vec3(j["translate"], f + ".translate");
+  if (j.contains("translate")) t.translate = r.point(j["translate"], f + ".translate");
   if (j.contains("rotate_deg")) {
     const std::string rf = f + ".rotate_deg";
     const json& rj = j["rotate_deg"];
@@ -233,7 +245,7 @@ ObjectDesc read_object(const Reader& r, const json& j, const std::string& f,
     const json& sj = j["sphere"];
     r.require_object(sj, sf);
     r.only_keys(sj, sf, {"center", "radius"});
-    o.center = r.vec3(r.required(sj, sf, "center"), sf + ".center");
+    o.center = r.point(r.required(sj, sf, "center"), sf + ".center");
     o.radius = r.number(r.required(sj, sf, "radius"), sf + ".radius");
     if (!(o.radius > 0)) r.fail(sf + ".radius", fmt::format("must be > 0 (got {})", o.radius));
   }
@@ -264,7 +276,7 @@ LightDesc read_light(const Reader& r, const json& j, const std::string& f) {
   if (j.contains("name")) l.name = r.string(j["name"], f + ".name");
   l.color = r.rgb(r.required(j, f, "color"), f + ".color");
   if (l.type != LightType::directional)
-    l.position = r.vec3(r.required(j, f, "position"), f + ".position");
+    l.position = r.point(r.required(j, f, "position"), f + ".position");
   if (l.type != LightType::point)
     l.direction = r.direction(r.required(j, f, "direction"), f + ".direction");
   if (l.type != LightType::directional && j.contains("attenuation")) {
@@ -312,6 +324,13 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
     const auto colon = what.find(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw InputError(fmt::format("{}:{}:{}: invalid JSON: {}", path, line, col, what));
+  } catch (const json::exception& e) {
+    // Not a syntax error but a value JSON cannot hold here (a number beyond double's
+    // range, "1e400"): nlohmann reports no position for those.
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw InputError(fmt::format("{}: invalid JSON: {}", path, what));
   }
 
   Reader r(path);

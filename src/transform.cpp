@@ -23,7 +23,7 @@ Transform Transform::from(const TransformDesc& d) {
   Transform out{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      out.m[i][j] = float(r[i][j] * sc[j]);
+      out.m[i][j] = r[i][j] * sc[j];
       out.n[i][j] = float(r[i][j] / sc[j]);
     }
   out.translate = d.translate;
@@ -31,10 +31,10 @@ Transform Transform::from(const TransformDesc& d) {
   return out;
 }
 
-Vec3 Transform::point(Vec3 p) const {
-  return Vec3{m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z,
-              m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z,
-              m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z} +
+DVec3 Transform::point(DVec3 p) const {
+  return DVec3{m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z,
+               m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z,
+               m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z} +
          translate;
 }
 
@@ -45,13 +45,14 @@ Vec3 Transform::normal(Vec3 v) const {
   return normalize_or(r, Vec3{0, 0, 0});
 }
 
-void apply_transform(const TransformDesc& desc, Mesh& mesh) {
-  if (desc.is_identity()) return;
+void apply_transform(const TransformDesc& desc, Mesh& mesh, DVec3 origin) {
   const Transform t = Transform::from(desc);
+  const bool identity = desc.is_identity();
   tbb::parallel_for(size_t(0), mesh.positions.size(), [&](size_t i) {
-    mesh.positions[i] = t.point(mesh.positions[i]);
-    mesh.normals[i] = t.normal(mesh.normals[i]);
+    mesh.positions[i] = to_float(t.point(mesh.offset + to_double(mesh.positions[i])) - origin);
+    if (!identity) mesh.normals[i] = t.normal(mesh.normals[i]);
   });
+  mesh.offset = origin;
   if (t.mirrors)
     for (Triangle& tri : mesh.triangles) std::swap(tri.v[1], tri.v[2]);
 }

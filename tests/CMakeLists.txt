@@ -4,12 +4,15 @@ include(Catch)
 add_executable(shadecast_tests
   main.cpp
   reference.cpp
+  stability_cases.cpp
   test_camera.cpp
+  test_foreign_inputs.cpp
   test_cli.cpp
   test_interpolation.cpp
   test_layers.cpp
   test_lighting.cpp
   test_mesh_generator.cpp
+  test_numerics.cpp
   test_mesh_loader.cpp
   test_normals.cpp
   test_render.cpp
@@ -24,4 +27,10 @@ target_compile_definitions(shadecast_tests PRIVATE
   SHADECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHADECAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(shadecast_tests shadecast)
-catch_discover_tests(shadecast_tests)
+# A hang fails the test instead of stalling CI.
+catch_discover_tests(shadecast_tests PROPERTIES TIMEOUT 300)
+
+# The stability table of docs/numerics.md (not a test: it prints; the bounds are
+# asserted by test_numerics.cpp).
+add_executable(stability_report stability_report.cpp stability_cases.cpp reference.cpp)
+target_link_libraries(stability_report PRIVATE shadecast_core)

@@ -6,6 +6,7 @@
 namespace ref {
 
 D3 d3(shadecast::Vec3 v) { return {v.x, v.y, v.z}; }
+D3 d3(shadecast::DVec3 v) { return {v.x, v.y, v.z}; }
 D3 d3(shadecast::Rgb c) { return {c.r, c.g, c.b}; }
 D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -53,6 +54,53 @@ D3 shade(D3 p, D3 n, D3 eye, const shadecast::Material& m,
     sum = sum + (f_rad * f_ang) * mul(d3(l.color), term);
   }
   return sum;
+}
+
+namespace {
+using L3 = long double[3];
+long double ldot(const L3 a, const L3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+// The spec's N, L, V are unit vectors; float inputs are only within 6e-8 of unit
+// length, which (V.R)^ns with ns = 1e7 would amplify to order 1. The reference
+// therefore takes them as directions and normalises them in long double.
+void load(L3 out, D3 v) {
+  const long double len = std::sqrt((long double)v.x * v.x + (long double)v.y * v.y + (long double)v.z * v.z);
+  out[0] = v.x / len;
+  out[1] = v.y / len;
+  out[2] = v.z / len;
+}
+}  // namespace
+
+long double specular_phong(D3 n3, D3 l3, D3 v3, long double ns) {
+  L3 n, l, v, r;
+  load(n, n3);
+  load(l, l3);
+  load(v, v3);
+  const long double nl = ldot(n, l);
+  for (int i = 0; i < 3; ++i) r[i] = 2 * nl * n[i] - l[i];
+  const long double vr = ldot(v, r);
+  return (vr > 0 && nl > 0) ? std::pow(vr, ns) : 0.0L;
+}
+
+long double specular_blinn(D3 n3, D3 l3, D3 v3, long double ns) {
+  L3 n, l, v, h;
+  load(n, n3);
+  load(l, l3);
+  load(v, v3);
+  for (int i = 0; i < 3; ++i) h[i] = l[i] + v[i];
+  const long double len = std::sqrt(ldot(h, h));
+  for (int i = 0; i < 3; ++i) h[i] /= len;
+  const long double nh = ldot(n, h);
+  return (ldot(n, l) > 0 && nh > 0) ? std::pow(nh, ns) : 0.0L;
+}
+
+long double spot(D3 to_point, D3 axis3, long double cutoff_deg, long double exponent) {
+  L3 p, a;
+  load(p, to_point);
+  load(a, axis3);
+  const long double la = std::sqrt(ldot(a, a)), lp = std::sqrt(ldot(p, p));
+  const long double c = ldot(p, a) / (la * lp);
+  const long double cos_theta = std::cos(cutoff_deg * 3.14159265358979323846264338327950288L / 180);
+  return c >= cos_theta ? std::pow(c, exponent) : 0.0L;
 }
 
 D3 ray_direction(const shadecast::CameraDesc& c, double x, double y, double ox, double oy) {

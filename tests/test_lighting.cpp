@@ -15,7 +15,7 @@ namespace {
 Light point_light(Vec3 pos, float a0, float a1, float a2) {
   LightDesc d;
   d.type = LightType::point;
-  d.position = pos;
+  d.position = to_double(pos);
   d.attenuation[0] = a0;
   d.attenuation[1] = a1;
   d.attenuation[2] = a2;
@@ -25,7 +25,7 @@ Light point_light(Vec3 pos, float a0, float a1, float a2) {
 Light spot_light(Vec3 pos, Vec3 dir, float cutoff, float exponent) {
   LightDesc d;
   d.type = LightType::spot;
-  d.position = pos;
+  d.position = to_double(pos);
   d.direction = dir;
   d.cutoff_deg = cutoff;
   d.exponent = exponent;
@@ -181,7 +181,7 @@ TEST_CASE("illuminate matches the double-precision reference on random inputs", 
     for (int k = 0; k < 4; ++k) {
       LightDesc d;
       d.type = LightType(k % 3);
-      d.position = 5.0f * dir();
+      d.position = to_double(5.0f * dir());
       d.direction = dir();
       d.color = {pos(rng), pos(rng), pos(rng)};
       d.attenuation[0] = 0.5f + pos(rng);

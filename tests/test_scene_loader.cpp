@@ -74,7 +74,7 @@ TEST_CASE("the spec's example scene reads every key", "[scene_loader]") {
   REQUIRE(s.objects.size() == 1);
   CHECK(s.objects[0].mesh_path == "/scenes/meshes/sphere.obj");  // relative to the scene file
   CHECK(s.objects[0].material->ns == 40);
-  CHECK(s.objects[0].transform.translate == Vec3{1, 2, 3});
+  CHECK(s.objects[0].transform.translate == DVec3{1, 2, 3});
   CHECK(s.objects[0].transform.rotate_deg == 30);
   CHECK(s.objects[0].transform.scale == Vec3{2, 2, 2});
   REQUIRE(s.lights.size() == 3);
@@ -132,6 +132,7 @@ TEST_CASE("bad scene files name the file and the field", "[scene_loader][errors]
       {edit("\"lights\": []", "\"lights\": [], \"supersample\": 1.5"), "supersample: must be an integer"},
       {edit("\"lights\": []", "\"lights\": [], \"two_sided\": 1"), "two_sided: must be true or false"},
       {edit("\"lights\": []", "\"lights\": [], \"ambient\": [0.1, 0.1, NaN]"), "invalid JSON"},
+      {edit("\"radius\": 1", "\"radius\": 1e400"), "invalid JSON: number overflow"},
   };
   for (const Case& c : cases) {
     INFO(c.text);

@@ -16,7 +16,7 @@ TEST_CASE("points: scale, then rotate, then translate", "[transform]") {
   d.translate = {10, 0, 0};
   const Transform t = Transform::from(d);
   // (1, 1, 1) -> scale (2, 3, 4) -> rotate 90 about Z: (-3, 2, 4) -> (7, 2, 4)
-  const Vec3 p = t.point({1, 1, 1});
+  const DVec3 p = t.point({1, 1, 1});
   CHECK(p.x == Approx(7));
   CHECK(p.y == Approx(2));
   CHECK(p.z == Approx(4));

@@ -16,7 +16,8 @@ struct Camera {
   float tan_half_fov = 0;  // tan(fov_y / 2)
   int width = 0, height = 0;
 
-  static Camera from(const CameraDesc& d);
+  // The camera of `d` in coordinates relative to `origin` (scene.h).
+  static Camera from(const CameraDesc& d, DVec3 origin = {});
 
   // Unit direction of the primary ray through (x + ox, y + oy).
   Vec3 ray_direction(float x, float y, float ox, float oy) const {

@@ -38,9 +38,10 @@ inline Rgb interpolate(Rgb a0, Rgb a1, Rgb a2, Barycentrics b) {
 inline Vec3 centroid(Vec3 p0, Vec3 p1, Vec3 p2) { return (1.0f / 3.0f) * (p0 + p1 + p2); }
 
 // Phong shading's normal: the vertex normals interpolated and renormalised. Where they
-// cancel (opposite normals, zero at some point) the geometric normal is used instead.
+// cancel (opposite normals, zero at some point; shorter than 1e-5 counts as zero) the
+// geometric normal is used instead.
 inline Vec3 phong_normal(Vec3 n0, Vec3 n1, Vec3 n2, Barycentrics b, Vec3 geometric) {
-  return normalize_or(interpolate(n0, n1, n2, b), geometric);
+  return normalize_or(interpolate(n0, n1, n2, b), geometric, cancelled_length2);
 }
 
 // The two-sided rule's test: does the triangle's geometric normal face away from the

@@ -15,6 +15,7 @@
 
 #include "shadecast/lights.h"
 #include "shadecast/material.h"
+#include "shadecast/numerics.h"
 #include "shadecast/scene_desc.h"
 
 namespace shadecast {
@@ -31,46 +32,53 @@ struct SurfacePoint {
 inline Rgb ambient_term(Rgb ka, Rgb ia) { return ka * ia; }
 
 // Radial attenuation 1 / (a0 + a1 d + a2 d^2) (lecture: "Atenuação radial de
-// intensidade"). The loader refuses a0 = a1 = a2 = 0 and negative coefficients, so the
-// denominator is positive for d > 0.
+// intensidade"). The loader refuses a0 = a1 = a2 = 0 and negative coefficients. With
+// a0 = 0 the factor is singular at d = 0, so d is clamped to the light's min_distance
+// (1e-6 of the scene's size, lights.h): a light on the surface is very bright, never
+// infinite. Huge coefficients or distances give 0 (1/inf), the right limit.
 inline float radial_attenuation(const Light& l, float d) {
-  return 1.0f / (l.a0 + d * (l.a1 + d * l.a2));
+  const float dc = std::fmax(d, l.min_distance);
+  return 1.0f / (l.a0 + dc * (l.a1 + dc * l.a2));
 }
 
 // Angular attenuation of a spot (lecture: "Atenuação Angular de Intensidade"):
 // cos^a_l(phi) inside the cone, 0 outside, where cos(phi) = V_obj . V_light and V_obj is
 // the unit vector from the light to P. A spot without a cone (cutoff 180) is a point
-// light: 1.
+// light: 1. Both the cone test and the power use 1 - cos(phi) without cancellation, so
+// a cone of 0.01 degrees (1 - cos = 1.5e-8, below float's epsilon) and an exponent of
+// 1e6 are resolved.
 inline float spot_attenuation(const Light& l, Vec3 light_to_point) {
   if (!l.has_cone) return 1.0f;
-  const float c = dot(light_to_point, l.axis);
-  if (!(c >= l.cos_cutoff)) return 0.0f;
-  return std::pow(c, l.exponent);
+  if (!(dot(light_to_point, l.axis) > 0)) return 0.0f;  // behind: cutoffs are <= 90
+  const float x = one_minus_cos(light_to_point, l.axis);
+  if (!(x <= l.one_minus_cos_cutoff)) return 0.0f;
+  return pow_one_minus(x, l.exponent);
 }
 
 // Lambert's cosine law, max(N.L, 0) (lecture: "Reflexão Difusa - Incidente").
 inline float diffuse_factor(Vec3 n, Vec3 l) { return std::max(dot(n, l), 0.0f); }
 
 // Phong's specular term (lecture: "O Modelo de Reflexão Especular de Phong"):
-// R = 2 (N.L) N - L; (V.R)^ns when V.R > 0 and N.L > 0, else 0.
+// R = 2 (N.L) N - L; (V.R)^ns when V.R > 0 and N.L > 0, else 0. The power is taken as
+// (1 - x)^ns with x = 1 - V.R = |V - R|^2 / 2 (numerics.h), so a mirror-like ns = 1e6
+// keeps its highlight's shape in float.
 inline float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
   const float nl = dot(n, l);
   if (!(nl > 0)) return 0.0f;
   const Vec3 r = (2 * nl) * n - l;
-  const float vr = dot(v, r);
-  if (!(vr > 0)) return 0.0f;
-  return std::pow(vr, ns);
+  if (!(dot(v, r) > 0)) return 0.0f;
+  return pow_one_minus(one_minus_cos(v, r), ns);
 }
 
 // Blinn's specular term (OpenGL's fixed function): H = normalize(L + V);
 // (N.H)^ns when N.L > 0, else 0. As in OpenGL, N.H is clamped at 0 (it can be negative
 // when an interpolated normal faces away from V), and an undefined H (V = -L) gives 0.
+// The power uses 1 - N.H = |N - H|^2 / 2, as Phong's does.
 inline float specular_blinn(Vec3 n, Vec3 l, Vec3 v, float ns) {
   if (!(dot(n, l) > 0)) return 0.0f;
   const Vec3 h = normalize_or(l + v, Vec3{0, 0, 0});
-  const float nh = dot(n, h);
-  if (!(nh > 0)) return 0.0f;
-  return std::pow(nh, ns);
+  if (!(dot(n, h) > 0)) return 0.0f;
+  return pow_one_minus(one_minus_cos(n, h), ns);
 }
 
 // One light's share of the sum, split into its diffuse and specular parts:
@@ -89,9 +97,9 @@ inline LightShare light_share(const Light& light, const SurfacePoint& s, const M
     l = light.to_light;
   } else {
     const Vec3 d = light.position - s.position;
-    const float dist = length(d);
+    const float dist = robust_length(d);
     // A light exactly at P has no direction; take N (it lights P head-on).
-    l = normalize_or(d, s.normal);
+    l = (dist > 1e-15f && dist < 1e15f) ? (1.0f / dist) * d : robust_normalize(d, s.normal);
     attenuation = radial_attenuation(light, dist);
     if (light.type == LightType::spot) attenuation *= spot_attenuation(light, -l);
   }
@@ -112,6 +120,10 @@ struct ShadeTerms {
   Rgb total() const { return ambient + diffuse + specular; }
 };
 
+// Up to this many lights a plain float sum is within a few ulps (its error grows with
+// the count); above it the sums are compensated (numerics.h, docs/numerics.md).
+inline constexpr size_t compensate_above = 16;
+
 // Sums the equation at `s`. `on_light(index, share)` sees each light's share as it is
 // added (the per-light layers use it); the sums do not depend on it.
 template <class OnLight>
@@ -119,12 +131,25 @@ inline ShadeTerms illuminate(const SurfacePoint& s, const Material& m, std::span
                              Rgb ambient_light, SpecularModel model, OnLight&& on_light) {
   ShadeTerms t;
   t.ambient = ambient_term(m.ka, ambient_light);
+  if (lights.size() <= compensate_above) {
+    for (size_t i = 0; i < lights.size(); ++i) {
+      const LightShare share = light_share(lights[i], s, m, model);
+      on_light(i, share);
+      t.diffuse += share.diffuse;
+      t.specular += share.specular;
+    }
+    return t;
+  }
+  // Many lights: compensated sums keep the error at a few ulps whatever the count.
+  CompensatedRgb diffuse, specular;
   for (size_t i = 0; i < lights.size(); ++i) {
     const LightShare share = light_share(lights[i], s, m, model);
     on_light(i, share);
-    t.diffuse += share.diffuse;
-    t.specular += share.specular;
+    diffuse.add(share.diffuse);
+    specular.add(share.specular);
   }
+  t.diffuse = diffuse.value();
+  t.specular = specular.value();
   return t;
 }
 

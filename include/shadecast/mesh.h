@@ -25,6 +25,10 @@ struct Mesh {
   // keeps spare capacity for one more element: Embree reads vertex buffers with 16-byte
   // loads, so the last 12-byte position needs 4 readable bytes after it.
   std::vector<Vec3> positions;
+  // Positions are relative to `offset` (double): the loader stores them relative to
+  // the OBJ's bounding-box centre so far-from-origin files keep float's precision;
+  // apply_transform() makes them relative to the scene's origin instead.
+  DVec3 offset{0, 0, 0};
   // Unit vertex normals. A zero entry means "none given" until fill_vertex_normals()
   // replaces it with the lecture's averaged normal.
   std::vector<Vec3> normals;

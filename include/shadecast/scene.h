@@ -20,14 +20,20 @@ struct Sphere {
   Material material;
 };
 
+// All positions in a Scene (vertices, sphere centres, light positions, the eye) are
+// relative to `origin`, the camera's position, taken in double: float keeps its full
+// precision near the eye, where the image is made, however far the scene is from the
+// world's origin (docs/numerics.md). The P AOV adds `origin` back.
 struct Scene {
   SceneDesc desc;
+  DVec3 origin;
   Camera camera;
   std::vector<Mesh> meshes;
   std::vector<Sphere> spheres;
   std::vector<Light> lights;
 
   size_t triangle_count() const;
+  float size() const;  // diagonal of the geometry's bounding box (1 if it has none)
 };
 
 // Loads every mesh (OBJ + MTL), applies material overrides and transforms, computes

@@ -22,8 +22,10 @@ std::optional<ShadingMode> parse_shading_mode(const std::string& s);
 std::optional<SpecularModel> parse_specular_model(const std::string& s);
 
 struct CameraDesc {
-  Vec3 position{0, 0, 5};
-  Vec3 look_at{0, 0, 0};
+  // Points are kept in double from the file on, so a scene far from the origin keeps
+  // its digits until prepare_scene makes it relative to the camera (docs/numerics.md).
+  DVec3 position{0, 0, 5};
+  DVec3 look_at{0, 0, 0};
   Vec3 up{0, 1, 0};
   float fov_y = 40;  // full vertical angle, degrees
   int width = 640;
@@ -36,7 +38,7 @@ const char* to_string(LightType t);
 struct LightDesc {
   LightType type = LightType::point;
   std::string name;         // optional; empty means "named by its index"
-  Vec3 position{0, 0, 0};   // point, spot
+  DVec3 position{0, 0, 0};  // point, spot
   Vec3 direction{0, 0, -1}; // directional: where the light travels; spot: cone axis
   Rgb color{1, 1, 1};
   float attenuation[3] = {1, 0, 0};  // a0, a1, a2 (point, spot)
@@ -46,20 +48,20 @@ struct LightDesc {
 
 // An object's placement: p_world = translate + R(axis, angle) * (scale * p).
 struct TransformDesc {
-  Vec3 translate{0, 0, 0};
+  DVec3 translate{0, 0, 0};
   Vec3 rotate_axis{0, 0, 1};
   float rotate_deg = 0;
   Vec3 scale{1, 1, 1};
 
   bool is_identity() const {
-    return translate == Vec3{0, 0, 0} && rotate_deg == 0 && scale == Vec3{1, 1, 1};
+    return translate == DVec3{0, 0, 0} && rotate_deg == 0 && scale == Vec3{1, 1, 1};
   }
 };
 
 struct ObjectDesc {
   enum class Kind { mesh, sphere } kind = Kind::mesh;
   std::string mesh_path;  // resolved against the scene file's folder
-  Vec3 center{0, 0, 0};   // sphere
+  DVec3 center{0, 0, 0};  // sphere
   float radius = 1;       // sphere
   std::optional<Material> material;
   TransformDesc transform;

@@ -30,14 +30,32 @@ inline float length(Vec3 a) { return std::sqrt(dot(a, a)); }
 // directions; interpolated normals go through normalize_or instead).
 inline Vec3 normalize(Vec3 a) { return (1.0f / length(a)) * a; }
 
-// Unit vector along `a`, or `fallback` when `a` has no usable length (zero, denormal or
-// non-finite). This is the one guarded normalize: a zero interpolated normal falls back
-// to the geometric normal, as pbrt-v4 does in Triangle::InteractionFromIntersection.
-inline Vec3 normalize_or(Vec3 a, Vec3 fallback) {
+// Unit vector along `a`, or `fallback` when `a` has no usable length: |a|^2 at or below
+// `min_length2` (zero, denormal, or lost to cancellation) or non-finite. This is the
+// one guarded normalize: a zero interpolated normal falls back to the geometric
+// normal, as pbrt-v4 does in Triangle::InteractionFromIntersection.
+inline Vec3 normalize_or(Vec3 a, Vec3 fallback, float min_length2 = 1e-30f) {
   const float len2 = dot(a, a);
-  if (!(len2 > 1e-30f) || !std::isfinite(len2)) return fallback;
+  if (!(len2 > min_length2) || !std::isfinite(len2)) return fallback;
   return (1.0f / std::sqrt(len2)) * a;
 }
+
+// The threshold for blends of unit vectors (interpolated or averaged normals): a
+// result shorter than 1e-5 is cancellation, its direction is float rounding noise
+// (each input carries about 6e-8), so the caller's fallback is the better normal.
+inline constexpr float cancelled_length2 = 1e-10f;
+
+// A point in double precision, for the few places where float would lose the
+// geometry: world coordinates far from the origin, before they are made relative to
+// the scene's origin (scene.h).
+struct DVec3 {
+  double x = 0, y = 0, z = 0;
+};
+constexpr DVec3 to_double(Vec3 a) { return {a.x, a.y, a.z}; }
+constexpr DVec3 operator+(DVec3 a, DVec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+constexpr DVec3 operator-(DVec3 a, DVec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+constexpr Vec3 to_float(DVec3 a) { return {float(a.x), float(a.y), float(a.z)}; }
+constexpr bool operator==(DVec3 a, DVec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 struct Rgb {
   float r = 0, g = 0, b = 0;

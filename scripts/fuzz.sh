@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Fuzzes the OBJ and scene loaders with libFuzzer for a bounded time.
+# Usage: scripts/fuzz.sh [seconds per target, default 60]
+# Seeds: the project's scenes and meshes, tests/data/fuzz/ and Debian's
+# assimp-testmodels OBJ files. A crashing input is written to fuzz/crashes/; copy it
+# into tests/data/fuzz/ (the regression test loads every file there).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+command -v clang++ > /dev/null || { echo "fuzz.sh: needs clang (apt-get install clang libclang-rt-14-dev)"; exit 1; }
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADECAST_FUZZ=ON \
+      -DSHADECAST_BUILD_TESTS=OFF > /dev/null
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_obj fuzz_scene
+mkdir -p fuzz/crashes build-fuzz/corpus-obj build-fuzz/corpus-scene
+cp scenes/meshes/*.obj tests/data/fuzz/*.obj build-fuzz/corpus-obj/ 2>/dev/null || true
+cp /usr/share/assimp/models/OBJ/*.obj build-fuzz/corpus-obj/ 2>/dev/null || true
+cp scenes/*.json tests/data/fuzz/*.json build-fuzz/corpus-scene/ 2>/dev/null || true
+# Big meshes slow the fuzzer down without finding more: keep seeds under 64 KiB.
+find build-fuzz/corpus-obj -size +64k -delete
+for t in obj scene; do
+  echo "fuzz.sh: fuzz_$t for ${seconds}s"
+  build-fuzz/fuzz/fuzz_$t -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \
+    -artifact_prefix=fuzz/crashes/ -print_final_stats=1 build-fuzz/corpus-$t 2>&1 | tail -12
+done

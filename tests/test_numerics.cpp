@@ -1,0 +1,117 @@
+// Numerical stability: each case of docs/numerics.md holds its stated bound against
+// the long-double reference, plus the specific guards one by one.
+#include <catch2/catch.hpp>
+
+#include <cfloat>
+#include <cmath>
+
+#include "helpers.h"
+#include "reference.h"
+#include "shadecast/accel.h"
+#include "shadecast/interpolation.h"
+#include "shadecast/lighting.h"
+#include "shadecast/render.h"
+#include "shadecast/scene_loader.h"
+#include "stability_cases.h"
+
+using namespace shadecast;
+
+TEST_CASE("every stability case holds its bound", "[numerics]") {
+  for (const auto& c : stability::cases()) {
+    const double err = c.measure();
+    INFO(c.name << " (" << c.range << "): " << c.metric << " = " << err << ", bound " << c.bound);
+    CHECK(err <= c.bound);
+  }
+}
+
+TEST_CASE("ns = 0 and pow(0, 0) are defined as 1 where the conditions hold", "[numerics]") {
+  const Vec3 n{0, 0, 1}, l{0, 0, 1};
+  CHECK(specular_phong(n, l, {1, 0, 0.0001f}, 0) == 1.0f);  // V.R > 0 barely
+  CHECK(specular_phong(n, l, {1, 0, 0}, 0) == 0.0f);        // V.R = 0: condition fails
+  CHECK(specular_blinn(n, l, {0, 0, 1}, 0) == 1.0f);
+  CHECK(pow_one_minus(1.0f, 0.0f) == 1.0f);                 // c = 0, exponent 0
+  CHECK(pow_one_minus(1.0f, 2.0f) == 0.0f);
+}
+
+TEST_CASE("a 0.01-degree spot cone is resolved in float", "[numerics]") {
+  LightDesc d;
+  d.type = LightType::spot;
+  d.direction = {0, 0, -1};
+  d.cutoff_deg = 0.01f;
+  d.exponent = 1e6f;
+  const Light l = prepare_lights({d})[0];
+  // cos(0.01 degrees) = 1 - 1.5e-8 rounds to 1 in float: a naive test lets nothing in.
+  CHECK(float(std::cos(0.01 * 3.14159265358979 / 180)) == 1.0f);
+  const double inside = 0.009 * 3.14159265358979 / 180, outside = 0.011 * 3.14159265358979 / 180;
+  const Vec3 in{float(std::sin(inside)), 0, -float(std::cos(inside))};
+  const Vec3 out{float(std::sin(outside)), 0, -float(std::cos(outside))};
+  const float f = spot_attenuation(l, in);
+  CHECK(f > 0);
+  CHECK(f == Approx(double(ref::spot(ref::d3(in), ref::d3(d.direction), 0.01L, 1e6L))).epsilon(1e-3));
+  CHECK(spot_attenuation(l, out) == 0.0f);
+}
+
+TEST_CASE("nearly cancelling normals fall back to the geometric normal", "[numerics]") {
+  // Interpolating (0,0,1) and (1e-6, 0, -1)/|.| at the midpoint leaves 5e-7: noise.
+  const Vec3 a{0, 0, 1}, b = normalize(Vec3{1e-6f, 0, -1});
+  CHECK(phong_normal(a, b, a, {0.5f, 0.5f, 0}, {0, 1, 0}) == Vec3{0, 1, 0});
+  // A real blend is kept.
+  const Vec3 c = phong_normal(a, Vec3{1, 0, 0}, a, {0.5f, 0.5f, 0}, {0, 1, 0});
+  CHECK(c.x == Approx(std::sqrt(0.5)));
+}
+
+TEST_CASE("lights far away keep their direction; a light on the surface stays finite", "[numerics]") {
+  Material m;
+  m.kd = {1, 1, 1};
+  m.ks = {0, 0, 0};
+  const Vec3 n{0, 0, 1};
+  // |d|^2 = 2e40 and 2e60 overflow float; the distance and direction must not.
+  for (float far : {1e8f, 1e20f, 1e30f}) {
+    LightDesc d;
+    d.position = {far, 0, far};  // 45 degrees: N.L = cos 45
+    const LightShare s = light_share(prepare_lights({d})[0], {{0, 0, 0}, n, n}, m, SpecularModel::phong);
+    INFO(far);
+    CHECK(std::isfinite(s.diffuse.r));
+    CHECK(s.diffuse.r == Approx(std::sqrt(0.5)));  // a0 = 1, a1 = a2 = 0: only the direction matters
+  }
+  // On the surface with a0 = 0: finite and equal to the clamp's value.
+  LightDesc on;
+  on.position = {0, 0, 1e-30f};
+  on.attenuation[0] = 0;
+  on.attenuation[2] = 1;
+  const Light l = prepare_lights({on}, 2.0f)[0];
+  const LightShare t = light_share(l, {{0, 0, 0}, n, n}, m, SpecularModel::phong);
+  CHECK(std::isfinite(t.diffuse.r));
+  CHECK(t.diffuse.r == Approx(1.0 / (2e-6 * 2e-6)).epsilon(1e-5));
+}
+
+TEST_CASE("overflowing products never reach a pixel as inf or NaN", "[numerics]") {
+  CHECK(finite_non_negative(INFINITY) == FLT_MAX);
+  CHECK(finite_non_negative(NAN) == FLT_MAX);
+  CHECK(finite_non_negative(-0.0f) == 0.0f);
+  CHECK(finite_non_negative(-1e-30f) == 0.0f);
+  testing::TempDir dir;
+  dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nv 0 0 0\nv 0 0 0\nv 1 1 0\nf 1 2 3\nf 4 5 6\nf 1 1 2\n");
+  const std::string json = R"({
+    "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 60, "width": 40, "height": 40},
+    "ambient": [1e38, 1e38, 1e38],
+    "objects": [{"mesh": "tri.obj", "material": {"ka": [10, 10, 10], "kd": [0, 1, 1e38], "ks": [1, 0, 1], "ns": 0}},
+                {"sphere": {"center": [0, 0, 0.5], "radius": 0.2}}],
+    "lights": [{"type": "point", "position": [0, 0, 1e-30], "color": [3e38, 3e38, 0], "attenuation": [0, 0, 1]},
+               {"type": "point", "position": [0.3, 0.3, 0.70000001], "color": [1e38, 1e38, 1e38], "attenuation": [0, 1e-30, 0]}]
+  })";
+  for (const char* mode : {"flat", "gouraud", "phong"}) {
+    SceneDesc desc = parse_scene(json, dir.file("s.json"));
+    desc.shading = *parse_shading_mode(mode);
+    const Scene scene = prepare_scene(desc);
+    const Accel accel(scene);
+    AovSet aovs;
+    aovs.ambient = aovs.diffuse = aovs.specular = aovs.lights = true;
+    const Framebuffer fb = render(scene, accel, RenderOptions{0, aovs, {}});
+    size_t bad = 0;
+    for (float v : fb.rgba) bad += !(std::isfinite(v) && v >= 0);
+    for (const Rgb& c : fb.layers) bad += !(std::isfinite(c.r) && c.r >= 0 && std::isfinite(c.b) && c.b >= 0);
+    INFO(mode);
+    CHECK(bad == 0);
+  }
+}
