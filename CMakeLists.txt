@@ -72,8 +72,28 @@ target_link_libraries(shadecast_core
   PUBLIC TBB::tbb fmt::fmt
   PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 
+# The rasterizer validation (raster.h, validate.h): OpenGL 4.5 through EGL and libepoxy.
+# Without them the rest builds and `shadecast validate` says it is unavailable.
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+endif()
+if(EPOXY_FOUND)
+  add_library(shadecast_raster STATIC src/lighting_glsl.cpp src/raster.cpp src/validate.cpp)
+  target_link_libraries(shadecast_raster PUBLIC shadecast_core PRIVATE PkgConfig::EPOXY OpenImageIO::OpenImageIO)
+  set(SHADECAST_HAVE_GL ON)
+else()
+  message(STATUS "libepoxy (OpenGL/EGL) not found: the rasterizer validation is skipped "
+                 "(scripts/install-deps.sh installs libepoxy-dev, libegl-dev, libgl-dev and Mesa)")
+  set(SHADECAST_HAVE_GL OFF)
+endif()
+
 add_executable(shadecast src/main.cpp)
 target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11)
+if(SHADECAST_HAVE_GL)
+  target_link_libraries(shadecast PRIVATE shadecast_raster)
+  target_compile_definitions(shadecast PRIVATE SHADECAST_HAVE_GL=1)
+endif()
 set_target_properties(shadecast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(SHADECAST_BUILD_TESTS)

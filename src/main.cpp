@@ -22,6 +22,9 @@
 #include "shadecast/scene_info.h"
 #include "shadecast/scene_loader.h"
 #include "shadecast/sheet.h"
+#ifdef SHADECAST_HAVE_GL
+#include "shadecast/validate.h"
+#endif
 
 namespace sc = shadecast;
 
@@ -176,6 +179,57 @@ int run_render(const RenderArgs& a) {
   return 0;
 }
 
+int run_validate(const std::string& scene_path, const std::string& modes, const std::string& diff, double max_error,
+                 int threads) {
+#ifdef SHADECAST_HAVE_GL
+  sc::ValidateOptions o;
+  o.threads = threads;
+  if (modes != "all") {
+    o.modes.clear();
+    o.fixed_function = false;
+    std::stringstream ss(modes);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      if (item == "fixed") {
+        o.fixed_function = true;
+        continue;
+      }
+      auto m = sc::parse_shading_mode(item);
+      if (!m) throw sc::InputError(fmt::format("--mode: unknown mode \"{}\" (expected none, flat, gouraud, phong, fixed or all)", item));
+      o.modes.push_back(*m);
+    }
+  }
+  if (!diff.empty()) check_output(diff, "--diff");
+  sc::Scene scene = sc::prepare_scene(sc::load_scene(scene_path));
+  sc::Rasterizer raster;
+  std::string skipped;
+  const auto reports = sc::validate(scene, raster, o, &skipped);
+  fmt::print("{}: {} x {}, {} triangles; rasterizer: {}\n", scene_path, scene.camera.width, scene.camera.height,
+             scene.triangle_count(), raster.renderer());
+  fmt::print("{}", sc::format_reports(reports));
+  if (!skipped.empty()) fmt::print("{}\n", skipped);
+  bool held = true;
+  for (const auto& r : reports) held = held && r.holds(max_error);
+  if (!diff.empty()) {
+    make_parent(diff);
+    for (const auto& r : reports) {
+      std::string path = diff;
+      if (reports.size() > 1) {
+        const auto dot = path.rfind('.');
+        path = path.substr(0, dot) + "-" + r.label.substr(0, r.label.find(' ')) + path.substr(dot);
+      }
+      sc::write_heat_map(r, path);
+    }
+  }
+  fmt::print("bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", max_error,
+             held ? "held" : "EXCEEDED");
+  return held ? 0 : 3;
+#else
+  (void)scene_path, (void)modes, (void)diff, (void)max_error, (void)threads;
+  throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -226,6 +280,16 @@ int main(int argc, char** argv) {
   sheet->add_option("--width", sheet_width, "Panel width (keeps the aspect ratio)")->check(CLI::Range(16, 8192));
   sheet->add_option("--threads", sheet_threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
 
+  std::string val_scene, val_modes = "all", val_diff;
+  double val_max_error = 1e-4;
+  int val_threads = 0;
+  auto* validate = app.add_subcommand("validate", "Compare the ray caster with an OpenGL rasterizer, pixel by pixel");
+  validate->add_option("scene", val_scene, "Scene file (JSON)")->required();
+  validate->add_option("--mode", val_modes, "Comma-separated: none, flat, gouraud, phong, fixed (Mesa's fixed function), or all");
+  validate->add_option("--diff", val_diff, "Write a false-colour heat map of |ray - raster| (PNG; one per mode, suffixed)");
+  validate->add_option("--max-error", val_max_error, "Bound on the max abs error over compared pixels (exit 3 above it)")->check(CLI::NonNegativeNumber);
+  validate->add_option("--threads", val_threads, "Ray-caster threads (0 = all cores)")->check(CLI::Range(0, 4096));
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -262,6 +326,7 @@ int main(int argc, char** argv) {
       for (const auto& p : sc::make_sheet(scene, o, sheet_out)) fmt::print("{}\n", p.label);
       return 0;
     }
+    if (*validate) return run_validate(val_scene, val_modes, val_diff, val_max_error, val_threads);
     if (*mesh) {
       sc::Mesh m = shape == "sphere" ? sc::make_uv_sphere(triangles, radius)
                    : shape == "torus" ? sc::make_torus(triangles, radius, minor)

@@ -33,13 +33,8 @@ void flat_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, Mes
 }
 
 void gouraud_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, MeshPrepass& out) {
-  // The loader splits vertices per material (mesh_loader.h), so every triangle that
-  // uses a vertex has the same material: take it from the first one.
   const size_t nv = mesh.positions.size();
-  std::vector<uint32_t> material_of(nv, 0xFFFFFFFFu);
-  for (size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (uint32_t v : mesh.triangles[t].v)
-      if (material_of[v] == 0xFFFFFFFFu) material_of[v] = mesh.material_ids[t];
+  const std::vector<uint32_t> material_of = vertex_material_ids(mesh);
 
   std::atomic<bool> any_away{false};
   if (scene.desc.two_sided) {
@@ -59,6 +54,14 @@ void gouraud_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, 
 }
 
 }  // namespace
+
+std::vector<uint32_t> vertex_material_ids(const Mesh& mesh) {
+  std::vector<uint32_t> material_of(mesh.positions.size(), 0xFFFFFFFFu);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (uint32_t v : mesh.triangles[t].v)
+      if (material_of[v] == 0xFFFFFFFFu) material_of[v] = mesh.material_ids[t];
+  return material_of;
+}
 
 Prepass run_prepass(const Scene& scene, const LayerSet& layers) {
   Prepass pre;

@@ -22,6 +22,12 @@ add_executable(shadecast_tests
   test_transform.cpp
 )
 target_link_libraries(shadecast_tests PRIVATE shadecast_core Catch2::Catch2 OpenImageIO::OpenImageIO)
+if(SHADECAST_HAVE_GL)
+  target_sources(shadecast_tests PRIVATE test_validate.cpp)
+  target_link_libraries(shadecast_tests PRIVATE shadecast_raster)
+else()
+  message(STATUS "tests/test_validate.cpp skipped: no OpenGL")
+endif()
 target_compile_definitions(shadecast_tests PRIVATE
   SHADECAST_BIN="$<TARGET_FILE:shadecast>"
   SHADECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

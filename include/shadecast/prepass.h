@@ -31,6 +31,11 @@ struct Prepass {
   std::vector<MeshPrepass> meshes;
 };
 
+// The material of each vertex: the loader splits vertices per material
+// (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no
+// triangle uses get 0xFFFFFFFF.
+std::vector<uint32_t> vertex_material_ids(const Mesh& mesh);
+
 // Runs the pass the scene's shading mode needs (nothing for none and phong), with the
 // layers `layers` asks for.
 Prepass run_prepass(const Scene& scene, const LayerSet& layers = {});

@@ -1,0 +1,121 @@
+// The rasterizer validation: every scene and mode within the documented bound, coarse
+// and fine meshes, both interpolations and specular models, and negative controls
+// (a wrong exponent, swapped attenuation, a mirrored camera) that must fail.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "helpers.h"
+#include "shadecast/accel.h"
+#include "shadecast/mesh_generator.h"
+#include "shadecast/render.h"
+#include "shadecast/scene_loader.h"
+#include "shadecast/validate.h"
+
+using namespace shadecast;
+
+namespace {
+
+// The documented bound (docs/validation.md): float precision on values up to ~2.
+constexpr double bound = 1e-4;
+
+Rasterizer& gl() {
+  static Rasterizer r;  // one EGL display and context pair for the whole run
+  return r;
+}
+
+std::string describe(const std::vector<ModeReport>& reports) { return format_reports(reports); }
+
+Scene small(SceneDesc desc, int width = 200) {
+  desc.camera.height = std::max(1, desc.camera.height * width / desc.camera.width);
+  desc.camera.width = width;
+  return prepare_scene(std::move(desc));
+}
+
+}  // namespace
+
+TEST_CASE("every scene in scenes/ and every mode agrees with OpenGL", "[validate]") {
+  size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SHADECAST_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".json") continue;
+    Scene scene = small(load_scene(e.path().string()));
+    std::string skipped;
+    const auto reports = validate(scene, gl(), ValidateOptions{}, &skipped);
+    INFO(e.path().string() << "\n" << describe(reports) << skipped);
+    REQUIRE(reports.size() == 5);  // four modes and Mesa's fixed function
+    for (const auto& r : reports) CHECK(r.holds(bound));
+    ++n;
+  }
+  CHECK(n >= 8);
+}
+
+TEST_CASE("coarse and fine meshes, screen and perspective, Phong and Blinn, one or two sides", "[validate]") {
+  testing::TempDir dir;
+  write_obj(make_uv_sphere(40, 1.0f), dir.file("coarse.obj"), true);    // tens of triangles
+  write_obj(make_torus(60, 0.8f, 0.35f), dir.file("torus.obj"), false);  // averaged normals
+  write_obj(make_uv_sphere(20000, 1.0f), dir.file("fine.obj"), true);
+  for (const char* interp : {"perspective", "screen"})
+    for (const char* spec : {"phong", "blinn"})
+      for (const char* two_sided : {"true", "false"}) {
+        const std::string json = fmt::format(R"({{
+          "camera": {{"position": [0.3, 0.8, 3.2], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 160, "height": 120}},
+          "interpolation": "{}", "specular_model": "{}", "two_sided": {}, "ambient": [0.1, 0.1, 0.1],
+          "objects": [
+            {{"mesh": "coarse.obj", "transform": {{"translate": [-1.1, 0, 0]}},
+              "material": {{"ka": [1, 1, 1], "kd": [0.7, 0.3, 0.2], "ks": [0.6, 0.6, 0.6], "ns": 30}}}},
+            {{"mesh": "torus.obj", "transform": {{"translate": [1.1, 0, 0], "rotate_deg": {{"axis": [1, 0, 0], "angle": 70}}}},
+              "material": {{"ka": [1, 1, 1], "kd": [0.2, 0.5, 0.8], "ks": [0.5, 0.5, 0.5], "ns": 60}}}},
+            {{"mesh": "fine.obj", "transform": {{"translate": [0, 0, -1.5], "scale": 0.6}}}}],
+          "lights": [{{"type": "point", "position": [2, 2, 3], "color": [1, 0.9, 0.8], "attenuation": [1, 0.1, 0.02]}},
+                     {{"type": "directional", "direction": [1, -0.4, -1], "color": [0.3, 0.3, 0.4]}},
+                     {{"type": "spot", "position": [0, 3, 1], "direction": [0, -1, -0.3], "cutoff_deg": 40,
+                       "exponent": 8, "color": [0.8, 0.8, 0.5], "attenuation": [1, 0, 0.05]}}]
+        }})", interp, spec, two_sided);
+        Scene scene = prepare_scene(parse_scene(json, dir.file("s.json")));
+        ValidateOptions o;
+        o.fixed_function = std::string(interp) == "perspective";
+        const auto reports = validate(scene, gl(), o);
+        INFO(interp << " " << spec << " two_sided " << two_sided << "\n" << describe(reports));
+        for (const auto& r : reports) CHECK(r.holds(bound));
+      }
+}
+
+TEST_CASE("negative controls: deliberate errors fail the validation", "[validate]") {
+  Scene scene = small(load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/showcase.json"), 240);
+  scene.desc.supersample = 1;
+  scene.desc.shading = ShadingMode::phong;
+  const RasterFrame truth = gl().render(scene, RasterPipeline::shaders);
+  auto ray = [](const Scene& s) {
+    const Accel accel(s);
+    RenderOptions o;
+    o.aovs.id = true;
+    return render(s, accel, o);
+  };
+  // The control itself passes...
+  CHECK(compare(scene, ray(scene), truth, "phong").holds(bound));
+
+  SECTION("a wrong specular exponent") {
+    Scene wrong = scene;
+    for (Mesh& m : wrong.meshes)
+      for (Material& mat : m.materials) mat.ns *= 1.1f;
+    const ModeReport r = compare(scene, ray(wrong), truth, "ns x 1.1");
+    INFO(format_reports({r}));
+    CHECK_FALSE(r.holds(bound));
+  }
+  SECTION("swapped attenuation coefficients") {
+    Scene wrong = scene;
+    for (Light& l : wrong.lights) std::swap(l.a1, l.a2);
+    const ModeReport r = compare(scene, ray(wrong), truth, "a1 <-> a2");
+    INFO(format_reports({r}));
+    CHECK_FALSE(r.holds(bound));
+  }
+  SECTION("a mirrored camera") {
+    Scene wrong = scene;
+    wrong.camera.right = -wrong.camera.right;
+    const ModeReport r = compare(scene, ray(wrong), truth, "mirrored");
+    INFO(format_reports({r}));
+    CHECK_FALSE(r.holds(bound));
+  }
+}
