@@ -42,6 +42,7 @@ size_t line_of_face(std::istream& in, size_t face_number) {
 void triangulate(const std::vector<uint32_t>& poly, const std::vector<Vec3>& pos,
                  std::vector<Triangle>& out) {
   const size_t n = poly.size();
+  if (n < 3) return;  // not a polygon
   if (n == 3) {
     out.push_back({{poly[0], poly[1], poly[2]}});
     return;
@@ -195,6 +196,27 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
   size_t face_number = 0;
   std::vector<uint32_t> poly;
   for (const auto& shape : reader.GetShapes()) {
+    // tinyobjloader 2.0rc10 counts a face's corners in an unsigned char: a face of more
+    // than 255 corners wraps around and every later face is misread (found by fuzzing;
+    // tests/data/fuzz/). Refuse such files rather than read garbage.
+    size_t corners = 0;
+    for (unsigned char c : shape.mesh.num_face_vertices) corners += c;
+    if (corners != shape.mesh.indices.size()) {
+      const auto in = text();
+      std::string line;
+      size_t line_no = 0, found = 0;
+      while (std::getline(*in, line) && !found) {
+        ++line_no;
+        std::istringstream words(line);
+        std::string w;
+        size_t n = 0;
+        if (words >> w && w == "f")
+          while (words >> w) ++n;
+        if (n > 255) found = line_no;
+      }
+      throw InputError(fmt::format("{}:{}: a face with more than 255 vertices (tinyobjloader cannot read it)", file,
+                                   found));
+    }
     size_t offset = 0;
     for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f, ++face_number) {
       const size_t count = shape.mesh.num_face_vertices[f];

@@ -168,8 +168,8 @@ std::vector<ModeReport> validate(Scene& scene, Rasterizer& raster, const Validat
 void write_heat_map(const ModeReport& r, const std::string& path) {
   OIIO::ImageBuf e(OIIO::ImageSpec(r.width, r.height, 1, OIIO::TypeDesc::FLOAT));
   std::vector<float> v(r.error.size());
-  for (size_t i = 0; i < v.size(); ++i)  // log10 of 1e-7 .. 1e-1 onto 0 .. 1
-    v[i] = r.error[i] < 0 ? 0.0f : std::clamp((std::log10(std::max(r.error[i], 1e-7f)) + 7.0f) / 6.0f, 0.0f, 1.0f);
+  for (size_t i = 0; i < v.size(); ++i)  // log10 of 1e-8 .. 1e-4 (the default bound) onto 0 .. 1
+    v[i] = r.error[i] < 0 ? 0.0f : std::clamp((std::log10(std::max(r.error[i], 1e-8f)) + 8.0f) / 4.0f, 0.0f, 1.0f);
   e.set_pixels(e.roi(), OIIO::TypeDesc::FLOAT, v.data());
   OIIO::ImageBuf map = OIIO::ImageBufAlgo::color_map(e, 0, "inferno");
   std::vector<float> px(size_t(r.width) * r.height * 3);

@@ -146,3 +146,13 @@ TEST_CASE("bad OBJ files are refused with file and line", "[mesh_loader][errors]
     CHECK_THROWS_AS(load_obj(dir.path().string()), InputError);
   }
 }
+
+TEST_CASE("a face of more than 255 vertices is refused with its line (found by fuzzing)", "[mesh_loader][errors]") {
+  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf";
+  for (int i = 0; i < 260; ++i) {
+    obj += ' ';
+    obj += std::to_string(1 + i % 4);
+  }
+  obj += "\nf 1 2 3\n";
+  CHECK_THROWS_WITH(parse_obj(obj, "", "big.obj"), Contains("big.obj:6:") && Contains("more than 255"));
+}

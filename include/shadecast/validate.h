@@ -60,8 +60,8 @@ std::vector<ModeReport> validate(Scene& scene, Rasterizer& raster, const Validat
 // controls on deliberately wrong ray-cast images).
 ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame& raster, std::string label);
 
-// A false-colour heat map of report.error on a log scale (1e-7 .. 1e-1, inferno);
-// pixels not compared are dark grey. PNG, temporary file + rename.
+// A false-colour heat map of report.error on a log scale (inferno: black 1e-8, white
+// 1e-4 = the default bound, saturating above); pixels not compared are dark grey. PNG, temporary file + rename.
 void write_heat_map(const ModeReport& report, const std::string& path);
 
 std::string format_reports(const std::vector<ModeReport>& reports);
