@@ -100,18 +100,24 @@ layout(location = 1) out uvec2 o_id;
 void main() { o_id = uvec2(u_mesh + 1u, uint(gl_PrimitiveID)); }
 )GLSL";
 
+// Throws with the info log when `status` (GL_COMPILE_STATUS or GL_LINK_STATUS) of a
+// shader or program is false.
+template <class GetIv, class GetLog>
+void check_status(GLuint object, GLenum status, GetIv get_iv, GetLog get_log, const char* what) {
+  GLint ok = 0;
+  get_iv(object, status, &ok);
+  if (ok) return;
+  char log[4096];
+  get_log(object, sizeof log, nullptr, log);
+  throw std::runtime_error(fmt::format("GLSL {} error: {}", what, log));
+}
+
 GLuint compile(GLenum kind, const std::string& source) {
   const GLuint s = glCreateShader(kind);
   const char* text = source.c_str();
   glShaderSource(s, 1, &text, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(fmt::format("GLSL compile error: {}", log));
-  }
+  check_status(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, "compile");
   return s;
 }
 
@@ -123,13 +129,7 @@ GLuint link(const std::string& vs, const std::string& fs) {
   glLinkProgram(p);
   glDeleteShader(v);
   glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    throw std::runtime_error(fmt::format("GLSL link error: {}", log));
-  }
+  check_status(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, "link");
   return p;
 }
 
