@@ -15,6 +15,8 @@ packages=(
   openimageio-tools
   # the font `shadecast sheet` labels its panels with (OpenImageIO's render_text)
   fonts-dejavu-core
+  # the error-against-time plot (scripts/bench.sh)
+  gnuplot-nox
   # OBJ files nobody here wrote (good, odd and malformed), for tests/test_foreign_inputs.cpp
   assimp-testmodels
 )

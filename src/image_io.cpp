@@ -71,7 +71,7 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec) {
       put(px + c++, (*v)[i].z);
     }
     if (fb.aovs.id) px[c++] = fb.id[i];
-    const Rgb* layers = &fb.layers[i * fb.layer_set.count()];
+    const Rgb* layers = fb.layers.data() + i * fb.layer_set.count();
     for (size_t slot : layer_slots) {
       put(px + c++, layers[slot].r);
       put(px + c++, layers[slot].g);

@@ -68,7 +68,7 @@ class Shader {
         unlit_layers(m.kd, layers_, layers_out);
         return {m.kd, ng_seen, p};
       case ShadingMode::flat: {
-        const Rgb* face = &pre_.meshes[h.geom].face[h.prim * k];
+        const Rgb* face = pre_.meshes[h.geom].face.data() + h.prim * k;
         for (size_t j = 1; j < k; ++j) layers_out[j - 1] = face[j];
         return {face[0], ng_seen, p};
       }
@@ -164,14 +164,61 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
         out[1] = mean.g;
         out[2] = mean.b;
         out[3] = float(covered[k]) * inv;
-        Rgb* layers = &fb.layers[(size_t(py[k]) * size_t(fb.width) + size_t(px[k])) * nl];
+        Rgb* layers = fb.layers.data() + (size_t(py[k]) * size_t(fb.width) + size_t(px[k])) * nl;
         for (size_t l = 0; l < nl; ++l) layers[l] = finite_non_negative(inv * layer_sum[k * nl + l]);
       }
     }
   }
 }
 
+// Walks the image in the renderer's tiles and 4x4 packets, calling
+// visit(x0, y0, x1, y1) per tile in parallel; `on_tile` after each.
+template <class Visit>
+void for_each_tile(int width, int height, const std::function<void(size_t, size_t)>& on_tile, Visit&& visit) {
+  const int tiles_x = (width + tile_size - 1) / tile_size;
+  const int tiles_y = (height + tile_size - 1) / tile_size;
+  const size_t total = size_t(tiles_x) * size_t(tiles_y);
+  std::atomic<size_t> done{0};
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
+    for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
+      for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+        visit(tx * tile_size, ty * tile_size, std::min((tx + 1) * tile_size, width),
+              std::min((ty + 1) * tile_size, height));
+        if (on_tile) on_tile(++done, total);
+      }
+  });
+}
+
 }  // namespace
+
+double trace_only(const Scene& scene, const Accel& accel, int threads) {
+  const Camera& cam = scene.camera;
+  const int n = scene.desc.supersample;
+  std::atomic<uint64_t> hits_seen{0};  // the hits are counted, so the traversal is real work
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  const auto t0 = std::chrono::steady_clock::now();
+  arena.execute([&] {
+    for_each_tile(cam.width, cam.height, {}, [&](int x0, int y0, int x1, int y1) {
+      Vec3 dirs[Accel::packet_size];
+      Hit hits[Accel::packet_size];
+      uint64_t seen = 0;
+      for (int by = y0; by < y1; by += block)
+        for (int bx = x0; bx < x1; bx += block)
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+              const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
+              int count = 0;
+              for (int y = by; y < std::min(by + block, y1); ++y)
+                for (int x = bx; x < std::min(bx + block, x1); ++x)
+                  dirs[count++] = cam.ray_direction(float(x), float(y), ox, oy);
+              accel.trace_packet(cam.eye, dirs, count, hits);
+              for (int k = 0; k < count; ++k) seen += hits[k].geom != Hit::miss;
+            }
+      hits_seen += seen;
+    });
+  });
+  return seconds_since(t0);
+}
 
 uint32_t primitive_id(const Scene& scene, uint32_t geom, uint32_t prim) {
   uint32_t offset = 0;
@@ -193,20 +240,9 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& 
 
     t0 = std::chrono::steady_clock::now();
     const Shader shader(scene, pre, fb.layer_set, accel.sphere_geometry());
-    const int tiles_x = (fb.width + tile_size - 1) / tile_size;
-    const int tiles_y = (fb.height + tile_size - 1) / tile_size;
-    const size_t total = size_t(tiles_x) * size_t(tiles_y);
-    std::atomic<size_t> done{0};
-    tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1),
-                      [&](const tbb::blocked_range2d<int>& r) {
-                        for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
-                          for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
-                            render_tile(scene, accel, shader, tx * tile_size, ty * tile_size,
-                                        std::min((tx + 1) * tile_size, fb.width),
-                                        std::min((ty + 1) * tile_size, fb.height), fb);
-                            if (options.on_tile) options.on_tile(++done, total);
-                          }
-                      });
+    for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
+      render_tile(scene, accel, shader, x0, y0, x1, y1, fb);
+    });
     if (times) times->trace_shade_s = seconds_since(t0);
   });
   return fb;

@@ -32,12 +32,16 @@ float Scene::size() const {
 }
 
 Scene prepare_scene(SceneDesc desc) {
+  return prepare_scene(std::move(desc), [](const ObjectDesc& o) { return load_obj(o.mesh_path); });
+}
+
+Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh) {
   Scene scene;
   scene.origin = desc.camera.position;
   scene.camera = Camera::from(desc.camera, scene.origin);
   for (const ObjectDesc& o : desc.objects) {
     if (o.kind == ObjectDesc::Kind::mesh) {
-      Mesh mesh = load_obj(o.mesh_path);
+      Mesh mesh = load_mesh(o);
       if (o.material) {
         // An override replaces every material of the mesh.
         mesh.materials.assign(1, *o.material);

@@ -60,7 +60,7 @@ TEST_CASE("nearly cancelling normals fall back to the geometric normal", "[numer
   CHECK(c.x == Approx(std::sqrt(0.5)));
 }
 
-TEST_CASE("lights far away keep their direction; a light on the surface stays finite", "[numerics]") {
+TEST_CASE("lights far away keep their direction, a light on the surface stays finite", "[numerics]") {
   Material m;
   m.kd = {1, 1, 1};
   m.ks = {0, 0, 0};

@@ -27,6 +27,11 @@ struct RenderTimes {
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
                    RenderTimes* times = nullptr);
 
+// The floor a frame cannot beat: the same primary rays (same tiles, packets, samples
+// and threads) cast with Embree alone, no interpolation or shading. Returns seconds.
+// The benchmarks print every result as a ratio to it.
+double trace_only(const Scene& scene, const Accel& accel, int threads);
+
 // Global primitive index written to the `id` AOV: the triangles of the meshes in scene
 // order, then the spheres.
 uint32_t primitive_id(const Scene& scene, uint32_t geom, uint32_t prim);

@@ -3,6 +3,7 @@
 // constants. Everything the renderer needs, in plain structs.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "shadecast/camera.h"
@@ -40,5 +41,10 @@ struct Scene {
 // normals, and prepares lights. Throws InputError for bad meshes or a sphere under a
 // non-uniform scale (which would no longer be a sphere).
 Scene prepare_scene(SceneDesc desc);
+
+// The same with the meshes coming from `load_mesh` instead of OBJ files (the
+// benchmarks generate theirs in memory); it gets each mesh object's description.
+using MeshSource = std::function<Mesh(const ObjectDesc&)>;
+Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh);
 
 }  // namespace shadecast

@@ -1,0 +1,13 @@
+# Benchmarks (scripts/bench.sh runs them in full; ctest runs them with --smoke, which
+# checks the harness and never fails on speed).
+foreach(b error_vs_time throughput)
+  add_executable(${b} ${b}.cpp)
+  target_link_libraries(${b} PRIVATE shadecast_core CLI11::CLI11)
+  target_compile_definitions(${b} PRIVATE SHADECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+if(SHADECAST_BUILD_TESTS)
+  add_test(NAME bench_smoke_error_vs_time
+           COMMAND error_vs_time --smoke --csv ${CMAKE_CURRENT_BINARY_DIR}/smoke_error_vs_time.csv)
+  add_test(NAME bench_smoke_throughput
+           COMMAND throughput --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_RESULTS.md)
+endif()

@@ -1,0 +1,84 @@
+// Shared by the benchmarks: medians of repeated runs, least-squares slopes on log-log
+// axes, the machine's description, and the scenes both benchmarks use.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "shadecast/scene_desc.h"
+
+namespace bench {
+
+// Median wall time in milliseconds of `repeats` calls of f().
+template <class F>
+double median_ms(int repeats, F&& f) {
+  std::vector<double> t;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// The median of values measured some other way (seconds returned by the callee).
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Least-squares slope of log(y) against log(x): cost ~ x^slope.
+inline double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(x.size());
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+inline std::string machine() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model = "unknown CPU", flags;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0 && model == "unknown CPU") model = line.substr(line.find(':') + 2);
+    if (line.rfind("flags", 0) == 0 && flags.empty()) flags = line;
+  }
+  const bool avx512 = flags.find(" avx512f") != std::string::npos, avx2 = flags.find(" avx2") != std::string::npos;
+  return fmt::format("{}, {} hardware threads; widest ISA Embree 3.13 can use here: {}", model,
+                     std::thread::hardware_concurrency(), avx512 ? "AVX-512" : (avx2 ? "AVX2" : "SSE"));
+}
+
+// The lights of both benchmarks: one of each type, with visible highlights.
+inline std::vector<shadecast::LightDesc> three_lights() {
+  using namespace shadecast;
+  LightDesc point, directional, spot;
+  point.type = LightType::point;
+  point.position = {3, 4, 5};
+  point.color = {0.9f, 0.85f, 0.8f};
+  point.attenuation[1] = 0.02f;
+  directional.type = LightType::directional;
+  directional.direction = {-1, -0.5f, -1};
+  directional.color = {0.25f, 0.25f, 0.3f};
+  spot.type = LightType::spot;
+  spot.position = {-1, 5, 2};
+  spot.direction = {0.2f, -1, -0.4f};
+  spot.cutoff_deg = 35;
+  spot.exponent = 6;
+  spot.color = {0.8f, 0.7f, 0.5f};
+  return {point, directional, spot};
+}
+
+}  // namespace bench

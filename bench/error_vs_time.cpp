@@ -1,0 +1,288 @@
+// Error against run time: the lecture's closing claim (flat is fast but not realistic,
+// Gouraud better but wrong in the highlights, Phong best but slow), measured.
+//
+// Ground truth: three exact spheres (the continuous surface; ns 10, 100, 1000) under a
+// point, a spot and a directional light. The same scene with each sphere replaced by
+// a UV-sphere mesh with exact vertex normals, from 20 to 2,000,000 triangles, rendered
+// in flat, Gouraud and Phong at 1x1, 2x2 and 4x4 supersampling. Per configuration: the
+// image error against the ground truth at the same supersampling (RMSE, max, 99th
+// percentile, and RMSE inside the highlights alone) over pixels covered in both images
+// away from silhouettes, and the median frame time (pre-pass + trace + shade; BVH
+// build and pre-pass also apart). Then the showcase (meshes, not spheres) against its
+// own Phong render at 4x4.
+//
+//   build/bench/error_vs_time [--width W] [--repeats R] [--smoke] [--csv FILE]
+// scripts/bench.sh runs it and makes docs/error-vs-time.png with gnuplot.
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "bench_util.h"
+#include "shadecast/accel.h"
+#include "shadecast/mesh_generator.h"
+#include "shadecast/render.h"
+#include "shadecast/scene_loader.h"
+
+using namespace shadecast;
+
+namespace {
+
+struct Metrics {
+  double rmse = 0, max = 0, p99 = 0, highlight_rmse = 0;
+  size_t compared = 0, coverage_differs = 0;
+};
+
+// Compares `img` with `truth` over pixels whose 3x3 neighbourhood is fully covered in
+// both; the highlight mask is where the truth's specular layer exceeds 0.05.
+Metrics compare(const Framebuffer& img, const Framebuffer& truth) {
+  Metrics m;
+  const int w = img.width, h = img.height;
+  auto full = [&](const Framebuffer& f, int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && f.rgba[4 * (size_t(y) * w + x) + 3] == 1.0f;
+  };
+  std::vector<double> errs;
+  double sum2 = 0, hl2 = 0;
+  size_t hl = 0;
+  const size_t k = truth.layer_set.count();
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * w + x;
+      m.coverage_differs += (img.rgba[4 * i + 3] > 0) != (truth.rgba[4 * i + 3] > 0);
+      bool interior = true;
+      for (int dy = -1; dy <= 1 && interior; ++dy)
+        for (int dx = -1; dx <= 1 && interior; ++dx) interior = full(img, x + dx, y + dy) && full(truth, x + dx, y + dy);
+      if (!interior) continue;
+      double e = 0, s2 = 0;
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(img.rgba[4 * i + c]) - truth.rgba[4 * i + c];
+        e = std::max(e, std::fabs(d));
+        s2 += d * d;
+      }
+      sum2 += s2;
+      errs.push_back(e);
+      const Rgb spec = truth.layers[i * k + 2];
+      if (std::max({spec.r, spec.g, spec.b}) > 0.05f) {
+        hl2 += s2;
+        ++hl;
+      }
+    }
+  m.compared = errs.size();
+  if (errs.empty()) return m;
+  std::sort(errs.begin(), errs.end());
+  m.rmse = std::sqrt(sum2 / (3.0 * double(errs.size())));
+  m.max = errs.back();
+  m.p99 = errs[std::min(errs.size() - 1, size_t(0.99 * double(errs.size())))];
+  m.highlight_rmse = hl ? std::sqrt(hl2 / (3.0 * double(hl))) : 0;
+  return m;
+}
+
+SceneDesc spheres_scene(int width, int height) {
+  SceneDesc d;
+  d.path = "error-vs-time";
+  d.camera.position = {0, 0.6, 7.5};
+  d.camera.look_at = {0, 0, 0};
+  d.camera.fov_y = 36;
+  d.camera.width = width;
+  d.camera.height = height;
+  d.ambient = {0.05f, 0.05f, 0.05f};
+  d.lights = bench::three_lights();
+  const float ns[3] = {10, 100, 1000};
+  const Rgb kd[3] = {{0.7f, 0.2f, 0.15f}, {0.2f, 0.6f, 0.25f}, {0.2f, 0.3f, 0.75f}};
+  for (int i = 0; i < 3; ++i) {
+    ObjectDesc o;
+    o.kind = ObjectDesc::Kind::sphere;
+    o.center = {-2.3 + 2.3 * i, 0, 0};
+    o.radius = 1;
+    o.material = Material{{1, 1, 1}, kd[i], {0.8f, 0.8f, 0.8f}, ns[i]};
+    o.field = fmt::format("objects[{}]", i);
+    d.objects.push_back(o);
+  }
+  return d;
+}
+
+// The same scene with each sphere a UV-sphere mesh of `triangles` triangles.
+SceneDesc meshed(SceneDesc d, size_t triangles) {
+  for (ObjectDesc& o : d.objects) {
+    o.kind = ObjectDesc::Kind::mesh;
+    o.mesh_path = fmt::format("uv-sphere:{}", triangles);
+    o.transform.translate = o.center;
+    o.transform.scale = {o.radius, o.radius, o.radius};
+  }
+  return d;
+}
+
+struct Row {
+  std::string scene, mode;
+  size_t triangles;
+  int ss;
+  Metrics e;
+  double frame_ms, prepass_ms, bvh_ms;
+  bool pareto = false;
+};
+
+// Marks the rows of `scene` that no other row of it beats in both time and RMSE.
+void mark_pareto(std::vector<Row>& rows, const std::string& scene) {
+  for (Row& a : rows) {
+    if (a.scene != scene) continue;
+    a.pareto = true;
+    for (const Row& b : rows)
+      if (b.scene == scene && &a != &b && b.frame_ms <= a.frame_ms && b.e.rmse <= a.e.rmse &&
+          (b.frame_ms < a.frame_ms || b.e.rmse < a.e.rmse))
+        a.pareto = false;
+  }
+}
+
+struct Timing {
+  double frame_ms, prepass_ms;
+};
+
+Timing time_frames(const Scene& scene, const Accel& accel, int repeats, Framebuffer* keep, AovSet aovs = {}) {
+  std::vector<double> frame, pre;
+  for (int r = 0; r < repeats; ++r) {
+    RenderTimes t;
+    RenderOptions o;
+    o.aovs = aovs;
+    Framebuffer fb = render(scene, accel, o, &t);
+    frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
+    pre.push_back(t.prepass_s * 1e3);
+    if (keep && r == 0) *keep = std::move(fb);
+  }
+  return {bench::median(frame), bench::median(pre)};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadecast error-against-time study"};
+  int width = 480, repeats = 3;
+  bool smoke = false;
+  std::string csv_path = "error_vs_time.csv", md_path;
+  app.add_option("--width", width, "Image width (height = width * 9 / 16)");
+  app.add_option("--repeats", repeats, "Frames per configuration (the median is reported)");
+  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  app.add_option("--csv", csv_path, "CSV output");
+  app.add_option("--md", md_path, "Markdown table output");
+  CLI11_PARSE(app, argc, argv);
+  if (smoke) {
+    width = 96;
+    repeats = 1;
+  }
+  const int height = width * 9 / 16;
+  const std::vector<size_t> counts = smoke ? std::vector<size_t>{20, 320}
+                                           : std::vector<size_t>{20, 80, 320, 1280, 5120, 20480, 81920, 327680, 1310720, 2000000};
+  const std::vector<int> supersamples = smoke ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4};
+  const ShadingMode modes[] = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
+
+  std::vector<Row> rows;
+  std::printf("# %s\n# %d x %d, median of %d frames\n", bench::machine().c_str(), width, height, repeats);
+
+  // Ground truth per supersampling, with its specular layer for the highlight mask.
+  const SceneDesc truth_desc = spheres_scene(width, height);
+  std::map<int, Framebuffer> truth;
+  {
+    Scene s = prepare_scene(truth_desc);
+    const Accel accel(s);
+    for (int ss : supersamples) {
+      s.desc.supersample = ss;
+      AovSet a;
+      a.specular = true;
+      Framebuffer fb(0, 0, {});
+      const Timing t = time_frames(s, accel, repeats, &fb, a);
+      std::printf("exact spheres (ground truth) %dx%d  %8.2f ms\n", ss, ss, t.frame_ms);
+      truth.emplace(ss, std::move(fb));
+    }
+  }
+  auto generate = [](const ObjectDesc& o) {
+    return make_uv_sphere(std::stoul(o.mesh_path.substr(o.mesh_path.find(':') + 1)), 1.0f);
+  };
+  for (size_t n : counts) {
+    Scene s = prepare_scene(meshed(truth_desc, n), generate);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Accel accel(s);
+    const double bvh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    for (ShadingMode m : modes)
+      for (int ss : supersamples) {
+        s.desc.shading = m;
+        s.desc.supersample = ss;
+        Framebuffer fb(0, 0, {});
+        const Timing t = time_frames(s, accel, repeats, &fb);
+        const Metrics e = compare(fb, truth.at(ss));
+        rows.push_back({"spheres", to_string(m), s.triangle_count() / 3, ss, e, t.frame_ms, t.prepass_ms, bvh_ms});
+        std::printf("spheres %8zu tris/sphere %-8s %dx%d  rmse %.5f  max %.4f  p99 %.5f  highlight %.5f  %8.2f ms\n",
+                    s.triangle_count() / 3, to_string(m), ss, ss, e.rmse, e.max, e.p99, e.highlight_rmse, t.frame_ms);
+        std::fflush(stdout);
+      }
+  }
+
+  // A mesh scene: the showcase against its own Phong render at 4x4.
+  {
+    SceneDesc d = load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/showcase.json");
+    d.camera.height = d.camera.height * width / d.camera.width;
+    d.camera.width = width;
+    Scene s = prepare_scene(d);
+    const Accel accel(s);
+    s.desc.shading = ShadingMode::phong;
+    s.desc.supersample = 4;
+    AovSet a;
+    a.specular = true;
+    Framebuffer ref(0, 0, {});
+    time_frames(s, accel, 1, &ref, a);
+    for (ShadingMode m : modes)
+      for (int ss : supersamples) {
+        s.desc.shading = m;
+        s.desc.supersample = ss;
+        Framebuffer fb(0, 0, {});
+        const Timing t = time_frames(s, accel, repeats, &fb);
+        const Metrics e = compare(fb, ref);
+        rows.push_back({"showcase", to_string(m), s.triangle_count(), ss, e, t.frame_ms, t.prepass_ms, 0});
+        std::printf("showcase %8zu tris        %-8s %dx%d  rmse %.5f  max %.4f  p99 %.5f  highlight %.5f  %8.2f ms\n",
+                    s.triangle_count(), to_string(m), ss, ss, e.rmse, e.max, e.p99, e.highlight_rmse, t.frame_ms);
+      }
+  }
+  mark_pareto(rows, "spheres");
+  mark_pareto(rows, "showcase");
+
+  std::FILE* csv = std::fopen(csv_path.c_str(), "w");
+  if (!csv) return 1;
+  std::fprintf(csv, "scene,triangles,mode,supersample,rmse,max,p99,highlight_rmse,frame_ms,prepass_ms,bvh_ms,compared,coverage_differs,pareto\n");
+  for (const Row& r : rows)
+    std::fprintf(csv, "%s,%zu,%s,%d,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.2f,%zu,%zu,%d\n", r.scene.c_str(), r.triangles,
+                 r.mode.c_str(), r.ss, r.e.rmse, r.e.max, r.e.p99, r.e.highlight_rmse, r.frame_ms, r.prepass_ms,
+                 r.bvh_ms, r.e.compared, r.e.coverage_differs, int(r.pareto));
+  std::fclose(csv);
+  if (!md_path.empty()) {
+    std::FILE* md = std::fopen(md_path.c_str(), "w");
+    if (!md) return 1;
+    std::fprintf(md, "| scene | triangles (per sphere) | mode | supersample | RMSE | max | p99 | highlight RMSE | frame ms | vertex pass ms | BVH ms | Pareto |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const Row& r : rows)
+      std::fprintf(md, "| %s | %zu | %s | %dx%d | %.4f | %.3f | %.4f | %.4f | %.2f | %.2f | %.0f | %s |\n", r.scene.c_str(),
+                   r.triangles, r.mode.c_str(), r.ss, r.ss, r.e.rmse, r.e.max, r.e.p99, r.e.highlight_rmse, r.frame_ms,
+                   r.prepass_ms, r.bvh_ms, r.pareto ? "yes" : "");
+    std::fclose(md);
+  }
+
+  // The harness's own checks (the smoke run in ctest relies on them; none is about
+  // speed): every configuration compared pixels, every error is finite, and on the
+  // finest mesh Phong is closer to the exact spheres than flat.
+  for (const Row& r : rows)
+    if (r.e.compared == 0 || !std::isfinite(r.e.rmse)) {
+      std::fprintf(stderr, "error_vs_time: %s %zu %s %d compared nothing\n", r.scene.c_str(), r.triangles, r.mode.c_str(), r.ss);
+      return 2;
+    }
+  size_t finest = 0;
+  for (const Row& r : rows)
+    if (r.scene == "spheres") finest = std::max(finest, r.triangles);
+  double flat = 0, phong = 0;
+  for (const Row& r : rows)
+    if (r.scene == "spheres" && r.triangles == finest && r.ss == 1) {
+      if (r.mode == "flat") flat = r.e.rmse;
+      if (r.mode == "phong") phong = r.e.rmse;
+    }
+  if (!(phong < flat)) {
+    std::fprintf(stderr, "error_vs_time: Phong (%g) is not closer than flat (%g)\n", phong, flat);
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,239 @@
+// Throughput: Mrays/s and Mpixels/s, every result also as a ratio to the floor (the
+// same primary rays cast with Embree alone, same process, same threads, measured in
+// the same run), so the cost of interpolation and shading shows and machine noise
+// cancels. Scaling in threads, triangles, lights, resolution and shading mode, with
+// fitted log-log slopes; the stage split of one whole render (load, BVH build, vertex
+// pass, trace, shade, write). Writes bench/RESULTS.md's body.
+//
+//   build/bench/throughput [--out FILE] [--repeats R] [--smoke]
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "bench_util.h"
+#include "shadecast/accel.h"
+#include "shadecast/image_io.h"
+#include "shadecast/mesh_generator.h"
+#include "shadecast/render.h"
+
+using namespace shadecast;
+
+namespace {
+
+int repeats = 5;
+
+// A UV sphere of `triangles` filling the frame (the reference scene), Phong,
+// three lights of the three types.
+SceneDesc sphere_scene(size_t triangles, int w, int h) {
+  SceneDesc d;
+  d.path = "throughput";
+  d.camera.position = {0, 0, 2.45};
+  d.camera.look_at = {0, 0, 0};
+  d.camera.fov_y = 45;
+  d.camera.width = w;
+  d.camera.height = h;
+  d.ambient = {0.05f, 0.05f, 0.05f};
+  d.lights = bench::three_lights();
+  ObjectDesc o;
+  o.kind = ObjectDesc::Kind::mesh;
+  o.mesh_path = fmt::format("uv-sphere:{}", triangles);
+  o.material = Material{{1, 1, 1}, {0.7f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 50};
+  d.objects.push_back(o);
+  return d;
+}
+
+Scene make(const SceneDesc& d) {
+  return prepare_scene(d, [](const ObjectDesc& o) {
+    return make_uv_sphere(std::stoul(o.mesh_path.substr(o.mesh_path.find(':') + 1)), 1.0f);
+  });
+}
+
+struct Run {
+  double frame_ms, floor_ms, prepass_ms;
+};
+
+bool all_finite_ratio = true;
+double ratio(const Run& r) {
+  const double q = r.frame_ms / r.floor_ms;
+  all_finite_ratio = all_finite_ratio && std::isfinite(q) && q > 0;
+  return q;
+}
+
+// Median frame (pre-pass + trace + shade) and median floor, interleaved so that a
+// change in the machine's load hits both alike.
+Run measure(const Scene& s, const Accel& accel, int threads) {
+  std::vector<double> frame, floor, pre;
+  for (int r = 0; r < repeats; ++r) {
+    RenderOptions o;
+    o.threads = threads;
+    RenderTimes t;
+    (void)render(s, accel, o, &t);
+    frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
+    pre.push_back(t.prepass_s * 1e3);
+    floor.push_back(trace_only(s, accel, threads) * 1e3);
+  }
+  return {bench::median(frame), bench::median(floor), bench::median(pre)};
+}
+
+std::string out;
+template <class... A>
+void emit(fmt::format_string<A...> f, A&&... a) {
+  const std::string s = fmt::format(f, std::forward<A>(a)...);
+  out += s;
+  std::fputs(s.c_str(), stdout);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadecast throughput benchmarks"};
+  std::string out_path = "RESULTS.md";
+  bool smoke = false;
+  app.add_option("--out", out_path, "Markdown output");
+  app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
+  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  CLI11_PARSE(app, argc, argv);
+  if (smoke) repeats = 1;
+  const int W = smoke ? 64 : 1920, H = smoke ? 36 : 1080;
+  const size_t base_tris = smoke ? 1000 : 1000000;
+  const int cores = int(std::thread::hardware_concurrency());
+
+  emit("Machine: {}. Each number is the median of {} frames; ratios are to the Embree-only floor measured "
+       "alongside, in the same process and thread count.\n\n",
+       bench::machine(), repeats);
+
+  // Threads.
+  {
+    const Scene s = make(sphere_scene(base_tris, W, H));
+    const Accel accel(s);
+    emit("## Threads ({} x {}, {} triangles, Phong, 3 lights)\n\n| threads | frame ms | Mrays/s | floor ms | ratio to floor | parallel efficiency |\n|---|---|---|---|---|---|\n",
+         W, H, s.triangle_count());
+    double t1 = 0;
+    for (int t = 1; t <= cores; t *= 2) {
+      const Run r = measure(s, accel, t);
+      if (t == 1) t1 = r.frame_ms;
+      emit("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.0f}% |\n", t, r.frame_ms, double(W) * H / r.frame_ms / 1e3,
+           r.floor_ms, ratio(r), 100 * t1 / (t * r.frame_ms));
+      if (t * 2 > cores && t != cores) t = cores / 2;  // end on the core count
+    }
+    emit("\n");
+  }
+  // Shading modes and the stage split.
+  {
+    const Scene s0 = make(sphere_scene(base_tris, W, H));
+    Scene s = s0;
+    const Accel accel(s);
+    emit("## Shading modes ({} x {}, {} triangles, all threads)\n\n| mode | frame ms | vertex pass ms | Mpixels/s | ratio to floor |\n|---|---|---|---|---|\n",
+         W, H, s.triangle_count());
+    for (ShadingMode m : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+      s.desc.shading = m;
+      const Run r = measure(s, accel, 0);
+      emit("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} |\n", to_string(m), r.frame_ms, r.prepass_ms,
+           double(W) * H / r.frame_ms / 1e3, ratio(r));
+    }
+    emit("\n");
+  }
+  // Triangles.
+  {
+    std::vector<double> xs, ys;
+    emit("## Triangles ({} x {}, Phong, all threads)\n\n| triangles | BVH build ms | frame ms | floor ms | ratio to floor |\n|---|---|---|---|---|\n", W, H);
+    const std::vector<size_t> counts = smoke ? std::vector<size_t>{1000, 10000}
+                                             : std::vector<size_t>{1000, 10000, 100000, 1000000, 10000000};
+    for (size_t n : counts) {
+      const Scene s = make(sphere_scene(n, W, H));
+      const auto t0 = std::chrono::steady_clock::now();
+      const Accel accel(s);
+      const double bvh = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const Run r = measure(s, accel, 0);
+      xs.push_back(double(s.triangle_count()));
+      ys.push_back(r.frame_ms);
+      emit("| {} | {:.0f} | {:.1f} | {:.1f} | {:.2f} |\n", s.triangle_count(), bvh, r.frame_ms, r.floor_ms,
+           ratio(r));
+    }
+    emit("\nFitted slope of frame time against triangles (log-log): {:.3f} (0 = independent, 1 = linear).\n\n",
+         bench::loglog_slope(xs, ys));
+  }
+  // Lights.
+  {
+    std::vector<double> xs, ys;
+    emit("## Lights ({} x {}, {} triangles, Phong, all threads)\n\n| lights | frame ms | pixel-light evaluations / s | ratio to floor |\n|---|---|---|---|\n",
+         W, H, base_tris);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1, 1);
+    for (size_t n : smoke ? std::vector<size_t>{1, 4} : std::vector<size_t>{1, 4, 16, 64, 256, 1024}) {
+      SceneDesc d = sphere_scene(base_tris, W, H);
+      d.lights.clear();
+      for (size_t i = 0; i < n; ++i) {
+        LightDesc l;
+        l.type = LightType::point;
+        l.position = {3 * u(rng), 3 * u(rng), 2 + 2 * std::fabs(u(rng))};
+        l.color = {1.0f / float(n), 1.0f / float(n), 1.0f / float(n)};
+        d.lights.push_back(l);
+      }
+      const Scene s = make(d);
+      const Accel accel(s);
+      const Run r = measure(s, accel, 0);
+      xs.push_back(double(n));
+      ys.push_back(r.frame_ms);
+      emit("| {} | {:.1f} | {:.3g} | {:.2f} |\n", n, r.frame_ms, double(W) * H * double(n) / (r.frame_ms / 1e3),
+           ratio(r));
+    }
+    emit("\nFitted slope of frame time against lights (log-log, all points): {:.3f}.\n\n", bench::loglog_slope(xs, ys));
+  }
+  // Resolution.
+  {
+    std::vector<double> xs, ys;
+    emit("## Resolution ({} triangles, Phong, all threads)\n\n| resolution | frame ms | Mpixels/s | ratio to floor |\n|---|---|---|---|\n", base_tris);
+    const std::vector<std::pair<int, int>> sizes = smoke ? std::vector<std::pair<int, int>>{{32, 32}, {64, 36}}
+        : std::vector<std::pair<int, int>>{{256, 256}, {640, 480}, {1280, 720}, {1920, 1080}, {3840, 2160}};
+    for (auto [w, h] : sizes) {
+      const Scene s = make(sphere_scene(base_tris, w, h));
+      const Accel accel(s);
+      const Run r = measure(s, accel, 0);
+      xs.push_back(double(w) * h);
+      ys.push_back(r.frame_ms);
+      emit("| {} x {} | {:.1f} | {:.1f} | {:.2f} |\n", w, h, r.frame_ms, double(w) * h / r.frame_ms / 1e3, ratio(r));
+    }
+    emit("\nFitted slope of frame time against pixels (log-log): {:.3f} (1 = linear).\n\n", bench::loglog_slope(xs, ys));
+  }
+  // One whole render, stage by stage (OBJ written once, then parsed like a user's).
+  {
+    const auto dir = std::filesystem::temp_directory_path() / fmt::format("shadecast-bench-{}", ::getpid());
+    std::filesystem::create_directories(dir);
+    write_obj(make_uv_sphere(base_tris, 1.0f), (dir / "sphere.obj").string(), true);
+    SceneDesc d = sphere_scene(base_tris, W, H);
+    d.objects[0].mesh_path = (dir / "sphere.obj").string();
+    const auto t0 = std::chrono::steady_clock::now();
+    const Scene s = prepare_scene(d);
+    const auto t1 = std::chrono::steady_clock::now();
+    const Accel accel(s);
+    const auto t2 = std::chrono::steady_clock::now();
+    RenderTimes t;
+    const Framebuffer fb = render(s, accel, RenderOptions{}, &t);
+    const double floor_s = trace_only(s, accel, 0);
+    const auto t3 = std::chrono::steady_clock::now();
+    write_image((dir / "out.exr").string(), fb);
+    const auto t4 = std::chrono::steady_clock::now();
+    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    (void)t3;
+    emit("## Stages of one render ({} x {}, {} triangles from an OBJ, Phong)\n\n| stage | ms |\n|---|---|\n"
+         "| load (OBJ parse, normals, transform) | {:.1f} |\n| BVH build | {:.1f} |\n| vertex pass | {:.2f} |\n"
+         "| trace (the floor) | {:.1f} |\n| shade (trace + shade - floor) | {:.1f} |\n| write (EXR, ZIP) | {:.1f} |\n\n",
+         W, H, s.triangle_count(), ms(t0, t1), ms(t1, t2), t.prepass_s * 1e3, floor_s * 1e3,
+         (t.trace_shade_s - floor_s) * 1e3, ms(t3, t4));
+    std::filesystem::remove_all(dir);
+  }
+  std::FILE* f = std::fopen(out_path.c_str(), "w");
+  if (!f) return 1;
+  std::fputs(out.c_str(), f);
+  std::fclose(f);
+  if (!all_finite_ratio) {  // the smoke run's check; never about speed
+    std::fprintf(stderr, "throughput: a measurement was not a finite positive ratio\n");
+    return 2;
+  }
+  return 0;
+}
