@@ -34,7 +34,11 @@ target_compile_definitions(shadecast_tests PRIVATE
   SHADECAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(shadecast_tests shadecast)
 # A hang fails the test instead of stalling CI.
-catch_discover_tests(shadecast_tests PROPERTIES TIMEOUT 300)
+set(_test_env "")
+if(SHADECAST_SANITIZE)
+  set(_test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+catch_discover_tests(shadecast_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "${_test_env}")
 
 # The stability table of docs/numerics.md (not a test: it prints; the bounds are
 # asserted by test_numerics.cpp).
