@@ -57,8 +57,8 @@ inline std::string machine() {
     if (line.rfind("flags", 0) == 0 && flags.empty()) flags = line;
   }
   const bool avx512 = flags.find(" avx512f") != std::string::npos, avx2 = flags.find(" avx2") != std::string::npos;
-  return fmt::format("{}, {} hardware threads; widest ISA Embree 3.13 can use here: {}", model,
-                     std::thread::hardware_concurrency(), avx512 ? "AVX-512" : (avx2 ? "AVX2" : "SSE"));
+  return fmt::format("{}, {} hardware threads, CPU flags up to {}", model, std::thread::hardware_concurrency(),
+                     avx512 ? "AVX-512" : (avx2 ? "AVX2" : "SSE"));
 }
 
 // The lights of both benchmarks: one of each type, with visible highlights.

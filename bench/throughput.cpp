@@ -102,9 +102,14 @@ int main(int argc, char** argv) {
   const size_t base_tris = smoke ? 1000 : 1000000;
   const int cores = int(std::thread::hardware_concurrency());
 
-  emit("Machine: {}. Each number is the median of {} frames; ratios are to the Embree-only floor measured "
-       "alongside, in the same process and thread count.\n\n",
-       bench::machine(), repeats);
+  {
+    const Scene probe = make(sphere_scene(100, 8, 8));
+    const Accel accel(probe);
+    emit("Machine: {}; Embree chose {}. Each number is the median of {} frames; ratios are to the "
+         "Embree-only floor (the same primary rays, no shading) measured alongside, in the same process and "
+         "thread count.\n\n",
+         bench::machine(), accel.isa(), repeats);
+  }
 
   // Threads.
   {

@@ -66,6 +66,13 @@ Accel::Accel(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   check(d.device, "building the scene");
 }
 
+std::string Accel::isa() const {
+  RTCDevice d = impl_->device;
+  if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return "AVX-512 (native 16-wide)";
+  if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return "AVX/AVX2 (native 8-wide)";
+  return "SSE (4-wide)";
+}
+
 Accel::~Accel() {
   if (impl_->scene) rtcReleaseScene(impl_->scene);
   if (impl_->device) rtcReleaseDevice(impl_->device);

@@ -115,3 +115,58 @@ TEST_CASE("overflowing products never reach a pixel as inf or NaN", "[numerics]"
     CHECK(bad == 0);
   }
 }
+
+TEST_CASE("a mirror-like highlight (ns = 1e5) on an exact sphere has the reference's shape", "[numerics]") {
+  // Zoomed on the highlight of a unit sphere lit head-on: the lobe's width is
+  // sqrt(1/ns) ~ 3e-3 rad, about a quarter of the 0.1-degree field of view.
+  testing::TempDir dir;
+  const std::string json = R"({
+    "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 0.1, "width": 48, "height": 48},
+    "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1},
+                 "material": {"ka": [0, 0, 0], "kd": [0, 0, 0], "ks": [1, 1, 1], "ns": 100000}}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})";
+  const SceneDesc desc = parse_scene(json, dir.file("s.json"));
+  const Scene scene = prepare_scene(desc);
+  const Accel accel(scene);
+  const Framebuffer fb = render(scene, accel, RenderOptions{});
+  double worst = 0, peak = 0;
+  size_t lit = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) {
+      // The reference: the pixel's ray against the sphere in double, Phong in long double.
+      const ref::D3 d = ref::ray_direction(desc.camera, x, y, 0.5, 0.5);
+      const ref::D3 o{0, 0, 5};
+      const double b = ref::dot(o, d), c = ref::dot(o, o) - 1;
+      const double t = -b - std::sqrt(b * b - c);
+      const ref::D3 n = ref::normalize(o + t * d);
+      const long double want = ref::specular_phong(n, {0, 0, 1}, -1.0 * d, 1e5L);
+      const double got = fb.rgba[4 * (size_t(y) * 48 + x)];
+      worst = std::max(worst, std::fabs(got - double(want)));
+      peak = std::max(peak, got);
+      lit += got > 0.01;
+    }
+  INFO("worst " << worst << " peak " << peak << " pixels above 0.01: " << lit);
+  CHECK(peak > 0.9);
+  CHECK(lit > 50);        // the lobe spans many pixels: its shape is resolved
+  // ...and matches the reference pixel by pixel (measured 5e-7; a naive pow(V.R, ns)
+  // is off by up to ns x 6e-8, float's error in V.R: 6e-3).
+  CHECK(worst < 1e-4);
+}
+
+TEST_CASE("40 lights (compensated sums) give the same bits on 1 and 2 threads", "[numerics][determinism]") {
+  testing::TempDir dir;
+  std::string lights;
+  for (int i = 0; i < 40; ++i)
+    lights += (i ? "," : "") + std::string(R"({"type": "point", "position": [)") + std::to_string(std::sin(i) * 3) +
+              ", 2, " + std::to_string(2 + std::cos(i)) + R"(], "color": [0.05, 0.04, 0.03]})";
+  const std::string json = R"({
+    "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 40, "height": 30},
+    "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}, "material": {"ks": [0.5, 0.5, 0.5], "ns": 30}}],
+    "lights": [)" + lights + "]}";
+  const Scene scene = prepare_scene(parse_scene(json, dir.file("s.json")));
+  REQUIRE(scene.lights.size() > compensate_above);
+  const Accel accel(scene);
+  const Framebuffer a = render(scene, accel, RenderOptions{1, {}, {}});
+  const Framebuffer b = render(scene, accel, RenderOptions{2, {}, {}});
+  CHECK(a.rgba == b.rgba);
+}

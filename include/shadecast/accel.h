@@ -37,6 +37,10 @@ class Accel {
 
   uint32_t sphere_geometry() const { return sphere_geom_; }
 
+  // The ISA class Embree chose on this machine, from the packet widths it supports
+  // natively: "AVX-512 (native 16-wide)", "AVX/AVX2 (native 8-wide)" or "SSE (4-wide)".
+  std::string isa() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
