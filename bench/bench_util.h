@@ -12,7 +12,8 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/scene_desc.h"
+#include "shadecast/mesh_generator.h"
+#include "shadecast/scene.h"
 
 namespace bench {
 
@@ -59,6 +60,14 @@ inline std::string machine() {
   const bool avx512 = flags.find(" avx512f") != std::string::npos, avx2 = flags.find(" avx2") != std::string::npos;
   return fmt::format("{}, {} hardware threads, CPU flags up to {}", model, std::thread::hardware_concurrency(),
                      avx512 ? "AVX-512" : (avx2 ? "AVX2" : "SSE"));
+}
+
+// Meshes named "uv-sphere:N" (the benchmarks' objects), generated in memory: a unit
+// UV sphere of at least N triangles with exact normals.
+inline shadecast::MeshSource uv_sphere_source() {
+  return [](const shadecast::ObjectDesc& o) {
+    return shadecast::make_uv_sphere(std::stoul(o.mesh_path.substr(o.mesh_path.find(':') + 1)), 1.0f);
+  };
 }
 
 // The lights of both benchmarks: one of each type, with visible highlights.

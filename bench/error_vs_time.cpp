@@ -194,26 +194,28 @@ int main(int argc, char** argv) {
       truth.emplace(ss, std::move(fb));
     }
   }
-  auto generate = [](const ObjectDesc& o) {
-    return make_uv_sphere(std::stoul(o.mesh_path.substr(o.mesh_path.find(':') + 1)), 1.0f);
-  };
-  for (size_t n : counts) {
-    Scene s = prepare_scene(meshed(truth_desc, n), generate);
-    const auto t0 = std::chrono::steady_clock::now();
-    const Accel accel(s);
-    const double bvh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // Every mode and supersampling of one scene against `truth_of(ss)`.
+  auto study = [&](Scene& s, const Accel& accel, const std::string& name, size_t triangles, double bvh_ms,
+                   auto&& truth_of) {
     for (ShadingMode m : modes)
       for (int ss : supersamples) {
         s.desc.shading = m;
         s.desc.supersample = ss;
         Framebuffer fb(0, 0, {});
         const Timing t = time_frames(s, accel, repeats, &fb);
-        const Metrics e = compare(fb, truth.at(ss));
-        rows.push_back({"spheres", to_string(m), s.triangle_count() / 3, ss, e, t.frame_ms, t.prepass_ms, bvh_ms});
-        std::printf("spheres %8zu tris/sphere %-8s %dx%d  rmse %.5f  max %.4f  p99 %.5f  highlight %.5f  %8.2f ms\n",
-                    s.triangle_count() / 3, to_string(m), ss, ss, e.rmse, e.max, e.p99, e.highlight_rmse, t.frame_ms);
+        const Metrics e = compare(fb, truth_of(ss));
+        rows.push_back({name, to_string(m), triangles, ss, e, t.frame_ms, t.prepass_ms, bvh_ms});
+        std::printf("%-8s %8zu tris %-8s %dx%d  rmse %.5f  max %.4f  p99 %.5f  highlight %.5f  %8.2f ms\n",
+                    name.c_str(), triangles, to_string(m), ss, ss, e.rmse, e.max, e.p99, e.highlight_rmse, t.frame_ms);
         std::fflush(stdout);
       }
+  };
+  for (size_t n : counts) {
+    Scene s = prepare_scene(meshed(truth_desc, n), bench::uv_sphere_source());
+    const auto t0 = std::chrono::steady_clock::now();
+    const Accel accel(s);
+    const double bvh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    study(s, accel, "spheres", s.triangle_count() / 3, bvh_ms, [&](int ss) -> const Framebuffer& { return truth.at(ss); });
   }
 
   // A mesh scene: the showcase against its own Phong render at 4x4.
@@ -229,17 +231,7 @@ int main(int argc, char** argv) {
     a.specular = true;
     Framebuffer ref(0, 0, {});
     time_frames(s, accel, 1, &ref, a);
-    for (ShadingMode m : modes)
-      for (int ss : supersamples) {
-        s.desc.shading = m;
-        s.desc.supersample = ss;
-        Framebuffer fb(0, 0, {});
-        const Timing t = time_frames(s, accel, repeats, &fb);
-        const Metrics e = compare(fb, ref);
-        rows.push_back({"showcase", to_string(m), s.triangle_count(), ss, e, t.frame_ms, t.prepass_ms, 0});
-        std::printf("showcase %8zu tris        %-8s %dx%d  rmse %.5f  max %.4f  p99 %.5f  highlight %.5f  %8.2f ms\n",
-                    s.triangle_count(), to_string(m), ss, ss, e.rmse, e.max, e.p99, e.highlight_rmse, t.frame_ms);
-      }
+    study(s, accel, "showcase", s.triangle_count(), 0, [&](int) -> const Framebuffer& { return ref; });
   }
   mark_pareto(rows, "spheres");
   mark_pareto(rows, "showcase");

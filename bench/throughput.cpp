@@ -45,11 +45,7 @@ SceneDesc sphere_scene(size_t triangles, int w, int h) {
   return d;
 }
 
-Scene make(const SceneDesc& d) {
-  return prepare_scene(d, [](const ObjectDesc& o) {
-    return make_uv_sphere(std::stoul(o.mesh_path.substr(o.mesh_path.find(':') + 1)), 1.0f);
-  });
-}
+Scene make(const SceneDesc& d) { return prepare_scene(d, bench::uv_sphere_source()); }
 
 struct Run {
   double frame_ms, floor_ms, prepass_ms;

@@ -30,8 +30,10 @@ struct Sample {
 
 class Shader {
  public:
-  Shader(const Scene& scene, const Prepass& pre, const LayerSet& layers, uint32_t sphere_geom)
-      : scene_(scene), pre_(pre), layers_(layers), sphere_geom_(sphere_geom) {}
+  // `normal_aov`: the N AOV is wanted, so Gouraud computes the interpolated normal it
+  // does not otherwise need.
+  Shader(const Scene& scene, const Prepass& pre, const LayerSet& layers, uint32_t sphere_geom, bool normal_aov)
+      : scene_(scene), pre_(pre), layers_(layers), sphere_geom_(sphere_geom), normal_aov_(normal_aov) {}
 
   // Shades one hit; writes its layers (layers.h) to layers_out[0, count()).
   Sample shade(const Hit& h, Vec3 dir, Rgb* layers_out) const {
@@ -77,9 +79,12 @@ class Shader {
         const Rgb* side = (flip ? mp.vertex_back : mp.vertex_front).data();
         const Rgb *c0 = side + tri.v[0] * k, *c1 = side + tri.v[1] * k, *c2 = side + tri.v[2] * k;
         for (size_t j = 1; j < k; ++j) layers_out[j - 1] = interpolate(c0[j], c1[j], c2[j], b);
-        const Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]],
-                                    mesh.normals[tri.v[2]], b, ng);
-        return {interpolate(c0[0], c1[0], c2[0], b), flip ? -n : n, p};
+        Vec3 n = ng_seen;
+        if (normal_aov_) {
+          n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]], mesh.normals[tri.v[2]], b, ng);
+          if (flip) n = -n;
+        }
+        return {interpolate(c0[0], c1[0], c2[0], b), n, p};
       }
       case ShadingMode::phong: {
         Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]],
@@ -101,6 +106,7 @@ class Shader {
   const Prepass& pre_;
   LayerSet layers_;
   uint32_t sphere_geom_;
+  bool normal_aov_;
 };
 
 void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, int x0, int y0,
@@ -239,7 +245,7 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& 
     if (times) times->prepass_s = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    const Shader shader(scene, pre, fb.layer_set, accel.sphere_geometry());
+    const Shader shader(scene, pre, fb.layer_set, accel.sphere_geometry(), options.aovs.n);
     for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
       render_tile(scene, accel, shader, x0, y0, x1, y1, fb);
     });
