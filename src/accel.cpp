@@ -36,6 +36,13 @@ Accel::Accel(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   if (!d.device) throw std::runtime_error("Embree: cannot create a device (unsupported CPU?)");
   rtcSetDeviceErrorFunction(d.device, embree_error, nullptr);
   d.scene = rtcNewScene(d.device);
+  // Watertight triangle tests: with Embree's default test a few primary rays slip
+  // between adjacent triangles of a closed mesh and shade its inside (5 of 8.3 million
+  // rays on a 2M-triangle sphere at 1920x1080, 2x2; each a wrong pixel up to 0.8 off,
+  // bench/error_vs_time shows them). RTC_SCENE_FLAG_ROBUST removes them all for +4.6%
+  // trace + shade time on that frame (266 -> 278 ms, one run on this project's 2-core
+  // machine): correctness first.
+  rtcSetSceneFlags(d.scene, RTC_SCENE_FLAG_ROBUST);
 
   unsigned id = 0;
   for (const Mesh& m : scene.meshes) {

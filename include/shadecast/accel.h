@@ -1,6 +1,7 @@
 // The ray-intersection seam: the only unit that includes Embree. One device, one scene,
 // one triangle geometry per mesh over the mesh's own buffers (shared, not copied) and
-// one sphere geometry for all exact spheres, committed once. Callers trace packets of
+// one sphere geometry for all exact spheres, committed once, with Embree's robust
+// (watertight) triangle test. Callers trace packets of
 // up to 16 primary rays from a common origin and get plain Hit records back.
 #pragma once
 
