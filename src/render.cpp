@@ -109,8 +109,28 @@ class Shader {
   bool normal_aov_;
 };
 
-void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, int x0, int y0,
-                 int x1, int y1, Framebuffer& fb) {
+// The pixels of the 4x4 block at (bx, by), clipped to (x1, y1), in packet order.
+int block_pixels(int bx, int by, int x1, int y1, int* px, int* py) {
+  int count = 0;
+  for (int y = by; y < std::min(by + block, y1); ++y)
+    for (int x = bx; x < std::min(bx + block, x1); ++x) {
+      px[count] = x;
+      py[count] = y;
+      ++count;
+    }
+  return count;
+}
+
+// The primary rays of those pixels for stratified sample (i, j) of n x n: offsets
+// ((i + 0.5) / n, (j + 0.5) / n), as the spec says. The renderer and the trace-only
+// floor both call this, so the floor casts exactly the renderer's rays.
+void sample_rays(const Camera& cam, const int* px, const int* py, int count, int i, int j, int n, Vec3* dirs) {
+  const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
+  for (int k = 0; k < count; ++k) dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
+}
+
+void render_tile(const Scene& scene, const Accel& accel, const Shader& shader,
+                 const std::vector<uint32_t>& first_id, int x0, int y0, int x1, int y1, Framebuffer& fb) {
   const int n = scene.desc.supersample;
   const int aov_sample = n / 2;  // the sample nearest the pixel centre feeds the AOVs
   const Camera& cam = scene.camera;
@@ -125,21 +145,13 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
 
   for (int by = y0; by < y1; by += block) {
     for (int bx = x0; bx < x1; bx += block) {
-      int count = 0;
-      for (int y = by; y < std::min(by + block, y1); ++y)
-        for (int x = bx; x < std::min(bx + block, x1); ++x) {
-          px[count] = x;
-          py[count] = y;
-          sum[count] = Rgb{};
-          covered[count] = 0;
-          for (size_t l = 0; l < nl; ++l) layer_sum[count * nl + l] = Rgb{};
-          ++count;
-        }
+      const int count = block_pixels(bx, by, x1, y1, px, py);
+      std::fill(sum, sum + count, Rgb{});
+      std::fill(covered, covered + count, 0);
+      std::fill(layer_sum.begin(), layer_sum.begin() + std::ptrdiff_t(count * nl), Rgb{});
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-          const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
-          for (int k = 0; k < count; ++k)
-            dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
+          sample_rays(cam, px, py, count, i, j, n, dirs);
           accel.trace_packet(cam.eye, dirs, count, hits);
           const bool aov = fb.aovs.any_sampled() && i == aov_sample && j == aov_sample;
           for (int k = 0; k < count; ++k) {
@@ -156,7 +168,7 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
               if (fb.aovs.z) fb.z[pixel] = hits[k].t;
               if (fb.aovs.n) fb.normal[pixel] = s.normal;
               if (fb.aovs.p) fb.position[pixel] = to_float(scene.origin + to_double(s.position));
-              if (fb.aovs.id) fb.id[pixel] = primitive_id(scene, hits[k].geom, hits[k].prim);
+              if (fb.aovs.id) fb.id[pixel] = first_id[hits[k].geom] + hits[k].prim;
             }
           }
         }
@@ -177,8 +189,8 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader, i
   }
 }
 
-// Walks the image in the renderer's tiles and 4x4 packets, calling
-// visit(x0, y0, x1, y1) per tile in parallel; `on_tile` after each.
+// Walks the image in the renderer's tiles, calling visit(x0, y0, x1, y1) per tile in
+// parallel; `on_tile` after each.
 template <class Visit>
 void for_each_tile(int width, int height, const std::function<void(size_t, size_t)>& on_tile, Visit&& visit) {
   const int tiles_x = (width + tile_size - 1) / tile_size;
@@ -207,30 +219,33 @@ double trace_only(const Scene& scene, const Accel& accel, int threads) {
     for_each_tile(cam.width, cam.height, {}, [&](int x0, int y0, int x1, int y1) {
       Vec3 dirs[Accel::packet_size];
       Hit hits[Accel::packet_size];
+      int px[Accel::packet_size], py[Accel::packet_size];
       uint64_t seen = 0;
       for (int by = y0; by < y1; by += block)
-        for (int bx = x0; bx < x1; bx += block)
+        for (int bx = x0; bx < x1; bx += block) {
+          const int count = block_pixels(bx, by, x1, y1, px, py);
           for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
-              const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
-              int count = 0;
-              for (int y = by; y < std::min(by + block, y1); ++y)
-                for (int x = bx; x < std::min(bx + block, x1); ++x)
-                  dirs[count++] = cam.ray_direction(float(x), float(y), ox, oy);
+              sample_rays(cam, px, py, count, i, j, n, dirs);
               accel.trace_packet(cam.eye, dirs, count, hits);
               for (int k = 0; k < count; ++k) seen += hits[k].geom != Hit::miss;
             }
+        }
       hits_seen += seen;
     });
   });
   return seconds_since(t0);
 }
 
-uint32_t primitive_id(const Scene& scene, uint32_t geom, uint32_t prim) {
-  uint32_t offset = 0;
-  for (uint32_t g = 0; g < geom && g < scene.meshes.size(); ++g)
-    offset += uint32_t(scene.meshes[g].triangles.size());
-  return offset + prim;
+std::vector<uint32_t> first_primitive_ids(const Scene& scene) {
+  std::vector<uint32_t> first;
+  uint32_t next = 0;
+  for (const Mesh& m : scene.meshes) {
+    first.push_back(next);
+    next += uint32_t(m.triangles.size());
+  }
+  first.push_back(next);  // the spheres
+  return first;
 }
 
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
@@ -246,8 +261,9 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& 
 
     t0 = std::chrono::steady_clock::now();
     const Shader shader(scene, pre, fb.layer_set, accel.sphere_geometry(), options.aovs.n);
+    const std::vector<uint32_t> first_id = first_primitive_ids(scene);
     for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
-      render_tile(scene, accel, shader, x0, y0, x1, y1, fb);
+      render_tile(scene, accel, shader, first_id, x0, y0, x1, y1, fb);
     });
     if (times) times->trace_shade_s = seconds_since(t0);
   });

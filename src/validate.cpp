@@ -19,12 +19,9 @@ namespace {
 constexpr uint32_t sphere = 0xFFFFFFFFu;
 
 void ray_ids(const Scene& scene, const Framebuffer& fb, std::vector<uint32_t>& mesh, std::vector<uint32_t>& tri) {
-  std::vector<uint32_t> start;
-  uint32_t total = 0;
-  for (const Mesh& m : scene.meshes) {
-    start.push_back(total);
-    total += uint32_t(m.triangles.size());
-  }
+  std::vector<uint32_t> start = first_primitive_ids(scene);
+  const uint32_t total = start.back();  // the first sphere's id
+  start.pop_back();
   mesh.assign(fb.pixels(), 0);
   tri.assign(fb.pixels(), 0);
   for (size_t i = 0; i < fb.pixels(); ++i) {

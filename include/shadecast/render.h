@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include "shadecast/accel.h"
 #include "shadecast/framebuffer.h"
@@ -32,8 +33,9 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& 
 // The benchmarks print every result as a ratio to it.
 double trace_only(const Scene& scene, const Accel& accel, int threads);
 
-// Global primitive index written to the `id` AOV: the triangles of the meshes in scene
-// order, then the spheres.
-uint32_t primitive_id(const Scene& scene, uint32_t geom, uint32_t prim);
+// The `id` AOV numbers primitives globally: the triangles of the meshes in scene order,
+// then the spheres. Entry g is the first id of geometry g (mesh g; the spheres at
+// meshes.size()), so a hit's id is first[geom] + prim.
+std::vector<uint32_t> first_primitive_ids(const Scene& scene);
 
 }  // namespace shadecast
