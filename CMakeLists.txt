@@ -15,6 +15,12 @@ option(SHADECAST_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SHADECAST_FUZZ "Build the libFuzzer targets in fuzz/ (clang, with ASan and UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# No fused multiply-add contraction: a vectorised (or AVX-512 cloned) shading kernel
+# and the scalar generic one must round every operation alike to give the same bits
+# (docs/kernels.md). GCC contracts a * b + c by default in GNU mode and on FMA targets.
+# -fno-math-errno: nothing reads errno after a math call, and with it set GCC cannot
+# vectorise sqrt (it must keep the scalar call that would set errno).
+add_compile_options(-ffp-contract=off -fno-math-errno)
 if(SHADECAST_FUZZ)
   # Every object coverage-instrumented for libFuzzer and checked by the sanitizers.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)

@@ -2,6 +2,7 @@
 // the long-double reference, plus the specific guards one by one.
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cfloat>
 #include <cmath>
 
@@ -169,4 +170,33 @@ TEST_CASE("40 lights (compensated sums) give the same bits on 1 and 2 threads", 
   const Framebuffer a = render(scene, accel, RenderOptions{1, {}, {}});
   const Framebuffer b = render(scene, accel, RenderOptions{2, {}, {}});
   CHECK(a.rgba == b.rgba);
+}
+
+// The branch-free log1p and exp the kernels vectorise (numerics.h) against double
+// precision over their whole domain: within 2 ulps of the correctly rounded value.
+TEST_CASE("log1p_nonpositive and exp_nonpositive are within 2 ulps of double precision", "[numerics]") {
+  auto ulps = [](float got, double want) {
+    const double ulp = std::ldexp(1.0, std::ilogb(float(want)) - 23);
+    return std::fabs(double(got) - want) / ulp;
+  };
+  double worst_log = 0, worst_exp = 0;
+  // Every 97th float in (-1, 0), plus the ends and the reduction's seams.
+  for (uint32_t bits = 0x80000001u; bits < 0xbf800000u; bits += 97) {
+    const float a = std::bit_cast<float>(bits);
+    worst_log = std::max(worst_log, ulps(log1p_nonpositive(a), std::log1p(double(a))));
+  }
+  for (float a : {-0.29289323f, -0.29289320f, -0.2928933f, -0.99999994f, -1e-30f, -0.5f})
+    worst_log = std::max(worst_log, ulps(log1p_nonpositive(a), std::log1p(double(a))));
+  CHECK(log1p_nonpositive(0.0f) == 0.0f);
+  for (uint32_t bits = 0x80000001u; bits < std::bit_cast<uint32_t>(-87.0f); bits += 89) {
+    const float y = std::bit_cast<float>(bits);
+    worst_exp = std::max(worst_exp, ulps(exp_nonpositive(y), std::exp(double(y))));
+  }
+  CHECK(exp_nonpositive(0.0f) == 1.0f);
+  CHECK(exp_nonpositive(-88.0f) == 0.0f);
+  CHECK(exp_nonpositive(-INFINITY) == 0.0f);
+  CHECK(exp_nonpositive(NAN) == 0.0f);
+  INFO("worst log1p " << worst_log << " ulps, worst exp " << worst_exp << " ulps");
+  CHECK(worst_log <= 2.0);
+  CHECK(worst_exp <= 2.0);
 }

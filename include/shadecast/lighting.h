@@ -36,8 +36,12 @@ inline Rgb ambient_term(Rgb ka, Rgb ia) { return ka * ia; }
 // a0 = 0 the factor is singular at d = 0, so d is clamped to the light's min_distance
 // (1e-6 of the scene's size, lights.h): a light on the surface is very bright, never
 // infinite. Huge coefficients or distances give 0 (1/inf), the right limit.
+//
+// Every function below is branch-free (values computed, then selected), so the same
+// code is the scalar generic kernel and, 16 lanes at a time, the vectorised
+// specialised kernels (shading_kernel.h): one equation, no second copy to drift.
 inline float radial_attenuation(const Light& l, float d) {
-  const float dc = std::fmax(d, l.min_distance);
+  const float dc = d > l.min_distance ? d : l.min_distance;  // fmax, also for NaN d
   return 1.0f / (l.a0 + dc * (l.a1 + dc * l.a2));
 }
 
@@ -46,13 +50,12 @@ inline float radial_attenuation(const Light& l, float d) {
 // the unit vector from the light to P. A spot without a cone (cutoff 180) is a point
 // light: 1. Both the cone test and the power use 1 - cos(phi) without cancellation, so
 // a cone of 0.01 degrees (1 - cos = 1.5e-8, below float's epsilon) and an exponent of
-// 1e6 are resolved.
+// 1e6 are resolved. Behind the spot (V_obj . V_light <= 0) is outside: cutoffs are <= 90.
 inline float spot_attenuation(const Light& l, Vec3 light_to_point) {
-  if (!l.has_cone) return 1.0f;
-  if (!(dot(light_to_point, l.axis) > 0)) return 0.0f;  // behind: cutoffs are <= 90
   const float x = one_minus_cos(light_to_point, l.axis);
-  if (!(x <= l.one_minus_cos_cutoff)) return 0.0f;
-  return pow_one_minus(x, l.exponent);
+  const float p = pow_one_minus(x, l.exponent);
+  const bool inside = (dot(light_to_point, l.axis) > 0) & (x <= l.one_minus_cos_cutoff);
+  return l.has_cone ? (inside ? p : 0.0f) : 1.0f;
 }
 
 // Lambert's cosine law, max(N.L, 0) (lecture: "Reflexão Difusa - Incidente").
@@ -64,10 +67,9 @@ inline float diffuse_factor(Vec3 n, Vec3 l) { return std::max(dot(n, l), 0.0f); 
 // keeps its highlight's shape in float.
 inline float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
   const float nl = dot(n, l);
-  if (!(nl > 0)) return 0.0f;
   const Vec3 r = (2 * nl) * n - l;
-  if (!(dot(v, r) > 0)) return 0.0f;
-  return pow_one_minus(one_minus_cos(v, r), ns);
+  const float p = pow_one_minus(one_minus_cos(v, r), ns);
+  return (nl > 0) & (dot(v, r) > 0) ? p : 0.0f;
 }
 
 // Blinn's specular term (OpenGL's fixed function): H = normalize(L + V);
@@ -75,10 +77,9 @@ inline float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
 // when an interpolated normal faces away from V), and an undefined H (V = -L) gives 0.
 // The power uses 1 - N.H = |N - H|^2 / 2, as Phong's does.
 inline float specular_blinn(Vec3 n, Vec3 l, Vec3 v, float ns) {
-  if (!(dot(n, l) > 0)) return 0.0f;
   const Vec3 h = normalize_or(l + v, Vec3{0, 0, 0});
-  if (!(dot(n, h) > 0)) return 0.0f;
-  return pow_one_minus(one_minus_cos(n, h), ns);
+  const float p = pow_one_minus(one_minus_cos(n, h), ns);
+  return (dot(n, l) > 0) & (dot(n, h) > 0) ? p : 0.0f;
 }
 
 // One light's share of the sum, split into its diffuse and specular parts:
@@ -89,25 +90,62 @@ struct LightShare {
   Rgb specular;
 };
 
-inline LightShare light_share(const Light& light, const SurfacePoint& s, const Material& m,
-                              SpecularModel model) {
-  Vec3 l;
-  float attenuation = 1.0f;  // directional lights: no radial attenuation (the lecture)
-  if (light.type == LightType::directional) {
-    l = light.to_light;
-  } else {
-    const Vec3 d = light.position - s.position;
-    const float dist = robust_length(d);
-    // A light exactly at P has no direction; take N (it lights P head-on).
-    l = (dist > 1e-15f && dist < 1e15f) ? (1.0f / dist) * d : robust_normalize(d, s.normal);
-    attenuation = radial_attenuation(light, dist);
-    if (light.type == LightType::spot) attenuation *= spot_attenuation(light, -l);
+// What a kernel may leave out of the equation, fixed at compile time (features.h
+// derives it from the scene). Each omission is exact: the omitted factor is exactly 1
+// (radial [1, 0, 0]: 1 / (1 + d (0 + d 0)) = 1; a spot with no cone: 1) or the omitted
+// term exactly 0 (specular with ks = 0), so a specialised kernel gives the generic
+// kernel's bits whenever the intermediate values are finite (docs/kernels.md).
+enum class SpecularTerm { none, phong, blinn, either };  // either: the model decided at run time
+struct EquationTerms {
+  SpecularTerm specular = SpecularTerm::either;
+  bool radial = true;  // some point or spot light has attenuation other than [1, 0, 0]
+  bool cone = true;    // some spot light has a cone (cutoff < 180)
+  constexpr bool operator==(const EquationTerms&) const = default;
+};
+inline constexpr EquationTerms all_terms{};
+
+// One light's share for a light of type T, with the terms F. The generic kernel is
+// F = all_terms; the specialised ones instantiate only what their scene uses.
+template <EquationTerms F, LightType T>
+inline LightShare light_share_of(const Light& light, const SurfacePoint& s, const Material& m,
+                                 SpecularModel model) {
+  Vec3 l = light.to_light;  // directional lights: no radial attenuation (the lecture)
+  float attenuation = 1.0f;
+  if constexpr (T != LightType::directional) {
+    // Distance and direction from one power-of-two-scaled difference: no overflow for
+    // a light 1e20 away, none for one 1e-25 away, and a light exactly at P, which has
+    // no direction, takes N (it lights P head-on).
+    const ScaledVec3 d = scale_to_unit_exponent(light.position - s.position);
+    const float len = std::sqrt(dot(d.s, d.s));
+    const float dist = d.scale * len;
+    const Vec3 u = (1.0f / len) * d.s;
+    const bool has_direction = len > 0;
+    l = {has_direction ? u.x : s.normal.x, has_direction ? u.y : s.normal.y, has_direction ? u.z : s.normal.z};
+    if constexpr (F.radial) attenuation = radial_attenuation(light, dist);
+    if constexpr (T == LightType::spot && F.cone) attenuation *= spot_attenuation(light, -l);
   }
   const float diffuse = attenuation * diffuse_factor(s.normal, l);
-  const float spec = attenuation * (model == SpecularModel::phong
-                                        ? specular_phong(s.normal, l, s.to_eye, m.ns)
-                                        : specular_blinn(s.normal, l, s.to_eye, m.ns));
-  return {diffuse * (light.color * m.kd), spec * (light.color * m.ks)};
+  Rgb specular{};
+  if constexpr (F.specular != SpecularTerm::none) {
+    float spec;
+    if constexpr (F.specular == SpecularTerm::phong) spec = specular_phong(s.normal, l, s.to_eye, m.ns);
+    else if constexpr (F.specular == SpecularTerm::blinn) spec = specular_blinn(s.normal, l, s.to_eye, m.ns);
+    else spec = model == SpecularModel::phong ? specular_phong(s.normal, l, s.to_eye, m.ns)
+                                              : specular_blinn(s.normal, l, s.to_eye, m.ns);
+    specular = (attenuation * spec) * (light.color * m.ks);
+  }
+  return {diffuse * (light.color * m.kd), specular};
+}
+
+// The generic share: every term, the light's type looked up per call.
+inline LightShare light_share(const Light& light, const SurfacePoint& s, const Material& m,
+                              SpecularModel model) {
+  switch (light.type) {
+    case LightType::directional: return light_share_of<all_terms, LightType::directional>(light, s, m, model);
+    case LightType::point: return light_share_of<all_terms, LightType::point>(light, s, m, model);
+    case LightType::spot: break;
+  }
+  return light_share_of<all_terms, LightType::spot>(light, s, m, model);
 }
 
 // The three sums of the equation. Their sum, total(), is the pixel's intensity; kept

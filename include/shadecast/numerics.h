@@ -2,7 +2,9 @@
 // analysis and the measured errors of each).
 #pragma once
 
+#include <bit>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 
 #include "shadecast/vec3.h"
@@ -20,35 +22,99 @@ inline float one_minus_cos(Vec3 a, Vec3 b) {
   return 0.5f * dot(d, d);
 }
 
-// (1 - x)^n for x in [0, 1], as exp(n log1p(-x)): exact where x is below float's
-// epsilon but n x is not (a highlight with ns = 1e6 lives at x ~ 1e-6). n = 0 gives 1
-// for every x < 1 (pow(c, 0) = 1, also for c = 0: documented).
-inline float pow_one_minus(float x, float n) {
-  if (n == 0) return 1.0f;
-  if (!(x < 1)) return 0.0f;
-  return std::exp(n * std::log1p(-x));
+// log(1 + a) for a in (-1, 0], the only range the equation needs (a = -x, x = 1 - cos).
+// This is FreeBSD's / musl's log1pf (k_logf's polynomial, < 1 ulp) written without
+// branches: every case is computed and the right one selected, so the same code runs
+// per pixel in scalar form (the generic kernel) and 16 lanes at a time in the
+// specialised kernels (shading_kernel.h), where the compiler vectorises it; libm's
+// log1pf is a call it cannot. Pure float and integer arithmetic: the scalar and the
+// vector forms give the same bits (the build uses -ffp-contract=off, no FMA fusing).
+// Outside (-1, 0] the value is unspecified but finite-or-NaN; callers mask it.
+inline float log1p_nonpositive(float a) {
+  constexpr float ln2_hi = 6.9313812256e-01f, ln2_lo = 9.0580006145e-06f;
+  constexpr float lg1 = 0.66666662693f, lg2 = 0.40000972152f, lg3 = 0.28498786688f, lg4 = 0.24279078841f;
+  const float u = 1.0f + a;
+  uint32_t iu = std::bit_cast<uint32_t>(u) + (0x3f800000u - 0x3f3504f3u);
+  const int k_general = int(iu >> 23) - 0x7f;
+  // u = 1 + a carries a rounding error; log(1 + a) = log(u) + (a - (u - 1)) / u.
+  const float c_general = (a - (u - 1.0f)) / u;
+  iu = (iu & 0x007fffffu) + 0x3f3504f3u;  // u scaled into [sqrt(2)/2, sqrt(2)]
+  const float f_general = std::bit_cast<float>(iu) - 1.0f;
+  // For 1 + a >= sqrt(2)/2, a itself is the reduced argument (exact, no correction).
+  const bool near_zero = a >= -0.29289323f;
+  const float f = near_zero ? a : f_general;
+  const float c = near_zero ? 0.0f : c_general;
+  const float dk = near_zero ? 0.0f : float(k_general);
+  const float s = f / (2.0f + f);
+  const float z = s * s, w = z * z;
+  const float r = z * (lg1 + w * lg3) + w * (lg2 + w * lg4);
+  const float hfsq = 0.5f * f * f;
+  return s * (hfsq + r) + (dk * ln2_lo + c) - hfsq + f + dk * ln2_hi;
 }
 
-// |v| without overflow or underflow: a light 1e20 away (|v|^2 = 1e40 > FLT_MAX) or
-// 1e-25 away (|v|^2 below FLT_MIN) still has its true distance and direction.
+// e^y for y <= 0. musl's expf (< 1 ulp), branch-free like log1p_nonpositive above.
+// Below ln(FLT_MIN) = -87.3 the result would be denormal and is flushed to 0 (no
+// intensity that small is visible or changes a sum of visible ones); -inf and NaN give 0.
+inline float exp_nonpositive(float y) {
+  constexpr float ln2_hi = 6.9314575195e-01f, ln2_lo = 1.4286067653e-06f, inv_ln2 = 1.4426950216e+00f;
+  constexpr float p1 = 1.6666625440e-1f, p2 = -2.7667332906e-3f;
+  const bool representable = y >= -87.0f;  // false for NaN too
+  const float yc = representable ? (y < 0 ? y : 0.0f) : -87.0f;
+  const int k = int(inv_ln2 * yc - 0.5f);  // round to nearest: yc <= 0
+  const float fk = float(k);
+  const float hi = yc - fk * ln2_hi, lo = fk * ln2_lo;
+  const float x = hi - lo;
+  const float xx = x * x;
+  const float c = x - xx * (p1 + xx * p2);
+  const float e = 1.0f + (x * c / (2.0f - c) - lo + hi);
+  const float scale = std::bit_cast<float>(uint32_t(k + 0x7f) << 23);  // 2^k, k >= -126
+  return representable ? e * scale : 0.0f;
+}
+
+// (1 - x)^n for x in [0, 1], as exp(n log1p(-x)): exact where x is below float's
+// epsilon but n x is not (a highlight with ns = 1e6 lives at x ~ 1e-6). n = 0 gives 1
+// for every x < 1 (pow(c, 0) = 1, also for c = 0: documented). Branch-free, so it
+// vectorises (see log1p_nonpositive).
+inline float pow_one_minus(float x, float n) {
+  const float p = exp_nonpositive(n * log1p_nonpositive(-x));
+  const float inside = x < 1 ? p : 0.0f;
+  return n == 0 ? 1.0f : inside;
+}
+
+// v = s * scale with scale a power of two chosen so that s's largest component lies in
+// [1, 2). Scaling by a power of two is exact, so a length or direction computed from s
+// neither overflows nor underflows (a light 1e20 away has |v|^2 = 1e40 > FLT_MAX; one
+// 1e-25 away has |v|^2 below FLT_MIN), and in float's normal range gives the same bits
+// as computing it from v directly. Branch-free, so it vectorises (log1p_nonpositive).
+struct ScaledVec3 {
+  Vec3 s;
+  float scale;
+};
+inline ScaledVec3 scale_to_unit_exponent(Vec3 v) {
+  const float ax = std::fabs(v.x), ay = std::fabs(v.y), az = std::fabs(v.z);
+  const float axy = ax > ay ? ax : ay;
+  const float m = axy > az ? axy : az;
+  int e = int((std::bit_cast<uint32_t>(m) >> 23) & 0xffu) - 127;  // floor(log2 m) for normal m
+  e = e < -126 ? -126 : (e > 126 ? 126 : e);                       // both 2^e and 2^-e normal
+  const float down = std::bit_cast<float>(uint32_t(127 - e) << 23);
+  const float up = std::bit_cast<float>(uint32_t(127 + e) << 23);
+  return {down * v, up};
+}
+
+// |v| without overflow or underflow (see scale_to_unit_exponent).
 inline float robust_length(Vec3 v) {
-  const float len2 = dot(v, v);
-  if (len2 > 1e-30f && len2 < 1e30f) return std::sqrt(len2);
-  const float m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
-  if (!(m > 0) || !std::isfinite(m)) return m;
-  const Vec3 s{v.x / m, v.y / m, v.z / m};
-  return m * std::sqrt(dot(s, s));
+  const ScaledVec3 sv = scale_to_unit_exponent(v);
+  return sv.scale * std::sqrt(dot(sv.s, sv.s));
 }
 
 // Unit vector along v for any finite v, also where |v|^2 over- or underflows; the
 // fallback for v = 0.
 inline Vec3 robust_normalize(Vec3 v, Vec3 fallback) {
-  const float len2 = dot(v, v);
-  if (len2 > 1e-30f && len2 < 1e30f) return (1.0f / std::sqrt(len2)) * v;
-  const float m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
-  if (!(m > 0) || !std::isfinite(m)) return fallback;
-  const Vec3 s{v.x / m, v.y / m, v.z / m};  // divide: 1/m overflows for denormal m
-  return (1.0f / std::sqrt(dot(s, s))) * s;
+  const ScaledVec3 sv = scale_to_unit_exponent(v);
+  const float len = std::sqrt(dot(sv.s, sv.s));
+  const Vec3 u = (1.0f / len) * sv.s;
+  const bool ok = len > 0 && len <= FLT_MAX;
+  return {ok ? u.x : fallback.x, ok ? u.y : fallback.y, ok ? u.z : fallback.z};
 }
 
 // Kahan-Babuska (Neumaier) compensated summation per RGB channel, as pbrt-v4's
@@ -67,7 +133,8 @@ struct CompensatedRgb {
  private:
   static void add1(float& s, float& c, float v) {
     const float t = s + v;
-    c += std::fabs(s) >= std::fabs(v) ? (s - t) + v : (v - t) + s;
+    const float big_s = (s - t) + v, big_v = (v - t) + s;  // both computed: vectorises
+    c += std::fabs(s) >= std::fabs(v) ? big_s : big_v;
     s = t;
   }
 };

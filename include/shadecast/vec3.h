@@ -34,10 +34,12 @@ inline Vec3 normalize(Vec3 a) { return (1.0f / length(a)) * a; }
 // `min_length2` (zero, denormal, or lost to cancellation) or non-finite. This is the
 // one guarded normalize: a zero interpolated normal falls back to the geometric
 // normal, as pbrt-v4 does in Triangle::InteractionFromIntersection.
+// Branch-free (both results computed, one selected), so it vectorises in the kernels.
 inline Vec3 normalize_or(Vec3 a, Vec3 fallback, float min_length2 = 1e-30f) {
   const float len2 = dot(a, a);
-  if (!(len2 > min_length2) || !std::isfinite(len2)) return fallback;
-  return (1.0f / std::sqrt(len2)) * a;
+  const Vec3 u = (1.0f / std::sqrt(len2)) * a;
+  const bool ok = len2 > min_length2 && len2 <= 3.40282347e38f;  // false for inf and NaN
+  return {ok ? u.x : fallback.x, ok ? u.y : fallback.y, ok ? u.z : fallback.z};
 }
 
 // The threshold for blends of unit vectors (interpolated or averaged normals): a
