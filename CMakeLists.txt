@@ -58,6 +58,7 @@ add_library(shadecast_core STATIC
   src/accel.cpp
   src/atomic_file.cpp
   src/camera.cpp
+  src/features.cpp
   src/framebuffer.cpp
   src/image_io.cpp
   src/interpolation.cpp
@@ -70,6 +71,7 @@ add_library(shadecast_core STATIC
   src/scene.cpp
   src/scene_info.cpp
   src/scene_loader.cpp
+  src/shading_kernel.cpp
   src/sheet.cpp
   src/transform.cpp
 )
@@ -110,3 +112,8 @@ add_subdirectory(bench)
 if(SHADECAST_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The batch kernels vectorise only where GCC may compute both sides of a select
+# (if-conversion); -fno-trapping-math allows it. It changes no result: nothing here
+# enables floating-point traps or reads the exception flags.
+set_source_files_properties(src/shading_kernel.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

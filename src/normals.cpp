@@ -8,7 +8,16 @@ Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2) {
   return normalize_or(cross(p1 - p0, p2 - p0), Vec3{0, 0, 0});
 }
 
+std::vector<uint32_t> vertex_material_ids(const Mesh& mesh) {
+  std::vector<uint32_t> material_of(mesh.positions.size(), 0xFFFFFFFFu);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (uint32_t v : mesh.triangles[t].v)
+      if (material_of[v] == 0xFFFFFFFFu) material_of[v] = mesh.material_ids[t];
+  return material_of;
+}
+
 void prepare_mesh(Mesh& mesh) {
+  mesh.vertex_materials = vertex_material_ids(mesh);
   const size_t nt = mesh.triangles.size();
   mesh.face_normals.resize(nt);
   tbb::parallel_for(size_t(0), nt, [&](size_t t) {

@@ -1,6 +1,8 @@
 #include "shadecast/prepass.h"
 
+#include <algorithm>
 #include <atomic>
+#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
@@ -34,7 +36,7 @@ void flat_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, Mes
 
 void gouraud_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, MeshPrepass& out) {
   const size_t nv = mesh.positions.size();
-  const std::vector<uint32_t> material_of = vertex_material_ids(mesh);
+  const std::vector<uint32_t>& material_of = mesh.vertex_materials;
 
   std::atomic<bool> any_away{false};
   if (scene.desc.two_sided) {
@@ -53,21 +55,85 @@ void gouraud_pass(const Scene& scene, const LayerSet& layers, const Mesh& mesh, 
   });
 }
 
-}  // namespace
-
-std::vector<uint32_t> vertex_material_ids(const Mesh& mesh) {
-  std::vector<uint32_t> material_of(mesh.positions.size(), 0xFFFFFFFFu);
-  for (size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (uint32_t v : mesh.triangles[t].v)
-      if (material_of[v] == 0xFFFFFFFFu) material_of[v] = mesh.material_ids[t];
-  return material_of;
+// The specialised passes: items (faces or vertices) 16 at a time through the batch
+// kernel, no layers (stride 1). `item(i, point, material)` says what item i is lit as,
+// and returns false for an item nothing uses; the values are those lit() gives.
+template <class Item>
+void batched_pass(const Scene& scene, BatchKernel kernel, size_t count, Rgb* out, Item&& item) {
+  constexpr size_t W = PointBatch::width;
+  const Rgb ia = scene.desc.ambient;
+  tbb::parallel_for(size_t(0), (count + W - 1) / W, [&](size_t chunk) {
+    PointBatch batch;
+    BatchSums sums;
+    size_t index[W];
+    Rgb ambient[W];
+    int lanes = 0;
+    for (size_t i = chunk * W; i < std::min(count, (chunk + 1) * W); ++i) {
+      SurfacePoint s;
+      const Material* m = nullptr;
+      if (!item(i, s, m)) continue;
+      batch.set(lanes, s, *m);
+      index[lanes] = i;
+      ambient[lanes] = ambient_term(m->ka, ia);
+      ++lanes;
+    }
+    if (lanes == 0) return;
+    batch.pad(lanes);
+    kernel(batch, scene.lights, sums);
+    for (int l = 0; l < lanes; ++l) out[index[l]] = sums.total(l, ambient[l]);
+  });
 }
 
-Prepass run_prepass(const Scene& scene, const LayerSet& layers) {
+void flat_pass_batched(const Scene& scene, BatchKernel kernel, const Mesh& mesh, MeshPrepass& out) {
+  out.face.resize(mesh.triangles.size());
+  const bool two_sided = scene.desc.two_sided;
+  batched_pass(scene, kernel, mesh.triangles.size(), out.face.data(), [&](size_t t, SurfacePoint& s, const Material*& m) {
+    const Triangle& tri = mesh.triangles[t];
+    s.position = centroid(mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]);
+    s.normal = mesh.face_normals[t];
+    if (two_sided && faces_away(scene, mesh, t)) s.normal = -s.normal;
+    s.to_eye = normalize_or(scene.camera.eye - s.position, s.normal);
+    m = &mesh.materials[mesh.material_ids[t]];
+    return true;
+  });
+}
+
+void gouraud_pass_batched(const Scene& scene, BatchKernel kernel, const Mesh& mesh, MeshPrepass& out) {
+  const size_t nv = mesh.positions.size();
+  const std::vector<uint32_t>& material_of = mesh.vertex_materials;
+  std::atomic<bool> any_away{false};
+  if (scene.desc.two_sided) {
+    tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t t) {
+      if (faces_away(scene, mesh, t)) any_away.store(true, std::memory_order_relaxed);
+    });
+  }
+  for (int side = 0; side < (any_away ? 2 : 1); ++side) {
+    std::vector<Rgb>& values = side == 0 ? out.vertex_front : out.vertex_back;
+    values.resize(nv);
+    batched_pass(scene, kernel, nv, values.data(), [&](size_t v, SurfacePoint& s, const Material*& m) {
+      if (material_of[v] == 0xFFFFFFFFu) return false;  // used by no triangle
+      s.position = mesh.positions[v];
+      s.normal = side == 0 ? mesh.normals[v] : -mesh.normals[v];
+      s.to_eye = normalize_or(scene.camera.eye - s.position, s.normal);
+      m = &mesh.materials[material_of[v]];
+      return true;
+    });
+  }
+}
+
+}  // namespace
+
+Prepass run_prepass(const Scene& scene, const LayerSet& layers, BatchKernel kernel) {
   Prepass pre;
   pre.meshes.resize(scene.meshes.size());
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     pre.meshes[i].stride = 1 + layers.count();
+    if (kernel) {
+      if (layers.count() != 0) throw std::logic_error("run_prepass: the batch kernels carry no layers");
+      if (scene.desc.shading == ShadingMode::flat) flat_pass_batched(scene, kernel, scene.meshes[i], pre.meshes[i]);
+      if (scene.desc.shading == ShadingMode::gouraud) gouraud_pass_batched(scene, kernel, scene.meshes[i], pre.meshes[i]);
+      continue;
+    }
     if (scene.desc.shading == ShadingMode::flat) flat_pass(scene, layers, scene.meshes[i], pre.meshes[i]);
     if (scene.desc.shading == ShadingMode::gouraud) gouraud_pass(scene, layers, scene.meshes[i], pre.meshes[i]);
   }

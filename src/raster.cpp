@@ -195,7 +195,7 @@ struct GlMesh {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     if (client_arrays) glNormalPointer(GL_FLOAT, 0, nullptr);
-    const std::vector<uint32_t> vm = vertex_material_ids(m);
+    const std::vector<uint32_t>& vm = m.vertex_materials;
     materials_of_vertex = buffer(GL_ARRAY_BUFFER, vm.data(), vm.size() * sizeof(uint32_t));
     glEnableVertexAttribArray(2);
     glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, 0, nullptr);

@@ -7,9 +7,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "shadecast/features.h"
 #include "shadecast/interpolation.h"
 #include "shadecast/lighting.h"
 #include "shadecast/prepass.h"
+#include "shadecast/shading_kernel.h"
 
 namespace shadecast {
 namespace {
@@ -189,6 +191,125 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader,
   }
 }
 
+// The specialised tile loop (docs/kernels.md): the shading mode is a template
+// parameter, there are no layers, and the samples that are lit per pixel (Phong
+// triangles, exact spheres) are gathered into one PointBatch per packet and shaded 16
+// at a time by the frame's batch kernel. Each value is computed as Shader::shade
+// computes it, so a pixel gets the generic kernel's bits (tests/test_kernels.cpp).
+template <ShadingMode M>
+void render_tile_specialised(const Scene& scene, const Accel& accel, const Prepass& pre, BatchKernel kernel,
+                             uint32_t sphere_geom, const std::vector<uint32_t>& first_id, int x0, int y0, int x1,
+                             int y1, Framebuffer& fb) {
+  const int n = scene.desc.supersample;
+  const int aov_sample = n / 2;
+  const Camera& cam = scene.camera;
+  const Vec3 eye = cam.eye;
+  const Rgb bg = scene.desc.background, ia = scene.desc.ambient;
+  const bool two_sided = scene.desc.two_sided, screen = scene.desc.interpolation == Interpolation::screen;
+  const AovSet& aovs = fb.aovs;
+  Vec3 dirs[Accel::packet_size];
+  Hit hits[Accel::packet_size];
+  int px[Accel::packet_size], py[Accel::packet_size];
+  Rgb sum[Accel::packet_size];
+  int covered[Accel::packet_size];
+  PointBatch batch;
+  BatchSums sums;
+  int lane_pixel[PointBatch::width];
+  Rgb lane_ambient[PointBatch::width];
+
+  for (int by = y0; by < y1; by += block) {
+    for (int bx = x0; bx < x1; bx += block) {
+      const int count = block_pixels(bx, by, x1, y1, px, py);
+      std::fill(sum, sum + count, Rgb{});
+      std::fill(covered, covered + count, 0);
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          sample_rays(cam, px, py, count, i, j, n, dirs);
+          accel.trace_packet(eye, dirs, count, hits);
+          const bool aov = aovs.any_sampled() && i == aov_sample && j == aov_sample;
+          int lanes = 0;
+          auto light_later = [&](int k, Vec3 p, Vec3 nrm, Vec3 v, const Material& m) {
+            batch.set(lanes, {p, nrm, v}, m);
+            lane_pixel[lanes] = k;
+            lane_ambient[lanes] = ambient_term(m.ka, ia);
+            ++lanes;
+          };
+          for (int k = 0; k < count; ++k) {
+            const Hit& h = hits[k];
+            if (h.geom == Hit::miss) {
+              sum[k] += bg;
+              continue;
+            }
+            ++covered[k];
+            const Vec3 p = eye + h.t * dirs[k];
+            const Vec3 v = -dirs[k];
+            Vec3 normal;
+            if (h.geom == sphere_geom) {
+              const Sphere& sp = scene.spheres[h.prim];
+              normal = normalize_or(p - sp.center, v);
+              if (two_sided && dot(normal, v) < 0) normal = -normal;
+              light_later(k, p, normal, v, sp.material);
+            } else {
+              const Mesh& mesh = scene.meshes[h.geom];
+              const Triangle& tri = mesh.triangles[h.prim];
+              const Vec3 ng = mesh.face_normals[h.prim];
+              if constexpr (M == ShadingMode::none) {
+                sum[k] += mesh.materials[mesh.material_ids[h.prim]].kd;
+                if (aov && aovs.n) normal = two_sided && faces_away(ng, mesh.positions[tri.v[0]], eye) ? -ng : ng;
+              } else if constexpr (M == ShadingMode::flat) {
+                sum[k] += pre.meshes[h.geom].face[h.prim];
+                if (aov && aovs.n) normal = two_sided && faces_away(ng, mesh.positions[tri.v[0]], eye) ? -ng : ng;
+              } else {
+                const Vec3 p0 = mesh.positions[tri.v[0]];
+                const bool flip = two_sided && faces_away(ng, p0, eye);
+                Barycentrics b = from_hit_uv(h.u, h.v);
+                if (screen)
+                  b = to_screen_space(b, cam.view_depth(p0), cam.view_depth(mesh.positions[tri.v[1]]),
+                                      cam.view_depth(mesh.positions[tri.v[2]]));
+                if constexpr (M == ShadingMode::gouraud) {
+                  const MeshPrepass& mp = pre.meshes[h.geom];
+                  const Rgb* side = (flip ? mp.vertex_back : mp.vertex_front).data();
+                  sum[k] += interpolate(side[tri.v[0]], side[tri.v[1]], side[tri.v[2]], b);
+                  if (aov && aovs.n) {
+                    normal = ng;
+                    normal = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]], mesh.normals[tri.v[2]], b, ng);
+                    if (flip) normal = -normal;
+                  }
+                } else {
+                  normal = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]], mesh.normals[tri.v[2]], b, ng);
+                  if (flip) normal = -normal;
+                  light_later(k, p, normal, v, mesh.materials[mesh.material_ids[h.prim]]);
+                }
+              }
+            }
+            if (aov) {
+              const size_t pixel = size_t(py[k]) * size_t(fb.width) + size_t(px[k]);
+              if (aovs.z) fb.z[pixel] = h.t;
+              if (aovs.n) fb.normal[pixel] = normal;
+              if (aovs.p) fb.position[pixel] = to_float(scene.origin + to_double(p));
+              if (aovs.id) fb.id[pixel] = first_id[h.geom] + h.prim;
+            }
+          }
+          if (lanes > 0) {
+            batch.pad(lanes);
+            kernel(batch, scene.lights, sums);
+            for (int l = 0; l < lanes; ++l) sum[lane_pixel[l]] += sums.total(l, lane_ambient[l]);
+          }
+        }
+      }
+      const float inv = 1.0f / float(n * n);
+      for (int k = 0; k < count; ++k) {
+        float* out = &fb.rgba[4 * (size_t(py[k]) * size_t(fb.width) + size_t(px[k]))];
+        const Rgb mean = finite_non_negative(inv * sum[k]);
+        out[0] = mean.r;
+        out[1] = mean.g;
+        out[2] = mean.b;
+        out[3] = float(covered[k]) * inv;
+      }
+    }
+  }
+}
+
 // Walks the image in the renderer's tiles, calling visit(x0, y0, x1, y1) per tile in
 // parallel; `on_tile` after each.
 template <class Visit>
@@ -250,22 +371,44 @@ std::vector<uint32_t> first_primitive_ids(const Scene& scene) {
 
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
                    RenderTimes* times) {
+  const KernelChoice kernel = choose_kernel(derive_features(scene, options.aovs), options.kernel);
   std::vector<std::string> light_names;
   for (const Light& l : scene.lights) light_names.push_back(l.name);
   Framebuffer fb(scene.camera.width, scene.camera.height, options.aovs, light_names);
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
+    // Dispatched once per frame: the batch kernel for the scene's terms, the tile loop
+    // for its shading mode.
+    const BatchKernel batch = kernel.generic ? nullptr : batch_kernel(kernel.terms);
     auto t0 = std::chrono::steady_clock::now();
-    const Prepass pre = run_prepass(scene, fb.layer_set);
+    const Prepass pre = run_prepass(scene, fb.layer_set, batch);
     if (times) times->prepass_s = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    const Shader shader(scene, pre, fb.layer_set, accel.sphere_geometry(), options.aovs.n);
     const std::vector<uint32_t> first_id = first_primitive_ids(scene);
-    for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
-      render_tile(scene, accel, shader, first_id, x0, y0, x1, y1, fb);
-    });
-    if (times) times->trace_shade_s = seconds_since(t0);
+    const uint32_t sphere_geom = accel.sphere_geometry();
+    if (kernel.generic) {
+      const Shader shader(scene, pre, fb.layer_set, sphere_geom, options.aovs.n);
+      for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
+        render_tile(scene, accel, shader, first_id, x0, y0, x1, y1, fb);
+      });
+    } else {
+      auto run = [&]<ShadingMode M>() {
+        for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
+          render_tile_specialised<M>(scene, accel, pre, batch, sphere_geom, first_id, x0, y0, x1, y1, fb);
+        });
+      };
+      switch (kernel.shading) {
+        case ShadingMode::none: run.template operator()<ShadingMode::none>(); break;
+        case ShadingMode::flat: run.template operator()<ShadingMode::flat>(); break;
+        case ShadingMode::gouraud: run.template operator()<ShadingMode::gouraud>(); break;
+        case ShadingMode::phong: run.template operator()<ShadingMode::phong>(); break;
+      }
+    }
+    if (times) {
+      times->trace_shade_s = seconds_since(t0);
+      times->kernel = kernel.name();
+    }
   });
   return fb;
 }

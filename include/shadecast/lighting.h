@@ -40,7 +40,7 @@ inline Rgb ambient_term(Rgb ka, Rgb ia) { return ka * ia; }
 // Every function below is branch-free (values computed, then selected), so the same
 // code is the scalar generic kernel and, 16 lanes at a time, the vectorised
 // specialised kernels (shading_kernel.h): one equation, no second copy to drift.
-inline float radial_attenuation(const Light& l, float d) {
+SHADECAST_INLINE float radial_attenuation(const Light& l, float d) {
   const float dc = d > l.min_distance ? d : l.min_distance;  // fmax, also for NaN d
   return 1.0f / (l.a0 + dc * (l.a1 + dc * l.a2));
 }
@@ -51,21 +51,26 @@ inline float radial_attenuation(const Light& l, float d) {
 // light: 1. Both the cone test and the power use 1 - cos(phi) without cancellation, so
 // a cone of 0.01 degrees (1 - cos = 1.5e-8, below float's epsilon) and an exponent of
 // 1e6 are resolved. Behind the spot (V_obj . V_light <= 0) is outside: cutoffs are <= 90.
-inline float spot_attenuation(const Light& l, Vec3 light_to_point) {
+// spot_cone_attenuation is the case with a cone; a spot without one is lit as a point
+// light (light_share below), which keeps a loop-invariant branch out of the kernels.
+SHADECAST_INLINE float spot_cone_attenuation(const Light& l, Vec3 light_to_point) {
   const float x = one_minus_cos(light_to_point, l.axis);
   const float p = pow_one_minus(x, l.exponent);
   const bool inside = (dot(light_to_point, l.axis) > 0) & (x <= l.one_minus_cos_cutoff);
-  return l.has_cone ? (inside ? p : 0.0f) : 1.0f;
+  return p * (inside ? 1.0f : 0.0f);  // a multiply, not a select: it vectorises
+}
+inline float spot_attenuation(const Light& l, Vec3 light_to_point) {
+  return l.has_cone ? spot_cone_attenuation(l, light_to_point) : 1.0f;
 }
 
 // Lambert's cosine law, max(N.L, 0) (lecture: "Reflexão Difusa - Incidente").
-inline float diffuse_factor(Vec3 n, Vec3 l) { return std::max(dot(n, l), 0.0f); }
+SHADECAST_INLINE float diffuse_factor(Vec3 n, Vec3 l) { return std::max(dot(n, l), 0.0f); }
 
 // Phong's specular term (lecture: "O Modelo de Reflexão Especular de Phong"):
 // R = 2 (N.L) N - L; (V.R)^ns when V.R > 0 and N.L > 0, else 0. The power is taken as
 // (1 - x)^ns with x = 1 - V.R = |V - R|^2 / 2 (numerics.h), so a mirror-like ns = 1e6
 // keeps its highlight's shape in float.
-inline float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
+SHADECAST_INLINE float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
   const float nl = dot(n, l);
   const Vec3 r = (2 * nl) * n - l;
   const float p = pow_one_minus(one_minus_cos(v, r), ns);
@@ -76,7 +81,7 @@ inline float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
 // (N.H)^ns when N.L > 0, else 0. As in OpenGL, N.H is clamped at 0 (it can be negative
 // when an interpolated normal faces away from V), and an undefined H (V = -L) gives 0.
 // The power uses 1 - N.H = |N - H|^2 / 2, as Phong's does.
-inline float specular_blinn(Vec3 n, Vec3 l, Vec3 v, float ns) {
+SHADECAST_INLINE float specular_blinn(Vec3 n, Vec3 l, Vec3 v, float ns) {
   const Vec3 h = normalize_or(l + v, Vec3{0, 0, 0});
   const float p = pow_one_minus(one_minus_cos(n, h), ns);
   return (dot(n, l) > 0) & (dot(n, h) > 0) ? p : 0.0f;
@@ -107,7 +112,7 @@ inline constexpr EquationTerms all_terms{};
 // One light's share for a light of type T, with the terms F. The generic kernel is
 // F = all_terms; the specialised ones instantiate only what their scene uses.
 template <EquationTerms F, LightType T>
-inline LightShare light_share_of(const Light& light, const SurfacePoint& s, const Material& m,
+SHADECAST_INLINE LightShare light_share_of(const Light& light, const SurfacePoint& s, const Material& m,
                                  SpecularModel model) {
   Vec3 l = light.to_light;  // directional lights: no radial attenuation (the lecture)
   float attenuation = 1.0f;
@@ -122,7 +127,8 @@ inline LightShare light_share_of(const Light& light, const SurfacePoint& s, cons
     const bool has_direction = len > 0;
     l = {has_direction ? u.x : s.normal.x, has_direction ? u.y : s.normal.y, has_direction ? u.z : s.normal.z};
     if constexpr (F.radial) attenuation = radial_attenuation(light, dist);
-    if constexpr (T == LightType::spot && F.cone) attenuation *= spot_attenuation(light, -l);
+    // T = spot only for spots with a cone (light_share, the kernels' dispatch).
+    if constexpr (T == LightType::spot && F.cone) attenuation *= spot_cone_attenuation(light, -l);
   }
   const float diffuse = attenuation * diffuse_factor(s.normal, l);
   Rgb specular{};
@@ -145,7 +151,9 @@ inline LightShare light_share(const Light& light, const SurfacePoint& s, const M
     case LightType::point: return light_share_of<all_terms, LightType::point>(light, s, m, model);
     case LightType::spot: break;
   }
-  return light_share_of<all_terms, LightType::spot>(light, s, m, model);
+  // A spot without a cone (cutoff 180) is exactly a point light: f_ang = 1.
+  return light.has_cone ? light_share_of<all_terms, LightType::spot>(light, s, m, model)
+                        : light_share_of<all_terms, LightType::point>(light, s, m, model);
 }
 
 // The three sums of the equation. Their sum, total(), is the pixel's intensity; kept

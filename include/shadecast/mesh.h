@@ -44,6 +44,8 @@ struct Mesh {
   // Derived by prepare_mesh() (normals.h): unit geometric normal per triangle (from the
   // winding, counter-clockwise = front), zero for a zero-area triangle.
   std::vector<Vec3> face_normals;
+  // Derived by prepare_mesh(): each vertex's material (normals.h, vertex_material_ids).
+  std::vector<uint32_t> vertex_materials;
 
   std::vector<std::string> warnings;  // what the loader accepted but wants said
 };

@@ -17,6 +17,12 @@ Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2);
 // (zero-area faces contribute nothing). Where that sum is zero (faces around the vertex
 // cancel) the vertex takes the normal of the first non-degenerate face that uses it,
 // and +Z where there is none; documented in docs/model.md.
+// Also fills mesh.vertex_materials (below).
 void prepare_mesh(Mesh& mesh);
+
+// The material of each vertex: the loader splits vertices per material
+// (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no
+// triangle uses get 0xFFFFFFFF. Computed once per load, read by the Gouraud pass.
+std::vector<uint32_t> vertex_material_ids(const Mesh& mesh);
 
 }  // namespace shadecast

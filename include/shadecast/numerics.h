@@ -17,7 +17,7 @@ namespace shadecast {
 // 1 - dot(a, b) is lost below float's epsilon (6e-8). Same idea as pbrt-v4's
 // AngleBetween and Filament's 1 - (N.H)^2 = |N x H|^2. A length error d in either
 // vector changes the result by a factor (1 + d), not by d absolutely.
-inline float one_minus_cos(Vec3 a, Vec3 b) {
+SHADECAST_INLINE float one_minus_cos(Vec3 a, Vec3 b) {
   const Vec3 d = a - b;
   return 0.5f * dot(d, d);
 }
@@ -30,7 +30,7 @@ inline float one_minus_cos(Vec3 a, Vec3 b) {
 // log1pf is a call it cannot. Pure float and integer arithmetic: the scalar and the
 // vector forms give the same bits (the build uses -ffp-contract=off, no FMA fusing).
 // Outside (-1, 0] the value is unspecified but finite-or-NaN; callers mask it.
-inline float log1p_nonpositive(float a) {
+SHADECAST_INLINE float log1p_nonpositive(float a) {
   constexpr float ln2_hi = 6.9313812256e-01f, ln2_lo = 9.0580006145e-06f;
   constexpr float lg1 = 0.66666662693f, lg2 = 0.40000972152f, lg3 = 0.28498786688f, lg4 = 0.24279078841f;
   const float u = 1.0f + a;
@@ -55,11 +55,11 @@ inline float log1p_nonpositive(float a) {
 // e^y for y <= 0. musl's expf (< 1 ulp), branch-free like log1p_nonpositive above.
 // Below ln(FLT_MIN) = -87.3 the result would be denormal and is flushed to 0 (no
 // intensity that small is visible or changes a sum of visible ones); -inf and NaN give 0.
-inline float exp_nonpositive(float y) {
+SHADECAST_INLINE float exp_nonpositive(float y) {
   constexpr float ln2_hi = 6.9314575195e-01f, ln2_lo = 1.4286067653e-06f, inv_ln2 = 1.4426950216e+00f;
   constexpr float p1 = 1.6666625440e-1f, p2 = -2.7667332906e-3f;
-  const bool representable = y >= -87.0f;  // false for NaN too
-  const float yc = representable ? (y < 0 ? y : 0.0f) : -87.0f;
+  const float y0 = y < 0 ? y : 0.0f;         // NaN becomes 0 here, and 0 below
+  const float yc = y0 > -87.0f ? y0 : -87.0f;  // clamped: the conversion to int is defined
   const int k = int(inv_ln2 * yc - 0.5f);  // round to nearest: yc <= 0
   const float fk = float(k);
   const float hi = yc - fk * ln2_hi, lo = fk * ln2_lo;
@@ -68,16 +68,19 @@ inline float exp_nonpositive(float y) {
   const float c = x - xx * (p1 + xx * p2);
   const float e = 1.0f + (x * c / (2.0f - c) - lo + hi);
   const float scale = std::bit_cast<float>(uint32_t(k + 0x7f) << 23);  // 2^k, k >= -126
-  return representable ? e * scale : 0.0f;
+  // A multiply by 0 or 1 rather than a select: GCC threads a select on y through the
+  // clamp above into branches, and the loop no longer vectorises. e * scale is finite.
+  const float keep = y >= -87.0f ? 1.0f : 0.0f;  // 0 for NaN too
+  return (e * scale) * keep;
 }
 
 // (1 - x)^n for x in [0, 1], as exp(n log1p(-x)): exact where x is below float's
 // epsilon but n x is not (a highlight with ns = 1e6 lives at x ~ 1e-6). n = 0 gives 1
 // for every x < 1 (pow(c, 0) = 1, also for c = 0: documented). Branch-free, so it
 // vectorises (see log1p_nonpositive).
-inline float pow_one_minus(float x, float n) {
+SHADECAST_INLINE float pow_one_minus(float x, float n) {
   const float p = exp_nonpositive(n * log1p_nonpositive(-x));
-  const float inside = x < 1 ? p : 0.0f;
+  const float inside = p * (x < 1 ? 1.0f : 0.0f);  // p is finite: see exp_nonpositive
   return n == 0 ? 1.0f : inside;
 }
 
@@ -90,7 +93,7 @@ struct ScaledVec3 {
   Vec3 s;
   float scale;
 };
-inline ScaledVec3 scale_to_unit_exponent(Vec3 v) {
+SHADECAST_INLINE ScaledVec3 scale_to_unit_exponent(Vec3 v) {
   const float ax = std::fabs(v.x), ay = std::fabs(v.y), az = std::fabs(v.z);
   const float axy = ax > ay ? ax : ay;
   const float m = axy > az ? axy : az;

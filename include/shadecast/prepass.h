@@ -8,6 +8,7 @@
 
 #include "shadecast/layers.h"
 #include "shadecast/scene.h"
+#include "shadecast/shading_kernel.h"
 
 namespace shadecast {
 
@@ -31,13 +32,9 @@ struct Prepass {
   std::vector<MeshPrepass> meshes;
 };
 
-// The material of each vertex: the loader splits vertices per material
-// (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no
-// triangle uses get 0xFFFFFFFF.
-std::vector<uint32_t> vertex_material_ids(const Mesh& mesh);
-
 // Runs the pass the scene's shading mode needs (nothing for none and phong), with the
-// layers `layers` asks for.
-Prepass run_prepass(const Scene& scene, const LayerSet& layers = {});
+// layers `layers` asks for. With a batch kernel (the specialised path, no layers) the
+// items are lit 16 at a time by it; the values are the same bits.
+Prepass run_prepass(const Scene& scene, const LayerSet& layers = {}, BatchKernel kernel = nullptr);
 
 }  // namespace shadecast

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shadecast/accel.h"
+#include "shadecast/features.h"
 #include "shadecast/framebuffer.h"
 #include "shadecast/scene.h"
 
@@ -16,6 +17,9 @@ namespace shadecast {
 struct RenderOptions {
   int threads = 0;  // 0: all cores
   AovSet aovs;
+  // automatic: the kernel specialised for the scene's feature set (features.h);
+  // generic: the general kernel (--kernel generic), for comparison and as reference.
+  KernelRequest kernel = KernelRequest::automatic;
   // Called from worker threads after each finished tile (must be thread-safe).
   std::function<void(size_t done, size_t total)> on_tile;
 };
@@ -23,6 +27,7 @@ struct RenderOptions {
 struct RenderTimes {
   double prepass_s = 0;      // flat face pass / Gouraud vertex pass
   double trace_shade_s = 0;  // primary rays and shading
+  std::string kernel;        // KernelChoice::name() of the kernel that shaded
 };
 
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,

@@ -5,6 +5,10 @@
 
 #include <cmath>
 
+// Forced inlining for the equation's small functions: the specialised kernels loop
+// over 16 lanes calling them, and the loop only vectorises once no call is left in it.
+#define SHADECAST_INLINE [[gnu::always_inline]] inline
+
 namespace shadecast {
 
 struct Vec3 {
@@ -35,7 +39,7 @@ inline Vec3 normalize(Vec3 a) { return (1.0f / length(a)) * a; }
 // one guarded normalize: a zero interpolated normal falls back to the geometric
 // normal, as pbrt-v4 does in Triangle::InteractionFromIntersection.
 // Branch-free (both results computed, one selected), so it vectorises in the kernels.
-inline Vec3 normalize_or(Vec3 a, Vec3 fallback, float min_length2 = 1e-30f) {
+SHADECAST_INLINE Vec3 normalize_or(Vec3 a, Vec3 fallback, float min_length2 = 1e-30f) {
   const float len2 = dot(a, a);
   const Vec3 u = (1.0f / std::sqrt(len2)) * a;
   const bool ok = len2 > min_length2 && len2 <= 3.40282347e38f;  // false for inf and NaN
