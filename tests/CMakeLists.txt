@@ -9,6 +9,7 @@ add_executable(shadecast_tests
   test_foreign_inputs.cpp
   test_cli.cpp
   test_interpolation.cpp
+  test_kernels.cpp
   test_layers.cpp
   test_lighting.cpp
   test_mesh_generator.cpp
