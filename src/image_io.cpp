@@ -46,6 +46,14 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec) {
     for (const char* c : {".R", ".G", ".B"}) names.push_back(layer + c);
   }
   spec = OIIO::ImageSpec(fb.width, fb.height, int(names.size()), OIIO::TypeDesc::FLOAT);
+  // A crop (render --tile) keeps its place: data window at (x0, y0) of the full
+  // display window, so oiiotool can assemble the parts.
+  spec.x = fb.x0;
+  spec.y = fb.y0;
+  spec.full_x = 0;
+  spec.full_y = 0;
+  spec.full_width = fb.full_width;
+  spec.full_height = fb.full_height;
   spec.channelnames = names;
   spec.alpha_channel = 3;
   spec.z_channel = fb.aovs.z ? 4 : -1;

@@ -15,6 +15,7 @@
 
 #include "shadecast/accel.h"
 #include "shadecast/error.h"
+#include "shadecast/features.h"
 #include "shadecast/image_io.h"
 #include "shadecast/mesh_generator.h"
 #include "shadecast/render.h"
@@ -96,7 +97,8 @@ sc::AovSet parse_aovs(const std::string& list) {
 }
 
 struct RenderArgs {
-  std::string scene, output, preview, shading, specular, aov;
+  std::string scene, output, preview, shading, specular, aov, kernel = "auto", tile, cameras;
+  std::optional<int> frame;
   std::optional<int> width, height, supersample;
   int threads = 0;
   bool quiet = false, stats = false;
@@ -110,6 +112,29 @@ void check_output(const std::string& path, const char* option) {
 void make_parent(const std::string& path) {
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+// "--tile i/n": part i (0-based) of n bands of rows.
+std::pair<int, int> parse_tile(const std::string& text, int height) {
+  int i = -1, n = 0;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d %c %d %c", &i, &slash, &n, &extra) != 3 || slash != '/')
+    throw sc::InputError(fmt::format("--tile \"{}\": expected i/n (part i of n, from 0)", text));
+  if (n < 1 || n > height || i < 0 || i >= n)
+    throw sc::InputError(fmt::format("--tile {}: needs 0 <= i < n <= the image height ({})", text, height));
+  return {i, n};
+}
+
+// Frame outputs: the run of '#' in the name becomes the zero-padded frame number
+// (out/frame_####.exr -> out/frame_0007.exr).
+void check_frame_pattern(const std::string& path, const char* option) {
+  if (path.find('#') == std::string::npos)
+    throw sc::InputError(fmt::format("{}: {}: with --cameras the name needs a run of '#' for the frame number", path, option));
+}
+std::string frame_path(const std::string& pattern, int frame) {
+  const size_t a = pattern.find('#'), b = pattern.find_first_not_of('#', a);
+  const size_t width = (b == std::string::npos ? pattern.size() : b) - a;
+  return pattern.substr(0, a) + fmt::format("{:0{}}", frame, width) + (b == std::string::npos ? "" : pattern.substr(b));
 }
 
 int run_render(const RenderArgs& a) {
@@ -136,7 +161,21 @@ int run_render(const RenderArgs& a) {
   if (a.width && !a.height) desc.camera.height = std::max(1, int(std::lround(*a.width / aspect)));
   if (a.height && !a.width) desc.camera.width = std::max(1, int(std::lround(*a.height * aspect)));
   if (a.supersample) desc.supersample = *a.supersample;
-  const sc::Scene scene = sc::prepare_scene(std::move(desc));
+  // A camera sequence is checked before any work; its frames keep the scene's origin
+  // (the first camera's position), so one BVH serves them all.
+  std::vector<sc::CameraDesc> cameras;
+  if (!a.cameras.empty()) {
+    cameras = sc::load_cameras(a.cameras);
+    if (a.frame && *a.frame >= int(cameras.size()))
+      throw sc::InputError(fmt::format("--frame {}: {} holds {} cameras (frames 0 to {})", *a.frame, a.cameras,
+                                       cameras.size(), cameras.size() - 1));
+    check_frame_pattern(a.output, "-o");
+    if (!a.preview.empty()) check_frame_pattern(a.preview, "--preview");
+    desc.camera = cameras[0];
+  } else if (a.frame) {
+    throw sc::InputError("--frame: needs --cameras (a camera sequence)");
+  }
+  sc::Scene scene = sc::prepare_scene(std::move(desc));
   if (!a.quiet)
     for (const auto& m : scene.meshes)
       for (const auto& w : m.warnings) fmt::print(stderr, "shadecast: warning: {}: {}\n", m.source, w);
@@ -146,36 +185,57 @@ int run_render(const RenderArgs& a) {
   const sc::Accel accel(scene);
   const double bvh_s = since(t0);
 
-  Progress progress(!a.quiet);
   sc::RenderOptions options;
   options.threads = a.threads;
   options.aovs = aovs;
-  options.on_tile = [&](size_t done, size_t total) { progress.update(done, total); };
-  sc::RenderTimes times;
-  const sc::Framebuffer fb = sc::render(scene, accel, options, &times);
-  progress.finish();
+  options.kernel = a.kernel == "generic" ? sc::KernelRequest::generic : sc::KernelRequest::automatic;
+  std::optional<std::pair<int, int>> tile;
+  if (!a.tile.empty()) tile = parse_tile(a.tile, scene.camera.height);
 
-  t0 = Clock::now();
-  make_parent(a.output);
-  sc::write_image(a.output, fb);
-  if (!a.preview.empty()) {
-    make_parent(a.preview);
-    sc::write_image(a.preview, fb);
-  }
-  const double write_s = since(t0);
+  // One frame: the scene's camera, or each camera of --cameras (all, or --frame N),
+  // every one traced against the BVH built above.
+  auto render_frame = [&](const std::string& output, const std::string& preview) {
+    if (tile) options.crop = sc::tile_of(scene.camera.width, scene.camera.height, tile->first, tile->second);
+    Progress progress(!a.quiet);
+    options.on_tile = [&](size_t done, size_t total) { progress.update(done, total); };
+    sc::RenderTimes times;
+    const sc::Framebuffer fb = sc::render(scene, accel, options, &times);
+    progress.finish();
 
-  if (a.stats) {
-    const double rays = double(fb.pixels()) * scene.desc.supersample * scene.desc.supersample;
-    fmt::print(stderr,
-               "load          {:9.3f} ms\n"
-               "bvh build     {:9.3f} ms\n"
-               "vertex pass   {:9.3f} ms\n"
-               "trace + shade {:9.3f} ms  ({:.2f} Mrays/s)\n"
-               "write         {:9.3f} ms\n",
-               load_s * 1e3, bvh_s * 1e3, times.prepass_s * 1e3, times.trace_shade_s * 1e3,
-               rays / times.trace_shade_s * 1e-6, write_s * 1e3);
+    auto t0 = Clock::now();
+    make_parent(output);
+    sc::write_image(output, fb);
+    if (!preview.empty()) {
+      make_parent(preview);
+      sc::write_image(preview, fb);
+    }
+    const double write_s = since(t0);
+    if (a.stats) {
+      const double rays = double(fb.pixels()) * scene.desc.supersample * scene.desc.supersample;
+      const sc::FeatureSet features = sc::derive_features(scene, aovs);
+      fmt::print(stderr, "{}", sc::describe_features(features, sc::choose_kernel(features, options.kernel)));
+      fmt::print(stderr,
+                 "load          {:9.3f} ms\n"
+                 "bvh build     {:9.3f} ms\n"
+                 "vertex pass   {:9.3f} ms\n"
+                 "trace + shade {:9.3f} ms  ({:.2f} Mrays/s)\n"
+                 "write         {:9.3f} ms\n",
+                 load_s * 1e3, bvh_s * 1e3, times.prepass_s * 1e3, times.trace_shade_s * 1e3,
+                 rays / times.trace_shade_s * 1e-6, write_s * 1e3);
+    }
+    if (!a.quiet) fmt::print(stderr, "wrote {}{}\n", output, preview.empty() ? "" : " and " + preview);
+  };
+
+  if (cameras.empty()) {
+    render_frame(a.output, a.preview);
+    return 0;
   }
-  if (!a.quiet) fmt::print(stderr, "wrote {}{}\n", a.output, a.preview.empty() ? "" : " and " + a.preview);
+  const int first = a.frame.value_or(0), last = a.frame ? *a.frame : int(cameras.size()) - 1;
+  for (int f = first; f <= last; ++f) {
+    scene.desc.camera = cameras[size_t(f)];
+    scene.camera = sc::Camera::from(cameras[size_t(f)], scene.origin);  // origin fixed: the BVH stays valid
+    render_frame(frame_path(a.output, f), a.preview.empty() ? "" : frame_path(a.preview, f));
+  }
   return 0;
 }
 
@@ -249,7 +309,12 @@ int main(int argc, char** argv) {
   render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
   render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
-  render->add_flag("--stats", r.stats, "Print the time of each stage");
+  render->add_flag("--stats", r.stats, "Print the feature set, the kernel chosen and the time of each stage");
+  render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
+  render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
+  render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(CLI::NonNegativeNumber);
+  render->add_option("--kernel", r.kernel, "auto: specialised for the scene's features; generic: the general kernel")
+      ->check(CLI::IsMember({"auto", "generic"}));
 
   std::string info_scene;
   auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
@@ -296,7 +361,8 @@ int main(int argc, char** argv) {
     if (*render) return run_render(r);
     if (*info) {
       const sc::Scene scene = sc::prepare_scene(sc::load_scene(info_scene));
-      fmt::print("{}", sc::describe_scene(scene));
+      const sc::FeatureSet features = sc::derive_features(scene);
+      fmt::print("{}{}", sc::describe_scene(scene), sc::describe_features(features, sc::choose_kernel(features)));
       return 0;
     }
     if (*sheet) {

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
@@ -157,7 +158,7 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader,
           accel.trace_packet(cam.eye, dirs, count, hits);
           const bool aov = fb.aovs.any_sampled() && i == aov_sample && j == aov_sample;
           for (int k = 0; k < count; ++k) {
-            const size_t pixel = size_t(py[k]) * size_t(fb.width) + size_t(px[k]);
+            const size_t pixel = fb.index(px[k], py[k]);
             if (hits[k].geom == Hit::miss) {
               sum[k] += bg;
               continue;
@@ -178,13 +179,13 @@ void render_tile(const Scene& scene, const Accel& accel, const Shader& shader,
       // Box filter: the mean of the n x n samples.
       const float inv = 1.0f / float(n * n);
       for (int k = 0; k < count; ++k) {
-        float* out = &fb.rgba[4 * (size_t(py[k]) * size_t(fb.width) + size_t(px[k]))];
+        float* out = &fb.rgba[4 * fb.index(px[k], py[k])];
         const Rgb mean = finite_non_negative(inv * sum[k]);  // numerics.h: the last guard
         out[0] = mean.r;
         out[1] = mean.g;
         out[2] = mean.b;
         out[3] = float(covered[k]) * inv;
-        Rgb* layers = fb.layers.data() + (size_t(py[k]) * size_t(fb.width) + size_t(px[k])) * nl;
+        Rgb* layers = fb.layers.data() + fb.index(px[k], py[k]) * nl;
         for (size_t l = 0; l < nl; ++l) layers[l] = finite_non_negative(inv * layer_sum[k * nl + l]);
       }
     }
@@ -283,7 +284,7 @@ void render_tile_specialised(const Scene& scene, const Accel& accel, const Prepa
               }
             }
             if (aov) {
-              const size_t pixel = size_t(py[k]) * size_t(fb.width) + size_t(px[k]);
+              const size_t pixel = fb.index(px[k], py[k]);
               if (aovs.z) fb.z[pixel] = h.t;
               if (aovs.n) fb.normal[pixel] = normal;
               if (aovs.p) fb.position[pixel] = to_float(scene.origin + to_double(p));
@@ -299,7 +300,7 @@ void render_tile_specialised(const Scene& scene, const Accel& accel, const Prepa
       }
       const float inv = 1.0f / float(n * n);
       for (int k = 0; k < count; ++k) {
-        float* out = &fb.rgba[4 * (size_t(py[k]) * size_t(fb.width) + size_t(px[k]))];
+        float* out = &fb.rgba[4 * fb.index(px[k], py[k])];
         const Rgb mean = finite_non_negative(inv * sum[k]);
         out[0] = mean.r;
         out[1] = mean.g;
@@ -310,19 +311,20 @@ void render_tile_specialised(const Scene& scene, const Accel& accel, const Prepa
   }
 }
 
-// Walks the image in the renderer's tiles, calling visit(x0, y0, x1, y1) per tile in
-// parallel; `on_tile` after each.
+// Walks the window [x0, x1) x [y0, y1) of the image in the renderer's tiles, calling
+// visit(tx0, ty0, tx1, ty1) per tile in parallel; `on_tile` after each.
 template <class Visit>
-void for_each_tile(int width, int height, const std::function<void(size_t, size_t)>& on_tile, Visit&& visit) {
-  const int tiles_x = (width + tile_size - 1) / tile_size;
-  const int tiles_y = (height + tile_size - 1) / tile_size;
+void for_each_tile(int x0, int y0, int x1, int y1, const std::function<void(size_t, size_t)>& on_tile,
+                   Visit&& visit) {
+  const int tiles_x = (x1 - x0 + tile_size - 1) / tile_size;
+  const int tiles_y = (y1 - y0 + tile_size - 1) / tile_size;
   const size_t total = size_t(tiles_x) * size_t(tiles_y);
   std::atomic<size_t> done{0};
   tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
     for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
       for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
-        visit(tx * tile_size, ty * tile_size, std::min((tx + 1) * tile_size, width),
-              std::min((ty + 1) * tile_size, height));
+        visit(x0 + tx * tile_size, y0 + ty * tile_size, std::min(x0 + (tx + 1) * tile_size, x1),
+              std::min(y0 + (ty + 1) * tile_size, y1));
         if (on_tile) on_tile(++done, total);
       }
   });
@@ -337,7 +339,7 @@ double trace_only(const Scene& scene, const Accel& accel, int threads) {
   tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
   const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
-    for_each_tile(cam.width, cam.height, {}, [&](int x0, int y0, int x1, int y1) {
+    for_each_tile(0, 0, cam.width, cam.height, {}, [&](int x0, int y0, int x1, int y1) {
       Vec3 dirs[Accel::packet_size];
       Hit hits[Accel::packet_size];
       int px[Accel::packet_size], py[Accel::packet_size];
@@ -358,6 +360,11 @@ double trace_only(const Scene& scene, const Accel& accel, int threads) {
   return seconds_since(t0);
 }
 
+Crop tile_of(int width, int height, int i, int n) {
+  const auto row = [&](int k) { return int(int64_t(height) * k / n); };
+  return {0, row(i), width, row(i + 1)};
+}
+
 std::vector<uint32_t> first_primitive_ids(const Scene& scene) {
   std::vector<uint32_t> first;
   uint32_t next = 0;
@@ -374,7 +381,15 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& 
   const KernelChoice kernel = choose_kernel(derive_features(scene, options.aovs), options.kernel);
   std::vector<std::string> light_names;
   for (const Light& l : scene.lights) light_names.push_back(l.name);
-  Framebuffer fb(scene.camera.width, scene.camera.height, options.aovs, light_names);
+  const Crop crop = options.crop.value_or(Crop{0, 0, scene.camera.width, scene.camera.height});
+  if (!(0 <= crop.x0 && crop.x0 < crop.x1 && crop.x1 <= scene.camera.width && 0 <= crop.y0 && crop.y0 < crop.y1 &&
+        crop.y1 <= scene.camera.height))
+    throw std::invalid_argument("render: the crop window must be a non-empty part of the image");
+  Framebuffer fb(crop.x1 - crop.x0, crop.y1 - crop.y0, options.aovs, light_names);
+  fb.x0 = crop.x0;
+  fb.y0 = crop.y0;
+  fb.full_width = scene.camera.width;
+  fb.full_height = scene.camera.height;
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     // Dispatched once per frame: the batch kernel for the scene's terms, the tile loop
@@ -389,12 +404,12 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& 
     const uint32_t sphere_geom = accel.sphere_geometry();
     if (kernel.generic) {
       const Shader shader(scene, pre, fb.layer_set, sphere_geom, options.aovs.n);
-      for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
+      for_each_tile(fb.x0, fb.y0, fb.x0 + fb.width, fb.y0 + fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
         render_tile(scene, accel, shader, first_id, x0, y0, x1, y1, fb);
       });
     } else {
       auto run = [&]<ShadingMode M>() {
-        for_each_tile(fb.width, fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
+        for_each_tile(fb.x0, fb.y0, fb.x0 + fb.width, fb.y0 + fb.height, options.on_tile, [&](int x0, int y0, int x1, int y1) {
           render_tile_specialised<M>(scene, accel, pre, batch, sphere_geom, first_id, x0, y0, x1, y1, fb);
         });
       };

@@ -170,8 +170,7 @@ class Reader {
   std::string file_;
 };
 
-CameraDesc read_camera(const Reader& r, const json& j) {
-  const std::string f = "camera";
+CameraDesc read_camera(const Reader& r, const json& j, const std::string& f) {
   r.require_object(j, f);
   r.only_keys(j, f, {"position", "look_at", "up", "fov_y", "width", "height"});
   CameraDesc c;
@@ -185,7 +184,7 @@ CameraDesc read_camera(const Reader& r, const json& j) {
   c.height = r.positive_int(r.required(j, f, "height"), f + ".height", 1 << 16);
 
   const Vec3 fwd = to_float(c.look_at - c.position);
-  if (!(dot(fwd, fwd) > 0)) r.fail(f + ".look_at", "must differ from camera.position");
+  if (!(dot(fwd, fwd) > 0)) r.fail(f + ".look_at", "must differ from " + f + ".position");
   // right = normalize(cross(fwd, up)) in the spec's camera: it must exist.
   const Vec3 right = cross(normalize(fwd), normalize(c.up));
   if (!(dot(right, right) > 1e-12f))
@@ -310,9 +309,7 @@ std::pair<size_t, size_t> line_and_column(const std::string& text, size_t byte) 
   return {line, col};
 }
 
-}  // namespace
-
-SceneDesc parse_scene(const std::string& text, const std::string& path) {
+json parse_json(const std::string& text, const std::string& path) {
   json root;
   try {
     root = json::parse(text);
@@ -332,7 +329,25 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
     if (bracket != std::string::npos) what = what.substr(bracket + 2);
     throw InputError(fmt::format("{}: invalid JSON: {}", path, what));
   }
+  return root;
+}
 
+std::string read_text(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: cannot open {} (no such file)", path, what));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open {}", path, what));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(fmt::format("{}: cannot read {}", path, what));
+  return text.str();
+}
+
+}  // namespace
+
+SceneDesc parse_scene(const std::string& text, const std::string& path) {
+  const json root = parse_json(text, path);
   Reader r(path);
   r.require_object(root, "(top level)");
   r.only_keys(root, "",
@@ -341,7 +356,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
 
   SceneDesc s;
   s.path = path;
-  s.camera = read_camera(r, r.required(root, "", "camera"));
+  s.camera = read_camera(r, r.required(root, "", "camera"), "camera");
   if (root.contains("shading")) {
     const std::string v = r.string(root["shading"], "shading");
     auto m = parse_shading_mode(v);
@@ -397,16 +412,19 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
   return s;
 }
 
-SceneDesc load_scene(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fmt::format("{}: cannot open scene file (no such file)", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open scene file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(fmt::format("{}: cannot read scene file", path));
-  return parse_scene(text.str(), path);
+SceneDesc load_scene(const std::string& path) { return parse_scene(read_text(path, "scene file"), path); }
+
+std::vector<CameraDesc> parse_cameras(const std::string& text, const std::string& path) {
+  const json root = parse_json(text, path);
+  Reader r(path);
+  if (!root.is_array() || root.empty()) r.fail("(top level)", "must be a non-empty array of cameras");
+  std::vector<CameraDesc> cameras;
+  for (size_t i = 0; i < root.size(); ++i) cameras.push_back(read_camera(r, root[i], Reader::index("", i)));
+  return cameras;
+}
+
+std::vector<CameraDesc> load_cameras(const std::string& path) {
+  return parse_cameras(read_text(path, "camera file"), path);
 }
 
 }  // namespace shadecast

@@ -114,6 +114,9 @@ TEST_CASE("info names counts and what the scene uses", "[cli]") {
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Contains("triangles       1"));
   CHECK_THAT(r.output, Contains("1 point, 0 directional, 0 spot"));
+  // The feature set and the kernel it selects (features.h).
+  CHECK_THAT(r.output, Contains("light types     point"));
+  CHECK_THAT(r.output, Contains("kernel          "));
 }
 
 TEST_CASE("mesh writes an OBJ at the requested triangle count", "[cli]") {
@@ -122,4 +125,47 @@ TEST_CASE("mesh writes an OBJ at the requested triangle count", "[cli]") {
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Contains("812 triangles"));  // 29 x 14 quads: the nearest grid >= 800
   CHECK(std::filesystem::file_size(dir.file("t.obj")) > 1000);
+}
+
+TEST_CASE("--tile writes an EXR data window; --cameras renders one frame per camera", "[cli][tile]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  const std::string scene = dir.write("s.json", good_scene);
+  const auto r = testing::run_shadecast("render " + scene + " -o " + dir.file("t.exr") + " --tile 1/3 --quiet", dir);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  {
+    auto in = OIIO::ImageInput::open(dir.file("t.exr"));
+    REQUIRE(in);
+    CHECK(in->spec().y == 8);  // rows [8, 16) of 24
+    CHECK(in->spec().height == 8);
+    CHECK(in->spec().full_height == 24);
+    CHECK(in->spec().full_width == 32);
+  }
+  const std::string cams = dir.write("cams.json", R"([
+    {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 20, "height": 10},
+    {"position": [1, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 24, "height": 12}])");
+  const auto f = testing::run_shadecast("render " + scene + " --cameras " + cams + " -o " + dir.file("f_##.exr") + " --quiet", dir);
+  INFO(f.output);
+  REQUIRE(f.exit_code == 0);
+  {
+    auto in = OIIO::ImageInput::open(dir.file("f_01.exr"));
+    REQUIRE(in);
+    CHECK(in->spec().width == 24);
+    CHECK(std::filesystem::exists(dir.file("f_00.exr")));
+  }
+  const auto bad = testing::run_shadecast("render " + scene + " --cameras " + cams + " --frame 2 -o " + dir.file("g_#.exr"), dir);
+  CHECK(bad.exit_code != 0);
+  CHECK_THAT(bad.output, Contains("holds 2 cameras"));
+  const auto no_hash = testing::run_shadecast("render " + scene + " --cameras " + cams + " -o " + dir.file("g.exr"), dir);
+  CHECK(no_hash.exit_code != 0);
+  CHECK_THAT(no_hash.output, Contains("run of '#'"));
+  const auto bad_tile = testing::run_shadecast("render " + scene + " --tile 3/3 -o " + dir.file("h.exr"), dir);
+  CHECK(bad_tile.exit_code != 0);
+  CHECK_THAT(bad_tile.output, Contains("--tile 3/3"));
+  const std::string bad_cams = dir.write("bad.json", R"([{"position": [0, 0, 3], "look_at": [0, 0, 3], "up": [0, 1, 0], "fov_y": 50, "width": 20, "height": 10}])");
+  const auto bc = testing::run_shadecast("render " + scene + " --cameras " + bad_cams + " -o " + dir.file("k_#.exr"), dir);
+  CHECK(bc.exit_code != 0);
+  CHECK_THAT(bc.output, Contains("bad.json: [0].look_at"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("k_0.exr")));
 }

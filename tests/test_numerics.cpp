@@ -108,7 +108,7 @@ TEST_CASE("overflowing products never reach a pixel as inf or NaN", "[numerics]"
     const Accel accel(scene);
     AovSet aovs;
     aovs.ambient = aovs.diffuse = aovs.specular = aovs.lights = true;
-    const Framebuffer fb = render(scene, accel, RenderOptions{0, aovs, KernelRequest::automatic, {}});
+    const Framebuffer fb = render(scene, accel, RenderOptions{0, aovs, KernelRequest::automatic, {}, {}});
     size_t bad = 0;
     for (float v : fb.rgba) bad += !(std::isfinite(v) && v >= 0);
     for (const Rgb& c : fb.layers) bad += !(std::isfinite(c.r) && c.r >= 0 && std::isfinite(c.b) && c.b >= 0);
@@ -167,8 +167,8 @@ TEST_CASE("40 lights (compensated sums) give the same bits on 1 and 2 threads", 
   const Scene scene = prepare_scene(parse_scene(json, dir.file("s.json")));
   REQUIRE(scene.lights.size() > compensate_above);
   const Accel accel(scene);
-  const Framebuffer a = render(scene, accel, RenderOptions{1, {}, KernelRequest::automatic, {}});
-  const Framebuffer b = render(scene, accel, RenderOptions{2, {}, KernelRequest::automatic, {}});
+  const Framebuffer a = render(scene, accel, RenderOptions{1, {}, KernelRequest::automatic, {}, {}});
+  const Framebuffer b = render(scene, accel, RenderOptions{2, {}, KernelRequest::automatic, {}, {}});
   CHECK(a.rgba == b.rgba);
 }
 

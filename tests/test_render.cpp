@@ -255,3 +255,46 @@ TEST_CASE("AOVs hold the hit distance, normal, position and primitive id", "[ren
   CHECK(fb.id[0] == Framebuffer::miss_id);
   CHECK(fb.z[0] == Framebuffer::miss_depth);
 }
+
+TEST_CASE("crop tiles hold the whole frame's bits, for any split and either kernel", "[render][tile]") {
+  testing::TempDir dir;
+  dir.write("quad.obj", quad_obj);
+  const std::string json = fmt::format(R"({{ {}, "shading": "gouraud", "supersample": 2,
+      "objects": [{{"mesh": "quad.obj", "transform": {{"rotate_deg": {{"axis": [1, 0, 0], "angle": -50}}, "scale": 2}},
+                    "material": {{"kd": [0.5, 0.6, 0.7], "ks": [0.4, 0.4, 0.4], "ns": 30}}}},
+                   {{"sphere": {{"center": [0.3, 0.2, 0.5], "radius": 0.4}}}}],
+      "lights": [{{"type": "point", "position": [1, 2, 2], "color": [1, 1, 1], "attenuation": [1, 0.1, 0.02]}}]}})",
+                                       camera(61, 43));
+  const Scene scene = prepare_scene(parse_scene(json, dir.file("scene.json")));
+  const Accel accel(scene);
+  for (KernelRequest k : {KernelRequest::automatic, KernelRequest::generic}) {
+    RenderOptions o;
+    o.kernel = k;
+    o.aovs.z = o.aovs.id = true;
+    const Framebuffer full = render(scene, accel, o);
+    for (int n : {1, 2, 3, 7, 43}) {
+      std::vector<float> rgba(full.rgba.size(), -1.0f);
+      int rows = 0;
+      for (int i = 0; i < n; ++i) {
+        o.crop = tile_of(61, 43, i, n);
+        const Framebuffer part = render(scene, accel, o);
+        CHECK(part.x0 == 0);
+        CHECK(part.y0 == o.crop->y0);
+        CHECK(part.full_width == 61);
+        CHECK(part.full_height == 43);
+        REQUIRE(part.width == 61);
+        rows += part.height;
+        for (int y = part.y0; y < part.y0 + part.height; ++y)
+          for (int x = 0; x < 61; ++x) {
+            for (int c = 0; c < 4; ++c) rgba[4 * full.index(x, y) + c] = part.rgba[4 * part.index(x, y) + c];
+            CHECK(part.z[part.index(x, y)] == full.z[full.index(x, y)]);
+            CHECK(part.id[part.index(x, y)] == full.id[full.index(x, y)]);
+          }
+      }
+      o.crop.reset();
+      INFO(n << " tiles");
+      CHECK(rows == 43);  // the bands cover every row once
+      CHECK(std::memcmp(rgba.data(), full.rgba.data(), rgba.size() * sizeof(float)) == 0);
+    }
+  }
+}

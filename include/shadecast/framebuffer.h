@@ -29,7 +29,12 @@ struct AovSet {
 };
 
 struct Framebuffer {
+  // The pixels held: the data window [x0, x0 + width) x [y0, y0 + height) of a
+  // full_width x full_height image (the display window). A whole frame has x0 = y0 = 0;
+  // a crop (render --tile) holds one part, and its EXR says where it goes.
   int width = 0, height = 0;
+  int x0 = 0, y0 = 0;
+  int full_width = 0, full_height = 0;
   std::vector<float> rgba;  // 4 floats per pixel
   AovSet aovs;
   std::vector<float> z;
@@ -49,6 +54,8 @@ struct Framebuffer {
   // `light_names`: the scene's light names (per-light layers are named after them).
   Framebuffer(int w, int h, AovSet a, const std::vector<std::string>& light_names = {});
   size_t pixels() const { return size_t(width) * size_t(height); }
+  // The index of image pixel (x, y) (absolute coordinates, inside the data window).
+  size_t index(int x, int y) const { return size_t(y - y0) * size_t(width) + size_t(x - x0); }
 };
 
 }  // namespace shadecast

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "shadecast/accel.h"
@@ -14,12 +15,24 @@
 
 namespace shadecast {
 
+// A crop window of the image, [x0, x1) x [y0, y1) in pixels (row 0 at the top).
+struct Crop {
+  int x0, y0, x1, y1;
+};
+
+// Crop i of n (0-based): the image cut into n bands of whole rows, as even as the
+// height allows; the unit `render --tile i/n` hands to each machine.
+Crop tile_of(int width, int height, int i, int n);
+
 struct RenderOptions {
   int threads = 0;  // 0: all cores
   AovSet aovs;
   // automatic: the kernel specialised for the scene's feature set (features.h);
   // generic: the general kernel (--kernel generic), for comparison and as reference.
   KernelRequest kernel = KernelRequest::automatic;
+  // Render only this window (the framebuffer holds just it: its data window). Every
+  // pixel gets the bits it has in the whole frame.
+  std::optional<Crop> crop;
   // Called from worker threads after each finished tile (must be thread-safe).
   std::function<void(size_t done, size_t total)> on_tile;
 };

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "shadecast/scene_desc.h"
 
@@ -17,5 +18,10 @@ SceneDesc load_scene(const std::string& path);
 // The same, from text already in memory; `path` is used for messages and to resolve
 // mesh paths. (The fuzz target and tests use this.)
 SceneDesc parse_scene(const std::string& text, const std::string& path);
+
+// A camera sequence (render --cameras): a JSON array of camera objects, each with the
+// scene's camera keys and checks ("cams.json: [3].fov_y: ..."). One BVH serves them all.
+std::vector<CameraDesc> load_cameras(const std::string& path);
+std::vector<CameraDesc> parse_cameras(const std::string& text, const std::string& path);
 
 }  // namespace shadecast
