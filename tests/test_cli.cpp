@@ -127,7 +127,7 @@ TEST_CASE("mesh writes an OBJ at the requested triangle count", "[cli]") {
   CHECK(std::filesystem::file_size(dir.file("t.obj")) > 1000);
 }
 
-TEST_CASE("--tile writes an EXR data window and --cameras renders one frame per camera", "[cli][tile]") {
+TEST_CASE("render with tile writes an EXR data window and with cameras one frame per camera", "[cli][tile]") {
   testing::TempDir dir;
   dir.write("tri.obj", tri_obj);
   const std::string scene = dir.write("s.json", good_scene);
