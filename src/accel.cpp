@@ -30,7 +30,7 @@ void check(RTCDevice device, const char* what) {
 
 }  // namespace
 
-Accel::Accel(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+Accel::Accel(const Scene& scene, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.device = rtcNewDevice(nullptr);
   if (!d.device) throw std::runtime_error("Embree: cannot create a device (unsupported CPU?)");
@@ -43,10 +43,13 @@ Accel::Accel(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   // trace + shade time on that frame (266 -> 278 ms, one run on this project's 2-core
   // machine): correctness first.
   rtcSetSceneFlags(d.scene, RTC_SCENE_FLAG_ROBUST);
+  const RTCBuildQuality build = quality == BuildQuality::fast ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM;
+  rtcSetSceneBuildQuality(d.scene, build);
 
   unsigned id = 0;
   for (const Mesh& m : scene.meshes) {
     RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(g, build);
     // Shared buffers: Embree reads the mesh's vectors in place (positions keeps the
     // 4 spare bytes Embree's 16-byte loads need, see mesh.h).
     rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0,
@@ -85,7 +88,29 @@ Accel::~Accel() {
   if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
-void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const {
+void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, RayMode mode) const {
+  if (mode == RayMode::single) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (int i = 0; i < count; ++i) {
+      RTCRayHit rh;
+      rh.ray.org_x = origin.x, rh.ray.org_y = origin.y, rh.ray.org_z = origin.z;
+      rh.ray.dir_x = dirs[i].x, rh.ray.dir_y = dirs[i].y, rh.ray.dir_z = dirs[i].z;
+      rh.ray.tnear = 0.0f;
+      rh.ray.tfar = std::numeric_limits<float>::infinity();
+      rh.ray.time = 0.0f;
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.ray.id = unsigned(i);
+      rh.ray.flags = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl_->scene, &context, &rh);
+      hits[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID
+                    ? Hit{}
+                    : Hit{rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
+    }
+    return;
+  }
   alignas(64) RTCRayHit16 rh;
   alignas(64) int valid[packet_size];
   for (int i = 0; i < packet_size; ++i) {
@@ -109,7 +134,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits) co
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  if (mode == RayMode::packet16_coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   rtcIntersect16(valid, impl_->scene, &context, &rh);
   for (int i = 0; i < count; ++i) {
     Hit& h = hits[i];

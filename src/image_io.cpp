@@ -26,7 +26,7 @@ Kind kind_of(const std::string& path) {
 
 // Packs the EXR's channels, pixel-interleaved, as 32-bit words: every channel is 4
 // bytes (float or uint32), so one buffer holds them in their native formats.
-std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec) {
+std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, const std::string& compression) {
   std::vector<std::string> names = {"R", "G", "B", "A"};
   if (fb.aovs.z) names.push_back("Z");
   if (fb.aovs.n) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
@@ -62,7 +62,7 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec) {
     spec.channelformats.assign(names.size(), OIIO::TypeDesc::FLOAT);
     spec.channelformats[size_t(id_channel)] = OIIO::TypeDesc::UINT32;
   }
-  spec.attribute("compression", "zip");
+  spec.attribute("compression", compression);
 
   const size_t nc = names.size();
   std::vector<uint32_t> buf(fb.pixels() * nc);
@@ -107,7 +107,15 @@ float srgb_encode(float linear) {
 bool is_supported_image_path(const std::string& path) { return kind_of(path) != Kind::unknown; }
 bool ends_with_exr(const std::string& path) { return kind_of(path) == Kind::exr; }
 
-void write_image(const std::string& path, const Framebuffer& fb) {
+const std::vector<std::string>& exr_compressions() {
+  // OpenEXR's lossless codecs (the lossy ones, pxr24, b44, dwa, would change the data).
+  static const std::vector<std::string> names = {"none", "rle", "zips", "zip", "piz"};
+  return names;
+}
+
+void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
+  if (std::find(exr_compressions().begin(), exr_compressions().end(), compression) == exr_compressions().end())
+    throw std::invalid_argument(fmt::format("unknown EXR compression \"{}\"", compression));
   const Kind kind = kind_of(path);
   if (kind == Kind::unknown)
     throw std::runtime_error(fmt::format("{}: unknown image format (use .exr, .png or .jpg)", path));
@@ -118,7 +126,7 @@ void write_image(const std::string& path, const Framebuffer& fb) {
   const void* data = nullptr;
   OIIO::TypeDesc format;
   if (kind == Kind::exr) {
-    exr = pack_exr(fb, spec);
+    exr = pack_exr(fb, spec, compression);
     data = exr.data();
     format = fb.aovs.id ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::FLOAT;  // UNKNOWN: native per channel
   } else {

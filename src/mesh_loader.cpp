@@ -6,7 +6,6 @@
 #include <functional>
 #include <memory>
 #include <sstream>
-#include <unordered_map>
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
@@ -163,20 +162,27 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
   // A vertex is a distinct (v, vn, material) triple, as in an OpenGL vertex buffer
   // drawn per material: Gouraud's vertex intensity depends on the material, so a vertex
   // on a material boundary is two vertices.
-  struct Key {
-    uint32_t v, vn, material;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      return std::hash<uint64_t>()((uint64_t(k.v) << 32) ^ (uint64_t(k.vn) << 12) ^ k.material);
-    }
-  };
-  std::unordered_map<Key, uint32_t, KeyHash> vertex_of;
+  // Found through a chain per OBJ position rather than a hash map: first_of[v] is the
+  // first vertex made from position v, next_of[i] the next vertex with vertex i's
+  // position. Nearly every position has one vertex, so a lookup is one or two array
+  // reads; a hash per corner was a third of the load time of a 1M-triangle OBJ.
+  // Vertex numbers are assigned in first-seen order either way.
+  constexpr uint32_t none = 0xFFFFFFFFu;
+  std::vector<uint32_t> first_of(nv, none), next_of;
+  std::vector<uint32_t> normal_of, material_of;  // per vertex: its vn + 1 and material
+  mesh.positions.reserve(nv + 1);
+  mesh.normals.reserve(nv);
+  mesh.position_id.reserve(nv);
   auto vertex = [&](int v, int vn, uint32_t material) -> uint32_t {
-    auto [it, fresh] = vertex_of.try_emplace(Key{uint32_t(v), uint32_t(vn + 1), material},
-                                             uint32_t(mesh.positions.size()));
-    if (fresh) {
+    uint32_t* link = &first_of[size_t(v)];
+    for (; *link != none; link = &next_of[*link])
+      if (normal_of[*link] == uint32_t(vn + 1) && material_of[*link] == material) return *link;
+    const uint32_t id = uint32_t(mesh.positions.size());
+    *link = id;
+    next_of.push_back(none);
+    normal_of.push_back(uint32_t(vn + 1));
+    material_of.push_back(material);
+    {
       mesh.positions.push_back({float(attrib.vertices[3 * v] - centre[0]),
                                 float(attrib.vertices[3 * v + 1] - centre[1]),
                                 float(attrib.vertices[3 * v + 2] - centre[2])});
@@ -190,7 +196,7 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
       mesh.normals.push_back(n);
       mesh.position_id.push_back(uint32_t(v));
     }
-    return it->second;
+    return id;
   };
 
   size_t face_number = 0;

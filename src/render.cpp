@@ -332,7 +332,7 @@ void for_each_tile(int x0, int y0, int x1, int y1, const std::function<void(size
 
 }  // namespace
 
-double trace_only(const Scene& scene, const Accel& accel, int threads) {
+double trace_only(const Scene& scene, const Accel& accel, int threads, RayMode mode) {
   const Camera& cam = scene.camera;
   const int n = scene.desc.supersample;
   std::atomic<uint64_t> hits_seen{0};  // the hits are counted, so the traversal is real work
@@ -350,7 +350,7 @@ double trace_only(const Scene& scene, const Accel& accel, int threads) {
           for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) {
               sample_rays(cam, px, py, count, i, j, n, dirs);
-              accel.trace_packet(cam.eye, dirs, count, hits);
+              accel.trace_packet(cam.eye, dirs, count, hits, mode);
               for (int k = 0; k < count; ++k) seen += hits[k].geom != Hit::miss;
             }
         }

@@ -21,20 +21,35 @@ struct Hit {
   float t = 0;           // hit distance along the unit ray direction
 };
 
+// How the BVH is built: Embree's default SAH build (`quality`, the best traversal) or
+// its Morton build (`fast`: RTC_BUILD_QUALITY_LOW, about 2.5x quicker to build, slower to
+// trace). `shadecast render` picks fast for one frame, quality for a camera sequence
+// (bench/RESULTS.md measures both).
+enum class BuildQuality { quality, fast };
+
+// How trace_packet casts its rays. The renderer uses packet16_coherent, the fastest on
+// the project's machine; the others are kept for the benchmark that shows why.
+enum class RayMode {
+  packet16_coherent,  // rtcIntersect16 with RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+  packet16,           // rtcIntersect16 without the flag
+  single,             // rtcIntersect1 per ray
+};
+
 class Accel {
  public:
   static constexpr int packet_size = 16;
 
   // Builds the BVH over the scene's meshes and spheres. The scene must outlive the
   // Accel: the triangle geometries read its buffers in place.
-  explicit Accel(const Scene& scene);
+  explicit Accel(const Scene& scene, BuildQuality quality = BuildQuality::quality);
   ~Accel();
   Accel(const Accel&) = delete;
   Accel& operator=(const Accel&) = delete;
 
   // Traces `count` (<= 16) coherent primary rays from `origin` along unit `dirs`
   // (rtcIntersect16 with the coherent flag; lanes past `count` are inactive).
-  void trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const;
+  void trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits,
+                    RayMode mode = RayMode::packet16_coherent) const;
 
   uint32_t sphere_geometry() const { return sphere_geom_; }
 

@@ -9,12 +9,18 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "shadecast/framebuffer.h"
 
 namespace shadecast {
 
-void write_image(const std::string& path, const Framebuffer& fb);
+// EXR compression: one of exr_compressions(). The default is the one bench/time_to_image
+// measured cheapest for a whole render (bench/RESULTS.md, docs/output.md).
+inline constexpr const char* default_exr_compression = "zip";
+void write_image(const std::string& path, const Framebuffer& fb,
+                 const std::string& compression = default_exr_compression);
+const std::vector<std::string>& exr_compressions();  // the lossless OpenEXR codecs
 
 // True when `path` names a format write_image knows (by extension).
 bool is_supported_image_path(const std::string& path);

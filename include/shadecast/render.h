@@ -49,7 +49,7 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& 
 // The floor a frame cannot beat: the same primary rays (same tiles, packets, samples
 // and threads) cast with Embree alone, no interpolation or shading. Returns seconds.
 // The benchmarks print every result as a ratio to it.
-double trace_only(const Scene& scene, const Accel& accel, int threads);
+double trace_only(const Scene& scene, const Accel& accel, int threads, RayMode mode = RayMode::packet16_coherent);
 
 // The `id` AOV numbers primitives globally: the triangles of the meshes in scene order,
 // then the spheres. Entry g is the first id of geometry g (mesh g; the spheres at

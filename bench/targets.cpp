@@ -1,0 +1,297 @@
+// The targets of "leave out what a scene does not need" (bench/RESULTS.md, first
+// section), each a ratio of two measurements taken in this one run, interleaved:
+//   - primary rays: rtcIntersect16 coherent vs without the flag vs rtcIntersect1;
+//   - trace + shade per shading mode as a ratio to the Embree-only floor, specialised
+//     and generic kernels;
+//   - a diffuse-only directional scene, generic over specialised;
+//   - pixel-light evaluations per second with 256 lights;
+//   - time to image: the whole `shadecast render` process against tinyobjloader alone
+//     parsing the same OBJ (the call, and a process doing nothing else), with the
+//     stages, the BVH build quality and the EXR compression measured.
+//
+//   build/bench/targets [--out FILE] [--repeats R] [--smoke]
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <tiny_obj_loader.h>
+
+#include "bench_util.h"
+#include "shadecast/accel.h"
+#include "shadecast/image_io.h"
+#include "shadecast/mesh_generator.h"
+#include "shadecast/render.h"
+
+extern char** environ;
+using namespace shadecast;
+
+namespace {
+
+int repeats = 5;
+bool all_finite = true;
+std::string out;
+
+template <class... A>
+void emit(fmt::format_string<A...> f, A&&... a) {
+  const std::string s = fmt::format(f, std::forward<A>(a)...);
+  out += s;
+  std::fputs(s.c_str(), stdout);
+  std::fflush(stdout);
+}
+
+double checked(double v) {
+  all_finite = all_finite && std::isfinite(v) && v > 0;
+  return v;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The issue's reference scene: a UV sphere filling the frame, three lights of the
+// three types, Phong with a highlight.
+SceneDesc sphere_scene(size_t triangles, int w, int h) {
+  SceneDesc d;
+  d.path = "targets";
+  d.camera.position = {0, 0, 2.45};
+  d.camera.look_at = {0, 0, 0};
+  d.camera.fov_y = 45;
+  d.camera.width = w;
+  d.camera.height = h;
+  d.ambient = {0.05f, 0.05f, 0.05f};
+  d.lights = bench::three_lights();
+  ObjectDesc o;
+  o.kind = ObjectDesc::Kind::mesh;
+  o.mesh_path = fmt::format("uv-sphere:{}", triangles);
+  o.material = Material{{1, 1, 1}, {0.7f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 50};
+  d.objects.push_back(o);
+  return d;
+}
+
+struct Frame {
+  double frame_ms, floor_ms;
+  double ratio() const { return checked(frame_ms / floor_ms); }
+};
+
+// Medians of `repeats` frames (pre-pass + trace + shade) and floors, interleaved.
+Frame measure(const Scene& s, const Accel& accel, KernelRequest kernel, int threads) {
+  std::vector<double> frame, floor;
+  for (int r = 0; r < repeats; ++r) {
+    RenderOptions o;
+    o.threads = threads;
+    o.kernel = kernel;
+    RenderTimes t;
+    (void)render(s, accel, o, &t);
+    frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
+    floor.push_back(trace_only(s, accel, threads) * 1e3);
+  }
+  return {bench::median(frame), bench::median(floor)};
+}
+
+// Runs a command, returns its wall time in ms (start to exit) or -1 if it failed.
+double run_ms(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t pid;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double ms = ms_since(t0);
+  posix_spawn_file_actions_destroy(&actions);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? ms : -1;
+}
+
+double parse_only_ms(const std::string& obj) {
+  const auto t0 = std::chrono::steady_clock::now();
+  tinyobj::ObjReader reader;
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = false;  // as shadecast's loader
+  config.vertex_color = false;
+  if (!reader.ParseFromFile(obj, config)) return -1;
+  return ms_since(t0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadecast: the targets of the specialised kernels"};
+  std::string out_path = "targets.md", parse_only_exe = SHADECAST_PARSE_ONLY, shadecast_exe = SHADECAST_EXE;
+  bool smoke = false;
+  app.add_option("--out", out_path, "Markdown output");
+  app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
+  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  CLI11_PARSE(app, argc, argv);
+  if (smoke) repeats = 1;
+  const int W = smoke ? 64 : 1920, H = smoke ? 36 : 1080, T = 2;
+  const size_t tris = smoke ? 2000 : 1000000;
+  const MeshSource source = bench::uv_sphere_source();
+
+  const Scene base = prepare_scene(sphere_scene(tris, W, H), source);
+  const Accel accel(base);
+  emit("Machine: {}; Embree chose {}. {} x {}, {} triangles, {} threads; each number is the median of {} "
+       "frames, every ratio taken from measurements interleaved in this run.\n\n",
+       bench::machine(), accel.isa(), W, H, base.triangle_count(), T, repeats);
+
+  // Primary rays.
+  {
+    std::vector<double> t[3];
+    const RayMode modes[3] = {RayMode::packet16_coherent, RayMode::packet16, RayMode::single};
+    for (int r = 0; r < repeats; ++r)
+      for (int m = 0; m < 3; ++m) t[m].push_back(trace_only(base, accel, T, modes[m]) * 1e3);
+    const double c = bench::median(t[0]), p = bench::median(t[1]), s = bench::median(t[2]);
+    emit("### Primary rays (the floor: Embree alone, the renderer's rays)\n\n| ray mode | ms | Mrays/s | rtcIntersect1 / this |\n|---|---|---|---|\n"
+         "| rtcIntersect16, coherent flag, 4x4 blocks (used) | {:.1f} | {:.1f} | {:.2f} |\n"
+         "| rtcIntersect16, no flag | {:.1f} | {:.1f} | {:.2f} |\n"
+         "| rtcIntersect1 | {:.1f} | {:.1f} | 1.00 |\n\n",
+         c, W * H / c / 1e3, checked(s / c), p, W * H / p / 1e3, checked(s / p), s, W * H / s / 1e3);
+  }
+  // Trace + shade per mode.
+  {
+    emit("### Trace + shade against the floor (pre-pass included; target Phong <= 1.25, flat and Gouraud <= 1.15)\n\n"
+         "| mode | kernel | frame ms | floor ms | ratio to floor | generic ratio | generic / specialised |\n|---|---|---|---|---|---|---|\n");
+    Scene s = base;
+    for (ShadingMode m : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat, ShadingMode::none}) {
+      s.desc.shading = m;
+      const Frame fast = measure(s, accel, KernelRequest::automatic, T);
+      const Frame slow = measure(s, accel, KernelRequest::generic, T);
+      emit("| {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} |\n", to_string(m),
+           choose_kernel(derive_features(s)).name(), fast.frame_ms, fast.floor_ms, fast.ratio(), slow.ratio(),
+           checked(slow.frame_ms / fast.frame_ms));
+    }
+    emit("\n");
+  }
+  // Diffuse-only, one directional light.
+  {
+    SceneDesc d = sphere_scene(tris, W, H);
+    d.objects[0].material->ks = {0, 0, 0};
+    d.lights = {d.lights[1]};  // the directional one
+    const Scene s = prepare_scene(d, source);
+    const Accel a(s);
+    const Frame fast = measure(s, a, KernelRequest::automatic, T);
+    const Frame slow = measure(s, a, KernelRequest::generic, T);
+    emit("### Diffuse-only, one directional light, Phong shading (target: generic / specialised >= 1.3)\n\n"
+         "| kernel | frame ms | ratio to floor |\n|---|---|---|\n| {} | {:.1f} | {:.2f} |\n| generic | {:.1f} | {:.2f} |\n\n"
+         "Generic / specialised: **{:.2f}**.\n\n",
+         choose_kernel(derive_features(s)).name(), fast.frame_ms, fast.ratio(), slow.frame_ms, slow.ratio(),
+         checked(slow.frame_ms / fast.frame_ms));
+  }
+  // 256 lights.
+  {
+    SceneDesc d = sphere_scene(tris, W, H);
+    d.lights.clear();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1, 1);
+    const size_t n = smoke ? 20 : 256;
+    for (size_t i = 0; i < n; ++i) {
+      LightDesc l;
+      l.type = LightType::point;
+      l.position = {3 * u(rng), 3 * u(rng), 2 + 2 * std::fabs(u(rng))};
+      l.color = {1.0f / float(n), 1.0f / float(n), 1.0f / float(n)};
+      d.lights.push_back(l);
+    }
+    const Scene s = prepare_scene(d, source);
+    const Accel a(s);
+    const int saved = repeats;
+    repeats = std::min(repeats, 3);
+    const Frame fast = measure(s, a, KernelRequest::automatic, T);
+    const Frame slow = measure(s, a, KernelRequest::generic, T);
+    repeats = saved;
+    const double evals = double(W) * H * double(n);
+    emit("### {} point lights, Phong (target >= 1e9 pixel-light evaluations per second)\n\n"
+         "| kernel | frame ms | pixel-light evaluations / s (whole frame) |\n|---|---|---|\n"
+         "| {} | {:.1f} | {:.3g} |\n| generic | {:.1f} | {:.3g} |\n\n",
+         n, choose_kernel(derive_features(s)).name(), fast.frame_ms, checked(evals / (fast.frame_ms / 1e3)),
+         slow.frame_ms, checked(evals / (slow.frame_ms / 1e3)));
+  }
+  // Time to image.
+  {
+    const auto dir = std::filesystem::temp_directory_path() / fmt::format("shadecast-targets-{}", ::getpid());
+    std::filesystem::create_directories(dir);
+    const std::string obj = (dir / "sphere.obj").string(), scene = (dir / "scene.json").string();
+    write_obj(make_uv_sphere(tris, 1.0f), obj, true);
+    std::ofstream(scene) << fmt::format(R"({{"camera": {{"position": [0, 0, 2.45], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 45, "width": {}, "height": {}}},
+ "ambient": [0.05, 0.05, 0.05],
+ "objects": [{{"mesh": "sphere.obj", "material": {{"ka": [1, 1, 1], "kd": [0.7, 0.3, 0.2], "ks": [0.5, 0.5, 0.5], "ns": 50}}}}],
+ "lights": [{{"type": "point", "position": [3, 4, 5], "color": [0.9, 0.85, 0.8], "attenuation": [1, 0.02, 0]}},
+            {{"type": "directional", "direction": [-1, -0.5, -1], "color": [0.25, 0.25, 0.3]}},
+            {{"type": "spot", "position": [-1, 5, 2], "direction": [0.2, -1, -0.4], "cutoff_deg": 35, "exponent": 6, "color": [0.8, 0.7, 0.5]}}]}})",
+                                        W, H);
+    std::vector<double> whole, call, process;
+    const std::string image = (dir / "out.exr").string();
+    for (int r = 0; r < std::max(3, repeats); ++r) {
+      call.push_back(parse_only_ms(obj));
+      process.push_back(run_ms({parse_only_exe, obj}));
+      whole.push_back(run_ms({shadecast_exe, "render", scene, "-o", image, "--quiet", "--threads", std::to_string(T)}));
+    }
+    const double w = bench::median(whole), c = bench::median(call), p = bench::median(process);
+    emit("### Time to image (target: whole render <= 1.5 x tinyobjloader alone)\n\n"
+         "`shadecast render` of the scene above from an OBJ ({:.0f} MB), start to exit, against tinyobjloader parsing the "
+         "same file with shadecast's options, medians of {} runs:\n\n| measurement | ms | whole render / this |\n|---|---|---|\n"
+         "| `shadecast render`, start to exit | {:.0f} | 1.00 |\n"
+         "| a process that only parses the OBJ with tinyobjloader, start to exit | {:.0f} | {:.2f} |\n"
+         "| the tinyobjloader parse call alone | {:.0f} | {:.2f} |\n"
+         "| `shadecast --help` (process start and exit: the shared libraries OpenImageIO pulls in) | {:.0f} | |\n\n",
+         double(std::filesystem::file_size(obj)) / 1e6, std::max(3, repeats), w, p, checked(w / p), c,
+         checked(w / c), run_ms({shadecast_exe, "--help"}));
+
+    // BVH build quality: build time and the floor it gives.
+    const Scene s = prepare_scene(sphere_scene(tris, W, H), source);
+    double build[2], trace[2];
+    for (int q = 0; q < 2; ++q) {
+      std::vector<double> b, t;
+      for (int r = 0; r < 3; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Accel a(s, q == 0 ? BuildQuality::quality : BuildQuality::fast);
+        b.push_back(ms_since(t0));
+        t.push_back(trace_only(s, a, T) * 1e3);
+      }
+      build[q] = bench::median(b);
+      trace[q] = bench::median(t);
+    }
+    emit("BVH build quality (same scene, {} threads):\n\n| build | build ms | floor ms | build + one floor |\n|---|---|---|---|\n"
+         "| quality (SAH, RTC_BUILD_QUALITY_MEDIUM) | {:.0f} | {:.1f} | {:.0f} |\n"
+         "| fast (Morton, RTC_BUILD_QUALITY_LOW) | {:.0f} | {:.1f} | {:.0f} |\n\n",
+         T, build[0], trace[0], build[0] + trace[0], build[1], trace[1], build[1] + trace[1]);
+
+    // EXR compression of the rendered frame: write time and size.
+    RenderOptions o;
+    o.threads = T;
+    const Framebuffer fb = render(s, accel, o);
+    emit("EXR compression of that frame (RGBA float, lossless codecs):\n\n| compression | write ms | MB |\n|---|---|---|\n");
+    for (const std::string& c : exr_compressions()) {
+      std::vector<double> t;
+      for (int r = 0; r < 3; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        write_image(image, fb, c);
+        t.push_back(ms_since(t0));
+      }
+      emit("| {}{} | {:.0f} | {:.1f} |\n", c, c == default_exr_compression ? " (default)" : "", bench::median(t),
+           double(std::filesystem::file_size(image)) / 1e6);
+    }
+    emit("\n");
+    std::filesystem::remove_all(dir);
+  }
+  std::FILE* f = std::fopen(out_path.c_str(), "w");
+  if (!f) return 1;
+  std::fputs(out.c_str(), f);
+  std::fclose(f);
+  if (!all_finite) {
+    std::fprintf(stderr, "targets: a measurement failed or was not a finite positive number\n");
+    return 2;
+  }
+  return 0;
+}
