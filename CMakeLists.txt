@@ -60,7 +60,8 @@ add_library(shadecast_core STATIC
   src/camera.cpp
   src/features.cpp
   src/framebuffer.cpp
-  src/image_io.cpp
+  src/image_formats.cpp
+  src/image_plugin.cpp
   src/interpolation.cpp
   src/lights.cpp
   src/mesh_generator.cpp
@@ -72,13 +73,26 @@ add_library(shadecast_core STATIC
   src/scene_info.cpp
   src/scene_loader.cpp
   src/shading_kernel.cpp
-  src/sheet.cpp
   src/transform.cpp
 )
 target_include_directories(shadecast_core PUBLIC include)
 target_link_libraries(shadecast_core
-  PUBLIC TBB::tbb fmt::fmt
-  PRIVATE embree OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
+  PUBLIC TBB::tbb fmt::fmt ${CMAKE_DL_LIBS}
+  PRIVATE embree tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
+# Position-independent: the image plugin links the core too.
+set_target_properties(shadecast_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# OpenImageIO's side (image_plugin.h): linked directly by the tests and benchmarks, and
+# built into libshadecast-images.so, which the executable loads on a second thread.
+add_library(shadecast_images STATIC src/image_io.cpp src/sheet.cpp src/heat_map.cpp)
+target_link_libraries(shadecast_images PUBLIC shadecast_core OpenImageIO::OpenImageIO)
+set_target_properties(shadecast_images PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(shadecast_image_plugin MODULE src/image_plugin_entry.cpp)
+target_link_libraries(shadecast_image_plugin PRIVATE shadecast_images)
+# Only the entry point is exported; the plugin's copy of the core stays private to it.
+target_link_options(shadecast_image_plugin PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(shadecast_image_plugin PROPERTIES OUTPUT_NAME shadecast-images PREFIX lib
+  CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The rasterizer validation (raster.h, validate.h): OpenGL 4.5 through EGL and libepoxy.
 # Without them the rest builds and `shadecast validate` says it is unavailable.
@@ -88,7 +102,7 @@ if(PkgConfig_FOUND)
 endif()
 if(EPOXY_FOUND)
   add_library(shadecast_raster STATIC src/lighting_glsl.cpp src/raster.cpp src/validate.cpp)
-  target_link_libraries(shadecast_raster PUBLIC shadecast_core PRIVATE PkgConfig::EPOXY OpenImageIO::OpenImageIO)
+  target_link_libraries(shadecast_raster PUBLIC shadecast_core PRIVATE PkgConfig::EPOXY)
   set(SHADECAST_HAVE_GL ON)
 else()
   message(STATUS "libepoxy (OpenGL/EGL) not found: the rasterizer validation is skipped "
@@ -98,6 +112,7 @@ endif()
 
 add_executable(shadecast src/main.cpp)
 target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11)
+add_dependencies(shadecast shadecast_image_plugin)
 if(SHADECAST_HAVE_GL)
   target_link_libraries(shadecast PRIVATE shadecast_raster)
   target_compile_definitions(shadecast PRIVATE SHADECAST_HAVE_GL=1)

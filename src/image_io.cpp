@@ -14,16 +14,6 @@
 namespace shadecast {
 namespace {
 
-enum class Kind { exr, preview, unknown };
-
-Kind kind_of(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".exr") return Kind::exr;
-  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return Kind::preview;
-  return Kind::unknown;
-}
-
 // Packs the EXR's channels, pixel-interleaved, as 32-bit words: every channel is 4
 // bytes (float or uint32), so one buffer holds them in their native formats.
 std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, const std::string& compression) {
@@ -99,25 +89,11 @@ std::vector<float> pack_preview(const Framebuffer& fb, OIIO::ImageSpec& spec) {
 
 }  // namespace
 
-float srgb_encode(float linear) {
-  const float x = std::isfinite(linear) ? std::clamp(linear, 0.0f, 1.0f) : 0.0f;
-  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
-}
-
-bool is_supported_image_path(const std::string& path) { return kind_of(path) != Kind::unknown; }
-bool ends_with_exr(const std::string& path) { return kind_of(path) == Kind::exr; }
-
-const std::vector<std::string>& exr_compressions() {
-  // OpenEXR's lossless codecs (the lossy ones, pxr24, b44, dwa, would change the data).
-  static const std::vector<std::string> names = {"none", "rle", "zips", "zip", "piz"};
-  return names;
-}
-
 void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
   if (std::find(exr_compressions().begin(), exr_compressions().end(), compression) == exr_compressions().end())
     throw std::invalid_argument(fmt::format("unknown EXR compression \"{}\"", compression));
-  const Kind kind = kind_of(path);
-  if (kind == Kind::unknown)
+  const ImageKind kind = image_kind(path);
+  if (kind == ImageKind::unknown)
     throw std::runtime_error(fmt::format("{}: unknown image format (use .exr, .png or .jpg)", path));
 
   OIIO::ImageSpec spec;
@@ -125,7 +101,7 @@ void write_image(const std::string& path, const Framebuffer& fb, const std::stri
   std::vector<float> preview;
   const void* data = nullptr;
   OIIO::TypeDesc format;
-  if (kind == Kind::exr) {
+  if (kind == ImageKind::exr) {
     exr = pack_exr(fb, spec, compression);
     data = exr.data();
     format = fb.aovs.id ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::FLOAT;  // UNKNOWN: native per channel

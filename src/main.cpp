@@ -11,12 +11,14 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include "shadecast/accel.h"
 #include "shadecast/error.h"
 #include "shadecast/features.h"
-#include "shadecast/image_io.h"
+#include "shadecast/image_formats.h"
+#include "shadecast/image_plugin.h"
 #include "shadecast/mesh_generator.h"
 #include "shadecast/render.h"
 #include "shadecast/scene.h"
@@ -30,6 +32,9 @@
 namespace sc = shadecast;
 
 namespace {
+
+// Loaded on a second thread as soon as the subcommand is known (image_plugin.h).
+sc::ImagePlugin images;
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -97,7 +102,8 @@ sc::AovSet parse_aovs(const std::string& list) {
 }
 
 struct RenderArgs {
-  std::string scene, output, preview, shading, specular, aov, kernel = "auto", tile, cameras;
+  std::string scene, output, preview, shading, specular, aov, kernel = "auto", tile, cameras,
+      compression = sc::default_exr_compression, bvh = "auto";
   std::optional<int> frame;
   std::optional<int> width, height, supersample;
   int threads = 0;
@@ -182,7 +188,10 @@ int run_render(const RenderArgs& a) {
   const double load_s = since(t0);
 
   t0 = Clock::now();
-  const sc::Accel accel(scene);
+  // One frame: Embree's fast (Morton) build, 110 ms quicker on a 1M-triangle mesh for
+  // a floor 8% slower; a camera sequence amortises the SAH build (bench/RESULTS.md).
+  const bool fast_bvh = a.bvh == "fast" || (a.bvh == "auto" && cameras.size() <= 1);
+  const sc::Accel accel(scene, fast_bvh ? sc::BuildQuality::fast : sc::BuildQuality::quality);
   const double bvh_s = since(t0);
 
   sc::RenderOptions options;
@@ -204,10 +213,10 @@ int run_render(const RenderArgs& a) {
 
     auto t0 = Clock::now();
     make_parent(output);
-    sc::write_image(output, fb);
+    images.get().write_image(output, fb, a.compression);
     if (!preview.empty()) {
       make_parent(preview);
-      sc::write_image(preview, fb);
+      images.get().write_image(preview, fb, sc::default_exr_compression);
     }
     const double write_s = since(t0);
     if (a.stats) {
@@ -216,11 +225,11 @@ int run_render(const RenderArgs& a) {
       fmt::print(stderr, "{}", sc::describe_features(features, sc::choose_kernel(features, options.kernel)));
       fmt::print(stderr,
                  "load          {:9.3f} ms\n"
-                 "bvh build     {:9.3f} ms\n"
+                 "bvh build     {:9.3f} ms  ({})\n"
                  "vertex pass   {:9.3f} ms\n"
                  "trace + shade {:9.3f} ms  ({:.2f} Mrays/s)\n"
                  "write         {:9.3f} ms\n",
-                 load_s * 1e3, bvh_s * 1e3, times.prepass_s * 1e3, times.trace_shade_s * 1e3,
+                 load_s * 1e3, bvh_s * 1e3, fast_bvh ? "fast" : "quality", times.prepass_s * 1e3, times.trace_shade_s * 1e3,
                  rays / times.trace_shade_s * 1e-6, write_s * 1e3);
     }
     if (!a.quiet) fmt::print(stderr, "wrote {}{}\n", output, preview.empty() ? "" : " and " + preview);
@@ -278,7 +287,7 @@ int run_validate(const std::string& scene_path, const std::string& modes, const 
         const auto dot = path.rfind('.');
         path = path.substr(0, dot) + "-" + r.label.substr(0, r.label.find(' ')) + path.substr(dot);
       }
-      sc::write_heat_map(r, path);
+      images.get().write_heat_map(r, path);
     }
   }
   fmt::print("bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", max_error,
@@ -293,6 +302,13 @@ int run_validate(const std::string& scene_path, const std::string& modes, const 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A batch renderer allocates a few huge arrays (tinyobjloader's, then the mesh's):
+  // serve them from the heap and keep freed memory rather than mmap and unmap each one,
+  // so a growing vector's pages are faulted in once, not at every doubling. Measured
+  // on a 1M-triangle OBJ: the parse 12% faster (bench/RESULTS.md, time to image).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
   CLI::App app{"shadecast: a ray-cast shader for the classic illumination model"};
   app.require_subcommand(1);
 
@@ -313,6 +329,10 @@ int main(int argc, char** argv) {
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
   render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
   render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(CLI::NonNegativeNumber);
+  render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (default, fastest), rle, zips, zip, piz")
+      ->check(CLI::IsMember(sc::exr_compressions()));
+  render->add_option("--bvh", r.bvh, "BVH build: auto (fast for one frame, quality for --cameras), fast, quality")
+      ->check(CLI::IsMember({"auto", "fast", "quality"}));
   render->add_option("--kernel", r.kernel, "auto: specialised for the scene's features; generic: the general kernel")
       ->check(CLI::IsMember({"auto", "generic"}));
 
@@ -356,6 +376,7 @@ int main(int argc, char** argv) {
   validate->add_option("--threads", val_threads, "Ray-caster threads (0 = all cores)")->check(CLI::Range(0, 4096));
 
   CLI11_PARSE(app, argc, argv);
+  if (*render || *sheet || *validate) images.start();  // hidden behind the scene's parse
 
   try {
     if (*render) return run_render(r);
@@ -389,7 +410,7 @@ int main(int argc, char** argv) {
       }
       sc::Scene scene = sc::prepare_scene(std::move(desc));
       make_parent(sheet_out);
-      for (const auto& p : sc::make_sheet(scene, o, sheet_out)) fmt::print("{}\n", p.label);
+      for (const auto& p : images.get().make_sheet(scene, o, sheet_out)) fmt::print("{}\n", p.label);
       return 0;
     }
     if (*validate) return run_validate(val_scene, val_modes, val_diff, val_max_error, val_threads);

@@ -22,7 +22,7 @@ add_executable(shadecast_tests
   test_sheet.cpp
   test_transform.cpp
 )
-target_link_libraries(shadecast_tests PRIVATE shadecast_core Catch2::Catch2 OpenImageIO::OpenImageIO)
+target_link_libraries(shadecast_tests PRIVATE shadecast_images Catch2::Catch2)
 if(SHADECAST_HAVE_GL)
   target_sources(shadecast_tests PRIVATE test_validate.cpp)
   target_link_libraries(shadecast_tests PRIVATE shadecast_raster)

@@ -1,0 +1,30 @@
+// What the image writers accept, without OpenImageIO: the formats by extension, the
+// lossless EXR codecs, and the sRGB transfer of the previews. The command line checks
+// its options with these before the image plugin (image_plugin.h) has loaded.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shadecast {
+
+enum class ImageKind { exr, preview, unknown };
+
+// By extension, case-insensitive: .exr; .png, .jpg, .jpeg (previews); anything else.
+ImageKind image_kind(const std::string& path);
+
+// True when `path` names a format write_image knows (by extension).
+bool is_supported_image_path(const std::string& path);
+bool ends_with_exr(const std::string& path);
+
+// EXR compression: one of exr_compressions(). The default, none, is what bench/targets
+// measured cheapest: a 1920x1080 RGBA frame in 65 ms (33 MB) against 112 ms for rle
+// (15 MB) and 216 ms for zip (11.6 MB), on 2 cores; `render --exr-compression zip`
+// trades that time for a third of the size (docs/output.md).
+inline constexpr const char* default_exr_compression = "none";
+const std::vector<std::string>& exr_compressions();  // the lossless OpenEXR codecs
+
+// The sRGB transfer function (IEC 61966-2-1) for one linear value in [0, 1].
+float srgb_encode(float linear);
+
+}  // namespace shadecast
