@@ -131,7 +131,9 @@ int main(int argc, char** argv) {
   CLI::App app{"shadecast: the targets of the specialised kernels"};
   std::string out_path = "targets.md", parse_only_exe = SHADECAST_PARSE_ONLY, shadecast_exe = SHADECAST_EXE;
   bool smoke = false;
+  std::string profile;
   app.add_option("--out", out_path, "Markdown output");
+  app.add_option("--profile", profile, "Only render the reference scene in this shading mode, 40 frames, for perf record");
   app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
   app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
   CLI11_PARSE(app, argc, argv);
@@ -142,6 +144,22 @@ int main(int argc, char** argv) {
 
   const Scene base = prepare_scene(sphere_scene(tris, W, H), source);
   const Accel accel(base);
+  if (!profile.empty()) {  // perf record -g build/bench/targets --profile phong
+    Scene s = base;
+    s.desc.shading = parse_shading_mode(profile).value_or(ShadingMode::phong);
+    RenderOptions o;
+    o.threads = T;
+    std::vector<double> frame, floor;
+    for (int i = 0; i < 40; ++i) {
+      RenderTimes t;
+      (void)render(s, accel, o, &t);
+      frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
+      if (i % 4 == 0) floor.push_back(trace_only(s, accel, T) * 1e3);
+    }
+    std::printf("%s: frame %.1f ms, floor %.1f ms, ratio %.3f (medians)\n", profile.c_str(), bench::median(frame),
+                bench::median(floor), bench::median(frame) / bench::median(floor));
+    return 0;
+  }
   emit("Machine: {}; Embree chose {}. {} x {}, {} triangles, {} threads; each number is the median of {} "
        "frames, every ratio taken from measurements interleaved in this run.\n\n",
        bench::machine(), accel.isa(), W, H, base.triangle_count(), T, repeats);

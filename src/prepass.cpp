@@ -4,6 +4,7 @@
 #include <atomic>
 #include <stdexcept>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "shadecast/interpolation.h"
@@ -101,17 +102,32 @@ void flat_pass_batched(const Scene& scene, BatchKernel kernel, const Mesh& mesh,
 void gouraud_pass_batched(const Scene& scene, BatchKernel kernel, const Mesh& mesh, MeshPrepass& out) {
   const size_t nv = mesh.positions.size();
   const std::vector<uint32_t>& material_of = mesh.vertex_materials;
+  // Only the sides some triangle reads: a vertex is lit with N if a triangle facing the
+  // eye uses it, with -N if one facing away does (two-sided). A closed mesh seen from
+  // outside needs about one side per vertex, not two. A flag is set once per vertex
+  // and side (an atomic or only where it is still clear), so marking is one pass.
+  std::vector<uint8_t> sides(nv, 0);  // bit 0: front, bit 1: back
   std::atomic<bool> any_away{false};
-  if (scene.desc.two_sided) {
-    tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t t) {
-      if (faces_away(scene, mesh, t)) any_away.store(true, std::memory_order_relaxed);
-    });
-  }
+  const bool two_sided = scene.desc.two_sided;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangles.size()), [&](const tbb::blocked_range<size_t>& r) {
+    bool away_here = false;
+    for (size_t t = r.begin(); t < r.end(); ++t) {
+      const bool away = two_sided && faces_away(scene, mesh, t);
+      away_here = away_here || away;
+      const uint8_t bit = away ? 2 : 1;
+      for (uint32_t v : mesh.triangles[t].v) {
+        std::atomic_ref<uint8_t> flag(sides[v]);
+        if (!(flag.load(std::memory_order_relaxed) & bit)) flag.fetch_or(bit, std::memory_order_relaxed);
+      }
+    }
+    if (away_here) any_away.store(true, std::memory_order_relaxed);
+  });
   for (int side = 0; side < (any_away ? 2 : 1); ++side) {
     std::vector<Rgb>& values = side == 0 ? out.vertex_front : out.vertex_back;
     values.resize(nv);
+    const uint8_t bit = side == 0 ? 1 : 2;
     batched_pass(scene, kernel, nv, values.data(), [&](size_t v, SurfacePoint& s, const Material*& m) {
-      if (material_of[v] == 0xFFFFFFFFu) return false;  // used by no triangle
+      if (!(sides[v] & bit)) return false;  // no triangle reads this side (or no triangle uses v)
       s.position = mesh.positions[v];
       s.normal = side == 0 ? mesh.normals[v] : -mesh.normals[v];
       s.to_eye = normalize_or(scene.camera.eye - s.position, s.normal);
