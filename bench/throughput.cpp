@@ -223,9 +223,9 @@ int main(int argc, char** argv) {
     (void)t3;
     emit("## Stages of one render ({} x {}, {} triangles from an OBJ, Phong)\n\n| stage | ms |\n|---|---|\n"
          "| load (OBJ parse, normals, transform) | {:.1f} |\n| BVH build | {:.1f} |\n| vertex pass | {:.2f} |\n"
-         "| trace (the floor) | {:.1f} |\n| shade (trace + shade - floor) | {:.1f} |\n| write (EXR, ZIP) | {:.1f} |\n\n",
+         "| trace (the floor) | {:.1f} |\n| shade (trace + shade - floor) | {:.1f} |\n| write (EXR, {} compression) | {:.1f} |\n\n",
          W, H, s.triangle_count(), ms(t0, t1), ms(t1, t2), t.prepass_s * 1e3, floor_s * 1e3,
-         (t.trace_shade_s - floor_s) * 1e3, ms(t3, t4));
+         (t.trace_shade_s - floor_s) * 1e3, default_exr_compression, ms(t3, t4));
     std::filesystem::remove_all(dir);
   }
   std::FILE* f = std::fopen(out_path.c_str(), "w");

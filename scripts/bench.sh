@@ -10,6 +10,7 @@ mkdir -p bench/results
 "$build/bench/error_vs_time" --csv bench/results/error_vs_time.csv --md bench/results/error_vs_time.md \
   | tee bench/results/error_vs_time.txt
 gnuplot scripts/plot-error-vs-time.gp
+"$build/bench/targets" --out bench/results/targets.md
 "$build/bench/throughput" --out bench/results/throughput.md
 {
   echo "# Benchmark results"
@@ -20,6 +21,16 @@ gnuplot scripts/plot-error-vs-time.gp
   echo "The harness is our own (bench/bench_util.h: medians of repeated frames, the floor measured"
   echo "interleaved with each frame) rather than Google Benchmark: what is reported is a ratio of two"
   echo "measurements taken side by side, which its one-function-per-benchmark model does not express."
+  echo
+  echo "## Targets of the specialised kernels (docs/kernels.md)"
+  echo
+  echo "\`build/bench/targets\` (one run; every ratio from measurements interleaved in it)."
+  echo
+  cat bench/results/targets.md
+  [ -f bench/results/targets-notes.md ] && cat bench/results/targets-notes.md
+  echo "## Throughput"
+  echo
+  echo "\`build/bench/throughput\` (one run, the default, specialised kernels)."
   echo
   cat bench/results/throughput.md
   echo "## Error against run time"

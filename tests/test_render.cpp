@@ -2,6 +2,7 @@
 // against the double-precision reference evaluated at each pixel's own hit.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -297,4 +298,40 @@ TEST_CASE("crop tiles hold the whole frame's bits, for any split and either kern
       CHECK(std::memcmp(rgba.data(), full.rgba.data(), rgba.size() * sizeof(float)) == 0);
     }
   }
+}
+
+TEST_CASE("the three ray modes find the same hits", "[render][accel]") {
+  testing::TempDir dir;
+  dir.write("quad.obj", quad_obj);
+  const std::string json = fmt::format(R"({{ {},
+      "objects": [{{"mesh": "quad.obj", "transform": {{"rotate_deg": {{"axis": [1, 1, 0], "angle": -40}}, "scale": 1.5}}}},
+                   {{"sphere": {{"center": [0.3, 0.2, 0.5], "radius": 0.4}}}}],
+      "lights": []}})", camera(37, 29));
+  const Scene scene = prepare_scene(parse_scene(json, dir.file("scene.json")));
+  const Accel accel(scene);
+  int hits_seen = 0;
+  for (int y = 0; y < 29; y += 4)
+    for (int x = 0; x < 37; x += 4) {
+      Vec3 dirs[16];
+      for (int k = 0; k < 16; ++k) dirs[k] = scene.camera.ray_direction(float(x + k % 4), float(y + k / 4), 0.5f, 0.5f);
+      Hit h[3][16];
+      const RayMode modes[3] = {RayMode::packet16_coherent, RayMode::packet16, RayMode::single};
+      for (int m = 0; m < 3; ++m) accel.trace_packet(scene.camera.eye, dirs, 16, h[m], modes[m]);
+      for (int m = 1; m < 3; ++m)
+        for (int k = 0; k < 16; ++k) {
+          REQUIRE(h[m][k].geom == h[0][k].geom);
+          if (h[0][k].geom == Hit::miss) continue;
+          CHECK(h[m][k].t == Approx(h[0][k].t).epsilon(1e-6));
+          if (h[m][k].prim == h[0][k].prim) {
+            CHECK(h[m][k].u == Approx(h[0][k].u).margin(1e-5));
+            CHECK(h[m][k].v == Approx(h[0][k].v).margin(1e-5));
+          } else {  // a ray through the edge two triangles share may be given to either
+            auto on_edge = [](const Hit& e) { return std::min({e.u, e.v, 1 - e.u - e.v}) < 1e-5f; };
+            CHECK(on_edge(h[m][k]));
+            CHECK(on_edge(h[0][k]));
+          }
+          hits_seen += m == 2;
+        }
+    }
+  CHECK(hits_seen > 50);
 }
