@@ -363,7 +363,10 @@ Rasterizer::~Rasterizer() {
   eglMakeCurrent(d.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   if (d.core != EGL_NO_CONTEXT) eglDestroyContext(d.display, d.core);
   if (d.compat != EGL_NO_CONTEXT) eglDestroyContext(d.display, d.compat);
-  eglTerminate(d.display);
+  // No eglTerminate: the surfaceless display stays initialised for the life of the
+  // process (a later Rasterizer's eglInitialize finds it so, which EGL allows). Mesa
+  // unloads its driver on eglTerminate, and the sanitizer build then reported as leaked
+  // the 112 bytes of type data UBSan keeps for the unloaded driver's code.
 }
 
 std::string Rasterizer::renderer() const {

@@ -3,6 +3,8 @@
 // output file.
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
 #include <OpenImageIO/imageio.h>
 
 #include "helpers.h"
@@ -168,4 +170,28 @@ TEST_CASE("render with tile writes an EXR data window and with cameras one frame
   CHECK(bc.exit_code != 0);
   CHECK_THAT(bc.output, Contains("bad.json: [0].look_at"));
   CHECK_FALSE(std::filesystem::exists(dir.file("k_0.exr")));
+}
+
+TEST_CASE("render with kernel generic writes the same EXR bits and stats name the kernel", "[cli][kernels]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  const std::string scene = dir.write("s.json", good_scene);
+  const auto a = testing::run_shadecast("render " + scene + " -o " + dir.file("a.exr") + " --aov z,n --stats --quiet", dir);
+  const auto b = testing::run_shadecast("render " + scene + " -o " + dir.file("b.exr") + " --aov z,n --kernel generic --quiet", dir);
+  REQUIRE(a.exit_code == 0);
+  REQUIRE(b.exit_code == 0);
+  CHECK_THAT(a.output, Contains("kernel          phong<"));
+  CHECK_THAT(a.output, Contains("trace + shade"));
+  auto pixels = [](const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    REQUIRE(in);
+    std::vector<float> px(size_t(in->spec().width) * in->spec().height * in->spec().nchannels);
+    REQUIRE(in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+    return px;
+  };
+  const std::vector<float> pa = pixels(dir.file("a.exr")), pb = pixels(dir.file("b.exr"));
+  REQUIRE(pa.size() == pb.size());
+  CHECK(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(float)) == 0);
+  const auto bad = testing::run_shadecast("render " + scene + " -o " + dir.file("c.exr") + " --kernel fast", dir);
+  CHECK(bad.exit_code != 0);
 }
