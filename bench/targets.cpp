@@ -40,6 +40,15 @@ int repeats = 5;
 bool all_finite = true;
 std::string out;
 
+// The summary table at the top: one row per target of the issue.
+struct Target {
+  std::string what, required;
+  double measured;
+  bool met;
+  std::string shown;  // the measured value as printed
+};
+std::vector<Target> targets;
+
 template <class... A>
 void emit(fmt::format_string<A...> f, A&&... a) {
   const std::string s = fmt::format(f, std::forward<A>(a)...);
@@ -186,6 +195,10 @@ int main(int argc, char** argv) {
       s.desc.shading = m;
       const Frame fast = measure(s, accel, KernelRequest::automatic, T);
       const Frame slow = measure(s, accel, KernelRequest::generic, T);
+      const double bound = m == ShadingMode::phong ? 1.25 : 1.15;
+      if (m != ShadingMode::none)
+        targets.push_back({fmt::format("trace + shade / floor, {}", to_string(m)), fmt::format("<= {:.2f}", bound),
+                           fast.ratio(), fast.ratio() <= bound, fmt::format("{:.2f}", fast.ratio())});
       emit("| {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} |\n", to_string(m),
            choose_kernel(derive_features(s)).name(), fast.frame_ms, fast.floor_ms, fast.ratio(), slow.ratio(),
            checked(slow.frame_ms / fast.frame_ms));
@@ -201,6 +214,9 @@ int main(int argc, char** argv) {
     const Accel a(s);
     const Frame fast = measure(s, a, KernelRequest::automatic, T);
     const Frame slow = measure(s, a, KernelRequest::generic, T);
+    const double speedup = slow.frame_ms / fast.frame_ms;
+    targets.push_back({"diffuse-only directional scene, generic / specialised", ">= 1.30", speedup, speedup >= 1.3,
+                       fmt::format("{:.2f}", speedup)});
     emit("### Diffuse-only, one directional light, Phong shading (target: generic / specialised >= 1.3)\n\n"
          "| kernel | frame ms | ratio to floor |\n|---|---|---|\n| {} | {:.1f} | {:.2f} |\n| generic | {:.1f} | {:.2f} |\n\n"
          "Generic / specialised: **{:.2f}**.\n\n",
@@ -229,6 +245,9 @@ int main(int argc, char** argv) {
     const Frame slow = measure(s, a, KernelRequest::generic, T);
     repeats = saved;
     const double evals = double(W) * H * double(n);
+    const double rate = evals / (fast.frame_ms / 1e3);
+    targets.push_back({fmt::format("{} lights: pixel-light evaluations / s, whole frame", n), ">= 1e9", rate, rate >= 1e9,
+                       fmt::format("{:.3g}", rate)});
     emit("### {} point lights, Phong (target >= 1e9 pixel-light evaluations per second)\n\n"
          "| kernel | frame ms | pixel-light evaluations / s (whole frame) |\n|---|---|---|\n"
          "| {} | {:.1f} | {:.3g} |\n| generic | {:.1f} | {:.3g} |\n\n",
@@ -256,6 +275,10 @@ int main(int argc, char** argv) {
       whole.push_back(run_ms({shadecast_exe, "render", scene, "-o", image, "--quiet", "--threads", std::to_string(T)}));
     }
     const double w = bench::median(whole), c = bench::median(call), p = bench::median(process);
+    targets.push_back({"time to image / a tinyobjloader-only process (start to exit)", "<= 1.50", w / p, w / p <= 1.5,
+                       fmt::format("{:.2f}", w / p)});
+    targets.push_back({"time to image / the tinyobjloader parse call alone", "<= 1.50", w / c, w / c <= 1.5,
+                       fmt::format("{:.2f}", w / c)});
     emit("### Time to image (target: whole render <= 1.5 x tinyobjloader alone)\n\n"
          "`shadecast render` of the scene above from an OBJ ({:.0f} MB), start to exit, against tinyobjloader parsing the "
          "same file with shadecast's options, medians of {} runs:\n\n| measurement | ms | whole render / this |\n|---|---|---|\n"
@@ -303,6 +326,12 @@ int main(int argc, char** argv) {
     emit("\n");
     std::filesystem::remove_all(dir);
   }
+  std::string summary = "| target | required | measured | met |\n|---|---|---|---|\n";
+  for (const Target& t : targets)
+    summary += fmt::format("| {} | {} | {} | {} |\n", t.what, t.required, t.shown, t.met ? "yes" : "**no**");
+  summary += "\nReproduce: `build/bench/targets --out bench/results/targets.md` (about 3 minutes; the details follow).\n\n";
+  std::fputs(summary.c_str(), stdout);
+  out = summary + out;
   std::FILE* f = std::fopen(out_path.c_str(), "w");
   if (!f) return 1;
   std::fputs(out.c_str(), f);
