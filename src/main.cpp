@@ -181,7 +181,7 @@ int run_render(const RenderArgs& a) {
   } else if (a.frame) {
     throw sc::InputError("--frame: needs --cameras (a camera sequence)");
   }
-  sc::Scene scene = sc::prepare_scene(std::move(desc));
+  sc::Scene scene = sc::prepare_scene(std::move(desc), sc::VertexNormals::as_needed);
   if (!a.quiet)
     for (const auto& m : scene.meshes)
       for (const auto& w : m.warnings) fmt::print(stderr, "shadecast: warning: {}: {}\n", m.source, w);

@@ -16,7 +16,7 @@ std::vector<uint32_t> vertex_material_ids(const Mesh& mesh) {
   return material_of;
 }
 
-void prepare_mesh(Mesh& mesh) {
+void prepare_mesh(Mesh& mesh, bool vertex_normals) {
   mesh.vertex_materials = vertex_material_ids(mesh);
   const size_t nt = mesh.triangles.size();
   mesh.face_normals.resize(nt);
@@ -26,6 +26,10 @@ void prepare_mesh(Mesh& mesh) {
         face_normal(mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]);
   });
 
+  if (!vertex_normals) {  // flat and none never read them: no averaging, no memory
+    std::vector<Vec3>().swap(mesh.normals);
+    return;
+  }
   bool any_missing = false;
   for (const Vec3& n : mesh.normals) any_missing = any_missing || n == Vec3{0, 0, 0};
   if (!any_missing) return;

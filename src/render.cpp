@@ -379,6 +379,10 @@ std::vector<uint32_t> first_primitive_ids(const Scene& scene) {
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
                    RenderTimes* times) {
   const KernelChoice kernel = choose_kernel(derive_features(scene, options.aovs), options.kernel);
+  if (scene.desc.shading == ShadingMode::gouraud || scene.desc.shading == ShadingMode::phong)
+    for (const Mesh& m : scene.meshes)
+      if (m.normals.size() != m.positions.size())
+        throw std::logic_error("render: " + m.source + " was prepared without vertex normals (VertexNormals::as_needed)");
   std::vector<std::string> light_names;
   for (const Light& l : scene.lights) light_names.push_back(l.name);
   const Crop crop = options.crop.value_or(Crop{0, 0, scene.camera.width, scene.camera.height});

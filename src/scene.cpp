@@ -31,11 +31,13 @@ float Scene::size() const {
   return d > 0 && std::isfinite(d) ? d : 1.0f;
 }
 
-Scene prepare_scene(SceneDesc desc) {
-  return prepare_scene(std::move(desc), [](const ObjectDesc& o) { return load_obj(o.mesh_path); });
+Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals) {
+  return prepare_scene(std::move(desc), [](const ObjectDesc& o) { return load_obj(o.mesh_path); }, vertex_normals);
 }
 
-Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh) {
+Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals vertex_normals) {
+  const bool normals = vertex_normals == VertexNormals::always || desc.shading == ShadingMode::gouraud ||
+                       desc.shading == ShadingMode::phong;
   Scene scene;
   scene.origin = desc.camera.position;
   scene.camera = Camera::from(desc.camera, scene.origin);
@@ -48,7 +50,7 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh) {
         std::fill(mesh.material_ids.begin(), mesh.material_ids.end(), 0u);
       }
       apply_transform(o.transform, mesh, scene.origin);
-      prepare_mesh(mesh);
+      prepare_mesh(mesh, normals);
       scene.meshes.push_back(std::move(mesh));
     } else {
       const TransformDesc& t = o.transform;

@@ -205,3 +205,26 @@ TEST_CASE("the feature set names what the scene uses", "[kernels]") {
     CHECK(choose_kernel(g).generic);  // per-light layers: only the generic kernel has them
   }
 }
+
+TEST_CASE("flat and none scenes keep no vertex normals and render the same bits", "[kernels]") {
+  RandomScene random(7);
+  for (ShadingMode mode : {ShadingMode::flat, ShadingMode::none, ShadingMode::phong}) {
+    AovSet aovs;
+    SceneDesc desc = random.make(aovs);
+    desc.shading = mode;
+    const Scene lean = prepare_scene(desc, generated, VertexNormals::as_needed);
+    const Scene full = prepare_scene(desc, generated);
+    const bool needed = mode == ShadingMode::phong;
+    for (const Mesh& m : lean.meshes) CHECK(m.normals.empty() != needed);
+    const Accel a(lean), b(full);
+    RenderOptions o;
+    o.aovs = aovs;
+    const Framebuffer x = render(lean, a, o), y = render(full, b, o);
+    CHECK(same_bits(x.rgba, y.rgba));
+    if (!needed) {
+      Scene switched = lean;
+      switched.desc.shading = ShadingMode::gouraud;  // would read the normals it dropped
+      CHECK_THROWS_AS(render(switched, a, o), std::logic_error);
+    }
+  }
+}

@@ -17,8 +17,10 @@ Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2);
 // (zero-area faces contribute nothing). Where that sum is zero (faces around the vertex
 // cancel) the vertex takes the normal of the first non-degenerate face that uses it,
 // and +Z where there is none; documented in docs/model.md.
-// Also fills mesh.vertex_materials (below).
-void prepare_mesh(Mesh& mesh);
+// Also fills mesh.vertex_materials (below). With vertex_normals false (a scene
+// rendered flat or unlit) the vertex normals are dropped instead: no averaging, and
+// mesh.normals is left empty.
+void prepare_mesh(Mesh& mesh, bool vertex_normals = true);
 
 // The material of each vertex: the loader splits vertices per material
 // (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no

@@ -40,11 +40,16 @@ struct Scene {
 // Loads every mesh (OBJ + MTL), applies material overrides and transforms, computes
 // normals, and prepares lights. Throws InputError for bad meshes or a sphere under a
 // non-uniform scale (which would no longer be a sphere).
-Scene prepare_scene(SceneDesc desc);
+// `vertex_normals`: always (the default: the caller may switch the scene to any shading
+// mode afterwards, as sheets, validation and the benchmarks do), or as_needed, for a
+// render in the scene's own mode: flat and none then compute and keep none.
+enum class VertexNormals { always, as_needed };
+Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals = VertexNormals::always);
 
 // The same with the meshes coming from `load_mesh` instead of OBJ files (the
 // benchmarks generate theirs in memory); it gets each mesh object's description.
 using MeshSource = std::function<Mesh(const ObjectDesc&)>;
-Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh);
+Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh,
+                    VertexNormals vertex_normals = VertexNormals::always);
 
 }  // namespace shadecast
