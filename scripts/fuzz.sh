@@ -16,7 +16,7 @@ cp scenes/meshes/*.obj tests/data/fuzz/*.obj build-fuzz/corpus-obj/ 2>/dev/null 
 cp /usr/share/assimp/models/OBJ/*.obj build-fuzz/corpus-obj/ 2>/dev/null || true
 cp scenes/*.json tests/data/fuzz/*.json build-fuzz/corpus-scene/ 2>/dev/null || true
 # Big meshes slow the fuzzer down without finding more: keep seeds under 64 KiB.
-find build-fuzz/corpus-obj -size +64k -delete
+find build-fuzz/corpus-obj -type f -size +64k -delete
 for t in obj scene; do
   echo "fuzz.sh: fuzz_$t for ${seconds}s"
   build-fuzz/fuzz/fuzz_$t -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \

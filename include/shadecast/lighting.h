@@ -56,7 +56,9 @@ SHADECAST_INLINE float radial_attenuation(const Light& l, float d) {
 SHADECAST_INLINE float spot_cone_attenuation(const Light& l, Vec3 light_to_point) {
   const float x = one_minus_cos(light_to_point, l.axis);
   const float p = pow_one_minus(x, l.exponent);
-  const bool inside = (dot(light_to_point, l.axis) > 0) & (x <= l.one_minus_cos_cutoff);
+  // int & rather than &&: both comparisons always evaluated, which GCC vectorises in
+  // every clone (with && the baseline SSE clone keeps some loops scalar).
+  const int inside = int(dot(light_to_point, l.axis) > 0) & int(x <= l.one_minus_cos_cutoff);
   return p * (inside ? 1.0f : 0.0f);  // a multiply, not a select: it vectorises
 }
 inline float spot_attenuation(const Light& l, Vec3 light_to_point) {
@@ -74,7 +76,8 @@ SHADECAST_INLINE float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
   const float nl = dot(n, l);
   const Vec3 r = (2 * nl) * n - l;
   const float p = pow_one_minus(one_minus_cos(v, r), ns);
-  return (nl > 0) & (dot(v, r) > 0) ? p : 0.0f;
+  const int lit = int(nl > 0) & int(dot(v, r) > 0);  // & as in spot_cone_attenuation
+  return lit ? p : 0.0f;
 }
 
 // Blinn's specular term (OpenGL's fixed function): H = normalize(L + V);
@@ -84,7 +87,8 @@ SHADECAST_INLINE float specular_phong(Vec3 n, Vec3 l, Vec3 v, float ns) {
 SHADECAST_INLINE float specular_blinn(Vec3 n, Vec3 l, Vec3 v, float ns) {
   const Vec3 h = normalize_or(l + v, Vec3{0, 0, 0});
   const float p = pow_one_minus(one_minus_cos(n, h), ns);
-  return (dot(n, l) > 0) & (dot(n, h) > 0) ? p : 0.0f;
+  const int lit = int(dot(n, l) > 0) & int(dot(n, h) > 0);
+  return lit ? p : 0.0f;
 }
 
 // One light's share of the sum, split into its diffuse and specular parts:
