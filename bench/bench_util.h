@@ -90,4 +90,26 @@ inline std::vector<shadecast::LightDesc> three_lights() {
   return {point, directional, spot};
 }
 
+// The reference scene of both throughput benchmarks: a UV sphere of at least
+// `triangles` filling the frame (uv_sphere_source), three lights of the three types,
+// Phong with a highlight.
+inline shadecast::SceneDesc sphere_scene(size_t triangles, int w, int h, const char* name) {
+  using namespace shadecast;
+  SceneDesc d;
+  d.path = name;
+  d.camera.position = {0, 0, 2.45};
+  d.camera.look_at = {0, 0, 0};
+  d.camera.fov_y = 45;
+  d.camera.width = w;
+  d.camera.height = h;
+  d.ambient = {0.05f, 0.05f, 0.05f};
+  d.lights = three_lights();
+  ObjectDesc o;
+  o.kind = ObjectDesc::Kind::mesh;
+  o.mesh_path = fmt::format("uv-sphere:{}", triangles);
+  o.material = Material{{1, 1, 1}, {0.7f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 50};
+  d.objects.push_back(o);
+  return d;
+}
+
 }  // namespace bench

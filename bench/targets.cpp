@@ -66,25 +66,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The reference scene: a UV sphere filling the frame, three lights of the
-// three types, Phong with a highlight.
-SceneDesc sphere_scene(size_t triangles, int w, int h) {
-  SceneDesc d;
-  d.path = "targets";
-  d.camera.position = {0, 0, 2.45};
-  d.camera.look_at = {0, 0, 0};
-  d.camera.fov_y = 45;
-  d.camera.width = w;
-  d.camera.height = h;
-  d.ambient = {0.05f, 0.05f, 0.05f};
-  d.lights = bench::three_lights();
-  ObjectDesc o;
-  o.kind = ObjectDesc::Kind::mesh;
-  o.mesh_path = fmt::format("uv-sphere:{}", triangles);
-  o.material = Material{{1, 1, 1}, {0.7f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 50};
-  d.objects.push_back(o);
-  return d;
-}
+SceneDesc sphere_scene(size_t triangles, int w, int h) { return bench::sphere_scene(triangles, w, h, "targets"); }
 
 struct Frame {
   double frame_ms, floor_ms;

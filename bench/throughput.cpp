@@ -25,25 +25,7 @@ namespace {
 
 int repeats = 5;
 
-// A UV sphere of `triangles` filling the frame (the reference scene), Phong,
-// three lights of the three types.
-SceneDesc sphere_scene(size_t triangles, int w, int h) {
-  SceneDesc d;
-  d.path = "throughput";
-  d.camera.position = {0, 0, 2.45};
-  d.camera.look_at = {0, 0, 0};
-  d.camera.fov_y = 45;
-  d.camera.width = w;
-  d.camera.height = h;
-  d.ambient = {0.05f, 0.05f, 0.05f};
-  d.lights = bench::three_lights();
-  ObjectDesc o;
-  o.kind = ObjectDesc::Kind::mesh;
-  o.mesh_path = fmt::format("uv-sphere:{}", triangles);
-  o.material = Material{{1, 1, 1}, {0.7f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 50};
-  d.objects.push_back(o);
-  return d;
-}
+SceneDesc sphere_scene(size_t triangles, int w, int h) { return bench::sphere_scene(triangles, w, h, "throughput"); }
 
 Scene make(const SceneDesc& d) { return prepare_scene(d, bench::uv_sphere_source()); }
 
