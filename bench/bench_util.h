@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -89,6 +90,19 @@ inline std::vector<shadecast::LightDesc> three_lights() {
   spot.color = {0.8f, 0.7f, 0.5f};
   return {point, directional, spot};
 }
+
+// A benchmark's report: each piece is printed as it is measured (a long run shows its
+// progress) and kept for the Markdown file.
+struct Report {
+  std::string text;
+  template <class... A>
+  void operator()(fmt::format_string<A...> f, A&&... a) {
+    const std::string s = fmt::format(f, std::forward<A>(a)...);
+    text += s;
+    std::fputs(s.c_str(), stdout);
+    std::fflush(stdout);
+  }
+};
 
 // The reference scene of both throughput benchmarks: a UV sphere of at least
 // `triangles` filling the frame (uv_sphere_source), three lights of the three types,

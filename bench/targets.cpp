@@ -38,7 +38,6 @@ namespace {
 
 int repeats = 5;
 bool all_finite = true;
-std::string out;
 
 // The summary table at the top: one row per target of the issue.
 struct Target {
@@ -49,13 +48,7 @@ struct Target {
 };
 std::vector<Target> targets;
 
-template <class... A>
-void emit(fmt::format_string<A...> f, A&&... a) {
-  const std::string s = fmt::format(f, std::forward<A>(a)...);
-  out += s;
-  std::fputs(s.c_str(), stdout);
-  std::fflush(stdout);
-}
+bench::Report emit;
 
 double checked(double v) {
   all_finite = all_finite && std::isfinite(v) && v > 0;
@@ -313,10 +306,10 @@ int main(int argc, char** argv) {
     summary += fmt::format("| {} | {} | {} | {} |\n", t.what, t.required, t.shown, t.met ? "yes" : "**no**");
   summary += "\nReproduce: `build/bench/targets --out bench/results/targets.md` (about 3 minutes; the details follow).\n\n";
   std::fputs(summary.c_str(), stdout);
-  out = summary + out;
+  emit.text = summary + emit.text;
   std::FILE* f = std::fopen(out_path.c_str(), "w");
   if (!f) return 1;
-  std::fputs(out.c_str(), f);
+  std::fputs(emit.text.c_str(), f);
   std::fclose(f);
   if (!all_finite) {
     std::fprintf(stderr, "targets: a measurement failed or was not a finite positive number\n");

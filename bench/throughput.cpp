@@ -56,14 +56,7 @@ Run measure(const Scene& s, const Accel& accel, int threads) {
   return {bench::median(frame), bench::median(floor), bench::median(pre)};
 }
 
-std::string out;
-template <class... A>
-void emit(fmt::format_string<A...> f, A&&... a) {
-  const std::string s = fmt::format(f, std::forward<A>(a)...);
-  out += s;
-  std::fputs(s.c_str(), stdout);
-  std::fflush(stdout);
-}
+bench::Report emit;
 
 }  // namespace
 
@@ -212,7 +205,7 @@ int main(int argc, char** argv) {
   }
   std::FILE* f = std::fopen(out_path.c_str(), "w");
   if (!f) return 1;
-  std::fputs(out.c_str(), f);
+  std::fputs(emit.text.c_str(), f);
   std::fclose(f);
   if (!all_finite_ratio) {  // the smoke run's check; never about speed
     std::fprintf(stderr, "throughput: a measurement was not a finite positive ratio\n");
