@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -89,6 +90,22 @@ inline std::vector<shadecast::LightDesc> three_lights() {
   spot.exponent = 6;
   spot.color = {0.8f, 0.7f, 0.5f};
   return {point, directional, spot};
+}
+
+// n point lights of intensity 1/n each, scattered in front of the reference sphere by
+// `rng` (the many-lights measurements).
+inline std::vector<shadecast::LightDesc> point_lights(size_t n, std::mt19937& rng) {
+  using namespace shadecast;
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::vector<LightDesc> lights;
+  for (size_t i = 0; i < n; ++i) {
+    LightDesc l;
+    l.type = LightType::point;
+    l.position = {3 * u(rng), 3 * u(rng), 2 + 2 * std::fabs(u(rng))};
+    l.color = {1.0f / float(n), 1.0f / float(n), 1.0f / float(n)};
+    lights.push_back(l);
+  }
+  return lights;
 }
 
 // A benchmark's report: each piece is printed as it is measured (a long run shows its

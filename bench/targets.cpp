@@ -201,17 +201,9 @@ int main(int argc, char** argv) {
   // 256 lights.
   {
     SceneDesc d = sphere_scene(tris, W, H);
-    d.lights.clear();
     std::mt19937 rng(5);
-    std::uniform_real_distribution<float> u(-1, 1);
     const size_t n = smoke ? 20 : 256;
-    for (size_t i = 0; i < n; ++i) {
-      LightDesc l;
-      l.type = LightType::point;
-      l.position = {3 * u(rng), 3 * u(rng), 2 + 2 * std::fabs(u(rng))};
-      l.color = {1.0f / float(n), 1.0f / float(n), 1.0f / float(n)};
-      d.lights.push_back(l);
-    }
+    d.lights = bench::point_lights(n, rng);
     const Scene s = prepare_scene(d, source);
     const Accel a(s);
     const int saved = repeats;

@@ -139,17 +139,9 @@ int main(int argc, char** argv) {
     emit("## Lights ({} x {}, {} triangles, Phong, all threads)\n\n| lights | frame ms | pixel-light evaluations / s | ratio to floor |\n|---|---|---|---|\n",
          W, H, base_tris);
     std::mt19937 rng(5);
-    std::uniform_real_distribution<float> u(-1, 1);
     for (size_t n : smoke ? std::vector<size_t>{1, 4} : std::vector<size_t>{1, 4, 16, 64, 256, 1024}) {
       SceneDesc d = sphere_scene(base_tris, W, H);
-      d.lights.clear();
-      for (size_t i = 0; i < n; ++i) {
-        LightDesc l;
-        l.type = LightType::point;
-        l.position = {3 * u(rng), 3 * u(rng), 2 + 2 * std::fabs(u(rng))};
-        l.color = {1.0f / float(n), 1.0f / float(n), 1.0f / float(n)};
-        d.lights.push_back(l);
-      }
+      d.lights = bench::point_lights(n, rng);
       const Scene s = make(d);
       const Accel accel(s);
       const Run r = measure(s, accel, 0);
