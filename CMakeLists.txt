@@ -56,6 +56,7 @@ find_package(fmt REQUIRED)
 
 add_library(shadecast_core STATIC
   src/accel.cpp
+  src/allocator.cpp
   src/atomic_file.cpp
   src/camera.cpp
   src/features.cpp

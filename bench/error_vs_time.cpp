@@ -21,6 +21,7 @@
 
 #include "bench_util.h"
 #include "shadecast/accel.h"
+#include "shadecast/allocator.h"
 #include "shadecast/mesh_generator.h"
 #include "shadecast/render.h"
 #include "shadecast/scene_loader.h"
@@ -165,6 +166,7 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv_path, "CSV output");
   app.add_option("--md", md_path, "Markdown table output");
   CLI11_PARSE(app, argc, argv);
+  keep_freed_memory();  // the command line's allocation policy (allocator.h)
   if (smoke) {
     width = 96;
     repeats = 1;

@@ -27,6 +27,7 @@
 
 #include "bench_util.h"
 #include "shadecast/accel.h"
+#include "shadecast/allocator.h"
 #include "shadecast/image_io.h"
 #include "shadecast/mesh_generator.h"
 #include "shadecast/render.h"
@@ -121,6 +122,7 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
   app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
   CLI11_PARSE(app, argc, argv);
+  keep_freed_memory();  // the command line's allocation policy (allocator.h)
   if (smoke) repeats = 1;
   const int W = smoke ? 64 : 1920, H = smoke ? 36 : 1080, T = 2;
   const size_t tris = smoke ? 2000 : 1000000;

@@ -11,10 +11,10 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <malloc.h>
 #include <unistd.h>
 
 #include "shadecast/accel.h"
+#include "shadecast/allocator.h"
 #include "shadecast/error.h"
 #include "shadecast/features.h"
 #include "shadecast/image_formats.h"
@@ -302,13 +302,9 @@ int run_validate(const std::string& scene_path, const std::string& modes, const 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // A batch renderer allocates a few huge arrays (tinyobjloader's, then the mesh's):
-  // serve them from the heap and keep freed memory rather than mmap and unmap each one,
-  // so a growing vector's pages are faulted in once, not at every doubling. Measured
-  // on a 1M-triangle OBJ: the parse 12% faster (bench/RESULTS.md, time to image).
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, 64 << 20);
+  // Huge arrays stay on the heap once faulted in (allocator.h): measured on a
+  // 1M-triangle OBJ, the parse 12% faster (bench/RESULTS.md, time to image).
+  sc::keep_freed_memory();
   CLI::App app{"shadecast: a ray-cast shader for the classic illumination model"};
   app.require_subcommand(1);
 
