@@ -8,7 +8,7 @@ endforeach()
 add_executable(parse_only parse_only.cpp)
 target_link_libraries(parse_only PRIVATE tinyobjloader::tinyobjloader_double)
 add_executable(targets targets.cpp)
-target_link_libraries(targets PRIVATE shadecast_images CLI11::CLI11 tinyobjloader::tinyobjloader_double)
+target_link_libraries(targets PRIVATE shadecast_images CLI11::CLI11)
 target_compile_definitions(targets PRIVATE SHADECAST_EXE="$<TARGET_FILE:shadecast>"
                                            SHADECAST_PARSE_ONLY="$<TARGET_FILE:parse_only>")
 add_dependencies(targets shadecast parse_only)

@@ -23,7 +23,6 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <tiny_obj_loader.h>
 
 #include "bench_util.h"
 #include "shadecast/accel.h"
@@ -100,14 +99,16 @@ double run_ms(const std::vector<std::string>& args) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? ms : -1;
 }
 
-double parse_only_ms(const std::string& obj) {
-  const auto t0 = std::chrono::steady_clock::now();
-  tinyobj::ObjReader reader;
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;  // as shadecast's loader
-  config.vertex_color = false;
-  if (!reader.ParseFromFile(obj, config)) return -1;
-  return ms_since(t0);
+// The parse call's time as the parse-only process reports it: measured in a fresh
+// process, so this (warm, long-running) benchmark's heap does not flatter it.
+double parse_only_ms(const std::string& exe, const std::string& obj) {
+  std::FILE* p = popen((exe + " '" + obj + "'").c_str(), "r");
+  if (!p) return -1;
+  double ms = -1;
+  if (std::fscanf(p, "parse_ms %lf", &ms) != 1) ms = -1;
+  while (std::fgetc(p) != EOF) {
+  }
+  return pclose(p) == 0 ? ms : -1;
 }
 
 }  // namespace
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
   // Trace + shade per mode.
   {
     emit("### Trace + shade against the floor (pre-pass included; target Phong <= 1.25, flat and Gouraud <= 1.15)\n\n"
-         "| mode | kernel | frame ms | floor ms | ratio to floor | generic ratio | generic / specialised |\n|---|---|---|---|---|---|---|\n");
+         "| mode | kernel | frame ms | floor ms | ratio to floor | generic ratio | generic ratio / ratio |\n|---|---|---|---|---|---|---|\n");
     Scene s = base;
     for (ShadingMode m : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat, ShadingMode::none}) {
       s.desc.shading = m;
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
                            fast.ratio(), fast.ratio() <= bound, fmt::format("{:.2f}", fast.ratio())});
       emit("| {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} |\n", to_string(m),
            choose_kernel(derive_features(s)).name(), fast.frame_ms, fast.floor_ms, fast.ratio(), slow.ratio(),
-           checked(slow.frame_ms / fast.frame_ms));
+           checked(slow.ratio() / fast.ratio()));
     }
     emit("\n");
   }
@@ -191,14 +192,16 @@ int main(int argc, char** argv) {
     const Accel a(s);
     const Frame fast = measure(s, a, KernelRequest::automatic, T);
     const Frame slow = measure(s, a, KernelRequest::generic, T);
-    const double speedup = slow.frame_ms / fast.frame_ms;
+    // Each kernel's frames are normalised by the floor measured interleaved with them,
+    // so a change in the machine's load between the two series cancels.
+    const double speedup = slow.ratio() / fast.ratio();
     targets.push_back({"diffuse-only directional scene, generic / specialised", ">= 1.30", speedup, speedup >= 1.3,
                        fmt::format("{:.2f}", speedup)});
     emit("### Diffuse-only, one directional light, Phong shading (target: generic / specialised >= 1.3)\n\n"
          "| kernel | frame ms | ratio to floor |\n|---|---|---|\n| {} | {:.1f} | {:.2f} |\n| generic | {:.1f} | {:.2f} |\n\n"
-         "Generic / specialised: **{:.2f}**.\n\n",
+         "Generic / specialised (each frame time over its own interleaved floor): **{:.2f}**.\n\n",
          choose_kernel(derive_features(s)).name(), fast.frame_ms, fast.ratio(), slow.frame_ms, slow.ratio(),
-         checked(slow.frame_ms / fast.frame_ms));
+         checked(speedup));
   }
   // 256 lights.
   {
@@ -239,7 +242,7 @@ int main(int argc, char** argv) {
     std::vector<double> whole, call, process;
     const std::string image = (dir / "out.exr").string();
     for (int r = 0; r < std::max(3, repeats); ++r) {
-      call.push_back(parse_only_ms(obj));
+      call.push_back(parse_only_ms(parse_only_exe, obj));
       process.push_back(run_ms({parse_only_exe, obj}));
       whole.push_back(run_ms({shadecast_exe, "render", scene, "-o", image, "--quiet", "--threads", std::to_string(T)}));
     }
@@ -253,7 +256,7 @@ int main(int argc, char** argv) {
          "same file with shadecast's options, medians of {} runs:\n\n| measurement | ms | whole render / this |\n|---|---|---|\n"
          "| `shadecast render`, start to exit | {:.0f} | 1.00 |\n"
          "| a process that only parses the OBJ with tinyobjloader, start to exit | {:.0f} | {:.2f} |\n"
-         "| the tinyobjloader parse call alone | {:.0f} | {:.2f} |\n"
+         "| the tinyobjloader parse call alone (timed inside that process) | {:.0f} | {:.2f} |\n"
          "| `shadecast --help` (process start and exit: the shared libraries OpenImageIO pulls in) | {:.0f} | |\n\n",
          double(std::filesystem::file_size(obj)) / 1e6, std::max(3, repeats), w, p, checked(w / p), c,
          checked(w / c), run_ms({shadecast_exe, "--help"}));

@@ -188,8 +188,8 @@ int run_render(const RenderArgs& a) {
   const double load_s = since(t0);
 
   t0 = Clock::now();
-  // One frame: Embree's fast (Morton) build, 110 ms quicker on a 1M-triangle mesh for
-  // a floor 8% slower; a camera sequence amortises the SAH build (bench/RESULTS.md).
+  // One frame: Embree's fast (Morton) build, 4 to 5 times quicker on a 1M-triangle mesh
+  // for a floor about 8% slower; a camera sequence amortises the SAH build (bench/RESULTS.md).
   const bool fast_bvh = a.bvh == "fast" || (a.bvh == "auto" && cameras.size() <= 1);
   const sc::Accel accel(scene, fast_bvh ? sc::BuildQuality::fast : sc::BuildQuality::quality);
   const double bvh_s = since(t0);

@@ -18,8 +18,8 @@ bool is_supported_image_path(const std::string& path);
 bool ends_with_exr(const std::string& path);
 
 // EXR compression: one of exr_compressions(). The default, none, is what bench/targets
-// measured cheapest: a 1920x1080 RGBA frame in 65 ms (33 MB) against 112 ms for rle
-// (15 MB) and 216 ms for zip (11.6 MB), on 2 cores; `render --exr-compression zip`
+// measured cheapest: a 1920x1080 RGBA frame in 56 ms (33 MB) against 105 ms for rle
+// (15 MB) and 211 ms for zip (11.6 MB), on 2 cores; `render --exr-compression zip`
 // trades that time for a third of the size (docs/output.md).
 inline constexpr const char* default_exr_compression = "none";
 const std::vector<std::string>& exr_compressions();  // the lossless OpenEXR codecs
