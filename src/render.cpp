@@ -272,7 +272,6 @@ void render_tile_specialised(const Scene& scene, const Accel& accel, const Prepa
                   const Rgb* side = (flip ? mp.vertex_back : mp.vertex_front).data();
                   sum[k] += interpolate(side[tri.v[0]], side[tri.v[1]], side[tri.v[2]], b);
                   if (aov && aovs.n) {
-                    normal = ng;
                     normal = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]], mesh.normals[tri.v[2]], b, ng);
                     if (flip) normal = -normal;
                   }
