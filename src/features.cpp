@@ -41,12 +41,11 @@ FeatureSet derive_features(const Scene& scene, const AovSet& aovs) {
     f.radial = f.radial || (l.type != LightType::directional && !(l.a0 == 1 && l.a1 == 0 && l.a2 == 0));
   }
   f.compensated = f.lights > compensate_above;
-  // Only materials some triangle uses count: an MTL file may define more.
+  // Only materials some triangle uses count (Mesh::material_in_use, from the load).
   for (const Mesh& m : scene.meshes) {
-    std::vector<bool> used(m.materials.size(), false);
-    for (uint32_t id : m.material_ids) used[id] = true;
     for (size_t i = 0; i < m.materials.size(); ++i) {
-      if (!used[i]) continue;
+      const bool used = i >= m.material_in_use.size() || m.material_in_use[i];  // unprepared: assume used
+      if (!used) continue;
       ++f.materials;
       f.specular = f.specular || has_specular(m.materials[i]);
     }

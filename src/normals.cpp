@@ -18,6 +18,8 @@ std::vector<uint32_t> vertex_material_ids(const Mesh& mesh) {
 
 void prepare_mesh(Mesh& mesh, bool vertex_normals) {
   mesh.vertex_materials = vertex_material_ids(mesh);
+  mesh.material_in_use.assign(mesh.materials.size(), false);
+  for (uint32_t id : mesh.material_ids) mesh.material_in_use[id] = true;
   const size_t nt = mesh.triangles.size();
   mesh.face_normals.resize(nt);
   tbb::parallel_for(size_t(0), nt, [&](size_t t) {

@@ -44,8 +44,11 @@ struct Mesh {
   // Derived by prepare_mesh() (normals.h): unit geometric normal per triangle (from the
   // winding, counter-clockwise = front), zero for a zero-area triangle.
   std::vector<Vec3> face_normals;
-  // Derived by prepare_mesh(): each vertex's material (normals.h, vertex_material_ids).
+  // Derived by prepare_mesh(): each vertex's material (normals.h, vertex_material_ids),
+  // and which entries of `materials` some triangle uses (an MTL file may define more;
+  // the feature set reads this instead of scanning the triangles every frame).
   std::vector<uint32_t> vertex_materials;
+  std::vector<bool> material_in_use;
 
   std::vector<std::string> warnings;  // what the loader accepted but wants said
 };
