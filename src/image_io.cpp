@@ -3,9 +3,7 @@
 #include "shadecast/atomic_file.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
