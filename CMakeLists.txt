@@ -55,26 +55,26 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_library(shadecast_core STATIC
-  src/accel.cpp
-  src/allocator.cpp
-  src/atomic_file.cpp
-  src/camera.cpp
-  src/features.cpp
-  src/framebuffer.cpp
-  src/image_formats.cpp
-  src/image_plugin.cpp
-  src/interpolation.cpp
-  src/lights.cpp
-  src/mesh_generator.cpp
-  src/mesh_loader.cpp
-  src/normals.cpp
-  src/prepass.cpp
-  src/render.cpp
-  src/scene.cpp
-  src/scene_info.cpp
-  src/scene_loader.cpp
-  src/shading_kernel.cpp
-  src/transform.cpp
+  src/base/allocator.cpp
+  src/base/atomic_file.cpp
+  src/scene/lights.cpp
+  src/scene/mesh_generator.cpp
+  src/scene/mesh_loader.cpp
+  src/scene/normals.cpp
+  src/scene/scene.cpp
+  src/scene/scene_info.cpp
+  src/scene/scene_loader.cpp
+  src/scene/transform.cpp
+  src/shade/features.cpp
+  src/shade/interpolation.cpp
+  src/shade/prepass.cpp
+  src/shade/shading_kernel.cpp
+  src/trace/accel.cpp
+  src/trace/camera.cpp
+  src/trace/framebuffer.cpp
+  src/trace/render.cpp
+  src/io/image_formats.cpp
+  src/io/image_plugin.cpp
 )
 target_include_directories(shadecast_core PUBLIC include)
 target_link_libraries(shadecast_core
@@ -85,10 +85,10 @@ set_target_properties(shadecast_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # OpenImageIO's side (image_plugin.h): linked directly by the tests and benchmarks, and
 # built into libshadecast-images.so, which the executable loads on a second thread.
-add_library(shadecast_images STATIC src/image_io.cpp src/sheet.cpp src/heat_map.cpp)
+add_library(shadecast_images STATIC src/io/image_io.cpp src/validate/sheet.cpp src/io/heat_map.cpp)
 target_link_libraries(shadecast_images PUBLIC shadecast_core OpenImageIO::OpenImageIO)
 set_target_properties(shadecast_images PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(shadecast_image_plugin MODULE src/image_plugin_entry.cpp)
+add_library(shadecast_image_plugin MODULE src/io/image_plugin_entry.cpp)
 target_link_libraries(shadecast_image_plugin PRIVATE shadecast_images)
 # Only the entry point is exported; the plugin's copy of the core stays private to it.
 target_link_options(shadecast_image_plugin PRIVATE -Wl,--exclude-libs,ALL)
@@ -102,7 +102,7 @@ if(PkgConfig_FOUND)
   pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
 endif()
 if(EPOXY_FOUND)
-  add_library(shadecast_raster STATIC src/lighting_glsl.cpp src/raster.cpp src/validate.cpp)
+  add_library(shadecast_raster STATIC src/validate/lighting_glsl.cpp src/validate/raster.cpp src/validate/validate.cpp)
   target_link_libraries(shadecast_raster PUBLIC shadecast_core PRIVATE PkgConfig::EPOXY)
   set(SHADECAST_HAVE_GL ON)
 else()
@@ -111,7 +111,7 @@ else()
   set(SHADECAST_HAVE_GL OFF)
 endif()
 
-add_executable(shadecast src/main.cpp)
+add_executable(shadecast src/cli/main.cpp)
 target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11)
 add_dependencies(shadecast shadecast_image_plugin)
 if(SHADECAST_HAVE_GL)
@@ -132,4 +132,4 @@ endif()
 # The batch kernels vectorise only where GCC may compute both sides of a select
 # (if-conversion); -fno-trapping-math allows it. It changes no result: nothing here
 # enables floating-point traps or reads the exception flags.
-set_source_files_properties(src/shading_kernel.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+set_source_files_properties(src/shade/shading_kernel.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

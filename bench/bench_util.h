@@ -14,8 +14,8 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/mesh_generator.h"
-#include "shadecast/scene.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/scene/scene.h"
 
 namespace bench {
 

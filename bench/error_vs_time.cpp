@@ -20,11 +20,11 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_util.h"
-#include "shadecast/accel.h"
-#include "shadecast/allocator.h"
-#include "shadecast/mesh_generator.h"
-#include "shadecast/render.h"
-#include "shadecast/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/base/allocator.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/scene/scene_loader.h"
 
 using namespace shadecast;
 

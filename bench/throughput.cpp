@@ -14,11 +14,11 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_util.h"
-#include "shadecast/accel.h"
-#include "shadecast/allocator.h"
-#include "shadecast/image_io.h"
-#include "shadecast/mesh_generator.h"
-#include "shadecast/render.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/base/allocator.h"
+#include "shadecast/io/image_io.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/trace/render.h"
 
 using namespace shadecast;
 

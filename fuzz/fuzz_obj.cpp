@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "shadecast/error.h"
-#include "shadecast/mesh_loader.h"
-#include "shadecast/normals.h"
+#include "shadecast/base/error.h"
+#include "shadecast/scene/mesh_loader.h"
+#include "shadecast/scene/normals.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "shadecast/error.h"
-#include "shadecast/scene_loader.h"
+#include "shadecast/base/error.h"
+#include "shadecast/scene/scene_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -8,11 +8,11 @@
 #include <fmt/format.h>
 
 #include "reference.h"
-#include "shadecast/accel.h"
-#include "shadecast/lighting.h"
-#include "shadecast/mesh_generator.h"
-#include "shadecast/render.h"
-#include "shadecast/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/shade/lighting.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/scene/scene_loader.h"
 
 using namespace shadecast;
 

@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "reference.h"
-#include "shadecast/camera.h"
+#include "shadecast/trace/camera.h"
 
 using namespace shadecast;
 

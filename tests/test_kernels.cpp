@@ -8,10 +8,10 @@
 #include <random>
 #include <set>
 
-#include "shadecast/accel.h"
-#include "shadecast/features.h"
-#include "shadecast/mesh_generator.h"
-#include "shadecast/render.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/shade/features.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/trace/render.h"
 
 using namespace shadecast;
 

@@ -6,12 +6,12 @@
 #include <fmt/format.h>
 
 #include "helpers.h"
-#include "shadecast/accel.h"
-#include "shadecast/error.h"
-#include "shadecast/image_io.h"
-#include "shadecast/mesh_generator.h"
-#include "shadecast/render.h"
-#include "shadecast/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/base/error.h"
+#include "shadecast/io/image_io.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/scene/scene_loader.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

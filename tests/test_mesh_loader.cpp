@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include "helpers.h"
-#include "shadecast/error.h"
-#include "shadecast/mesh_loader.h"
-#include "shadecast/normals.h"
+#include "shadecast/base/error.h"
+#include "shadecast/scene/mesh_loader.h"
+#include "shadecast/scene/normals.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

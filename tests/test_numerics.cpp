@@ -8,11 +8,11 @@
 
 #include "helpers.h"
 #include "reference.h"
-#include "shadecast/accel.h"
-#include "shadecast/interpolation.h"
-#include "shadecast/lighting.h"
-#include "shadecast/render.h"
-#include "shadecast/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/shade/interpolation.h"
+#include "shadecast/shade/lighting.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/scene/scene_loader.h"
 #include "stability_cases.h"
 
 using namespace shadecast;

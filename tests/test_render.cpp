@@ -10,9 +10,9 @@
 
 #include "helpers.h"
 #include "reference.h"
-#include "shadecast/accel.h"
-#include "shadecast/render.h"
-#include "shadecast/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/scene/scene_loader.h"
 
 using namespace shadecast;
 

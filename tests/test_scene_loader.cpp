@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "helpers.h"
-#include "shadecast/error.h"
-#include "shadecast/scene_loader.h"
+#include "shadecast/base/error.h"
+#include "shadecast/scene/scene_loader.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

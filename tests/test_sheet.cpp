@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 
 #include "helpers.h"
-#include "shadecast/mesh_generator.h"
-#include "shadecast/scene_loader.h"
-#include "shadecast/sheet.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/validate/sheet.h"
 
 using namespace shadecast;
 

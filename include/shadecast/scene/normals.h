@@ -1,0 +1,30 @@
+// Face normals and the lecture's averaged vertex normals, with their degenerate
+// fallbacks. Knows no files and no lighting.
+#pragma once
+
+#include "shadecast/scene/mesh.h"
+
+namespace shadecast {
+
+// Unit geometric normal of the triangle (p0, p1, p2), counter-clockwise = front;
+// the zero vector for a zero-area triangle (which has no plane).
+Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2);
+
+// Fills mesh.face_normals, then every vertex normal left zero by the loader (no `vn`,
+// or a `vn` of zero length) with the lecture's averaged normal
+//     N_v = sum_i N_i / |sum_i N_i|
+// over the unit normals N_i of the faces that share the vertex's OBJ position
+// (zero-area faces contribute nothing). Where that sum is zero (faces around the vertex
+// cancel) the vertex takes the normal of the first non-degenerate face that uses it,
+// and +Z where there is none; documented in docs/model.md.
+// Also fills mesh.vertex_materials (below). With vertex_normals false (a scene
+// rendered flat or unlit) the vertex normals are dropped instead: no averaging, and
+// mesh.normals is left empty.
+void prepare_mesh(Mesh& mesh, bool vertex_normals = true);
+
+// The material of each vertex: the loader splits vertices per material
+// (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no
+// triangle uses get 0xFFFFFFFF. Computed once per load, read by the Gouraud pass.
+std::vector<uint32_t> vertex_material_ids(const Mesh& mesh);
+
+}  // namespace shadecast

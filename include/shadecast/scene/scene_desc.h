@@ -1,0 +1,85 @@
+// SceneDesc: what a scene file says, checked and with defaults filled in, before any
+// mesh is loaded. The keys and defaults are those of shared/spec/illumination.md.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shadecast/scene/material.h"
+#include "shadecast/base/vec3.h"
+
+namespace shadecast {
+
+enum class ShadingMode { none, flat, gouraud, phong };
+enum class SpecularModel { phong, blinn };
+enum class Interpolation { perspective, screen };
+
+const char* to_string(ShadingMode m);
+const char* to_string(SpecularModel m);
+const char* to_string(Interpolation m);
+std::optional<ShadingMode> parse_shading_mode(const std::string& s);
+std::optional<SpecularModel> parse_specular_model(const std::string& s);
+
+struct CameraDesc {
+  // Points are kept in double from the file on, so a scene far from the origin keeps
+  // its digits until prepare_scene makes it relative to the camera (docs/numerics.md).
+  DVec3 position{0, 0, 5};
+  DVec3 look_at{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  float fov_y = 40;  // full vertical angle, degrees
+  int width = 640;
+  int height = 480;
+};
+
+enum class LightType { point, directional, spot };
+const char* to_string(LightType t);
+
+struct LightDesc {
+  LightType type = LightType::point;
+  std::string name;         // optional; empty means "named by its index"
+  DVec3 position{0, 0, 0};  // point, spot
+  Vec3 direction{0, 0, -1}; // directional: where the light travels; spot: cone axis
+  Rgb color{1, 1, 1};
+  float attenuation[3] = {1, 0, 0};  // a0, a1, a2 (point, spot)
+  float cutoff_deg = 180;            // spot: half-angle in (0, 90], or 180 = no cone
+  float exponent = 0;                // spot: a_l >= 0
+};
+
+// An object's placement: p_world = translate + R(axis, angle) * (scale * p).
+struct TransformDesc {
+  DVec3 translate{0, 0, 0};
+  Vec3 rotate_axis{0, 0, 1};
+  float rotate_deg = 0;
+  Vec3 scale{1, 1, 1};
+
+  bool is_identity() const {
+    return translate == DVec3{0, 0, 0} && rotate_deg == 0 && scale == Vec3{1, 1, 1};
+  }
+};
+
+struct ObjectDesc {
+  enum class Kind { mesh, sphere } kind = Kind::mesh;
+  std::string mesh_path;  // resolved against the scene file's folder
+  DVec3 center{0, 0, 0};  // sphere
+  float radius = 1;       // sphere
+  std::optional<Material> material;
+  TransformDesc transform;
+  std::string field;      // "objects[3]", for messages about this object
+};
+
+struct SceneDesc {
+  std::string path;  // the scene file, for messages
+  CameraDesc camera;
+  ShadingMode shading = ShadingMode::phong;
+  SpecularModel specular_model = SpecularModel::phong;
+  Interpolation interpolation = Interpolation::perspective;
+  bool two_sided = true;
+  int supersample = 1;
+  Rgb ambient{0, 0, 0};
+  Rgb background{0, 0, 0};
+  std::vector<ObjectDesc> objects;
+  std::vector<LightDesc> lights;
+};
+
+}  // namespace shadecast

@@ -1,0 +1,61 @@
+// What a frame produces: linear RGBA (A = coverage) and the optional AOV channels of
+// the spec. Plain arrays, row 0 at the top.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shadecast/shade/layers.h"
+#include "shadecast/base/vec3.h"
+
+namespace shadecast {
+
+// Which AOV channels a render fills (--aov z,n,p,id,ambient,diffuse,specular,lights).
+struct AovSet {
+  bool z = false;    // Z: hit distance
+  bool n = false;    // N.X N.Y N.Z: shading normal after the two-sided flip
+  bool p = false;    // P.X P.Y P.Z: hit position
+  bool id = false;   // id: primitive index (uint32)
+  // The equation's terms, each an RGB layer (ambient.R ambient.G ambient.B, ...).
+  bool ambient = false, diffuse = false, specular = false;
+  bool lights = false;  // one RGB layer per light: light.<name>.R ...
+
+  // The per-sample AOVs, taken from one sample rather than filtered.
+  bool any_sampled() const { return z || n || p || id; }
+  bool any_term() const { return ambient || diffuse || specular; }
+  // The layers the renderer must carry for these AOVs in a scene of `light_count` lights.
+  LayerSet layers(size_t light_count) const { return {any_term(), lights ? light_count : 0}; }
+};
+
+struct Framebuffer {
+  // The pixels held: the data window [x0, x0 + width) x [y0, y0 + height) of a
+  // full_width x full_height image (the display window). A whole frame has x0 = y0 = 0;
+  // a crop (render --tile) holds one part, and its EXR says where it goes.
+  int width = 0, height = 0;
+  int x0 = 0, y0 = 0;
+  int full_width = 0, full_height = 0;
+  std::vector<float> rgba;  // 4 floats per pixel
+  AovSet aovs;
+  std::vector<float> z;
+  std::vector<Vec3> normal;
+  std::vector<Vec3> position;
+  std::vector<uint32_t> id;
+  // Layer values, box-filtered like RGBA: pixel i's layer k at [i * layer_set.count() + k].
+  LayerSet layer_set;
+  std::vector<Rgb> layers;
+  std::vector<std::string> light_names;  // one per light layer (scene_loader checks them)
+
+  // Values the AOVs hold where the AOV sample missed: a finite "farther than
+  // anything" depth, a zero normal and position, and an id no primitive has.
+  static constexpr float miss_depth = 3.40282347e38f;  // FLT_MAX
+  static constexpr uint32_t miss_id = 0xFFFFFFFFu;
+
+  // `light_names`: the scene's light names (per-light layers are named after them).
+  Framebuffer(int w, int h, AovSet a, const std::vector<std::string>& light_names = {});
+  size_t pixels() const { return size_t(width) * size_t(height); }
+  // The index of image pixel (x, y) (absolute coordinates, inside the data window).
+  size_t index(int x, int y) const { return size_t(y - y0) * size_t(width) + size_t(x - x0); }
+};
+
+}  // namespace shadecast

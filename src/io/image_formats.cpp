@@ -1,0 +1,32 @@
+#include "shadecast/io/image_formats.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+
+namespace shadecast {
+
+ImageKind image_kind(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".exr") return ImageKind::exr;
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return ImageKind::preview;
+  return ImageKind::unknown;
+}
+
+float srgb_encode(float linear) {
+  const float x = std::isfinite(linear) ? std::clamp(linear, 0.0f, 1.0f) : 0.0f;
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+bool is_supported_image_path(const std::string& path) { return image_kind(path) != ImageKind::unknown; }
+bool ends_with_exr(const std::string& path) { return image_kind(path) == ImageKind::exr; }
+
+const std::vector<std::string>& exr_compressions() {
+  // OpenEXR's lossless codecs (the lossy ones, pxr24, b44, dwa, would change the data).
+  static const std::vector<std::string> names = {"none", "rle", "zips", "zip", "piz"};
+  return names;
+}
+
+}  // namespace shadecast

@@ -1,0 +1,73 @@
+#include "shadecast/scene/scene.h"
+
+#include <cfloat>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "shadecast/base/error.h"
+#include "shadecast/scene/mesh_loader.h"
+#include "shadecast/scene/normals.h"
+#include "shadecast/scene/transform.h"
+
+namespace shadecast {
+
+size_t Scene::triangle_count() const {
+  size_t n = 0;
+  for (const Mesh& m : meshes) n += m.triangles.size();
+  return n;
+}
+
+float Scene::size() const {
+  Vec3 lo{FLT_MAX, FLT_MAX, FLT_MAX}, hi{-FLT_MAX, -FLT_MAX, -FLT_MAX};
+  auto grow = [&](Vec3 p, float r) {
+    lo = {std::fmin(lo.x, p.x - r), std::fmin(lo.y, p.y - r), std::fmin(lo.z, p.z - r)};
+    hi = {std::fmax(hi.x, p.x + r), std::fmax(hi.y, p.y + r), std::fmax(hi.z, p.z + r)};
+  };
+  for (const Mesh& m : meshes)
+    for (const Vec3& p : m.positions) grow(p, 0);
+  for (const Sphere& s : spheres) grow(s.center, s.radius);
+  const float d = lo.x <= hi.x ? length(hi - lo) : 0.0f;
+  return d > 0 && std::isfinite(d) ? d : 1.0f;
+}
+
+Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals) {
+  return prepare_scene(std::move(desc), [](const ObjectDesc& o) { return load_obj(o.mesh_path); }, vertex_normals);
+}
+
+Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals vertex_normals) {
+  const bool normals = vertex_normals == VertexNormals::always || desc.shading == ShadingMode::gouraud ||
+                       desc.shading == ShadingMode::phong;
+  Scene scene;
+  scene.origin = desc.camera.position;
+  scene.camera = Camera::from(desc.camera, scene.origin);
+  for (const ObjectDesc& o : desc.objects) {
+    if (o.kind == ObjectDesc::Kind::mesh) {
+      Mesh mesh = load_mesh(o);
+      if (o.material) {
+        // An override replaces every material of the mesh.
+        mesh.materials.assign(1, *o.material);
+        std::fill(mesh.material_ids.begin(), mesh.material_ids.end(), 0u);
+      }
+      apply_transform(o.transform, mesh, scene.origin);
+      prepare_mesh(mesh, normals);
+      scene.meshes.push_back(std::move(mesh));
+    } else {
+      const TransformDesc& t = o.transform;
+      const float s = std::fabs(t.scale.x);
+      if (std::fabs(t.scale.y) != s || std::fabs(t.scale.z) != s)
+        throw InputError(fmt::format("{}: {}.transform.scale: a sphere needs a uniform scale",
+                                     desc.path, o.field));
+      const Transform tf = Transform::from(t);
+      scene.spheres.push_back({to_float(tf.point(o.center) - scene.origin), o.radius * s,
+                               o.material.value_or(Material{})});
+    }
+  }
+  std::vector<LightDesc> lights = desc.lights;
+  for (LightDesc& l : lights) l.position = l.position - scene.origin;
+  scene.lights = prepare_lights(lights, scene.size());
+  scene.desc = std::move(desc);
+  return scene;
+}
+
+}  // namespace shadecast

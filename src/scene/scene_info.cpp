@@ -1,0 +1,37 @@
+#include "shadecast/scene/scene_info.h"
+
+#include <fmt/format.h>
+
+namespace shadecast {
+
+std::string describe_scene(const Scene& scene) {
+  const SceneDesc& d = scene.desc;
+  size_t materials = scene.spheres.size(), vertices = 0;
+  for (const Mesh& m : scene.meshes) {
+    materials += m.materials.size();
+    vertices += m.positions.size();
+  }
+  size_t point = 0, directional = 0, spot = 0;
+  for (const Light& l : scene.lights) {
+    point += l.type == LightType::point;
+    directional += l.type == LightType::directional;
+    spot += l.type == LightType::spot;
+  }
+  std::string out;
+  auto line = [&](std::string_view key, const std::string& value) {
+    out += fmt::format("{:<16}{}\n", key, value);
+  };
+  line("scene", d.path);
+  line("image", fmt::format("{} x {}, supersample {} ({} samples per pixel)", d.camera.width,
+                            d.camera.height, d.supersample, d.supersample * d.supersample));
+  line("objects", fmt::format("{} ({} meshes, {} exact spheres)", d.objects.size(), scene.meshes.size(),
+                              scene.spheres.size()));
+  line("triangles", fmt::format("{}", scene.triangle_count()));
+  line("vertices", fmt::format("{}", vertices));
+  line("materials", fmt::format("{} defined", materials));
+  line("lights", fmt::format("{} ({} point, {} directional, {} spot)", scene.lights.size(), point,
+                             directional, spot));
+  return out;
+}
+
+}  // namespace shadecast

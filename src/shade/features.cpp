@@ -1,0 +1,123 @@
+#include "shadecast/shade/features.h"
+
+#include <fmt/format.h>
+
+namespace shadecast {
+namespace {
+
+bool has_specular(const Material& m) { return m.ks.r != 0 || m.ks.g != 0 || m.ks.b != 0; }
+
+const char* to_string(SpecularTerm s) {
+  switch (s) {
+    case SpecularTerm::none: return "none";
+    case SpecularTerm::phong: return "phong";
+    case SpecularTerm::blinn: return "blinn";
+    case SpecularTerm::either: break;
+  }
+  return "either";
+}
+
+}  // namespace
+
+EquationTerms FeatureSet::terms() const {
+  EquationTerms t;
+  t.specular = !specular ? SpecularTerm::none
+               : specular_model == SpecularModel::phong ? SpecularTerm::phong
+                                                        : SpecularTerm::blinn;
+  t.radial = radial;
+  t.cone = cone;
+  return t;
+}
+
+FeatureSet derive_features(const Scene& scene, const AovSet& aovs) {
+  FeatureSet f;
+  const SceneDesc& d = scene.desc;
+  f.lights = scene.lights.size();
+  for (const Light& l : scene.lights) {
+    f.directional = f.directional || l.type == LightType::directional;
+    f.point = f.point || l.type == LightType::point;
+    f.spot = f.spot || l.type == LightType::spot;
+    f.cone = f.cone || (l.type == LightType::spot && l.has_cone);
+    f.radial = f.radial || (l.type != LightType::directional && !(l.a0 == 1 && l.a1 == 0 && l.a2 == 0));
+  }
+  f.compensated = f.lights > compensate_above;
+  // Only materials some triangle uses count (Mesh::material_in_use, from the load).
+  for (const Mesh& m : scene.meshes) {
+    for (size_t i = 0; i < m.materials.size(); ++i) {
+      const bool used = i >= m.material_in_use.size() || m.material_in_use[i];  // unprepared: assume used
+      if (!used) continue;
+      ++f.materials;
+      f.specular = f.specular || has_specular(m.materials[i]);
+    }
+  }
+  for (const Sphere& s : scene.spheres) {
+    ++f.materials;
+    f.specular = f.specular || has_specular(s.material);
+  }
+  f.specular_model = d.specular_model;
+  f.shading = d.shading;
+  f.interpolation = d.interpolation;
+  f.two_sided = d.two_sided;
+  f.spheres = !scene.spheres.empty();
+  f.supersample = d.supersample;
+  f.aovs = aovs;
+  return f;
+}
+
+KernelChoice choose_kernel(const FeatureSet& f, KernelRequest request) {
+  KernelChoice k;
+  k.shading = f.shading;
+  if (request == KernelRequest::generic) {
+    k.generic = true;
+    k.why = "--kernel generic";
+  } else if (f.layers()) {
+    k.generic = true;
+    k.why = "term or light layers asked for (--aov): only the generic kernel reports each share";
+  } else {
+    k.terms = f.terms();
+    k.why = "specialised for the feature set";
+  }
+  return k;
+}
+
+std::string KernelChoice::name() const {
+  if (generic) return "generic";
+  // Flat and Gouraud light in the pre-pass, none only lights exact spheres: the
+  // equation's terms still name what those evaluations keep.
+  return fmt::format("{}<specular={}, {}, {}>", to_string(shading), to_string(terms.specular),
+                     terms.radial ? "radial" : "no radial", terms.cone ? "cone" : "no cone");
+}
+
+std::string describe_features(const FeatureSet& f, const KernelChoice& k) {
+  std::string out;
+  auto line = [&](std::string_view key, const std::string& value) { out += fmt::format("{:<16}{}\n", key, value); };
+  auto yes = [](bool b) { return b ? "yes" : "no"; };
+  std::string types;
+  for (auto [on, name] : {std::pair{f.directional, "directional"}, {f.point, "point"}, {f.spot, "spot"}})
+    if (on) {
+      if (!types.empty()) types += ", ";
+      types += name;
+    }
+  line("light types", types.empty() ? "none" : types);
+  line("radial", fmt::format("{} (attenuation other than [1, 0, 0])", yes(f.radial)));
+  line("spot cone", yes(f.cone));
+  line("specular", fmt::format("{} (ks != 0), model {}", yes(f.specular), to_string(f.specular_model)));
+  line("sums", f.compensated ? "compensated (more than 16 lights)" : "plain");
+  line("materials", fmt::format("{} in use", f.materials));
+  line("shading", fmt::format("{}, {} interpolation, {}", to_string(f.shading), to_string(f.interpolation),
+                              f.two_sided ? "two-sided" : "one-sided"));
+  line("supersample", fmt::format("{} x {}", f.supersample, f.supersample));
+  std::string aovs;
+  for (auto [on, name] : {std::pair{f.aovs.z, "z"}, {f.aovs.n, "n"}, {f.aovs.p, "p"}, {f.aovs.id, "id"},
+                          {f.aovs.ambient, "ambient"}, {f.aovs.diffuse, "diffuse"}, {f.aovs.specular, "specular"},
+                          {f.aovs.lights, "lights"}})
+    if (on) {
+      if (!aovs.empty()) aovs += ",";
+      aovs += name;
+    }
+  line("aovs", aovs.empty() ? "none" : aovs);
+  line("kernel", fmt::format("{} ({})", k.name(), k.why));
+  return out;
+}
+
+}  // namespace shadecast

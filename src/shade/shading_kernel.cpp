@@ -1,0 +1,127 @@
+#include "shadecast/shade/shading_kernel.h"
+
+#include <stdexcept>
+
+namespace shadecast {
+
+void PointBatch::pad(int count) {
+  for (float* a : {px, py, pz, nx, ny, nz, vx, vy, vz, kd_r, kd_g, kd_b, ks_r, ks_g, ks_b, ns})
+    for (int k = count; k < width; ++k) a[k] = a[0];
+}
+
+namespace {
+
+constexpr int W = PointBatch::width;
+
+// CompensatedRgb::add1 (numerics.h), on one lane.
+[[gnu::always_inline]] inline void neumaier_add(float& __restrict s, float& __restrict c, float v) {
+  const float t = s + v;
+  const float big_s = (s - t) + v, big_v = (v - t) + s;
+  c += std::fabs(s) >= std::fabs(v) ? big_s : big_v;
+  s = t;
+}
+
+// Adds one light's shares to every lane. The light's type is a template parameter, so
+// the loop body has no branch left and vectorises (the loop runs over lanes, the light
+// is the same for all). Compensated: Neumaier sums, as CompensatedRgb.
+template <EquationTerms F, LightType T, bool Compensated>
+[[gnu::always_inline]] inline void add_light(const Light& __restrict light, const PointBatch& __restrict b,
+                                             BatchSums& __restrict sum, BatchSums& __restrict carry) {
+  // __restrict: without it GCC must assume the sums overlap the batch or the light,
+  // needs too many run-time alias checks and leaves the loop scalar (its report:
+  // "versioning for alias required"). `carry` is only touched when Compensated.
+  // The model is fixed by F here; light_share_of only reads it for SpecularTerm::either.
+  constexpr SpecularModel model = F.specular == SpecularTerm::blinn ? SpecularModel::blinn : SpecularModel::phong;
+  for (int k = 0; k < W; ++k) {
+    const SurfacePoint s{{b.px[k], b.py[k], b.pz[k]}, {b.nx[k], b.ny[k], b.nz[k]}, {b.vx[k], b.vy[k], b.vz[k]}};
+    Material m;
+    m.kd = {b.kd_r[k], b.kd_g[k], b.kd_b[k]};
+    m.ks = {b.ks_r[k], b.ks_g[k], b.ks_b[k]};
+    m.ns = b.ns[k];
+    const LightShare share = light_share_of<F, T>(light, s, m, model);
+    if constexpr (!Compensated) {
+      sum.d_r[k] += share.diffuse.r, sum.d_g[k] += share.diffuse.g, sum.d_b[k] += share.diffuse.b;
+      if constexpr (F.specular != SpecularTerm::none)
+        sum.s_r[k] += share.specular.r, sum.s_g[k] += share.specular.g, sum.s_b[k] += share.specular.b;
+    } else {
+      neumaier_add(sum.d_r[k], carry.d_r[k], share.diffuse.r);
+      neumaier_add(sum.d_g[k], carry.d_g[k], share.diffuse.g);
+      neumaier_add(sum.d_b[k], carry.d_b[k], share.diffuse.b);
+      if constexpr (F.specular != SpecularTerm::none) {
+        neumaier_add(sum.s_r[k], carry.s_r[k], share.specular.r);
+        neumaier_add(sum.s_g[k], carry.s_g[k], share.specular.g);
+        neumaier_add(sum.s_b[k], carry.s_b[k], share.specular.b);
+      }
+    }
+  }
+}
+
+template <EquationTerms F, bool Compensated>
+[[gnu::always_inline]] inline void add_lights(const PointBatch& b, std::span<const Light> lights, BatchSums& sum,
+                                              BatchSums& carry) {
+  for (const Light& l : lights) {
+    switch (l.type) {
+      case LightType::directional: add_light<F, LightType::directional, Compensated>(l, b, sum, carry); break;
+      case LightType::point: add_light<F, LightType::point, Compensated>(l, b, sum, carry); break;
+      case LightType::spot:  // without a cone, exactly a point light (light_share)
+        if (l.has_cone) add_light<F, LightType::spot, Compensated>(l, b, sum, carry);
+        else add_light<F, LightType::point, Compensated>(l, b, sum, carry);
+        break;
+    }
+  }
+}
+
+template <EquationTerms F>
+[[gnu::always_inline]] inline void shade_batch(const PointBatch& b, std::span<const Light> lights, BatchSums& sums) {
+  for (float* a : {sums.d_r, sums.d_g, sums.d_b, sums.s_r, sums.s_g, sums.s_b})
+    for (int k = 0; k < W; ++k) a[k] = 0.0f;
+  if (lights.size() <= compensate_above) {
+    add_lights<F, false>(b, lights, sums, sums);
+    return;
+  }
+  BatchSums carry;
+  for (float* a : {carry.d_r, carry.d_g, carry.d_b, carry.s_r, carry.s_g, carry.s_b})
+    for (int k = 0; k < W; ++k) a[k] = 0.0f;
+  add_lights<F, true>(b, lights, sums, carry);
+  for (int k = 0; k < W; ++k) {  // CompensatedRgb::value(): sum + carry
+    sums.d_r[k] += carry.d_r[k], sums.d_g[k] += carry.d_g[k], sums.d_b[k] += carry.d_b[k];
+    sums.s_r[k] += carry.s_r[k], sums.s_g[k] += carry.s_g[k], sums.s_b[k] += carry.s_b[k];
+  }
+}
+
+// One entry point per combination of terms, each cloned for AVX-512, AVX2 and the
+// baseline (GCC's target_clones: resolved once, when the program loads). The clones
+// round alike: the build forbids FMA contraction (CMakeLists.txt).
+#define SHADECAST_KERNEL(fn, spec, radial, cone)                                                              \
+  __attribute__((target_clones("avx512f", "avx2", "default"))) void fn(                                     \
+      const PointBatch& b, std::span<const Light> lights, BatchSums& sums) {                                 \
+    shade_batch<EquationTerms{SpecularTerm::spec, radial, cone}>(b, lights, sums);                           \
+  }
+
+SHADECAST_KERNEL(kernel_none_0_0, none, false, false)
+SHADECAST_KERNEL(kernel_none_0_1, none, false, true)
+SHADECAST_KERNEL(kernel_none_1_0, none, true, false)
+SHADECAST_KERNEL(kernel_none_1_1, none, true, true)
+SHADECAST_KERNEL(kernel_phong_0_0, phong, false, false)
+SHADECAST_KERNEL(kernel_phong_0_1, phong, false, true)
+SHADECAST_KERNEL(kernel_phong_1_0, phong, true, false)
+SHADECAST_KERNEL(kernel_phong_1_1, phong, true, true)
+SHADECAST_KERNEL(kernel_blinn_0_0, blinn, false, false)
+SHADECAST_KERNEL(kernel_blinn_0_1, blinn, false, true)
+SHADECAST_KERNEL(kernel_blinn_1_0, blinn, true, false)
+SHADECAST_KERNEL(kernel_blinn_1_1, blinn, true, true)
+#undef SHADECAST_KERNEL
+
+}  // namespace
+
+BatchKernel batch_kernel(EquationTerms t) {
+  static constexpr BatchKernel table[3][2][2] = {
+      {{kernel_none_0_0, kernel_none_0_1}, {kernel_none_1_0, kernel_none_1_1}},
+      {{kernel_phong_0_0, kernel_phong_0_1}, {kernel_phong_1_0, kernel_phong_1_1}},
+      {{kernel_blinn_0_0, kernel_blinn_0_1}, {kernel_blinn_1_0, kernel_blinn_1_1}},
+  };
+  if (t.specular == SpecularTerm::either) throw std::logic_error("batch_kernel: the specular model must be fixed");
+  return table[int(t.specular)][t.radial][t.cone];
+}
+
+}  // namespace shadecast

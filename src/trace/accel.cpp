@@ -1,0 +1,153 @@
+#include "shadecast/trace/accel.h"
+
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+
+namespace shadecast {
+
+struct Accel::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<float> spheres;  // x, y, z, r per sphere (RTC_FORMAT_FLOAT4)
+};
+
+namespace {
+
+void embree_error(void*, RTCError code, const char* message) {
+  // Reported through the device; rtcGetDeviceError below turns it into an exception.
+  (void)code;
+  (void)message;
+}
+
+void check(RTCDevice device, const char* what) {
+  const RTCError e = rtcGetDeviceError(device);
+  if (e != RTC_ERROR_NONE) throw std::runtime_error(fmt::format("Embree: {} failed (error {})", what, int(e)));
+}
+
+}  // namespace
+
+Accel::Accel(const Scene& scene, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.device = rtcNewDevice(nullptr);
+  if (!d.device) throw std::runtime_error("Embree: cannot create a device (unsupported CPU?)");
+  rtcSetDeviceErrorFunction(d.device, embree_error, nullptr);
+  d.scene = rtcNewScene(d.device);
+  // Watertight triangle tests: with Embree's default test a few primary rays slip
+  // between adjacent triangles of a closed mesh and shade its inside (5 of 8.3 million
+  // rays on a 2M-triangle sphere at 1920x1080, 2x2; each a wrong pixel up to 0.8 off,
+  // bench/error_vs_time shows them). RTC_SCENE_FLAG_ROBUST removes them all for +4.6%
+  // trace + shade time on that frame (266 -> 278 ms, one run on this project's 2-core
+  // machine): correctness first.
+  rtcSetSceneFlags(d.scene, RTC_SCENE_FLAG_ROBUST);
+  const RTCBuildQuality build = quality == BuildQuality::fast ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM;
+  rtcSetSceneBuildQuality(d.scene, build);
+
+  unsigned id = 0;
+  for (const Mesh& m : scene.meshes) {
+    RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(g, build);
+    // Shared buffers: Embree reads the mesh's vectors in place (positions keeps the
+    // 4 spare bytes Embree's 16-byte loads need, see mesh.h).
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0,
+                               sizeof(Vec3), m.positions.size());
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0,
+                               sizeof(Triangle), m.triangles.size());
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(d.scene, g, id++);
+    rtcReleaseGeometry(g);
+  }
+  sphere_geom_ = id;
+  if (!scene.spheres.empty()) {
+    for (const Sphere& s : scene.spheres)
+      d.spheres.insert(d.spheres.end(), {s.center.x, s.center.y, s.center.z, s.radius});
+    d.spheres.push_back(0);  // keeps 16-byte reads in bounds, as for triangles
+    RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, d.spheres.data(), 0,
+                               4 * sizeof(float), scene.spheres.size());
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(d.scene, g, id);
+    rtcReleaseGeometry(g);
+  }
+  rtcCommitScene(d.scene);
+  check(d.device, "building the scene");
+}
+
+std::string Accel::isa() const {
+  RTCDevice d = impl_->device;
+  if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return "AVX-512 (native 16-wide)";
+  if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return "AVX/AVX2 (native 8-wide)";
+  return "SSE (4-wide)";
+}
+
+Accel::~Accel() {
+  if (impl_->scene) rtcReleaseScene(impl_->scene);
+  if (impl_->device) rtcReleaseDevice(impl_->device);
+}
+
+void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, RayMode mode) const {
+  if (mode == RayMode::single) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (int i = 0; i < count; ++i) {
+      RTCRayHit rh;
+      rh.ray.org_x = origin.x, rh.ray.org_y = origin.y, rh.ray.org_z = origin.z;
+      rh.ray.dir_x = dirs[i].x, rh.ray.dir_y = dirs[i].y, rh.ray.dir_z = dirs[i].z;
+      rh.ray.tnear = 0.0f;
+      rh.ray.tfar = std::numeric_limits<float>::infinity();
+      rh.ray.time = 0.0f;
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.ray.id = unsigned(i);
+      rh.ray.flags = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl_->scene, &context, &rh);
+      hits[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID
+                    ? Hit{}
+                    : Hit{rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
+    }
+    return;
+  }
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[packet_size];
+  for (int i = 0; i < packet_size; ++i) {
+    const bool on = i < count;
+    valid[i] = on ? -1 : 0;
+    const Vec3 dir = on ? dirs[i] : Vec3{0, 0, 1};
+    rh.ray.org_x[i] = origin.x;
+    rh.ray.org_y[i] = origin.y;
+    rh.ray.org_z[i] = origin.z;
+    rh.ray.dir_x[i] = dir.x;
+    rh.ray.dir_y[i] = dir.y;
+    rh.ray.dir_z[i] = dir.z;
+    rh.ray.tnear[i] = 0.0f;
+    rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
+    rh.ray.time[i] = 0.0f;
+    rh.ray.mask[i] = 0xFFFFFFFFu;
+    rh.ray.id[i] = unsigned(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  if (mode == RayMode::packet16_coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, impl_->scene, &context, &rh);
+  for (int i = 0; i < count; ++i) {
+    Hit& h = hits[i];
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+      h = Hit{};
+      continue;
+    }
+    h.geom = rh.hit.geomID[i];
+    h.prim = rh.hit.primID[i];
+    h.u = rh.hit.u[i];
+    h.v = rh.hit.v[i];
+    h.t = rh.ray.tfar[i];
+  }
+}
+
+}  // namespace shadecast

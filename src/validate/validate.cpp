@@ -1,0 +1,177 @@
+#include "shadecast/validate/validate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "shadecast/trace/accel.h"
+#include "shadecast/base/atomic_file.h"
+#include "shadecast/trace/render.h"
+
+namespace shadecast {
+namespace {
+
+// Per pixel of the ray-cast image: mesh index + 1 (0 = miss), or `sphere` for an
+// exact sphere; and the triangle within the mesh.
+constexpr uint32_t sphere = 0xFFFFFFFFu;
+
+void ray_ids(const Scene& scene, const Framebuffer& fb, std::vector<uint32_t>& mesh, std::vector<uint32_t>& tri) {
+  std::vector<uint32_t> start = first_primitive_ids(scene);
+  const uint32_t total = start.back();  // the first sphere's id
+  start.pop_back();
+  mesh.assign(fb.pixels(), 0);
+  tri.assign(fb.pixels(), 0);
+  for (size_t i = 0; i < fb.pixels(); ++i) {
+    const uint32_t id = fb.id[i];
+    if (id == Framebuffer::miss_id) continue;
+    if (id >= total) {
+      mesh[i] = sphere;
+      continue;
+    }
+    const size_t m = size_t(std::upper_bound(start.begin(), start.end(), id) - start.begin()) - 1;
+    mesh[i] = uint32_t(m + 1);
+    tri[i] = id - start[m];
+  }
+}
+
+}  // namespace
+
+ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame& raster, std::string label) {
+  ModeReport r;
+  r.label = std::move(label);
+  r.width = ray.width;
+  r.height = ray.height;
+  r.error.assign(ray.pixels(), -1.0f);
+  std::vector<uint32_t> rmesh, rtri;
+  ray_ids(scene, ray, rmesh, rtri);
+  const int w = ray.width, h = ray.height;
+  auto at = [&](int x, int y) { return size_t(y) * size_t(w) + size_t(x); };
+  // Is (x, y)'s 3x3 neighbourhood covered by mesh `m` in both images?
+  auto interior = [&](int x, int y, uint32_t m) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= w || yy >= h) return false;
+        if (rmesh[at(xx, yy)] != m || raster.mesh[at(xx, yy)] != m) return false;
+      }
+    return true;
+  };
+  // Does (x, y) touch a pixel that both renderers cover?
+  auto near_covered = [&](int x, int y) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+        if (rmesh[at(xx, yy)] != 0 && rmesh[at(xx, yy)] != sphere && raster.mesh[at(xx, yy)] != 0) return true;
+      }
+    return false;
+  };
+
+  std::vector<float> errors;
+  double sum2 = 0;
+  size_t above = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = at(x, y);
+      const uint32_t a = rmesh[i], b = raster.mesh[i];
+      if (a == sphere) {
+        ++r.sphere_pixels;
+        continue;
+      }
+      if (a == 0 && b == 0) continue;
+      if (b == 0) {
+        ++(near_covered(x, y) ? r.only_ray_at_edge : r.only_ray_isolated);
+        continue;
+      }
+      if (a == 0) {
+        ++(near_covered(x, y) ? r.only_raster_at_edge : r.only_raster_isolated);
+        continue;
+      }
+      if (a != b || !interior(x, y, a)) {
+        ++r.edge_pixels;
+        continue;
+      }
+      if (rtri[i] != raster.triangle[i]) {
+        ++r.triangle_mismatch;
+        continue;
+      }
+      float e = 0;
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(ray.rgba[4 * i + c]) - double(raster.image.rgba[4 * i + c]);
+        sum2 += d * d;
+        e = std::max(e, float(std::fabs(d)));
+      }
+      r.error[i] = e;
+      errors.push_back(e);
+      above += e > 1e-3f;
+    }
+  r.compared = errors.size();
+  if (!errors.empty()) {
+    r.rmse = std::sqrt(sum2 / (3.0 * double(errors.size())));
+    r.max_abs = *std::max_element(errors.begin(), errors.end());
+    const size_t k = std::min(errors.size() - 1, size_t(std::ceil(0.999 * double(errors.size()))) - 1);
+    std::nth_element(errors.begin(), errors.begin() + std::ptrdiff_t(k), errors.end());
+    r.p999 = errors[k];
+    r.fraction_above_1e3 = double(above) / double(errors.size());
+  }
+  return r;
+}
+
+std::vector<ModeReport> validate(Scene& scene, Rasterizer& raster, const ValidateOptions& options,
+                                 std::string* skipped) {
+  const SceneDesc saved = scene.desc;
+  scene.desc.supersample = 1;  // both sample the pixel centres
+  const Accel accel(scene);
+  RenderOptions ro;
+  ro.threads = options.threads;
+  ro.aovs.id = true;
+  auto run = [&](std::string label, RasterPipeline pipeline) {
+    RenderTimes t;
+    const Framebuffer ray = render(scene, accel, ro, &t);
+    const RasterFrame frame = raster.render(scene, pipeline);
+    ModeReport r = compare(scene, ray, frame, std::move(label));
+    r.ray_ms = (t.prepass_s + t.trace_shade_s) * 1e3;
+    r.raster_ms = frame.ms;
+    return r;
+  };
+  std::vector<ModeReport> out;
+  try {
+    for (ShadingMode m : options.modes) {
+      scene.desc.shading = m;
+      out.push_back(run(to_string(m), RasterPipeline::shaders));
+    }
+    if (options.fixed_function) {
+      // Mesa's fixed-function lighting is Gouraud with Blinn specular, perspective.
+      scene.desc.shading = ShadingMode::gouraud;
+      scene.desc.specular_model = SpecularModel::blinn;
+      scene.desc.interpolation = Interpolation::perspective;
+      if (auto why = Rasterizer::fixed_function_limits(scene)) {
+        if (skipped) *skipped = "fixed-function pipeline skipped: " + *why;
+      } else {
+        out.push_back(run("fixed-function gouraud (blinn)", RasterPipeline::fixed_function));
+      }
+    }
+  } catch (...) {
+    scene.desc = saved;
+    throw;
+  }
+  scene.desc = saved;
+  return out;
+}
+
+std::string format_reports(const std::vector<ModeReport>& reports) {
+  std::string s = fmt::format("{:<31} {:>8} {:>10} {:>10} {:>10} {:>8} {:>15} {:>15} {:>6} {:>7} {:>8} {:>9}\n", "mode",
+                              "compared", "max abs", "rmse", "p99.9", ">1e-3", "ray-only e/i", "raster-only e/i",
+                              "edge", "tri-mm", "ray ms", "raster ms");
+  for (const ModeReport& r : reports)
+    s += fmt::format("{:<31} {:>8} {:>10.3g} {:>10.3g} {:>10.3g} {:>8.2g} {:>15} {:>15} {:>6} {:>7} {:>8.1f} {:>9.1f}\n",
+                     r.label, r.compared, r.max_abs, r.rmse, r.p999, r.fraction_above_1e3,
+                     fmt::format("{}/{}", r.only_ray_at_edge, r.only_ray_isolated),
+                     fmt::format("{}/{}", r.only_raster_at_edge, r.only_raster_isolated), r.edge_pixels,
+                     r.triangle_mismatch, r.ray_ms, r.raster_ms);
+  return s;
+}
+
+}  // namespace shadecast
