@@ -128,11 +128,11 @@ inline shadecast::SceneDesc sphere_scene(size_t triangles, int w, int h, const c
   using namespace shadecast;
   SceneDesc d;
   d.path = name;
-  d.camera.position = {0, 0, 2.45};
-  d.camera.look_at = {0, 0, 0};
-  d.camera.fov_y = 45;
-  d.camera.width = w;
-  d.camera.height = h;
+  d.settings.camera.position = {0, 0, 2.45};
+  d.settings.camera.look_at = {0, 0, 0};
+  d.settings.camera.fov_y = 45;
+  d.settings.camera.width = w;
+  d.settings.camera.height = h;
   d.ambient = {0.05f, 0.05f, 0.05f};
   d.lights = three_lights();
   ObjectDesc o;

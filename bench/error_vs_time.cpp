@@ -82,11 +82,11 @@ Metrics compare(const Framebuffer& img, const Framebuffer& truth) {
 SceneDesc spheres_scene(int width, int height) {
   SceneDesc d;
   d.path = "error-vs-time";
-  d.camera.position = {0, 0.6, 7.5};
-  d.camera.look_at = {0, 0, 0};
-  d.camera.fov_y = 36;
-  d.camera.width = width;
-  d.camera.height = height;
+  d.settings.camera.position = {0, 0.6, 7.5};
+  d.settings.camera.look_at = {0, 0, 0};
+  d.settings.camera.fov_y = 36;
+  d.settings.camera.width = width;
+  d.settings.camera.height = height;
   d.ambient = {0.05f, 0.05f, 0.05f};
   d.lights = bench::three_lights();
   const float ns[3] = {10, 100, 1000};
@@ -139,13 +139,12 @@ struct Timing {
   double frame_ms, prepass_ms;
 };
 
-Timing time_frames(const Scene& scene, const Accel& accel, int repeats, Framebuffer* keep, AovSet aovs = {}) {
+Timing time_frames(const Scene& scene, const Accel& accel, const RenderSettings& settings, int repeats,
+                   Framebuffer* keep) {
   std::vector<double> frame, pre;
   for (int r = 0; r < repeats; ++r) {
-    RenderTimes t;
-    RenderOptions o;
-    o.aovs = aovs;
-    Framebuffer fb = render(scene, accel, o, &t);
+    RenderReport t;
+    Framebuffer fb = render(scene, accel, settings, &t);
     frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
     pre.push_back(t.prepass_s * 1e3);
     if (keep && r == 0) *keep = std::move(fb);
@@ -184,27 +183,28 @@ int main(int argc, char** argv) {
   const SceneDesc truth_desc = spheres_scene(width, height);
   std::map<int, Framebuffer> truth;
   {
-    Scene s = prepare_scene(truth_desc);
+    const Scene s = prepare_scene(truth_desc);
     const Accel accel(s);
     for (int ss : supersamples) {
-      s.desc.supersample = ss;
-      AovSet a;
-      a.specular = true;
+      RenderSettings settings = s.settings;
+      settings.supersample = ss;
+      settings.aovs.specular = true;
       Framebuffer fb(0, 0, {});
-      const Timing t = time_frames(s, accel, repeats, &fb, a);
+      const Timing t = time_frames(s, accel, settings, repeats, &fb);
       std::printf("exact spheres (ground truth) %dx%d  %8.2f ms\n", ss, ss, t.frame_ms);
       truth.emplace(ss, std::move(fb));
     }
   }
   // Every mode and supersampling of one scene against `truth_of(ss)`.
-  auto study = [&](Scene& s, const Accel& accel, const std::string& name, size_t triangles, double bvh_ms,
+  auto study = [&](const Scene& s, const Accel& accel, const std::string& name, size_t triangles, double bvh_ms,
                    auto&& truth_of) {
     for (ShadingMode m : modes)
       for (int ss : supersamples) {
-        s.desc.shading = m;
-        s.desc.supersample = ss;
+        RenderSettings settings = s.settings;
+        settings.shading = m;
+        settings.supersample = ss;
         Framebuffer fb(0, 0, {});
-        const Timing t = time_frames(s, accel, repeats, &fb);
+        const Timing t = time_frames(s, accel, settings, repeats, &fb);
         const Metrics e = compare(fb, truth_of(ss));
         rows.push_back({name, to_string(m), triangles, ss, e, t.frame_ms, t.prepass_ms, bvh_ms});
         std::printf("%-8s %8zu tris %-8s %dx%d  rmse %.5f  max %.4f  p99 %.5f  highlight %.5f  %8.2f ms\n",
@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
       }
   };
   for (size_t n : counts) {
-    Scene s = prepare_scene(meshed(truth_desc, n), bench::uv_sphere_source());
+    const Scene s = prepare_scene(meshed(truth_desc, n), bench::uv_sphere_source());
     const auto t0 = std::chrono::steady_clock::now();
     const Accel accel(s);
     const double bvh_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -223,16 +223,16 @@ int main(int argc, char** argv) {
   // A mesh scene: the showcase against its own Phong render at 4x4.
   {
     SceneDesc d = load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/showcase.json");
-    d.camera.height = d.camera.height * width / d.camera.width;
-    d.camera.width = width;
-    Scene s = prepare_scene(d);
+    d.settings.camera.height = d.settings.camera.height * width / d.settings.camera.width;
+    d.settings.camera.width = width;
+    const Scene s = prepare_scene(d);
     const Accel accel(s);
-    s.desc.shading = ShadingMode::phong;
-    s.desc.supersample = 4;
-    AovSet a;
-    a.specular = true;
+    RenderSettings reference = s.settings;
+    reference.shading = ShadingMode::phong;
+    reference.supersample = 4;
+    reference.aovs.specular = true;
     Framebuffer ref(0, 0, {});
-    time_frames(s, accel, 1, &ref, a);
+    time_frames(s, accel, reference, 1, &ref);
     study(s, accel, "showcase", s.triangle_count(), 0, [&](int) -> const Framebuffer& { return ref; });
   }
   mark_pareto(rows, "spheres");

@@ -61,22 +61,31 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 SceneDesc sphere_scene(size_t triangles, int w, int h) { return bench::sphere_scene(triangles, w, h, "targets"); }
 
+// The scene's own settings on `threads` threads.
+RenderSettings threads_of(const Scene& s, int threads) {
+  RenderSettings o = s.settings;
+  o.threads = threads;
+  return o;
+}
+
 struct Frame {
   double frame_ms, floor_ms;
   double ratio() const { return checked(frame_ms / floor_ms); }
 };
 
-// Medians of `repeats` frames (pre-pass + trace + shade) and floors, interleaved.
-Frame measure(const Scene& s, const Accel& accel, KernelRequest kernel, int threads) {
+// Medians of `repeats` frames (pre-pass + trace + shade) and floors, interleaved; the
+// kernel name is the one the renderer reports it used.
+Frame measure(const Scene& s, const Accel& accel, RenderSettings o, KernelRequest kernel, int threads,
+              std::string* kernel_used = nullptr) {
   std::vector<double> frame, floor;
+  o.threads = threads;
+  o.kernel = kernel;
   for (int r = 0; r < repeats; ++r) {
-    RenderOptions o;
-    o.threads = threads;
-    o.kernel = kernel;
-    RenderTimes t;
+    RenderReport t;
     (void)render(s, accel, o, &t);
     frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
-    floor.push_back(trace_only(s, accel, threads) * 1e3);
+    floor.push_back(trace_only(s, accel, o) * 1e3);
+    if (kernel_used) *kernel_used = t.kernel.name();
   }
   return {bench::median(frame), bench::median(floor)};
 }
@@ -132,16 +141,15 @@ int main(int argc, char** argv) {
   const Scene base = prepare_scene(sphere_scene(tris, W, H), source);
   const Accel accel(base);
   if (!profile.empty()) {  // perf record -g build/bench/targets --profile phong
-    Scene s = base;
-    s.desc.shading = parse_shading_mode(profile).value_or(ShadingMode::phong);
-    RenderOptions o;
+    RenderSettings o = base.settings;
+    o.shading = parse_shading_mode(profile).value_or(ShadingMode::phong);
     o.threads = T;
     std::vector<double> frame, floor;
     for (int i = 0; i < 40; ++i) {
-      RenderTimes t;
-      (void)render(s, accel, o, &t);
+      RenderReport t;
+      (void)render(base, accel, o, &t);
       frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
-      if (i % 4 == 0) floor.push_back(trace_only(s, accel, T) * 1e3);
+      if (i % 4 == 0) floor.push_back(trace_only(base, accel, o) * 1e3);
     }
     std::printf("%s: frame %.1f ms, floor %.1f ms, ratio %.3f (medians)\n", profile.c_str(), bench::median(frame),
                 bench::median(floor), bench::median(frame) / bench::median(floor));
@@ -156,7 +164,7 @@ int main(int argc, char** argv) {
     std::vector<double> t[3];
     const RayMode modes[3] = {RayMode::packet16_coherent, RayMode::packet16, RayMode::single};
     for (int r = 0; r < repeats; ++r)
-      for (int m = 0; m < 3; ++m) t[m].push_back(trace_only(base, accel, T, modes[m]) * 1e3);
+      for (int m = 0; m < 3; ++m) t[m].push_back(trace_only(base, accel, threads_of(base, T), modes[m]) * 1e3);
     const double c = bench::median(t[0]), p = bench::median(t[1]), s = bench::median(t[2]);
     emit("### Primary rays (the floor: Embree alone, the renderer's rays)\n\n| ray mode | ms | Mrays/s | rtcIntersect1 / this |\n|---|---|---|---|\n"
          "| rtcIntersect16, coherent flag, 4x4 blocks (used) | {:.1f} | {:.1f} | {:.2f} |\n"
@@ -168,17 +176,18 @@ int main(int argc, char** argv) {
   {
     emit("### Trace + shade against the floor (pre-pass included; target Phong <= 1.25, flat and Gouraud <= 1.15)\n\n"
          "| mode | kernel | frame ms | floor ms | ratio to floor | generic ratio | generic ratio / ratio |\n|---|---|---|---|---|---|---|\n");
-    Scene s = base;
     for (ShadingMode m : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat, ShadingMode::none}) {
-      s.desc.shading = m;
-      const Frame fast = measure(s, accel, KernelRequest::automatic, T);
-      const Frame slow = measure(s, accel, KernelRequest::generic, T);
+      RenderSettings o = base.settings;
+      o.shading = m;
+      std::string kernel;
+      const Frame fast = measure(base, accel, o, KernelRequest::automatic, T, &kernel);
+      const Frame slow = measure(base, accel, o, KernelRequest::generic, T);
       const double bound = m == ShadingMode::phong ? 1.25 : 1.15;
       if (m != ShadingMode::none)
         targets.push_back({fmt::format("trace + shade / floor, {}", to_string(m)), fmt::format("<= {:.2f}", bound),
                            fast.ratio(), fast.ratio() <= bound, fmt::format("{:.2f}", fast.ratio())});
       emit("| {} | {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} |\n", to_string(m),
-           choose_kernel(derive_features(s)).name(), fast.frame_ms, fast.floor_ms, fast.ratio(), slow.ratio(),
+           kernel, fast.frame_ms, fast.floor_ms, fast.ratio(), slow.ratio(),
            checked(slow.ratio() / fast.ratio()));
     }
     emit("\n");
@@ -190,8 +199,9 @@ int main(int argc, char** argv) {
     d.lights = {d.lights[1]};  // the directional one
     const Scene s = prepare_scene(d, source);
     const Accel a(s);
-    const Frame fast = measure(s, a, KernelRequest::automatic, T);
-    const Frame slow = measure(s, a, KernelRequest::generic, T);
+    std::string kernel;
+    const Frame fast = measure(s, a, s.settings, KernelRequest::automatic, T, &kernel);
+    const Frame slow = measure(s, a, s.settings, KernelRequest::generic, T);
     // Each kernel's frames are normalised by the floor measured interleaved with them,
     // so a change in the machine's load between the two series cancels.
     const double speedup = slow.ratio() / fast.ratio();
@@ -200,7 +210,7 @@ int main(int argc, char** argv) {
     emit("### Diffuse-only, one directional light, Phong shading (target: generic / specialised >= 1.3)\n\n"
          "| kernel | frame ms | ratio to floor |\n|---|---|---|\n| {} | {:.1f} | {:.2f} |\n| generic | {:.1f} | {:.2f} |\n\n"
          "Generic / specialised (each frame time over its own interleaved floor): **{:.2f}**.\n\n",
-         choose_kernel(derive_features(s)).name(), fast.frame_ms, fast.ratio(), slow.frame_ms, slow.ratio(),
+         kernel, fast.frame_ms, fast.ratio(), slow.frame_ms, slow.ratio(),
          checked(speedup));
   }
   // 256 lights.
@@ -213,8 +223,9 @@ int main(int argc, char** argv) {
     const Accel a(s);
     const int saved = repeats;
     repeats = std::min(repeats, 3);
-    const Frame fast = measure(s, a, KernelRequest::automatic, T);
-    const Frame slow = measure(s, a, KernelRequest::generic, T);
+    std::string kernel;
+    const Frame fast = measure(s, a, s.settings, KernelRequest::automatic, T, &kernel);
+    const Frame slow = measure(s, a, s.settings, KernelRequest::generic, T);
     repeats = saved;
     const double evals = double(W) * H * double(n);
     const double rate = evals / (fast.frame_ms / 1e3);
@@ -223,7 +234,7 @@ int main(int argc, char** argv) {
     emit("### {} point lights, Phong (target >= 1e9 pixel-light evaluations per second)\n\n"
          "| kernel | frame ms | pixel-light evaluations / s (whole frame) |\n|---|---|---|\n"
          "| {} | {:.1f} | {:.3g} |\n| generic | {:.1f} | {:.3g} |\n\n",
-         n, choose_kernel(derive_features(s)).name(), fast.frame_ms, checked(evals / (fast.frame_ms / 1e3)),
+         n, kernel, fast.frame_ms, checked(evals / (fast.frame_ms / 1e3)),
          slow.frame_ms, checked(evals / (slow.frame_ms / 1e3)));
   }
   // Time to image.
@@ -270,7 +281,7 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const Accel a(s, q == 0 ? BuildQuality::quality : BuildQuality::fast);
         b.push_back(ms_since(t0));
-        t.push_back(trace_only(s, a, T) * 1e3);
+        t.push_back(trace_only(s, a, threads_of(s, T)) * 1e3);
       }
       build[q] = bench::median(b);
       trace[q] = bench::median(t);
@@ -281,9 +292,7 @@ int main(int argc, char** argv) {
          T, build[0], trace[0], build[0] + trace[0], build[1], trace[1], build[1] + trace[1]);
 
     // EXR compression of the rendered frame: write time and size.
-    RenderOptions o;
-    o.threads = T;
-    const Framebuffer fb = render(s, accel, o);
+    const Framebuffer fb = render(s, accel, threads_of(s, T));
     emit("EXR compression of that frame (RGBA float, lossless codecs):\n\n| compression | write ms | MB |\n|---|---|---|\n");
     for (const std::string& c : exr_compressions()) {
       std::vector<double> t;

@@ -11,6 +11,8 @@
 #include <random>
 #include <string>
 
+#include <optional>
+
 #include <CLI/CLI.hpp>
 
 #include "bench_util.h"
@@ -43,16 +45,17 @@ double ratio(const Run& r) {
 
 // Median frame (pre-pass + trace + shade) and median floor, interleaved so that a
 // change in the machine's load hits both alike.
-Run measure(const Scene& s, const Accel& accel, int threads) {
+Run measure(const Scene& s, const Accel& accel, int threads, std::optional<ShadingMode> mode = {}) {
   std::vector<double> frame, floor, pre;
+  RenderSettings o = s.settings;
+  o.threads = threads;
+  o.shading = mode.value_or(s.settings.shading);
   for (int r = 0; r < repeats; ++r) {
-    RenderOptions o;
-    o.threads = threads;
-    RenderTimes t;
+    RenderReport t;
     (void)render(s, accel, o, &t);
     frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
     pre.push_back(t.prepass_s * 1e3);
-    floor.push_back(trace_only(s, accel, threads) * 1e3);
+    floor.push_back(trace_only(s, accel, o) * 1e3);
   }
   return {bench::median(frame), bench::median(floor), bench::median(pre)};
 }
@@ -102,14 +105,12 @@ int main(int argc, char** argv) {
   }
   // Shading modes and the stage split.
   {
-    const Scene s0 = make(sphere_scene(base_tris, W, H));
-    Scene s = s0;
+    const Scene s = make(sphere_scene(base_tris, W, H));
     const Accel accel(s);
     emit("## Shading modes ({} x {}, {} triangles, all threads)\n\n| mode | frame ms | vertex pass ms | Mpixels/s | ratio to floor |\n|---|---|---|---|---|\n",
          W, H, s.triangle_count());
     for (ShadingMode m : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
-      s.desc.shading = m;
-      const Run r = measure(s, accel, 0);
+      const Run r = measure(s, accel, 0, m);
       emit("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} |\n", to_string(m), r.frame_ms, r.prepass_ms,
            double(W) * H / r.frame_ms / 1e3, ratio(r));
     }
@@ -182,9 +183,9 @@ int main(int argc, char** argv) {
     const auto t1 = std::chrono::steady_clock::now();
     const Accel accel(s);
     const auto t2 = std::chrono::steady_clock::now();
-    RenderTimes t;
-    const Framebuffer fb = render(s, accel, RenderOptions{}, &t);
-    const double floor_s = trace_only(s, accel, 0);
+    RenderReport t;
+    const Framebuffer fb = render(s, accel, s.settings, &t);
+    const double floor_s = trace_only(s, accel, s.settings);
     const auto t3 = std::chrono::steady_clock::now();
     write_image((dir / "out.exr").string(), fb);
     const auto t4 = std::chrono::steady_clock::now();

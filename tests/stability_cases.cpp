@@ -218,7 +218,7 @@ std::string scene_at(double s, double offset, const std::string& mesh) {
 Framebuffer render_json(const std::string& json, const std::string& where) {
   const Scene scene = prepare_scene(parse_scene(json, where));
   const Accel accel(scene);
-  return render(scene, accel, RenderOptions{});
+  return render(scene, accel, scene.settings);
 }
 
 // Over pixels whose 3x3 neighbourhood is covered in both images: a ray that grazes a

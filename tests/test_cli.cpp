@@ -101,11 +101,14 @@ TEST_CASE("bad input: one message with file and field, non-zero exit, no output"
   CHECK(r.exit_code != 0);
   CHECK_THAT(r.output, Contains("tri.obj:4:"));
   CHECK_FALSE(std::filesystem::exists(dir.file("o.exr")));
-  // An unknown output format is refused before rendering.
-  dir.write("tri.obj", tri_obj);
-  const auto f = testing::run_shadecast("render " + scene + " -o " + dir.file("o.tga"), dir);
+  // An unknown output format is refused before anything is loaded or rendered: with a
+  // scene whose mesh is missing, the format is still the error named.
+  const std::string broken = dir.write("broken.json", missing_mesh);
+  const auto f = testing::run_shadecast("render " + broken + " -o " + dir.file("o.tga"), dir);
   CHECK(f.exit_code != 0);
   CHECK_THAT(f.output, Contains("unknown image format"));
+  CHECK_THAT(f.output, !Contains("cannot open mesh"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("o.tga")));
 }
 
 TEST_CASE("info names counts and what the scene uses", "[cli]") {

@@ -33,10 +33,10 @@ std::string render_obj(const std::string& obj) {
     const double r = std::max(1e-3, double(length(hi - lo)));
     SceneDesc desc;
     desc.path = "foreign.json";
-    desc.camera.position = {c.x + 0.3 * r, c.y + 0.5 * r, c.z + 2 * r};
-    desc.camera.look_at = c;
-    desc.camera.width = 48;
-    desc.camera.height = 36;
+    desc.settings.camera.position = {c.x + 0.3 * r, c.y + 0.5 * r, c.z + 2 * r};
+    desc.settings.camera.look_at = c;
+    desc.settings.camera.width = 48;
+    desc.settings.camera.height = 36;
     ObjectDesc o;
     o.mesh_path = obj;
     desc.objects.push_back(o);
@@ -46,10 +46,10 @@ std::string render_obj(const std::string& obj) {
     desc.lights.push_back(l);
     desc.ambient = {0.1f, 0.1f, 0.1f};
     for (ShadingMode m : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
-      desc.shading = m;
+      desc.settings.shading = m;
       const Scene scene = prepare_scene(desc);
       const Accel accel(scene);
-      const Framebuffer fb = render(scene, accel, RenderOptions{});
+      const Framebuffer fb = render(scene, accel, scene.settings);
       for (float v : fb.rgba)
         if (!(std::isfinite(v) && v >= 0)) return "NON-FINITE PIXEL";
     }

@@ -46,15 +46,15 @@ struct RandomScene {
   SceneDesc make(AovSet& aovs) {
     SceneDesc d;
     d.path = "random";
-    d.camera.position = {u(-0.5f, 0.5f), u(-0.5f, 0.5f), u(2.6f, 4)};
-    d.camera.look_at = {u(-0.2f, 0.2f), u(-0.2f, 0.2f), 0};
-    d.camera.width = i(17, 40);
-    d.camera.height = i(9, 30);
-    d.shading = ShadingMode(i(0, 3));
-    d.specular_model = coin() ? SpecularModel::phong : SpecularModel::blinn;
-    d.interpolation = coin() ? Interpolation::perspective : Interpolation::screen;
-    d.two_sided = coin(0.7);
-    d.supersample = coin(0.8) ? 1 : 2;
+    d.settings.camera.position = {u(-0.5f, 0.5f), u(-0.5f, 0.5f), u(2.6f, 4)};
+    d.settings.camera.look_at = {u(-0.2f, 0.2f), u(-0.2f, 0.2f), 0};
+    d.settings.camera.width = i(17, 40);
+    d.settings.camera.height = i(9, 30);
+    d.settings.shading = ShadingMode(i(0, 3));
+    d.settings.specular_model = coin() ? SpecularModel::phong : SpecularModel::blinn;
+    d.settings.interpolation = coin() ? Interpolation::perspective : Interpolation::screen;
+    d.settings.two_sided = coin(0.7);
+    d.settings.supersample = coin(0.8) ? 1 : 2;
     d.ambient = rgb(0, 0.3f);
     d.background = coin() ? Rgb{} : rgb(0, 1);
     const bool specular = coin(0.7), many_materials = coin(0.3);
@@ -128,24 +128,25 @@ TEST_CASE("specialised kernels give the generic kernel's bits on random scenes",
     const SceneDesc desc = random.make(aovs);
     const Scene scene = prepare_scene(desc, generated);
     const Accel accel(scene);
-    const FeatureSet features = derive_features(scene, aovs);
-    const KernelChoice chosen = choose_kernel(features);
-    REQUIRE_FALSE(chosen.generic);  // no layers asked for: always specialised
-    kernels.insert(chosen.name());
-    RenderOptions o;
+    RenderSettings o = scene.settings;
     o.aovs = aovs;
     o.threads = 1 + trial % 2;
-    const Framebuffer fast = render(scene, accel, o);
+    RenderReport used;
+    const Framebuffer fast = render(scene, accel, o, &used);
+    // No layers asked for: the renderer must have used a specialised kernel.
+    specialised += !used.kernel.generic;
+    kernels.insert(used.kernel.name());
     o.kernel = KernelRequest::generic;
-    const Framebuffer slow = render(scene, accel, o);
-    INFO("trial " << trial << ", kernel " << chosen.name() << ", " << scene.lights.size() << " lights, "
-                  << desc.camera.width << " x " << desc.camera.height << ", supersample " << desc.supersample);
+    RenderReport reference;
+    const Framebuffer slow = render(scene, accel, o, &reference);
+    REQUIRE(reference.kernel.generic);
+    INFO("trial " << trial << ", kernel " << used.kernel.name() << ", " << scene.lights.size() << " lights, "
+                  << o.camera.width << " x " << o.camera.height << ", supersample " << o.supersample);
     REQUIRE(same_bits(fast.rgba, slow.rgba));
     REQUIRE(same_bits(fast.z, slow.z));
     REQUIRE(same_bits(fast.normal, slow.normal));
     REQUIRE(same_bits(fast.position, slow.position));
     REQUIRE(same_bits(fast.id, slow.id));
-    ++specialised;
     for (size_t p = 0; p < fast.pixels(); ++p) lit_pixels += fast.rgba[4 * p + 3] > 0;
   }
   CHECK(specialised == 300);
@@ -157,8 +158,8 @@ TEST_CASE("specialised kernels give the generic kernel's bits on random scenes",
 TEST_CASE("the feature set names what the scene uses", "[kernels]") {
   SceneDesc d;
   d.path = "features";
-  d.shading = ShadingMode::gouraud;
-  d.specular_model = SpecularModel::blinn;
+  d.settings.shading = ShadingMode::gouraud;
+  d.settings.specular_model = SpecularModel::blinn;
   ObjectDesc o;
   o.kind = ObjectDesc::Kind::mesh;
   o.mesh_path = "sphere:100";
@@ -168,7 +169,7 @@ TEST_CASE("the feature set names what the scene uses", "[kernels]") {
   sun.type = LightType::directional;
   d.lights.push_back(sun);
   {
-    const FeatureSet f = derive_features(prepare_scene(d, generated));
+    const FeatureSet f = derive_features(prepare_scene(d, generated), d.settings);
     CHECK(f.directional);
     CHECK_FALSE(f.point);
     CHECK_FALSE(f.spot);
@@ -186,7 +187,7 @@ TEST_CASE("the feature set names what the scene uses", "[kernels]") {
   d.lights.push_back(spot);
   d.objects[0].material->ks = {0, 0.1f, 0};
   {
-    const FeatureSet f = derive_features(prepare_scene(d, generated));
+    const FeatureSet f = derive_features(prepare_scene(d, generated), d.settings);
     CHECK(f.spot);
     CHECK_FALSE(f.cone);
     CHECK_FALSE(f.radial);  // [1, 0, 0]
@@ -196,11 +197,11 @@ TEST_CASE("the feature set names what the scene uses", "[kernels]") {
   d.lights[1].cutoff_deg = 30;
   d.lights[1].attenuation[2] = 0.5f;
   {
-    const FeatureSet f = derive_features(prepare_scene(d, generated));
+    const FeatureSet f = derive_features(prepare_scene(d, generated), d.settings);
     CHECK(f.cone);
     CHECK(f.radial);
-    AovSet layers;
-    layers.lights = true;
+    RenderSettings layers = d.settings;
+    layers.aovs.lights = true;
     const FeatureSet g = derive_features(prepare_scene(d, generated), layers);
     CHECK(choose_kernel(g).generic);  // per-light layers: only the generic kernel has them
   }
@@ -211,20 +212,20 @@ TEST_CASE("flat and none scenes keep no vertex normals and render the same bits"
   for (ShadingMode mode : {ShadingMode::flat, ShadingMode::none, ShadingMode::phong}) {
     AovSet aovs;
     SceneDesc desc = random.make(aovs);
-    desc.shading = mode;
-    const Scene lean = prepare_scene(desc, generated, VertexNormals::as_needed);
+    desc.settings.shading = mode;
+    const Scene lean = prepare_scene(desc, generated, vertex_normals_for(mode));
     const Scene full = prepare_scene(desc, generated);
     const bool needed = mode == ShadingMode::phong;
     for (const Mesh& m : lean.meshes) CHECK(m.normals.empty() != needed);
     const Accel a(lean), b(full);
-    RenderOptions o;
+    RenderSettings o = lean.settings;
     o.aovs = aovs;
     const Framebuffer x = render(lean, a, o), y = render(full, b, o);
     CHECK(same_bits(x.rgba, y.rgba));
     if (!needed) {
-      Scene switched = lean;
-      switched.desc.shading = ShadingMode::gouraud;  // would read the normals it dropped
-      CHECK_THROWS_AS(render(switched, a, o), std::logic_error);
+      RenderSettings switched = o;
+      switched.shading = ShadingMode::gouraud;  // would read the normals it dropped
+      CHECK_THROWS_AS(render(lean, a, switched), std::logic_error);
     }
   }
 }

@@ -34,7 +34,7 @@ std::string scene_json(const char* mode) {
 Framebuffer render_layers(const testing::TempDir& dir, const char* mode, AovSet aovs) {
   const Scene scene = prepare_scene(parse_scene(scene_json(mode), dir.file("scene.json")));
   const Accel accel(scene);
-  RenderOptions o;
+  RenderSettings o = scene.settings;
   o.aovs = aovs;
   return render(scene, accel, o);
 }

@@ -55,21 +55,28 @@ TEST_CASE("directional lights have no radial attenuation", "[lighting]") {
   d.type = LightType::directional;
   d.direction = {0, 0, -2};
   d.color = {1, 1, 1};
-  const Light l = prepare_lights({d})[0];
+  // Coefficients that would give 1 / d^2 (1e-8 at d = 1e4) if the equation applied them.
+  d.attenuation[0] = 0, d.attenuation[1] = 0, d.attenuation[2] = 1;
+  Light l = prepare_lights({d})[0];
   CHECK(l.to_light == Vec3{0, 0, 1});
   Material m;
   m.kd = {1, 1, 1};
   m.ks = {0, 0, 0};
-  // Far away or close, N.L = 1 gives kd * Il exactly.
-  for (float z : {0.0f, -1e4f}) {
-    const LightShare s = light_share(l, {{0, 0, z}, {0, 0, 1}, {0, 0, 1}}, m, SpecularModel::phong);
-    CHECK(s.diffuse.r == 1.0f);
+  // Far away or close, N.L = 1 gives kd * Il exactly, from the prepared light and from
+  // one whose coefficients were set by hand (the equation, not the loader, skips them).
+  for (int by_hand = 0; by_hand < 2; ++by_hand) {
+    if (by_hand) l.a0 = 0, l.a1 = 0, l.a2 = 1;
+    for (float z : {0.5f, -1e4f}) {
+      const LightShare s = light_share(l, {{0, 0, z}, {0, 0, 1}, {0, 0, 1}}, m, SpecularModel::phong);
+      CHECK(s.diffuse.r == 1.0f);
+    }
   }
 }
 
 TEST_CASE("spot cone: cos^a inside the cutoff, 0 outside, 1 without a cone", "[lighting]") {
   const Light s = spot_light({0, 0, 0}, {0, -1, 0}, 30, 4);
-  CHECK(s.cos_cutoff == Approx(std::cos(pi / 6)));
+  CHECK(1 - s.one_minus_cos_cutoff == Approx(std::cos(pi / 6)));
+  CHECK(s.cutoff_deg == 30);
   auto toward = [](double deg) {
     return Vec3{float(std::sin(deg * pi / 180)), float(-std::cos(deg * pi / 180)), 0};
   };

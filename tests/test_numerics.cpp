@@ -87,10 +87,19 @@ TEST_CASE("lights far away keep their direction, a light on the surface stays fi
 }
 
 TEST_CASE("overflowing products never reach a pixel as inf or NaN", "[numerics]") {
-  CHECK(finite_non_negative(INFINITY) == FLT_MAX);
-  CHECK(finite_non_negative(NAN) == FLT_MAX);
-  CHECK(finite_non_negative(-0.0f) == 0.0f);
-  CHECK(finite_non_negative(-1e-30f) == 0.0f);
+  // Non-finite values become 0 and are flagged; finite ones are kept or clamped at 0.
+  for (float v : {INFINITY, -INFINITY, NAN}) {
+    bool flagged = false;
+    CHECK(stored_value(v, flagged) == 0.0f);
+    CHECK(flagged);
+  }
+  for (auto [v, kept] : {std::pair{-0.0f, 0.0f}, {-1e-30f, 0.0f}, {FLT_MAX, FLT_MAX}, {0.25f, 0.25f}}) {
+    bool flagged = false;
+    const float got = stored_value(v, flagged);
+    CHECK(got == kept);
+    CHECK_FALSE(std::signbit(got));
+    CHECK_FALSE(flagged);
+  }
   testing::TempDir dir;
   dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nv 0 0 0\nv 0 0 0\nv 1 1 0\nf 1 2 3\nf 4 5 6\nf 1 1 2\n");
   const std::string json = R"({
@@ -103,12 +112,14 @@ TEST_CASE("overflowing products never reach a pixel as inf or NaN", "[numerics]"
   })";
   for (const char* mode : {"flat", "gouraud", "phong"}) {
     SceneDesc desc = parse_scene(json, dir.file("s.json"));
-    desc.shading = *parse_shading_mode(mode);
+    desc.settings.shading = *parse_shading_mode(mode);
     const Scene scene = prepare_scene(desc);
     const Accel accel(scene);
     AovSet aovs;
     aovs.ambient = aovs.diffuse = aovs.specular = aovs.lights = true;
-    const Framebuffer fb = render(scene, accel, RenderOptions{0, aovs, KernelRequest::automatic, {}, {}});
+    RenderSettings settings = scene.settings;
+    settings.aovs = aovs;
+    const Framebuffer fb = render(scene, accel, settings);
     size_t bad = 0;
     for (float v : fb.rgba) bad += !(std::isfinite(v) && v >= 0);
     for (const Rgb& c : fb.layers) bad += !(std::isfinite(c.r) && c.r >= 0 && std::isfinite(c.b) && c.b >= 0);
@@ -129,13 +140,13 @@ TEST_CASE("a mirror-like highlight (ns = 1e5) on an exact sphere has the referen
   const SceneDesc desc = parse_scene(json, dir.file("s.json"));
   const Scene scene = prepare_scene(desc);
   const Accel accel(scene);
-  const Framebuffer fb = render(scene, accel, RenderOptions{});
+  const Framebuffer fb = render(scene, accel, scene.settings);
   double worst = 0, peak = 0;
   size_t lit = 0;
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 48; ++x) {
       // The reference: the pixel's ray against the sphere in double, Phong in long double.
-      const ref::D3 d = ref::ray_direction(desc.camera, x, y, 0.5, 0.5);
+      const ref::D3 d = ref::ray_direction(desc.settings.camera, x, y, 0.5, 0.5);
       const ref::D3 o{0, 0, 5};
       const double b = ref::dot(o, d), c = ref::dot(o, o) - 1;
       const double t = -b - std::sqrt(b * b - c);
@@ -167,8 +178,11 @@ TEST_CASE("40 lights (compensated sums) give the same bits on 1 and 2 threads", 
   const Scene scene = prepare_scene(parse_scene(json, dir.file("s.json")));
   REQUIRE(scene.lights.size() > compensate_above);
   const Accel accel(scene);
-  const Framebuffer a = render(scene, accel, RenderOptions{1, {}, KernelRequest::automatic, {}, {}});
-  const Framebuffer b = render(scene, accel, RenderOptions{2, {}, KernelRequest::automatic, {}, {}});
+  RenderSettings one = scene.settings, two = scene.settings;
+  one.threads = 1;
+  two.threads = 2;
+  const Framebuffer a = render(scene, accel, one);
+  const Framebuffer b = render(scene, accel, two);
   CHECK(a.rgba == b.rgba);
 }
 

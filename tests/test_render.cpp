@@ -11,6 +11,7 @@
 #include "helpers.h"
 #include "reference.h"
 #include "shadecast/trace/accel.h"
+#include "shadecast/trace/camera.h"
 #include "shadecast/trace/render.h"
 #include "shadecast/scene/scene_loader.h"
 
@@ -22,7 +23,7 @@ Framebuffer render_text(const std::string& json, const testing::TempDir& dir, in
                         AovSet aovs = {}) {
   const Scene scene = prepare_scene(parse_scene(json, dir.file("scene.json")));
   const Accel accel(scene);
-  RenderOptions o;
+  RenderSettings o = scene.settings;
   o.threads = threads;
   o.aovs = aovs;
   return render(scene, accel, o);
@@ -269,7 +270,7 @@ TEST_CASE("crop tiles hold the whole frame's bits, for any split and either kern
   const Scene scene = prepare_scene(parse_scene(json, dir.file("scene.json")));
   const Accel accel(scene);
   for (KernelRequest k : {KernelRequest::automatic, KernelRequest::generic}) {
-    RenderOptions o;
+    RenderSettings o = scene.settings;
     o.kernel = k;
     o.aovs.z = o.aovs.id = true;
     const Framebuffer full = render(scene, accel, o);
@@ -309,18 +310,19 @@ TEST_CASE("the three ray modes find the same hits", "[render][accel]") {
       "lights": []}})", camera(37, 29));
   const Scene scene = prepare_scene(parse_scene(json, dir.file("scene.json")));
   const Accel accel(scene);
+  const Camera eye_camera = Camera::from(scene.settings.camera, scene.origin);
   int hits_seen = 0;
   for (int y = 0; y < 29; y += 4)
     for (int x = 0; x < 37; x += 4) {
       Vec3 dirs[16];
-      for (int k = 0; k < 16; ++k) dirs[k] = scene.camera.ray_direction(float(x + k % 4), float(y + k / 4), 0.5f, 0.5f);
+      for (int k = 0; k < 16; ++k) dirs[k] = eye_camera.ray_direction(float(x + k % 4), float(y + k / 4), 0.5f, 0.5f);
       Hit h[3][16];
       const RayMode modes[3] = {RayMode::packet16_coherent, RayMode::packet16, RayMode::single};
-      for (int m = 0; m < 3; ++m) accel.trace_packet(scene.camera.eye, dirs, 16, h[m], modes[m]);
+      for (int m = 0; m < 3; ++m) accel.trace_packet(eye_camera.eye, dirs, 16, h[m], modes[m]);
       for (int m = 1; m < 3; ++m)
         for (int k = 0; k < 16; ++k) {
           REQUIRE(h[m][k].geom == h[0][k].geom);
-          if (h[0][k].geom == Hit::miss) continue;
+          if (h[0][k].geom == no_index) continue;
           CHECK(h[m][k].t == Approx(h[0][k].t).epsilon(1e-6));
           if (h[m][k].prim == h[0][k].prim) {
             CHECK(h[m][k].u == Approx(h[0][k].u).margin(1e-5));

@@ -34,14 +34,14 @@ SceneDesc parse(const std::string& text) { return parse_scene(text, "/scenes/s.j
 
 TEST_CASE("defaults are the spec's", "[scene_loader]") {
   const SceneDesc s = parse(minimal);
-  CHECK(s.shading == ShadingMode::phong);
-  CHECK(s.specular_model == SpecularModel::phong);
-  CHECK(s.interpolation == Interpolation::perspective);
-  CHECK(s.two_sided);
-  CHECK(s.supersample == 1);
+  CHECK(s.settings.shading == ShadingMode::phong);
+  CHECK(s.settings.specular_model == SpecularModel::phong);
+  CHECK(s.settings.interpolation == Interpolation::perspective);
+  CHECK(s.settings.two_sided);
+  CHECK(s.settings.supersample == 1);
   CHECK(s.ambient == Rgb{0, 0, 0});
   CHECK(s.background == Rgb{0, 0, 0});
-  CHECK(s.camera.width == 64);
+  CHECK(s.settings.camera.width == 64);
 }
 
 TEST_CASE("the spec's example scene reads every key", "[scene_loader]") {
@@ -64,11 +64,11 @@ TEST_CASE("the spec's example scene reads every key", "[scene_loader]") {
     ]
   })";
   const SceneDesc s = parse(text);
-  CHECK(s.shading == ShadingMode::gouraud);
-  CHECK(s.specular_model == SpecularModel::blinn);
-  CHECK(s.interpolation == Interpolation::screen);
-  CHECK_FALSE(s.two_sided);
-  CHECK(s.supersample == 3);
+  CHECK(s.settings.shading == ShadingMode::gouraud);
+  CHECK(s.settings.specular_model == SpecularModel::blinn);
+  CHECK(s.settings.interpolation == Interpolation::screen);
+  CHECK_FALSE(s.settings.two_sided);
+  CHECK(s.settings.supersample == 3);
   CHECK(s.ambient.b == 0.3f);
   CHECK(s.background.r == 0.5f);
   REQUIRE(s.objects.size() == 1);

@@ -17,11 +17,11 @@ TEST_CASE("every scene in scenes/ renders", "[scenes]") {
     if (entry.path().extension() != ".json") continue;
     INFO(entry.path().string());
     SceneDesc desc = load_scene(entry.path().string());
-    desc.camera.height = std::max(1, desc.camera.height * 160 / desc.camera.width);
-    desc.camera.width = 160;
+    desc.settings.camera.height = std::max(1, desc.settings.camera.height * 160 / desc.settings.camera.width);
+    desc.settings.camera.width = 160;
     const Scene scene = prepare_scene(std::move(desc));
     const Accel accel(scene);
-    const Framebuffer fb = render(scene, accel, RenderOptions{});
+    const Framebuffer fb = render(scene, accel, scene.settings);
     size_t covered = 0;
     bool all_finite = true, none_negative = true;
     for (size_t i = 0; i < fb.rgba.size(); ++i) {

@@ -8,6 +8,7 @@
 #include "helpers.h"
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/scene/scene_loader.h"
+#include "shadecast/io/sheet_image.h"
 #include "shadecast/validate/sheet.h"
 
 using namespace shadecast;
@@ -34,17 +35,18 @@ std::pair<int, int> image_size(const std::string& path) {
 
 TEST_CASE("mode and term sheets have one labelled panel each", "[sheet]") {
   testing::TempDir dir;
-  Scene scene = coarse_sphere(dir);
+  const Scene scene = coarse_sphere(dir);
   SheetOptions o;
-  const auto modes = make_sheet(scene, o, dir.file("modes.png"));
+  const Sheet sheet = make_sheet(scene, scene.settings, o);
+  write_sheet(dir.file("modes.png"), sheet.image);
+  const auto& modes = sheet.panels;
   REQUIRE(modes.size() == 4);
   CHECK(modes[2].label.find("gouraud") == 0);
   CHECK(modes[2].label.find("224 tris") != std::string::npos);
   CHECK(image_size(dir.file("modes.png")).first == 4 * 96 + 5 * 4);
-  CHECK(scene.desc.shading == ShadingMode::phong);  // restored
 
   o.kind = SheetKind::terms;
-  const auto terms = make_sheet(scene, o, dir.file("terms.png"));
+  const auto terms = make_sheet(scene, scene.settings, o).panels;
   REQUIRE(terms.size() == 4);
   CHECK(terms[0].label.find("ambient") == 0);
   CHECK(terms[3].label.find("final") == 0);
@@ -52,11 +54,13 @@ TEST_CASE("mode and term sheets have one labelled panel each", "[sheet]") {
 
 TEST_CASE("the error sheet ranks flat > Gouraud > Phong, as the lecture says", "[sheet]") {
   testing::TempDir dir;
-  Scene scene = coarse_sphere(dir);
+  const Scene scene = coarse_sphere(dir);
   SheetOptions o;
   o.kind = SheetKind::error;
   o.modes = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
-  const auto p = make_sheet(scene, o, dir.file("err.png"));
+  const Sheet sheet = make_sheet(scene, scene.settings, o);
+  write_sheet(dir.file("err.png"), sheet.image);
+  const auto& p = sheet.panels;
   REQUIRE(p.size() == 3);
   INFO(p[0].label << " / " << p[1].label << " / " << p[2].label);
   CHECK(p[0].rmse > p[1].rmse);

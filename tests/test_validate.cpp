@@ -29,8 +29,8 @@ Rasterizer& gl() {
 std::string describe(const std::vector<ModeReport>& reports) { return format_reports(reports); }
 
 Scene small(SceneDesc desc, int width = 200) {
-  desc.camera.height = std::max(1, desc.camera.height * width / desc.camera.width);
-  desc.camera.width = width;
+  desc.settings.camera.height = std::max(1, desc.settings.camera.height * width / desc.settings.camera.width);
+  desc.settings.camera.width = width;
   return prepare_scene(std::move(desc));
 }
 
@@ -42,7 +42,7 @@ TEST_CASE("every scene in scenes/ and every mode agrees with OpenGL", "[validate
     if (e.path().extension() != ".json") continue;
     Scene scene = small(load_scene(e.path().string()));
     std::string skipped;
-    const auto reports = validate(scene, gl(), ValidateOptions{}, &skipped);
+    const auto reports = validate(scene, gl(), scene.settings, ValidateOptions{}, &skipped);
     INFO(e.path().string() << "\n" << describe(reports) << skipped);
     REQUIRE(reports.size() == 5);  // four modes and Mesa's fixed function
     for (const auto& r : reports) CHECK(r.holds(bound));
@@ -76,22 +76,22 @@ TEST_CASE("coarse and fine meshes, screen and perspective, Phong and Blinn, one 
         Scene scene = prepare_scene(parse_scene(json, dir.file("s.json")));
         ValidateOptions o;
         o.fixed_function = std::string(interp) == "perspective";
-        const auto reports = validate(scene, gl(), o);
+        const auto reports = validate(scene, gl(), scene.settings, o);
         INFO(interp << " " << spec << " two_sided " << two_sided << "\n" << describe(reports));
         for (const auto& r : reports) CHECK(r.holds(bound));
       }
 }
 
 TEST_CASE("negative controls: deliberate errors fail the validation", "[validate]") {
-  Scene scene = small(load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/showcase.json"), 240);
-  scene.desc.supersample = 1;
-  scene.desc.shading = ShadingMode::phong;
-  const RasterFrame truth = gl().render(scene, RasterPipeline::shaders);
-  auto ray = [](const Scene& s) {
+  const Scene scene = small(load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/showcase.json"), 240);
+  RenderSettings settings = scene.settings;
+  settings.supersample = 1;
+  settings.shading = ShadingMode::phong;
+  settings.aovs.id = true;
+  const RasterFrame truth = gl().render(scene, settings, RasterPipeline::shaders);
+  auto ray = [&](const Scene& s) {
     const Accel accel(s);
-    RenderOptions o;
-    o.aovs.id = true;
-    return render(s, accel, o);
+    return render(s, accel, settings);
   };
   // The control itself passes...
   CHECK(compare(scene, ray(scene), truth, "phong").holds(bound));
@@ -111,10 +111,15 @@ TEST_CASE("negative controls: deliberate errors fail the validation", "[validate
     INFO(format_reports({r}));
     CHECK_FALSE(r.holds(bound));
   }
-  SECTION("a mirrored camera") {
-    Scene wrong = scene;
-    wrong.camera.right = -wrong.camera.right;
-    const ModeReport r = compare(scene, ray(wrong), truth, "mirrored");
+  SECTION("a mirrored image") {
+    Framebuffer wrong = ray(scene);
+    for (int y = 0; y < wrong.height; ++y)
+      for (int x = 0; x < wrong.width / 2; ++x) {
+        const size_t a = wrong.index(x, y), b = wrong.index(wrong.width - 1 - x, y);
+        for (int c = 0; c < 4; ++c) std::swap(wrong.rgba[4 * a + c], wrong.rgba[4 * b + c]);
+        std::swap(wrong.id[a], wrong.id[b]);
+      }
+    const ModeReport r = compare(scene, wrong, truth, "mirrored");
     INFO(format_reports({r}));
     CHECK_FALSE(r.holds(bound));
   }

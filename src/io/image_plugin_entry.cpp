@@ -1,11 +1,14 @@
 // The entry point of libshadecast-images.so (image_plugin.h): a table of the image
 // writers, built from the same sources the tests link directly.
+#include <cstring>
+
+#include "shadecast/io/heat_map.h"
 #include "shadecast/io/image_io.h"
 #include "shadecast/io/image_plugin.h"
 
 extern "C" __attribute__((visibility("default"))) const shadecast::ImageFunctions* shadecast_image_functions(
-    int version) {
-  static const shadecast::ImageFunctions table{&shadecast::write_image, &shadecast::make_sheet,
+    const char* abi) {
+  static const shadecast::ImageFunctions table{&shadecast::write_image, &shadecast::write_sheet,
                                                &shadecast::write_heat_map};
-  return version == shadecast::image_plugin_version ? &table : nullptr;
+  return abi && std::strcmp(abi, shadecast::image_plugin_abi()) == 0 ? &table : nullptr;
 }

@@ -29,7 +29,7 @@ std::vector<Light> prepare_lights(const std::vector<LightDesc>& descs, float sce
       // cutoff 180 means "no cone" (OpenGL's GL_SPOT_CUTOFF): f_ang = 1, a point light.
       l.has_cone = d.cutoff_deg != 180;
       const double theta = double(d.cutoff_deg) * std::numbers::pi / 180.0;
-      l.cos_cutoff = l.has_cone ? float(std::cos(theta)) : -1.0f;
+      l.cutoff_deg = d.cutoff_deg;
       const double half_sine = std::sin(theta / 2);
       l.one_minus_cos_cutoff = l.has_cone ? float(2 * half_sine * half_sine) : 2.0f;
     }

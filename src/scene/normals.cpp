@@ -9,10 +9,10 @@ Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2) {
 }
 
 std::vector<uint32_t> vertex_material_ids(const Mesh& mesh) {
-  std::vector<uint32_t> material_of(mesh.positions.size(), 0xFFFFFFFFu);
+  std::vector<uint32_t> material_of(mesh.positions.size(), no_index);
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
     for (uint32_t v : mesh.triangles[t].v)
-      if (material_of[v] == 0xFFFFFFFFu) material_of[v] = mesh.material_ids[t];
+      if (material_of[v] == no_index) material_of[v] = mesh.material_ids[t];
   return material_of;
 }
 

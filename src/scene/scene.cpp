@@ -36,11 +36,14 @@ Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals) {
 }
 
 Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals vertex_normals) {
-  const bool normals = vertex_normals == VertexNormals::always || desc.shading == ShadingMode::gouraud ||
-                       desc.shading == ShadingMode::phong;
+  const bool normals = vertex_normals == VertexNormals::always;
   Scene scene;
-  scene.origin = desc.camera.position;
-  scene.camera = Camera::from(desc.camera, scene.origin);
+  scene.path = desc.path;
+  scene.origin = desc.settings.camera.position;
+  scene.settings = desc.settings;
+  scene.ambient = desc.ambient;
+  scene.background = desc.background;
+  scene.object_count = desc.objects.size();
   for (const ObjectDesc& o : desc.objects) {
     if (o.kind == ObjectDesc::Kind::mesh) {
       Mesh mesh = load_mesh(o);
@@ -66,7 +69,6 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
   std::vector<LightDesc> lights = desc.lights;
   for (LightDesc& l : lights) l.position = l.position - scene.origin;
   scene.lights = prepare_lights(lights, scene.size());
-  scene.desc = std::move(desc);
   return scene;
 }
 

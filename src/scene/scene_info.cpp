@@ -5,7 +5,7 @@
 namespace shadecast {
 
 std::string describe_scene(const Scene& scene) {
-  const SceneDesc& d = scene.desc;
+  const RenderSettings& d = scene.settings;
   size_t materials = scene.spheres.size(), vertices = 0;
   for (const Mesh& m : scene.meshes) {
     materials += m.materials.size();
@@ -21,10 +21,10 @@ std::string describe_scene(const Scene& scene) {
   auto line = [&](std::string_view key, const std::string& value) {
     out += fmt::format("{:<16}{}\n", key, value);
   };
-  line("scene", d.path);
+  line("scene", scene.path);
   line("image", fmt::format("{} x {}, supersample {} ({} samples per pixel)", d.camera.width,
                             d.camera.height, d.supersample, d.supersample * d.supersample));
-  line("objects", fmt::format("{} ({} meshes, {} exact spheres)", d.objects.size(), scene.meshes.size(),
+  line("objects", fmt::format("{} ({} meshes, {} exact spheres)", scene.object_count, scene.meshes.size(),
                               scene.spheres.size()));
   line("triangles", fmt::format("{}", scene.triangle_count()));
   line("vertices", fmt::format("{}", vertices));

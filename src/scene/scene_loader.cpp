@@ -19,19 +19,6 @@ namespace shadecast {
 
 using nlohmann::json;
 
-const char* to_string(ShadingMode m) {
-  switch (m) {
-    case ShadingMode::none: return "none";
-    case ShadingMode::flat: return "flat";
-    case ShadingMode::gouraud: return "gouraud";
-    case ShadingMode::phong: return "phong";
-  }
-  return "?";
-}
-const char* to_string(SpecularModel m) { return m == SpecularModel::phong ? "phong" : "blinn"; }
-const char* to_string(Interpolation m) {
-  return m == Interpolation::perspective ? "perspective" : "screen";
-}
 const char* to_string(LightType t) {
   switch (t) {
     case LightType::point: return "point";
@@ -39,17 +26,6 @@ const char* to_string(LightType t) {
     case LightType::spot: return "spot";
   }
   return "?";
-}
-
-std::optional<ShadingMode> parse_shading_mode(const std::string& s) {
-  for (auto m : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
-    if (s == to_string(m)) return m;
-  return std::nullopt;
-}
-std::optional<SpecularModel> parse_specular_model(const std::string& s) {
-  for (auto m : {SpecularModel::phong, SpecularModel::blinn})
-    if (s == to_string(m)) return m;
-  return std::nullopt;
 }
 
 namespace {
@@ -356,28 +332,28 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
 
   SceneDesc s;
   s.path = path;
-  s.camera = read_camera(r, r.required(root, "", "camera"), "camera");
+  s.settings.camera = read_camera(r, r.required(root, "", "camera"), "camera");
   if (root.contains("shading")) {
     const std::string v = r.string(root["shading"], "shading");
     auto m = parse_shading_mode(v);
     if (!m) r.fail("shading", fmt::format("unknown mode \"{}\" (expected none, flat, gouraud or phong)", v));
-    s.shading = *m;
+    s.settings.shading = *m;
   }
   if (root.contains("specular_model")) {
     const std::string v = r.string(root["specular_model"], "specular_model");
     auto m = parse_specular_model(v);
     if (!m) r.fail("specular_model", fmt::format("unknown model \"{}\" (expected phong or blinn)", v));
-    s.specular_model = *m;
+    s.settings.specular_model = *m;
   }
   if (root.contains("interpolation")) {
     const std::string v = r.string(root["interpolation"], "interpolation");
-    if (v == "perspective") s.interpolation = Interpolation::perspective;
-    else if (v == "screen") s.interpolation = Interpolation::screen;
+    if (v == "perspective") s.settings.interpolation = Interpolation::perspective;
+    else if (v == "screen") s.settings.interpolation = Interpolation::screen;
     else r.fail("interpolation", fmt::format("unknown mode \"{}\" (expected perspective or screen)", v));
   }
-  if (root.contains("two_sided")) s.two_sided = r.boolean(root["two_sided"], "two_sided");
+  if (root.contains("two_sided")) s.settings.two_sided = r.boolean(root["two_sided"], "two_sided");
   if (root.contains("supersample"))
-    s.supersample = r.positive_int(root["supersample"], "supersample", 64);
+    s.settings.supersample = r.positive_int(root["supersample"], "supersample", 64);
   if (root.contains("ambient")) s.ambient = r.rgb(root["ambient"], "ambient");
   if (root.contains("background")) s.background = r.rgb(root["background"], "background");
 

@@ -29,9 +29,8 @@ EquationTerms FeatureSet::terms() const {
   return t;
 }
 
-FeatureSet derive_features(const Scene& scene, const AovSet& aovs) {
+FeatureSet derive_features(const Scene& scene, const RenderSettings& d) {
   FeatureSet f;
-  const SceneDesc& d = scene.desc;
   f.lights = scene.lights.size();
   for (const Light& l : scene.lights) {
     f.directional = f.directional || l.type == LightType::directional;
@@ -60,7 +59,7 @@ FeatureSet derive_features(const Scene& scene, const AovSet& aovs) {
   f.two_sided = d.two_sided;
   f.spheres = !scene.spheres.empty();
   f.supersample = d.supersample;
-  f.aovs = aovs;
+  f.aovs = d.aovs;
   return f;
 }
 

@@ -13,17 +13,9 @@ namespace {
 
 constexpr int W = PointBatch::width;
 
-// CompensatedRgb::add1 (numerics.h), on one lane.
-[[gnu::always_inline]] inline void neumaier_add(float& __restrict s, float& __restrict c, float v) {
-  const float t = s + v;
-  const float big_s = (s - t) + v, big_v = (v - t) + s;
-  c += std::fabs(s) >= std::fabs(v) ? big_s : big_v;
-  s = t;
-}
-
 // Adds one light's shares to every lane. The light's type is a template parameter, so
 // the loop body has no branch left and vectorises (the loop runs over lanes, the light
-// is the same for all). Compensated: Neumaier sums, as CompensatedRgb.
+// is the same for all). Compensated: Neumaier sums (numerics.h), as CompensatedRgb.
 template <EquationTerms F, LightType T, bool Compensated>
 [[gnu::always_inline]] inline void add_light(const Light& __restrict light, const PointBatch& __restrict b,
                                              BatchSums& __restrict sum, BatchSums& __restrict carry) {
@@ -59,16 +51,8 @@ template <EquationTerms F, LightType T, bool Compensated>
 template <EquationTerms F, bool Compensated>
 [[gnu::always_inline]] inline void add_lights(const PointBatch& b, std::span<const Light> lights, BatchSums& sum,
                                               BatchSums& carry) {
-  for (const Light& l : lights) {
-    switch (l.type) {
-      case LightType::directional: add_light<F, LightType::directional, Compensated>(l, b, sum, carry); break;
-      case LightType::point: add_light<F, LightType::point, Compensated>(l, b, sum, carry); break;
-      case LightType::spot:  // without a cone, exactly a point light (light_share)
-        if (l.has_cone) add_light<F, LightType::spot, Compensated>(l, b, sum, carry);
-        else add_light<F, LightType::point, Compensated>(l, b, sum, carry);
-        break;
-    }
-  }
+  for (const Light& l : lights)
+    with_light_type(l, [&](auto type) { add_light<F, decltype(type)::value, Compensated>(l, b, sum, carry); });
 }
 
 template <EquationTerms F>
@@ -115,13 +99,23 @@ SHADECAST_KERNEL(kernel_blinn_1_1, blinn, true, true)
 }  // namespace
 
 BatchKernel batch_kernel(EquationTerms t) {
-  static constexpr BatchKernel table[3][2][2] = {
-      {{kernel_none_0_0, kernel_none_0_1}, {kernel_none_1_0, kernel_none_1_1}},
-      {{kernel_phong_0_0, kernel_phong_0_1}, {kernel_phong_1_0, kernel_phong_1_1}},
-      {{kernel_blinn_0_0, kernel_blinn_0_1}, {kernel_blinn_1_0, kernel_blinn_1_1}},
+  // Keyed by the terms themselves, not by the order of an enum's values.
+  struct Entry {
+    EquationTerms terms;
+    BatchKernel kernel;
   };
-  if (t.specular == SpecularTerm::either) throw std::logic_error("batch_kernel: the specular model must be fixed");
-  return table[int(t.specular)][t.radial][t.cone];
+  using S = SpecularTerm;
+  static constexpr Entry table[] = {
+      {{S::none, false, false}, kernel_none_0_0},   {{S::none, false, true}, kernel_none_0_1},
+      {{S::none, true, false}, kernel_none_1_0},    {{S::none, true, true}, kernel_none_1_1},
+      {{S::phong, false, false}, kernel_phong_0_0}, {{S::phong, false, true}, kernel_phong_0_1},
+      {{S::phong, true, false}, kernel_phong_1_0},  {{S::phong, true, true}, kernel_phong_1_1},
+      {{S::blinn, false, false}, kernel_blinn_0_0}, {{S::blinn, false, true}, kernel_blinn_0_1},
+      {{S::blinn, true, false}, kernel_blinn_1_0},  {{S::blinn, true, true}, kernel_blinn_1_1},
+  };
+  for (const Entry& e : table)
+    if (e.terms == t) return e.kernel;
+  throw std::logic_error("batch_kernel: no kernel for these terms (the specular model must be fixed)");
 }
 
 }  // namespace shadecast

@@ -9,84 +9,108 @@
 
 namespace shadecast {
 
-struct Accel::Impl {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
-  std::vector<float> spheres;  // x, y, z, r per sphere (RTC_FORMAT_FLOAT4)
-};
-
 namespace {
 
-void embree_error(void*, RTCError code, const char* message) {
-  // Reported through the device; rtcGetDeviceError below turns it into an exception.
-  (void)code;
-  (void)message;
-}
+// Owners of Embree's reference-counted handles: a constructor that throws halfway
+// releases what it made.
+struct ReleaseDevice {
+  void operator()(RTCDevice d) const { rtcReleaseDevice(d); }
+};
+struct ReleaseScene {
+  void operator()(RTCScene s) const { rtcReleaseScene(s); }
+};
+struct ReleaseGeometry {
+  void operator()(RTCGeometry g) const { rtcReleaseGeometry(g); }
+};
+using Device = std::unique_ptr<RTCDeviceTy, ReleaseDevice>;
+using SceneHandle = std::unique_ptr<RTCSceneTy, ReleaseScene>;
+using Geometry = std::unique_ptr<RTCGeometryTy, ReleaseGeometry>;
 
-void check(RTCDevice device, const char* what) {
-  const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw std::runtime_error(fmt::format("Embree: {} failed (error {})", what, int(e)));
+// Embree reports an error through this callback, then returns an error code that
+// check() reads; the message is kept so the exception can say what Embree said (as
+// Embree's tutorials' errorFunction prints it).
+void keep_message(void* user, RTCError, const char* message) {
+  if (message) *static_cast<std::string*>(user) = message;
 }
 
 }  // namespace
 
+struct Accel::Impl {
+  std::string last_error;  // before the device: its callback writes here
+  Device device;
+  SceneHandle scene;
+  std::vector<float> spheres;  // x, y, z, r per sphere (RTC_FORMAT_FLOAT4)
+
+  void check(const char* what) {
+    const RTCError e = rtcGetDeviceError(device.get());
+    if (e != RTC_ERROR_NONE)
+      throw std::runtime_error(fmt::format("Embree: {} failed (error {}{}{})", what, int(e),
+                                           last_error.empty() ? "" : ": ", last_error));
+  }
+};
+
 Accel::Accel(const Scene& scene, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
-  d.device = rtcNewDevice(nullptr);
+  for (const Mesh& m : scene.meshes)
+    for (size_t t = 0; t < m.triangles.size(); ++t)
+      for (uint32_t v : m.triangles[t].v)
+        if (v >= m.positions.size())
+          throw std::invalid_argument(fmt::format("Accel: {}: triangle {} uses vertex {} of {}", m.source, t, v,
+                                                  m.positions.size()));
+  d.device.reset(rtcNewDevice(nullptr));
   if (!d.device) throw std::runtime_error("Embree: cannot create a device (unsupported CPU?)");
-  rtcSetDeviceErrorFunction(d.device, embree_error, nullptr);
-  d.scene = rtcNewScene(d.device);
+  rtcSetDeviceErrorFunction(d.device.get(), keep_message, &d.last_error);
+  d.scene.reset(rtcNewScene(d.device.get()));
+  d.check("creating the scene");
   // Watertight triangle tests: with Embree's default test a few primary rays slip
   // between adjacent triangles of a closed mesh and shade its inside (5 of 8.3 million
   // rays on a 2M-triangle sphere at 1920x1080, 2x2; each a wrong pixel up to 0.8 off,
   // bench/error_vs_time shows them). RTC_SCENE_FLAG_ROBUST removes them all for +4.6%
   // trace + shade time on that frame (266 -> 278 ms, one run on this project's 2-core
   // machine): correctness first.
-  rtcSetSceneFlags(d.scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(d.scene.get(), RTC_SCENE_FLAG_ROBUST);
   const RTCBuildQuality build = quality == BuildQuality::fast ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM;
-  rtcSetSceneBuildQuality(d.scene, build);
+  rtcSetSceneBuildQuality(d.scene.get(), build);
 
   unsigned id = 0;
   for (const Mesh& m : scene.meshes) {
-    RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetGeometryBuildQuality(g, build);
-    // Shared buffers: Embree reads the mesh's vectors in place (positions keeps the
-    // 4 spare bytes Embree's 16-byte loads need, see mesh.h).
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0,
+    const Geometry g(rtcNewGeometry(d.device.get(), RTC_GEOMETRY_TYPE_TRIANGLE));
+    d.check("creating a triangle geometry");
+    rtcSetGeometryBuildQuality(g.get(), build);
+    // Shared buffers: Embree reads the mesh's arrays in place (positions carry the
+    // 4 readable bytes after the last one that Embree's 16-byte loads need, mesh.h).
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0,
                                sizeof(Vec3), m.positions.size());
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0,
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0,
                                sizeof(Triangle), m.triangles.size());
-    rtcCommitGeometry(g);
-    rtcAttachGeometryByID(d.scene, g, id++);
-    rtcReleaseGeometry(g);
+    rtcCommitGeometry(g.get());
+    rtcAttachGeometryByID(d.scene.get(), g.get(), id++);
+    d.check(fmt::format("adding {}", m.source).c_str());
   }
   sphere_geom_ = id;
   if (!scene.spheres.empty()) {
     for (const Sphere& s : scene.spheres)
       d.spheres.insert(d.spheres.end(), {s.center.x, s.center.y, s.center.z, s.radius});
     d.spheres.push_back(0);  // keeps 16-byte reads in bounds, as for triangles
-    RTCGeometry g = rtcNewGeometry(d.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, d.spheres.data(), 0,
+    const Geometry g(rtcNewGeometry(d.device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT));
+    rtcSetSharedGeometryBuffer(g.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, d.spheres.data(), 0,
                                4 * sizeof(float), scene.spheres.size());
-    rtcCommitGeometry(g);
-    rtcAttachGeometryByID(d.scene, g, id);
-    rtcReleaseGeometry(g);
+    rtcCommitGeometry(g.get());
+    rtcAttachGeometryByID(d.scene.get(), g.get(), id);
+    d.check("adding the exact spheres");
   }
-  rtcCommitScene(d.scene);
-  check(d.device, "building the scene");
+  rtcCommitScene(d.scene.get());
+  d.check("building the scene");
 }
 
 std::string Accel::isa() const {
-  RTCDevice d = impl_->device;
+  RTCDevice d = impl_->device.get();
   if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return "AVX-512 (native 16-wide)";
   if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return "AVX/AVX2 (native 8-wide)";
   return "SSE (4-wide)";
 }
 
-Accel::~Accel() {
-  if (impl_->scene) rtcReleaseScene(impl_->scene);
-  if (impl_->device) rtcReleaseDevice(impl_->device);
-}
+Accel::~Accel() = default;
 
 void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, RayMode mode) const {
   if (mode == RayMode::single) {
@@ -104,7 +128,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
       rh.ray.flags = 0;
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(impl_->scene, &context, &rh);
+      rtcIntersect1(impl_->scene.get(), &context, &rh);
       hits[i] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID
                     ? Hit{}
                     : Hit{rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
@@ -135,7 +159,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   if (mode == RayMode::packet16_coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect16(valid, impl_->scene, &context, &rh);
+  rtcIntersect16(valid, impl_->scene.get(), &context, &rh);
   for (int i = 0; i < count; ++i) {
     Hit& h = hits[i];
     if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {

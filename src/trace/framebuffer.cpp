@@ -4,7 +4,7 @@ namespace shadecast {
 
 
 Framebuffer::Framebuffer(int w, int h, AovSet a, const std::vector<std::string>& names)
-    : width(w), height(h), full_width(w), full_height(h), aovs(a), layer_set(a.layers(names.size())) {
+    : width(w), height(h), full_width(w), full_height(h), aovs(a), layer_set(shadecast::layer_set(a, names.size())) {
   const size_t n = pixels();
   layers.assign(n * layer_set.count(), Rgb{});
   if (a.lights)

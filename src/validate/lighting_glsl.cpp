@@ -10,7 +10,7 @@ struct Light {
   vec4 axis;           // spot: V_light
   vec4 color;          // I_l
   vec4 attenuation;    // a0, a1, a2, min_distance
-  vec4 cone;           // has_cone, cos_cutoff, one_minus_cos_cutoff, exponent
+  vec4 cone;           // has_cone, (unused), one_minus_cos_cutoff, exponent
 };
 struct Material {
   vec4 ka, kd, ks;     // rgb

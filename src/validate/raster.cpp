@@ -10,7 +10,6 @@
 
 #include "shadecast/shade/interpolation.h"
 #include "shadecast/validate/lighting_glsl.h"
-#include "shadecast/shade/prepass.h"
 
 namespace shadecast {
 namespace {
@@ -133,10 +132,10 @@ GLuint link(const std::string& vs, const std::string& fs) {
   return p;
 }
 
-std::string shader_program_header(const Scene& scene) {
+std::string shader_program_header(const RenderSettings& settings) {
   std::string h = "#version 450 core\n";
-  h += scene.desc.interpolation == Interpolation::screen ? "#define INTERP noperspective\n" : "#define INTERP smooth\n";
-  switch (scene.desc.shading) {
+  h += settings.interpolation == Interpolation::screen ? "#define INTERP noperspective\n" : "#define INTERP smooth\n";
+  switch (settings.shading) {
     case ShadingMode::none: h += "#define NONE\n"; break;
     case ShadingMode::flat: h += "#define FLAT\n"; break;
     case ShadingMode::gouraud: h += "#define GOURAUD\n"; break;
@@ -163,7 +162,7 @@ GlLight gl_light(const Light& l) {
           {l.axis.x, l.axis.y, l.axis.z, 0},
           {l.color.r, l.color.g, l.color.b, 0},
           {l.a0, l.a1, l.a2, l.min_distance},
-          {l.has_cone ? 1.0f : 0.0f, l.cos_cutoff, l.one_minus_cos_cutoff, l.exponent}};
+          {l.has_cone ? 1.0f : 0.0f, 0.0f, l.one_minus_cos_cutoff, l.exponent}};
 }
 GlMaterial gl_material(const Material& m) {
   return {{m.ka.r, m.ka.g, m.ka.b, 0}, {m.kd.r, m.kd.g, m.kd.b, 0}, {m.ks.r, m.ks.g, m.ks.b, 0}, {m.ns, 0, 0, 0}};
@@ -283,22 +282,21 @@ struct GlTarget {
   }
 };
 
-void set_lights_and_camera(GLuint program, const Scene& scene, const GlMatrices& mx) {
+void set_lights_and_camera(GLuint program, const Scene& scene, const RenderSettings& settings, const Camera& camera,
+                           const GlMatrices& mx) {
   glUniformMatrix4fv(glGetUniformLocation(program, "u_projection"), 1, GL_FALSE, mx.projection);
   glUniformMatrix4fv(glGetUniformLocation(program, "u_view"), 1, GL_FALSE, mx.view);
-  const Vec3 e = scene.camera.eye;
+  const Vec3 e = camera.eye;
   glUniform3f(glGetUniformLocation(program, "u_eye"), e.x, e.y, e.z);
-  glUniform3f(glGetUniformLocation(program, "u_ambient"), scene.desc.ambient.r, scene.desc.ambient.g,
-              scene.desc.ambient.b);
-  glUniform1i(glGetUniformLocation(program, "u_blinn"), scene.desc.specular_model == SpecularModel::blinn);
-  glUniform1i(glGetUniformLocation(program, "u_two_sided"), scene.desc.two_sided);
+  glUniform3f(glGetUniformLocation(program, "u_ambient"), scene.ambient.r, scene.ambient.g, scene.ambient.b);
+  glUniform1i(glGetUniformLocation(program, "u_blinn"), settings.specular_model == SpecularModel::blinn);
+  glUniform1i(glGetUniformLocation(program, "u_two_sided"), settings.two_sided);
   glUniform1i(glGetUniformLocation(program, "u_light_count"), int(scene.lights.size()));
 }
 
 }  // namespace
 
-GlMatrices gl_matrices(const Scene& scene) {
-  const Camera& c = scene.camera;
+GlMatrices gl_matrices(const Scene& scene, const Camera& c) {
   // Near and far from the scene's bounds: the view depths of every vertex, with 1%
   // margins; near at least 1e-6 of far, so that a 32-bit float depth buffer keeps
   // about 1e-7 of relative depth resolution across the range.
@@ -385,7 +383,7 @@ std::optional<std::string> Rasterizer::fixed_function_limits(const Scene& scene)
   return std::nullopt;
 }
 
-RasterFrame Rasterizer::render(const Scene& scene, RasterPipeline pipeline) {
+RasterFrame Rasterizer::render(const Scene& scene, const RenderSettings& settings, RasterPipeline pipeline) {
   Impl& d = *impl_;
   const bool fixed = pipeline == RasterPipeline::fixed_function;
   if (fixed && d.compat == EGL_NO_CONTEXT) throw std::runtime_error("EGL: no compatibility-profile context");
@@ -397,10 +395,11 @@ RasterFrame Rasterizer::render(const Scene& scene, RasterPipeline pipeline) {
   // error behind that is not ours (seen with Mesa 22.3 and libepoxy).
   while (glGetError() != GL_NO_ERROR) {
   }
-  const GlMatrices mx = gl_matrices(scene);
+  const Camera camera = Camera::from(settings.camera, scene.origin);
+  const GlMatrices mx = gl_matrices(scene, camera);
   RasterFrame frame;
   {
-    GlTarget target(scene.camera.width, scene.camera.height);
+    GlTarget target(camera.width, camera.height);
     std::vector<std::unique_ptr<GlMesh>> meshes;
     for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<GlMesh>(m, fixed));
     std::vector<GlLight> lights;
@@ -419,10 +418,10 @@ RasterFrame Rasterizer::render(const Scene& scene, RasterPipeline pipeline) {
     const auto t0 = std::chrono::steady_clock::now();
 
     if (!fixed) {
-      const std::string header = shader_program_header(scene);
+      const std::string header = shader_program_header(settings);
       const GLuint program = link(header + vertex_main, header + fragment_main);
       glUseProgram(program);
-      set_lights_and_camera(program, scene, mx);
+      set_lights_and_camera(program, scene, settings, camera, mx);
       for (size_t i = 0; i < meshes.size(); ++i) {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, meshes[i]->materials);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, meshes[i]->triangles);
@@ -447,10 +446,10 @@ RasterFrame Rasterizer::render(const Scene& scene, RasterPipeline pipeline) {
       glEnable(GL_LIGHTING);
       glEnable(GL_NORMALIZE);
       glShadeModel(GL_SMOOTH);
-      const float ambient[4] = {scene.desc.ambient.r, scene.desc.ambient.g, scene.desc.ambient.b, 1};
+      const float ambient[4] = {scene.ambient.r, scene.ambient.g, scene.ambient.b, 1};
       glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
       glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
-      glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, scene.desc.two_sided ? GL_TRUE : GL_FALSE);
+      glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, settings.two_sided ? GL_TRUE : GL_FALSE);
       glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
       // The context is reused from frame to frame: start from OpenGL's default lights.
       const float default_spot[3] = {0, 0, -1};
@@ -484,7 +483,7 @@ RasterFrame Rasterizer::render(const Scene& scene, RasterPipeline pipeline) {
         if (l.type == LightType::spot && l.has_cone) {
           const float axis[3] = {l.axis.x, l.axis.y, l.axis.z};
           glLightfv(id, GL_SPOT_DIRECTION, axis);
-          glLightf(id, GL_SPOT_CUTOFF, scene.desc.lights[i].cutoff_deg);
+          glLightf(id, GL_SPOT_CUTOFF, l.cutoff_deg);
           glLightf(id, GL_SPOT_EXPONENT, l.exponent);
         }
       }

@@ -7,27 +7,26 @@
 #include <fmt/format.h>
 
 #include "shadecast/trace/accel.h"
-#include "shadecast/base/atomic_file.h"
 #include "shadecast/trace/render.h"
 
 namespace shadecast {
 namespace {
 
-// Per pixel of the ray-cast image: mesh index + 1 (0 = miss), or `sphere` for an
-// exact sphere; and the triangle within the mesh.
-constexpr uint32_t sphere = 0xFFFFFFFFu;
-
-void ray_ids(const Scene& scene, const Framebuffer& fb, std::vector<uint32_t>& mesh, std::vector<uint32_t>& tri) {
+// Per pixel of the ray-cast image: mesh index + 1 (0 where no mesh was hit) and the
+// triangle within the mesh; `sphere` marks the pixels of exact spheres.
+void ray_ids(const Scene& scene, const Framebuffer& fb, std::vector<uint32_t>& mesh, std::vector<uint32_t>& tri,
+             std::vector<uint8_t>& sphere) {
   std::vector<uint32_t> start = first_primitive_ids(scene);
   const uint32_t total = start.back();  // the first sphere's id
   start.pop_back();
   mesh.assign(fb.pixels(), 0);
   tri.assign(fb.pixels(), 0);
+  sphere.assign(fb.pixels(), 0);
   for (size_t i = 0; i < fb.pixels(); ++i) {
     const uint32_t id = fb.id[i];
     if (id == Framebuffer::miss_id) continue;
     if (id >= total) {
-      mesh[i] = sphere;
+      sphere[i] = 1;
       continue;
     }
     const size_t m = size_t(std::upper_bound(start.begin(), start.end(), id) - start.begin()) - 1;
@@ -45,7 +44,8 @@ ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame
   r.height = ray.height;
   r.error.assign(ray.pixels(), -1.0f);
   std::vector<uint32_t> rmesh, rtri;
-  ray_ids(scene, ray, rmesh, rtri);
+  std::vector<uint8_t> rsphere;
+  ray_ids(scene, ray, rmesh, rtri, rsphere);
   const int w = ray.width, h = ray.height;
   auto at = [&](int x, int y) { return size_t(y) * size_t(w) + size_t(x); };
   // Is (x, y)'s 3x3 neighbourhood covered by mesh `m` in both images?
@@ -64,7 +64,7 @@ ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame
       for (int dx = -1; dx <= 1; ++dx) {
         const int xx = x + dx, yy = y + dy;
         if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-        if (rmesh[at(xx, yy)] != 0 && rmesh[at(xx, yy)] != sphere && raster.mesh[at(xx, yy)] != 0) return true;
+        if (rmesh[at(xx, yy)] != 0 && raster.mesh[at(xx, yy)] != 0) return true;
       }
     return false;
   };
@@ -76,7 +76,7 @@ ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame
     for (int x = 0; x < w; ++x) {
       const size_t i = at(x, y);
       const uint32_t a = rmesh[i], b = raster.mesh[i];
-      if (a == sphere) {
+      if (rsphere[i]) {
         ++r.sphere_pixels;
         continue;
       }
@@ -119,45 +119,40 @@ ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame
   return r;
 }
 
-std::vector<ModeReport> validate(Scene& scene, Rasterizer& raster, const ValidateOptions& options,
-                                 std::string* skipped) {
-  const SceneDesc saved = scene.desc;
-  scene.desc.supersample = 1;  // both sample the pixel centres
+std::vector<ModeReport> validate(const Scene& scene, Rasterizer& raster, const RenderSettings& base,
+                                 const ValidateOptions& options, std::string* skipped) {
+  RenderSettings settings = base;
+  settings.supersample = 1;  // both sample the pixel centres
+  settings.threads = options.threads;
+  settings.aovs = AovSet{};
+  settings.aovs.id = true;
+  settings.crop.reset();
   const Accel accel(scene);
-  RenderOptions ro;
-  ro.threads = options.threads;
-  ro.aovs.id = true;
   auto run = [&](std::string label, RasterPipeline pipeline) {
-    RenderTimes t;
-    const Framebuffer ray = render(scene, accel, ro, &t);
-    const RasterFrame frame = raster.render(scene, pipeline);
+    RenderReport t;
+    const Framebuffer ray = render(scene, accel, settings, &t);
+    const RasterFrame frame = raster.render(scene, settings, pipeline);
     ModeReport r = compare(scene, ray, frame, std::move(label));
     r.ray_ms = (t.prepass_s + t.trace_shade_s) * 1e3;
     r.raster_ms = frame.ms;
     return r;
   };
   std::vector<ModeReport> out;
-  try {
-    for (ShadingMode m : options.modes) {
-      scene.desc.shading = m;
-      out.push_back(run(to_string(m), RasterPipeline::shaders));
-    }
-    if (options.fixed_function) {
-      // Mesa's fixed-function lighting is Gouraud with Blinn specular, perspective.
-      scene.desc.shading = ShadingMode::gouraud;
-      scene.desc.specular_model = SpecularModel::blinn;
-      scene.desc.interpolation = Interpolation::perspective;
-      if (auto why = Rasterizer::fixed_function_limits(scene)) {
-        if (skipped) *skipped = "fixed-function pipeline skipped: " + *why;
-      } else {
-        out.push_back(run("fixed-function gouraud (blinn)", RasterPipeline::fixed_function));
-      }
-    }
-  } catch (...) {
-    scene.desc = saved;
-    throw;
+  for (ShadingMode m : options.modes) {
+    settings.shading = m;
+    out.push_back(run(to_string(m), RasterPipeline::shaders));
   }
-  scene.desc = saved;
+  if (options.fixed_function) {
+    // Mesa's fixed-function lighting is Gouraud with Blinn specular, perspective.
+    settings.shading = ShadingMode::gouraud;
+    settings.specular_model = SpecularModel::blinn;
+    settings.interpolation = Interpolation::perspective;
+    if (auto why = Rasterizer::fixed_function_limits(scene)) {
+      if (skipped) *skipped = "fixed-function pipeline skipped: " + *why;
+    } else {
+      out.push_back(run("fixed-function gouraud (blinn)", RasterPipeline::fixed_function));
+    }
+  }
   return out;
 }
 

@@ -1,37 +1,41 @@
-// The image writers (OpenImageIO's side of shadecast: EXR and preview output, sheets,
-// heat maps) live in a plugin, libshadecast-images.so, that the command line loads on
-// a second thread while the main thread parses the scene and its OBJ files. Debian's
-// OpenImageIO pulls in about 260 shared libraries, and loading and relocating them
-// took 0.37 s of every run before main() (bench/RESULTS.md, time to image); now the
-// parse hides it. Tests and benchmarks link the same code directly (shadecast_images).
+// The image writers (OpenImageIO's side of shadecast: EXR and preview output, sheet
+// layout, heat maps) live in a plugin, libshadecast-images.so, that the command line
+// starts loading on a second thread while the main thread parses the scene and its OBJ
+// files. Debian's OpenImageIO pulls in about 260 shared libraries, and loading and
+// relocating them took 0.37 s of every run before main() (bench/RESULTS.md, time to
+// image); now the parse hides it. The plugin only encodes and composes images: every
+// frame, panel and error map is computed by the core and handed over as plain values.
+// Tests and benchmarks link the same code directly (shadecast_images).
 #pragma once
 
 #include <future>
 #include <string>
 #include <vector>
 
+#include "shadecast/io/sheet_image.h"
 #include "shadecast/trace/framebuffer.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/validate/sheet.h"
-#include "shadecast/validate/validate.h"
 
 namespace shadecast {
 
 struct ImageFunctions {
   void (*write_image)(const std::string& path, const Framebuffer& fb, const std::string& compression);
-  std::vector<SheetPanel> (*make_sheet)(Scene& scene, const SheetOptions& options, const std::string& path);
-  void (*write_heat_map)(const ModeReport& report, const std::string& path);
+  void (*write_sheet)(const std::string& path, const SheetImage& sheet);
+  void (*write_heat_map)(const std::string& path, int width, int height, const std::vector<float>& error);
 };
 
-// Bumped whenever ImageFunctions or a type it passes changes: the executable refuses a
-// plugin of another version rather than call it with the wrong layout.
-inline constexpr int image_plugin_version = 1;
+// The plugin's ABI: a hash the build computes from every header whose types cross the
+// boundary (CMakeLists.txt, image_plugin_abi.h in the build folder). The executable and
+// the plugin of one build agree; any other pairing is refused before a call is made.
+const char* image_plugin_abi();
 
 class ImagePlugin {
  public:
-  // Starts loading the plugin from the executable's own folder, on a thread.
+  // Starts loading the plugin on a thread. It is looked for, in order: at
+  // $SHADECAST_IMAGE_PLUGIN (a file), beside the executable (the build folder), in
+  // ../lib/<arch>/shadecast/ from the executable (an installed prefix, wherever it
+  // is), then in the library folder the build was configured to install into.
   void start();
-  // Waits for the load; throws std::runtime_error naming the library if it failed.
+  // Waits for the load; throws std::runtime_error naming every place tried if it failed.
   const ImageFunctions& get();
 
  private:
@@ -40,5 +44,5 @@ class ImagePlugin {
 
 }  // namespace shadecast
 
-// The plugin's one exported symbol.
-extern "C" const shadecast::ImageFunctions* shadecast_image_functions(int version);
+// The plugin's one exported symbol: the table, or null when `abi` is not its own.
+extern "C" const shadecast::ImageFunctions* shadecast_image_functions(const char* abi);

@@ -1,5 +1,5 @@
-// Lights as the shader uses them: the scene's light descriptions turned, once per
-// frame, into the constants the equation needs (unit directions, the cosine of the
+// Lights as the shader uses them: the scene's light descriptions turned, once when the
+// scene is prepared, into the constants the equation needs (unit directions, the cosine of the
 // spot cutoff), so no pixel normalizes a direction or takes a cosine of its own.
 // This follows Filament's LightManager::setSpotLightCone, which does the same.
 #pragma once
@@ -19,7 +19,7 @@ struct Light {
   Rgb color{1, 1, 1};      // I_l
   float a0 = 1, a1 = 0, a2 = 0;  // radial attenuation 1 / (a0 + a1 d + a2 d^2)
   bool has_cone = false;   // spot with cutoff_deg != 180
-  float cos_cutoff = -1;   // cos(theta)
+  float cutoff_deg = 180;  // theta, as the scene gives it (OpenGL's GL_SPOT_CUTOFF takes it)
   float one_minus_cos_cutoff = 2;  // 1 - cos(theta) = 2 sin^2(theta / 2), from double
   float min_distance = 0;  // radial attenuation's d is clamped to at least this
   float exponent = 0;      // a_l

@@ -2,6 +2,7 @@
 // fallbacks. Knows no files and no lighting.
 #pragma once
 
+#include "shadecast/base/index.h"
 #include "shadecast/scene/mesh.h"
 
 namespace shadecast {
@@ -24,7 +25,7 @@ void prepare_mesh(Mesh& mesh, bool vertex_normals = true);
 
 // The material of each vertex: the loader splits vertices per material
 // (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no
-// triangle uses get 0xFFFFFFFF. Computed once per load, read by the Gouraud pass.
+// triangle uses get no_index (index.h). Computed once per load, read by the Gouraud pass.
 std::vector<uint32_t> vertex_material_ids(const Mesh& mesh);
 
 }  // namespace shadecast

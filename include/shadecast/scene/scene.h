@@ -1,12 +1,13 @@
-// The prepared scene: a SceneDesc with its meshes loaded, transformed into world space
-// and given their normals, its spheres placed, and its lights turned into per-frame
-// constants. Everything the renderer needs, in plain structs.
+// The prepared scene, what is rendered: a SceneDesc with its meshes loaded, transformed
+// into world space and given their normals, its spheres placed, and its lights turned
+// into the constants the equation needs. Everything the renderer reads, in plain
+// structs, and const once prepared: how it is rendered (render_settings.h) is passed
+// to every stage beside it.
 #pragma once
 
 #include <functional>
 #include <vector>
 
-#include "shadecast/trace/camera.h"
 #include "shadecast/scene/lights.h"
 #include "shadecast/scene/mesh.h"
 #include "shadecast/scene/scene_desc.h"
@@ -26,9 +27,14 @@ struct Sphere {
 // precision near the eye, where the image is made, however far the scene is from the
 // world's origin (docs/numerics.md). The P AOV adds `origin` back.
 struct Scene {
-  SceneDesc desc;
-  DVec3 origin;
-  Camera camera;
+  std::string path;  // the scene file, for messages
+  DVec3 origin;      // the loaded camera's position
+  // How the scene file asks to be rendered (its camera, shading, ...): a starting
+  // point that callers copy and change, never the scene itself.
+  RenderSettings settings;
+  Rgb ambient{0, 0, 0};     // Ia
+  Rgb background{0, 0, 0};  // where a sample hits nothing
+  size_t object_count = 0;  // objects of the scene file (meshes + spheres)
   std::vector<Mesh> meshes;
   std::vector<Sphere> spheres;
   std::vector<Light> lights;
@@ -40,10 +46,14 @@ struct Scene {
 // Loads every mesh (OBJ + MTL), applies material overrides and transforms, computes
 // normals, and prepares lights. Throws InputError for bad meshes or a sphere under a
 // non-uniform scale (which would no longer be a sphere).
-// `vertex_normals`: always (the default: the caller may switch the scene to any shading
-// mode afterwards, as sheets, validation and the benchmarks do), or as_needed, for a
-// render in the scene's own mode: flat and none then compute and keep none.
-enum class VertexNormals { always, as_needed };
+// `vertex_normals`: always (the default: the scene may then be rendered in any shading
+// mode, as sheets, validation and the benchmarks do), or none, for renders in flat or
+// none mode only, which read no vertex normals: none are averaged or kept (render()
+// refuses a Gouraud or Phong frame of such a scene).
+enum class VertexNormals { always, none };
+inline VertexNormals vertex_normals_for(ShadingMode m) {
+  return m == ShadingMode::gouraud || m == ShadingMode::phong ? VertexNormals::always : VertexNormals::none;
+}
 Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals = VertexNormals::always);
 
 // The same with the meshes coming from `load_mesh` instead of OBJ files (the

@@ -6,31 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "shadecast/scene/material.h"
 #include "shadecast/base/vec3.h"
+#include "shadecast/scene/material.h"
+#include "shadecast/scene/render_settings.h"
 
 namespace shadecast {
-
-enum class ShadingMode { none, flat, gouraud, phong };
-enum class SpecularModel { phong, blinn };
-enum class Interpolation { perspective, screen };
-
-const char* to_string(ShadingMode m);
-const char* to_string(SpecularModel m);
-const char* to_string(Interpolation m);
-std::optional<ShadingMode> parse_shading_mode(const std::string& s);
-std::optional<SpecularModel> parse_specular_model(const std::string& s);
-
-struct CameraDesc {
-  // Points are kept in double from the file on, so a scene far from the origin keeps
-  // its digits until prepare_scene makes it relative to the camera (docs/numerics.md).
-  DVec3 position{0, 0, 5};
-  DVec3 look_at{0, 0, 0};
-  Vec3 up{0, 1, 0};
-  float fov_y = 40;  // full vertical angle, degrees
-  int width = 640;
-  int height = 480;
-};
 
 enum class LightType { point, directional, spot };
 const char* to_string(LightType t);
@@ -70,12 +50,9 @@ struct ObjectDesc {
 
 struct SceneDesc {
   std::string path;  // the scene file, for messages
-  CameraDesc camera;
-  ShadingMode shading = ShadingMode::phong;
-  SpecularModel specular_model = SpecularModel::phong;
-  Interpolation interpolation = Interpolation::perspective;
-  bool two_sided = true;
-  int supersample = 1;
+  // The file's camera, shading, specular_model, interpolation, two_sided and
+  // supersample: how the scene asks to be rendered by default.
+  RenderSettings settings;
   Rgb ambient{0, 0, 0};
   Rgb background{0, 0, 0};
   std::vector<ObjectDesc> objects;

@@ -1,5 +1,6 @@
-// The feature set: what a prepared scene and a render's options actually use, derived
-// once at load time, and the kernel chosen for it. A scene with only directional
+// The feature set: what a prepared scene and a render's settings actually use, derived
+// per frame (cheaply: its costly inputs, such as the materials in use, are found once at
+// load, Mesh::material_in_use), and the kernel chosen for it. A scene with only directional
 // lights does not pay for radial attenuation, one without a cone does not test one, a
 // diffuse-only scene evaluates no power (docs/kernels.md). `shadecast info` and
 // `render --stats` print both.
@@ -7,7 +8,7 @@
 
 #include <string>
 
-#include "shadecast/trace/framebuffer.h"
+#include "shadecast/scene/render_settings.h"
 #include "shadecast/shade/lighting.h"
 #include "shadecast/scene/scene.h"
 
@@ -40,12 +41,7 @@ struct FeatureSet {
   EquationTerms terms() const;
 };
 
-FeatureSet derive_features(const Scene& scene, const AovSet& aovs = {});
-
-// Which kernel shades a frame: `automatic` picks the specialised kernel for the
-// feature set (the generic one where layers are asked for); `generic` forces the
-// general kernel, kept for comparison and as the property test's reference.
-enum class KernelRequest { automatic, generic };
+FeatureSet derive_features(const Scene& scene, const RenderSettings& settings);
 
 struct KernelChoice {
   bool generic = false;

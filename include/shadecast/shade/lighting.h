@@ -12,11 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <type_traits>
 
 #include "shadecast/scene/lights.h"
 #include "shadecast/scene/material.h"
 #include "shadecast/shade/numerics.h"
-#include "shadecast/scene/scene_desc.h"
+#include "shadecast/scene/render_settings.h"
 
 namespace shadecast {
 
@@ -147,17 +148,29 @@ SHADECAST_INLINE LightShare light_share_of(const Light& light, const SurfacePoin
   return {diffuse * (light.color * m.kd), specular};
 }
 
+// The light-type dispatch, written once: calls `f` with the light's type as a
+// compile-time constant (std::integral_constant<LightType, T>), so each caller
+// instantiates the equation per type. A spot without a cone (cutoff 180) is exactly a
+// point light (f_ang = 1) and is dispatched as one, which keeps the cone's
+// loop-invariant test out of the kernels' inner loops. The generic share below and the
+// batch kernels (shading_kernel.cpp) both go through it.
+template <class F>
+SHADECAST_INLINE decltype(auto) with_light_type(const Light& light, F&& f) {
+  using T = LightType;
+  switch (light.type) {
+    case T::directional: return f(std::integral_constant<T, T::directional>{});
+    case T::point: break;
+    case T::spot:
+      if (light.has_cone) return f(std::integral_constant<T, T::spot>{});
+      break;
+  }
+  return f(std::integral_constant<T, T::point>{});
+}
+
 // The generic share: every term, the light's type looked up per call.
 inline LightShare light_share(const Light& light, const SurfacePoint& s, const Material& m,
                               SpecularModel model) {
-  switch (light.type) {
-    case LightType::directional: return light_share_of<all_terms, LightType::directional>(light, s, m, model);
-    case LightType::point: return light_share_of<all_terms, LightType::point>(light, s, m, model);
-    case LightType::spot: break;
-  }
-  // A spot without a cone (cutoff 180) is exactly a point light: f_ang = 1.
-  return light.has_cone ? light_share_of<all_terms, LightType::spot>(light, s, m, model)
-                        : light_share_of<all_terms, LightType::point>(light, s, m, model);
+  return with_light_type(light, [&](auto type) { return light_share_of<all_terms, decltype(type)::value>(light, s, m, model); });
 }
 
 // The three sums of the equation. Their sum, total(), is the pixel's intensity; kept

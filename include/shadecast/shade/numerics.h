@@ -104,54 +104,42 @@ SHADECAST_INLINE ScaledVec3 scale_to_unit_exponent(Vec3 v) {
   return {down * v, up};
 }
 
-// |v| without overflow or underflow (see scale_to_unit_exponent).
-inline float robust_length(Vec3 v) {
-  const ScaledVec3 sv = scale_to_unit_exponent(v);
-  return sv.scale * std::sqrt(dot(sv.s, sv.s));
+// One step of Kahan-Babuska (Neumaier) compensated summation, as pbrt-v4's
+// CompensatedSum: s += v, with the rounding error of the addition accumulated in c, so
+// that s + c keeps a relative error of a few ulps however many terms are added. Both
+// candidate errors are computed and one selected (no branch): the batch kernels call
+// this per lane and it vectorises. Deterministic: same order, same bits.
+SHADECAST_INLINE void neumaier_add(float& __restrict s, float& __restrict c, float v) {
+  const float t = s + v;
+  const float big_s = (s - t) + v, big_v = (v - t) + s;
+  c += std::fabs(s) >= std::fabs(v) ? big_s : big_v;
+  s = t;
 }
 
-// Unit vector along v for any finite v, also where |v|^2 over- or underflows; the
-// fallback for v = 0.
-inline Vec3 robust_normalize(Vec3 v, Vec3 fallback) {
-  const ScaledVec3 sv = scale_to_unit_exponent(v);
-  const float len = std::sqrt(dot(sv.s, sv.s));
-  const Vec3 u = (1.0f / len) * sv.s;
-  const bool ok = len > 0 && len <= FLT_MAX;
-  return {ok ? u.x : fallback.x, ok ? u.y : fallback.y, ok ? u.z : fallback.z};
-}
-
-// Kahan-Babuska (Neumaier) compensated summation per RGB channel, as pbrt-v4's
-// CompensatedSum: the sum of thousands of lights keeps a relative error of a few ulps
-// instead of growing with the count. Deterministic: same order, same bits.
+// Compensated sums per RGB channel (the generic kernel's sum over many lights).
 struct CompensatedRgb {
   Rgb sum, carry;
 
   void add(Rgb v) {
-    add1(sum.r, carry.r, v.r);
-    add1(sum.g, carry.g, v.g);
-    add1(sum.b, carry.b, v.b);
+    neumaier_add(sum.r, carry.r, v.r);
+    neumaier_add(sum.g, carry.g, v.g);
+    neumaier_add(sum.b, carry.b, v.b);
   }
   Rgb value() const { return sum + carry; }
-
- private:
-  static void add1(float& s, float& c, float v) {
-    const float t = s + v;
-    const float big_s = (s - t) + v, big_v = (v - t) + s;  // both computed: vectorises
-    c += std::fabs(s) >= std::fabs(v) ? big_s : big_v;
-    s = t;
-  }
 };
 
-// The last guard before a value is stored: every channel finite and >= 0. Only
-// overflowing intermediate products (a light colour near FLT_MAX, say) can produce
-// inf or NaN here; they saturate to FLT_MAX, and negative zero or rounding below 0
-// becomes 0.
-inline float finite_non_negative(float v) {
-  if (v >= 0 && v <= FLT_MAX) return v;
-  return v < 0 ? 0.0f : FLT_MAX;  // NaN compares false: FLT_MAX
+// The last guard before a value is stored in a framebuffer. A finite value is kept
+// (negative zero and rounding below 0 become 0). A non-finite one, NaN or infinity, can
+// only come from an overflowing product of absurd inputs or from a bug; it becomes 0,
+// never a plausible colour such as FLT_MAX white, and `nonfinite` is set so that the
+// renderer can count such pixels and the command line say so (docs/numerics.md).
+inline float stored_value(float v, bool& nonfinite) {
+  const bool finite = v >= -FLT_MAX && v <= FLT_MAX;  // false for NaN and both infinities
+  nonfinite = nonfinite || !finite;
+  return finite && v > 0 ? v : 0.0f;
 }
-inline Rgb finite_non_negative(Rgb c) {
-  return {finite_non_negative(c.r), finite_non_negative(c.g), finite_non_negative(c.b)};
+inline Rgb stored_value(Rgb c, bool& nonfinite) {
+  return {stored_value(c.r, nonfinite), stored_value(c.g, nonfinite), stored_value(c.b, nonfinite)};
 }
 
 }  // namespace shadecast

@@ -9,13 +9,13 @@
 #include <memory>
 #include <string>
 
+#include "shadecast/base/index.h"
 #include "shadecast/scene/scene.h"
 
 namespace shadecast {
 
 struct Hit {
-  static constexpr uint32_t miss = 0xFFFFFFFFu;
-  uint32_t geom = miss;  // mesh index; meshes.size() means the spheres
+  uint32_t geom = no_index;  // mesh index; meshes.size() means the spheres; no_index: a miss
   uint32_t prim = 0;     // triangle (or sphere) index within it
   float u = 0, v = 0;    // Embree's barycentrics: P = (1-u-v) p0 + u p1 + v p2
   float t = 0;           // hit distance along the unit ray direction
@@ -40,7 +40,10 @@ class Accel {
   static constexpr int packet_size = 16;
 
   // Builds the BVH over the scene's meshes and spheres. The scene must outlive the
-  // Accel: the triangle geometries read its buffers in place.
+  // Accel: the triangle geometries read its buffers in place. Throws
+  // std::invalid_argument for a triangle that indexes past its mesh's vertices (Embree
+  // would read out of bounds), std::runtime_error with Embree's own message if Embree
+  // fails; nothing is leaked either way (every Embree handle is owned).
   explicit Accel(const Scene& scene, BuildQuality quality = BuildQuality::quality);
   ~Accel();
   Accel(const Accel&) = delete;

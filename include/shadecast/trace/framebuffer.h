@@ -6,27 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "shadecast/base/index.h"
+#include "shadecast/scene/render_settings.h"
 #include "shadecast/shade/layers.h"
 #include "shadecast/base/vec3.h"
 
 namespace shadecast {
-
-// Which AOV channels a render fills (--aov z,n,p,id,ambient,diffuse,specular,lights).
-struct AovSet {
-  bool z = false;    // Z: hit distance
-  bool n = false;    // N.X N.Y N.Z: shading normal after the two-sided flip
-  bool p = false;    // P.X P.Y P.Z: hit position
-  bool id = false;   // id: primitive index (uint32)
-  // The equation's terms, each an RGB layer (ambient.R ambient.G ambient.B, ...).
-  bool ambient = false, diffuse = false, specular = false;
-  bool lights = false;  // one RGB layer per light: light.<name>.R ...
-
-  // The per-sample AOVs, taken from one sample rather than filtered.
-  bool any_sampled() const { return z || n || p || id; }
-  bool any_term() const { return ambient || diffuse || specular; }
-  // The layers the renderer must carry for these AOVs in a scene of `light_count` lights.
-  LayerSet layers(size_t light_count) const { return {any_term(), lights ? light_count : 0}; }
-};
 
 struct Framebuffer {
   // The pixels held: the data window [x0, x0 + width) x [y0, y0 + height) of a
@@ -49,7 +34,7 @@ struct Framebuffer {
   // Values the AOVs hold where the AOV sample missed: a finite "farther than
   // anything" depth, a zero normal and position, and an id no primitive has.
   static constexpr float miss_depth = 3.40282347e38f;  // FLT_MAX
-  static constexpr uint32_t miss_id = 0xFFFFFFFFu;
+  static constexpr uint32_t miss_id = no_index;
 
   // `light_names`: the scene's light names (per-light layers are named after them).
   Framebuffer(int w, int h, AovSet a, const std::vector<std::string>& light_names = {});

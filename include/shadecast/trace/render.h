@@ -1,55 +1,45 @@
-// Renders a prepared scene into a Framebuffer: the pre-pass, then image tiles over
-// tbb::parallel_for, each tile traced in 4x4-pixel packets and shaded per sample.
-// Every pixel is computed from its own samples in a fixed order, so the image is the
-// same bit for bit for any thread count.
+// Renders a prepared scene into a Framebuffer, as the settings say: the pre-pass, then
+// image tiles over tbb::parallel_for, each tile traced in 4x4-pixel packets and shaded
+// per sample. Every pixel is computed from its own samples in a fixed order, so the
+// image is the same bit for bit for any thread count.
 #pragma once
 
 #include <functional>
-#include <optional>
 #include <vector>
 
-#include "shadecast/trace/accel.h"
-#include "shadecast/shade/features.h"
-#include "shadecast/trace/framebuffer.h"
+#include "shadecast/scene/render_settings.h"
 #include "shadecast/scene/scene.h"
+#include "shadecast/shade/features.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/framebuffer.h"
 
 namespace shadecast {
 
-// A crop window of the image, [x0, x1) x [y0, y1) in pixels (row 0 at the top).
-struct Crop {
-  int x0, y0, x1, y1;
-};
-
-// Crop i of n (0-based): the image cut into n bands of whole rows, as even as the
-// height allows; the unit `render --tile i/n` hands to each machine.
-Crop tile_of(int width, int height, int i, int n);
-
-struct RenderOptions {
-  int threads = 0;  // 0: all cores
-  AovSet aovs;
-  // automatic: the kernel specialised for the scene's feature set (features.h);
-  // generic: the general kernel (--kernel generic), for comparison and as reference.
-  KernelRequest kernel = KernelRequest::automatic;
-  // Render only this window (the framebuffer holds just it: its data window). Every
-  // pixel gets the bits it has in the whole frame.
-  std::optional<Crop> crop;
-  // Called from worker threads after each finished tile (must be thread-safe).
-  std::function<void(size_t done, size_t total)> on_tile;
-};
-
-struct RenderTimes {
+// What a render did: the feature set it derived, the kernel that shaded the frame (what
+// `--stats` prints), its times, and the pixels the last guard had to zero.
+struct RenderReport {
+  FeatureSet features;
+  KernelChoice kernel;
   double prepass_s = 0;      // flat face pass / Gouraud vertex pass
   double trace_shade_s = 0;  // primary rays and shading
-  std::string kernel;        // KernelChoice::name() of the kernel that shaded
+  // Pixels (of RGBA or a layer) whose value was NaN or infinite and was stored as 0
+  // (numerics.h, stored_value): 0 unless an input overflowed float or there is a bug.
+  size_t nonfinite_pixels = 0;
 };
 
-Framebuffer render(const Scene& scene, const Accel& accel, const RenderOptions& options,
-                   RenderTimes* times = nullptr);
+// Called from worker threads after each finished tile (must be thread-safe).
+using TileProgress = std::function<void(size_t done, size_t total)>;
 
-// The floor a frame cannot beat: the same primary rays (same tiles, packets, samples
-// and threads) cast with Embree alone, no interpolation or shading. Returns seconds.
-// The benchmarks print every result as a ratio to it.
-double trace_only(const Scene& scene, const Accel& accel, int threads, RayMode mode = RayMode::packet16_coherent);
+// Throws std::invalid_argument for a crop outside the image, std::logic_error for a
+// Gouraud or Phong frame of a scene prepared without vertex normals.
+Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings& settings,
+                   RenderReport* report = nullptr, const TileProgress& on_tile = {});
+
+// The floor a frame cannot beat: the same primary rays (the same tile loop, packets,
+// samples and threads) cast with Embree alone, no surface, shading or storing. Returns
+// seconds. The benchmarks print every result as a ratio to it.
+double trace_only(const Scene& scene, const Accel& accel, const RenderSettings& settings,
+                  RayMode mode = RayMode::packet16_coherent);
 
 // The `id` AOV numbers primitives globally: the triangles of the meshes in scene order,
 // then the spheres. Entry g is the first id of geometry g (mesh g; the spheres at

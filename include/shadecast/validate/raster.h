@@ -14,6 +14,7 @@
 
 #include "shadecast/trace/framebuffer.h"
 #include "shadecast/scene/scene.h"
+#include "shadecast/trace/camera.h"
 
 namespace shadecast {
 
@@ -40,9 +41,9 @@ class Rasterizer {
 
   std::string renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
-  // Draws the scene in its desc's shading mode, interpolation, specular model and
-  // two-sided rule.
-  RasterFrame render(const Scene& scene, RasterPipeline pipeline);
+  // Draws the scene as the settings say: their camera, shading mode, interpolation,
+  // specular model and two-sided rule (one sample per pixel).
+  RasterFrame render(const Scene& scene, const RenderSettings& settings, RasterPipeline pipeline);
 
   // Why the fixed-function pipeline cannot draw this scene (OpenGL's limits: 8 lights,
   // shininess and spot exponent up to 128, cutoff up to 90 or 180), or nullopt.
@@ -60,6 +61,6 @@ struct GlMatrices {
   float view[16];
   float near_plane, far_plane;
 };
-GlMatrices gl_matrices(const Scene& scene);
+GlMatrices gl_matrices(const Scene& scene, const Camera& camera);
 
 }  // namespace shadecast

@@ -50,19 +50,15 @@ struct ValidateOptions {
   int threads = 0;
 };
 
-// Compares every requested mode (the scene's desc is changed per mode and restored).
-// A fixed-function row is added when the scene is within OpenGL's limits; `skipped`
-// gets the reason where it is not.
-std::vector<ModeReport> validate(Scene& scene, Rasterizer& raster, const ValidateOptions& options,
-                                 std::string* skipped = nullptr);
+// Compares every requested mode, rendering `settings` (the scene's own, or the command
+// line's) with the mode changed and one sample per pixel. A fixed-function row is added
+// when the scene is within OpenGL's limits; `skipped` gets the reason where it is not.
+std::vector<ModeReport> validate(const Scene& scene, Rasterizer& raster, const RenderSettings& settings,
+                                 const ValidateOptions& options, std::string* skipped = nullptr);
 
 // The per-pixel comparison itself (used by validate, and by the tests' negative
 // controls on deliberately wrong ray-cast images).
 ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame& raster, std::string label);
-
-// A false-colour heat map of report.error on a log scale (inferno: black 1e-8, white
-// 1e-4 = the default bound, saturating above); pixels not compared are dark grey. PNG, temporary file + rename.
-void write_heat_map(const ModeReport& report, const std::string& path);
 
 std::string format_reports(const std::vector<ModeReport>& reports);
 

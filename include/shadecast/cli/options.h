@@ -1,0 +1,80 @@
+// The command line, parsed and checked completely before any work: one value per
+// subcommand, every name (modes, AOVs, codecs), number and file extension already
+// validated, so a typo is refused before a scene is read. commands.h runs them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "shadecast/scene/render_settings.h"
+#include "shadecast/validate/sheet.h"
+
+namespace shadecast::cli {
+
+// What the command line changes in the scene's own render settings.
+struct SettingsOverrides {
+  std::optional<ShadingMode> shading;
+  std::optional<SpecularModel> specular_model;
+  std::optional<int> width, height;  // one alone keeps the camera's aspect ratio
+  std::optional<int> supersample;
+  int threads = 0;
+
+  // The scene's settings with these applied (camera: also each frame of a sequence).
+  RenderSettings applied_to(RenderSettings s) const;
+  CameraDesc applied_to(CameraDesc c) const;
+};
+
+enum class BvhChoice { automatic, fast, quality };
+
+struct RenderCommand {
+  std::string scene, output, preview;
+  SettingsOverrides overrides;
+  AovSet aovs;
+  KernelRequest kernel = KernelRequest::automatic;
+  std::optional<std::pair<int, int>> tile;  // i of n
+  std::string cameras;                      // a camera sequence, or empty
+  std::optional<int> frame;
+  std::string compression;
+  BvhChoice bvh = BvhChoice::automatic;
+  bool quiet = false, stats = false;
+};
+
+struct InfoCommand {
+  std::string scene;
+};
+
+struct SheetCommand {
+  std::string scene, output;
+  SheetOptions options;
+  std::optional<int> width;  // panel width, keeping the aspect ratio
+  int threads = 0;
+};
+
+struct ValidateCommand {
+  std::string scene, diff;
+  std::vector<ShadingMode> modes;
+  bool fixed_function = true;
+  double max_error = 1e-4;
+  int threads = 0;
+};
+
+struct MeshCommand {
+  std::string shape, output;
+  size_t triangles = 1000;
+  float radius = 1, minor_radius = 0.35f;
+  bool normals = true;
+};
+
+using Command = std::variant<RenderCommand, InfoCommand, SheetCommand, ValidateCommand, MeshCommand>;
+
+// Parses argv. Returns the command, or the exit code when the command line has been
+// answered (--help, --version) or refused (the message is printed, naming the option).
+std::variant<Command, int> parse_command_line(int argc, char** argv);
+
+// "out/frame_####.exr" with frame 7: the run of '#' replaced by the zero-padded number.
+std::string frame_path(const std::string& pattern, int frame);
+
+}  // namespace shadecast::cli

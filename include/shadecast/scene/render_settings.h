@@ -1,0 +1,81 @@
+// How a scene is rendered, apart from what is rendered (scene.h): shading mode,
+// specular model, interpolation, the two-sided rule, supersampling, camera, AOVs, crop
+// window, kernel and threads. A scene file names its own settings (SceneDesc::settings,
+// kept as Scene::settings); sheets, validation, camera sequences, the command line's
+// overrides and the benchmarks render one const Scene many ways by passing other
+// settings, never by changing the scene.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "shadecast/base/vec3.h"
+
+namespace shadecast {
+
+enum class ShadingMode { none, flat, gouraud, phong };
+enum class SpecularModel { phong, blinn };
+enum class Interpolation { perspective, screen };
+
+const char* to_string(ShadingMode m);
+const char* to_string(SpecularModel m);
+const char* to_string(Interpolation m);
+std::optional<ShadingMode> parse_shading_mode(const std::string& s);
+std::optional<SpecularModel> parse_specular_model(const std::string& s);
+
+struct CameraDesc {
+  // Points are kept in double from the file on, so a scene far from the origin keeps
+  // its digits until prepare_scene makes it relative to the camera (docs/numerics.md).
+  DVec3 position{0, 0, 5};
+  DVec3 look_at{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  float fov_y = 40;  // full vertical angle, degrees
+  int width = 640;
+  int height = 480;
+};
+
+// Which AOV channels a render fills (--aov z,n,p,id,ambient,diffuse,specular,lights).
+struct AovSet {
+  bool z = false;    // Z: hit distance
+  bool n = false;    // N.X N.Y N.Z: shading normal after the two-sided flip
+  bool p = false;    // P.X P.Y P.Z: hit position
+  bool id = false;   // id: primitive index (uint32)
+  // The equation's terms, each an RGB layer (ambient.R ambient.G ambient.B, ...).
+  bool ambient = false, diffuse = false, specular = false;
+  bool lights = false;  // one RGB layer per light: light.<name>.R ...
+
+  // The per-sample AOVs, taken from one sample rather than filtered.
+  bool any_sampled() const { return z || n || p || id; }
+  bool any_term() const { return ambient || diffuse || specular; }
+};
+
+// A crop window of the image, [x0, x1) x [y0, y1) in pixels (row 0 at the top).
+struct Crop {
+  int x0, y0, x1, y1;
+};
+
+// Crop i of n (0-based): the image cut into n bands of whole rows, as even as the
+// height allows; the unit `render --tile i/n` hands to each machine.
+Crop tile_of(int width, int height, int i, int n);
+
+// Which kernel shades a frame: `automatic` picks the one specialised for the feature
+// set (features.h; the generic one where layers are asked for); `generic` forces the
+// general kernel, kept for comparison and as the property test's reference.
+enum class KernelRequest { automatic, generic };
+
+struct RenderSettings {
+  CameraDesc camera;
+  ShadingMode shading = ShadingMode::phong;
+  SpecularModel specular_model = SpecularModel::phong;
+  Interpolation interpolation = Interpolation::perspective;
+  bool two_sided = true;
+  int supersample = 1;  // n x n stratified samples per pixel
+  AovSet aovs;
+  // Render only this window (the framebuffer holds just it: its data window). Every
+  // pixel gets the bits it has in the whole frame.
+  std::optional<Crop> crop;
+  KernelRequest kernel = KernelRequest::automatic;
+  int threads = 0;  // 0: all cores
+};
+
+}  // namespace shadecast

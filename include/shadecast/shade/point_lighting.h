@@ -1,0 +1,102 @@
+// Lighting points in groups of up to 16: the samples a frame lights per pixel (Phong
+// triangles, exact spheres) and the pre-pass's faces and vertices. Two ways behind one
+// interface, so the tile loop (render.cpp) and the pre-pass (prepass.cpp) are written
+// once, as templates over it:
+// - LayeredLighting, the generic kernel: illuminate() per point (every term, the
+//   light's type looked up per light), with the term and per-light layers asked for;
+// - BatchLighting, the specialised kernels: the points in one PointBatch, lit 16 lanes
+//   at a time by the frame's BatchKernel (shading_kernel.h), colour only.
+// Both evaluate lighting.h's light_share_of in the same order, so a point gets the same
+// bits either way (docs/kernels.md).
+//
+// Use: add() up to `capacity` points, each with a slot number of the caller's; flush()
+// lights them and calls out(slot, values) per point, values[0] the colour and
+// values[1, stride()) its layers (layers.h).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "shadecast/shade/layers.h"
+#include "shadecast/shade/lighting.h"
+#include "shadecast/shade/shading_kernel.h"
+
+namespace shadecast {
+
+// What every point of a frame is lit with.
+struct LightingSetup {
+  std::span<const Light> lights;
+  Rgb ambient_light;  // Ia
+  SpecularModel model = SpecularModel::phong;
+  LayerSet layers;             // LayeredLighting only
+  BatchKernel kernel = nullptr;  // BatchLighting only
+};
+
+class BatchLighting {
+ public:
+  static constexpr bool shades = true;
+  static constexpr int capacity = PointBatch::width;
+  explicit BatchLighting(const LightingSetup& setup) : setup_(setup) {}
+
+  size_t stride() const { return 1; }
+  void add(const SurfacePoint& s, const Material& m, uint32_t slot) {
+    batch_.set(count_, s, m);
+    slot_[count_] = slot;
+    ambient_[count_] = ambient_term(m.ka, setup_.ambient_light);
+    ++count_;
+  }
+  template <class Out>
+  void flush(Out&& out) {
+    if (count_ == 0) return;
+    batch_.pad(count_);
+    setup_.kernel(batch_, setup_.lights, sums_);
+    for (int l = 0; l < count_; ++l) {
+      const Rgb colour = sums_.total(l, ambient_[l]);
+      out(slot_[l], &colour);
+    }
+    count_ = 0;
+  }
+
+ private:
+  const LightingSetup& setup_;
+  PointBatch batch_;
+  BatchSums sums_;
+  uint32_t slot_[capacity];
+  Rgb ambient_[capacity];
+  int count_ = 0;
+};
+
+class LayeredLighting {
+ public:
+  static constexpr bool shades = true;
+  static constexpr int capacity = PointBatch::width;
+  explicit LayeredLighting(const LightingSetup& setup) : setup_(setup), values_(stride()) {}
+
+  size_t stride() const { return 1 + setup_.layers.count(); }
+  void add(const SurfacePoint& s, const Material& m, uint32_t slot) {
+    point_[count_] = s;
+    material_[count_] = &m;
+    slot_[count_] = slot;
+    ++count_;
+  }
+  template <class Out>
+  void flush(Out&& out) {
+    for (int l = 0; l < count_; ++l) {
+      values_[0] = shade_with_layers(point_[l], *material_[l], setup_.lights, setup_.ambient_light, setup_.model,
+                                     setup_.layers, values_.data() + 1);
+      out(slot_[l], values_.data());
+    }
+    count_ = 0;
+  }
+
+ private:
+  const LightingSetup& setup_;
+  SurfacePoint point_[capacity];
+  const Material* material_[capacity];
+  uint32_t slot_[capacity];
+  std::vector<Rgb> values_;
+  int count_ = 0;
+};
+
+}  // namespace shadecast

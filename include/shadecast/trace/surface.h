@@ -1,0 +1,87 @@
+// From a primary hit to the surface a shading mode sees there, in one place for every
+// kernel: the hit point and the vector to the eye, the normal on the side the eye sees
+// (two-sided rule), and either the point to light (Phong triangles, exact spheres) or
+// the values the pre-pass already computed (flat: the face's; Gouraud: the vertices'
+// interpolated with the hit's barycentrics; none: the material's unlit colour). Plain
+// structs only (no Embree), so it is unit-tested on its own.
+#pragma once
+
+#include "shadecast/scene/scene.h"
+#include "shadecast/shade/interpolation.h"
+#include "shadecast/shade/prepass.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/camera.h"
+
+namespace shadecast {
+
+// What a frame's surfaces are reconstructed from.
+struct SurfaceContext {
+  const Scene& scene;
+  const Prepass& prepass;
+  const Camera& camera;
+  bool two_sided = true;
+  bool screen_space = false;  // Interpolation::screen: the lecture's scanline weights
+  uint32_t sphere_geometry = 0;
+};
+
+struct Surface {
+  Vec3 position;  // the ray's true hit point, eye + t dir (the spec)
+  Vec3 to_eye;    // V = -dir
+  // The shading normal on the side the eye sees: an exact sphere's, Phong's
+  // interpolated one, the face normal for flat and none; for Gouraud the interpolated
+  // one only where `want_normal` (the N AOV), otherwise unset.
+  Vec3 normal;
+  const Material* material = nullptr;  // set: a point to light per pixel
+  const Rgb* values = nullptr;         // otherwise: its colour, then its layers
+};
+
+// `scratch` holds the prepass stride's values (Gouraud interpolates into it).
+template <ShadingMode M>
+SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 dir, bool want_normal, Rgb* scratch) {
+  Surface s;
+  const Vec3 eye = c.camera.eye;
+  s.position = eye + h.t * dir;
+  s.to_eye = -dir;
+  if (h.geom == c.sphere_geometry) {
+    // Exact spheres are lit per pixel with their exact normal, (P - c) / r renormalised
+    // (P carries the ray's rounding), whatever the shading mode.
+    const Sphere& sphere = c.scene.spheres[h.prim];
+    const Vec3 n = normalize_or(s.position - sphere.center, s.to_eye);
+    s.normal = c.two_sided && dot(n, s.to_eye) < 0 ? -n : n;  // seen from inside
+    s.material = &sphere.material;
+    return s;
+  }
+  const Mesh& mesh = c.scene.meshes[h.geom];
+  const MeshPrepass& pre = c.prepass.meshes[h.geom];
+  const Triangle& tri = mesh.triangles[h.prim];
+  const Vec3 ng = mesh.face_normals[h.prim];
+  const Vec3 p0 = mesh.positions[tri.v[0]];
+  const bool flip = c.two_sided && faces_away(ng, p0, eye);
+  if constexpr (M == ShadingMode::none || M == ShadingMode::flat) {
+    if (want_normal) s.normal = flip ? -ng : ng;
+    s.values = M == ShadingMode::none ? &pre.unlit[mesh.material_ids[h.prim] * pre.stride]
+                                      : &pre.face[h.prim * pre.stride];
+    return s;
+  } else {
+    Barycentrics b = from_hit_uv(h.u, h.v);
+    if (c.screen_space)
+      b = to_screen_space(b, c.camera.view_depth(p0), c.camera.view_depth(mesh.positions[tri.v[1]]),
+                          c.camera.view_depth(mesh.positions[tri.v[2]]));
+    if (M == ShadingMode::phong || want_normal) {
+      const Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]], mesh.normals[tri.v[2]], b, ng);
+      s.normal = flip ? -n : n;
+    }
+    if constexpr (M == ShadingMode::gouraud) {
+      const size_t k = pre.stride;
+      const Rgb* side = (flip ? pre.vertex_back : pre.vertex_front).data();
+      const Rgb *c0 = side + tri.v[0] * k, *c1 = side + tri.v[1] * k, *c2 = side + tri.v[2] * k;
+      for (size_t j = 0; j < k; ++j) scratch[j] = interpolate(c0[j], c1[j], c2[j], b);
+      s.values = scratch;
+    } else {
+      s.material = &mesh.materials[mesh.material_ids[h.prim]];
+    }
+    return s;
+  }
+}
+
+}  // namespace shadecast

@@ -1,0 +1,201 @@
+#include "shadecast/cli/commands.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "shadecast/base/error.h"
+#include "shadecast/cli/progress.h"
+#include "shadecast/io/image_formats.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/scene/scene.h"
+#include "shadecast/scene/scene_info.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/validate/sheet.h"
+#ifdef SHADECAST_HAVE_GL
+#include "shadecast/validate/validate.h"
+#endif
+
+namespace shadecast::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+void make_parent(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+void print_warnings(const Scene& scene) {
+  for (const Mesh& m : scene.meshes)
+    for (const std::string& w : m.warnings) fmt::print(stderr, "shadecast: warning: {}: {}\n", m.source, w);
+}
+
+// A frame's pixels that the last guard zeroed are always said, --quiet or not: they are
+// a wrong image, not noise (numerics.h, stored_value).
+void report_nonfinite(const RenderReport& r, const std::string& output) {
+  if (r.nonfinite_pixels > 0)
+    fmt::print(stderr,
+               "shadecast: warning: {}: {} pixel(s) computed as NaN or infinity (an input overflows float, or a bug) "
+               "were written as 0\n",
+               output, r.nonfinite_pixels);
+}
+
+}  // namespace
+
+int run_render(const RenderCommand& c, ImagePlugin& images) {
+  // Load: the scene and its camera sequence. A sequence's first camera is the scene's
+  // camera (its position is the origin every frame is traced relative to, so one BVH
+  // serves them all).
+  auto t0 = Clock::now();
+  SceneDesc desc = load_scene(c.scene);
+  std::vector<CameraDesc> cameras;
+  if (!c.cameras.empty()) {
+    cameras = load_cameras(c.cameras);
+    if (c.frame && *c.frame >= int(cameras.size()))
+      throw InputError(fmt::format("--frame {}: {} holds {} cameras (frames 0 to {})", *c.frame, c.cameras,
+                                   cameras.size(), cameras.size() - 1));
+    desc.settings.camera = cameras[0];
+  }
+  // Prepare, keeping vertex normals only where the frames' shading mode reads them.
+  const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
+  const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
+  if (!c.quiet) print_warnings(scene);
+  const double load_s = since(t0);
+
+  RenderSettings settings = c.overrides.applied_to(scene.settings);
+  settings.aovs = c.aovs;
+  settings.kernel = c.kernel;
+  if (c.tile && c.tile->second > settings.camera.height)
+    throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({})", c.tile->first, c.tile->second,
+                                 settings.camera.height));
+  const ImageFunctions& write = images.get();  // a missing plugin is said before any rendering
+
+  // One frame: Embree's fast (Morton) build, 4 to 5 times quicker on a 1M-triangle mesh
+  // for a floor about 8% slower; several frames amortise the SAH build (bench/RESULTS.md).
+  const int first = c.frame.value_or(0);
+  const int last = cameras.empty() ? 0 : c.frame ? *c.frame : int(cameras.size()) - 1;
+  const bool fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && first == last);
+  t0 = Clock::now();
+  const Accel accel(scene, fast_bvh ? BuildQuality::fast : BuildQuality::quality);
+  const double bvh_s = since(t0);
+
+  for (int f = first; f <= last; ++f) {
+    if (!cameras.empty()) settings.camera = c.overrides.applied_to(cameras[size_t(f)]);
+    if (c.tile) settings.crop = tile_of(settings.camera.width, settings.camera.height, c.tile->first, c.tile->second);
+    const std::string output = cameras.empty() ? c.output : frame_path(c.output, f);
+    const std::string preview = cameras.empty() || c.preview.empty() ? c.preview : frame_path(c.preview, f);
+
+    Progress progress(!c.quiet);
+    RenderReport report;
+    const Framebuffer fb =
+        render(scene, accel, settings, &report, [&](size_t done, size_t total) { progress.update(done, total); });
+    progress.finish();
+
+    t0 = Clock::now();
+    make_parent(output);
+    write.write_image(output, fb, c.compression);
+    if (!preview.empty()) {
+      make_parent(preview);
+      write.write_image(preview, fb, default_exr_compression);
+    }
+    const double write_s = since(t0);
+    report_nonfinite(report, output);
+    if (c.stats) {
+      const double rays = double(fb.pixels()) * settings.supersample * settings.supersample;
+      fmt::print(stderr, "{}", describe_features(report.features, report.kernel));
+      fmt::print(stderr,
+                 "load          {:9.3f} ms\n"
+                 "bvh build     {:9.3f} ms  ({})\n"
+                 "pre-pass      {:9.3f} ms  ({})\n"
+                 "trace + shade {:9.3f} ms  ({:.2f} Mrays/s)\n"
+                 "write         {:9.3f} ms\n"
+                 "non-finite    {:9} pixels\n",
+                 load_s * 1e3, bvh_s * 1e3, fast_bvh ? "fast" : "quality", report.prepass_s * 1e3,
+                 settings.shading == ShadingMode::flat      ? "flat: per face"
+                 : settings.shading == ShadingMode::gouraud ? "gouraud: per vertex"
+                                                            : "none needed",
+                 report.trace_shade_s * 1e3, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
+                 report.nonfinite_pixels);
+    }
+    if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", output, preview.empty() ? "" : " and " + preview);
+  }
+  return 0;
+}
+
+int run_info(const InfoCommand& c) {
+  const Scene scene = prepare_scene(load_scene(c.scene));
+  const FeatureSet features = derive_features(scene, scene.settings);
+  fmt::print("{}{}", describe_scene(scene), describe_features(features, choose_kernel(features, scene.settings.kernel)));
+  return 0;
+}
+
+int run_sheet(const SheetCommand& c, ImagePlugin& images) {
+  const Scene scene = prepare_scene(load_scene(c.scene));
+  RenderSettings settings = scene.settings;
+  settings.threads = c.threads;
+  if (c.width) {
+    settings.camera.height =
+        std::max(1, int(std::lround(double(*c.width) * settings.camera.height / settings.camera.width)));
+    settings.camera.width = *c.width;
+  }
+  const ImageFunctions& write = images.get();
+  const Sheet sheet = make_sheet(scene, settings, c.options);
+  make_parent(c.output);
+  write.write_sheet(c.output, sheet.image);
+  for (const SheetPanel& p : sheet.panels) fmt::print("{}\n", p.label);
+  return 0;
+}
+
+int run_validate(const ValidateCommand& c, ImagePlugin& images) {
+#ifdef SHADECAST_HAVE_GL
+  const Scene scene = prepare_scene(load_scene(c.scene));
+  const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
+  ValidateOptions o;
+  o.modes = c.modes;
+  o.fixed_function = c.fixed_function;
+  o.threads = c.threads;
+  Rasterizer raster;
+  std::string skipped;
+  const std::vector<ModeReport> reports = validate(scene, raster, scene.settings, o, &skipped);
+  fmt::print("{}: {} x {}, {} triangles; rasterizer: {}\n", c.scene, scene.settings.camera.width,
+             scene.settings.camera.height, scene.triangle_count(), raster.renderer());
+  fmt::print("{}", format_reports(reports));
+  if (!skipped.empty()) fmt::print("{}\n", skipped);
+  bool held = true;
+  for (const ModeReport& r : reports) held = held && r.holds(c.max_error);
+  if (write) {
+    make_parent(c.diff);
+    for (const ModeReport& r : reports) {
+      std::string path = c.diff;
+      if (reports.size() > 1) {
+        const auto dot = path.rfind('.');
+        path = path.substr(0, dot) + "-" + r.label.substr(0, r.label.find(' ')) + path.substr(dot);
+      }
+      write->write_heat_map(path, r.width, r.height, r.error);
+    }
+  }
+  fmt::print("bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", c.max_error,
+             held ? "held" : "EXCEEDED");
+  return held ? 0 : 3;
+#else
+  (void)c, (void)images;
+  throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");
+#endif
+}
+
+int run_mesh(const MeshCommand& c) {
+  const Mesh m = c.shape == "sphere" ? make_uv_sphere(c.triangles, c.radius)
+                 : c.shape == "torus" ? make_torus(c.triangles, c.radius, c.minor_radius)
+                                      : make_plane(c.triangles, c.radius);
+  make_parent(c.output);
+  write_obj(m, c.output, c.normals);
+  fmt::print(stderr, "wrote {} ({} triangles, {} vertices)\n", c.output, m.triangles.size(), m.positions.size());
+  return 0;
+}
+
+}  // namespace shadecast::cli
