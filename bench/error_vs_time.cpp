@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
   if (!md_path.empty()) {
     std::FILE* md = std::fopen(md_path.c_str(), "w");
     if (!md) return 1;
-    std::fprintf(md, "| scene | triangles (per sphere) | mode | supersample | RMSE | max | p99 | highlight RMSE | frame ms | vertex pass ms | BVH ms | Pareto |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::fprintf(md, "| scene | triangles (per sphere) | mode | supersample | RMSE | max | p99 | highlight RMSE | frame ms | pre-pass ms | BVH ms | Pareto |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Row& r : rows)
       std::fprintf(md, "| %s | %zu | %s | %dx%d | %.4f | %.3f | %.4f | %.4f | %.2f | %.2f | %.0f | %s |\n", r.scene.c_str(),
                    r.triangles, r.mode.c_str(), r.ss, r.ss, r.e.rmse, r.e.max, r.e.p99, r.e.highlight_rmse, r.frame_ms,

@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   {
     const Scene s = make(sphere_scene(base_tris, W, H));
     const Accel accel(s);
-    emit("## Shading modes ({} x {}, {} triangles, all threads)\n\n| mode | frame ms | vertex pass ms | Mpixels/s | ratio to floor |\n|---|---|---|---|---|\n",
+    emit("## Shading modes ({} x {}, {} triangles, all threads)\n\n| mode | frame ms | pre-pass ms | Mpixels/s | ratio to floor |\n|---|---|---|---|---|\n",
          W, H, s.triangle_count());
     for (ShadingMode m : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
       const Run r = measure(s, accel, 0, m);
@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     (void)t3;
     emit("## Stages of one render ({} x {}, {} triangles from an OBJ, Phong)\n\n| stage | ms |\n|---|---|\n"
-         "| load (OBJ parse, normals, transform) | {:.1f} |\n| BVH build | {:.1f} |\n| vertex pass | {:.2f} |\n"
+         "| load (OBJ parse, normals, transform) | {:.1f} |\n| BVH build | {:.1f} |\n| pre-pass | {:.2f} |\n"
          "| trace (the floor) | {:.1f} |\n| shade (trace + shade - floor) | {:.1f} |\n| write (EXR, {} compression) | {:.1f} |\n\n",
          W, H, s.triangle_count(), ms(t0, t1), ms(t1, t2), t.prepass_s * 1e3, floor_s * 1e3,
          (t.trace_shade_s - floor_s) * 1e3, default_exr_compression, ms(t3, t4));

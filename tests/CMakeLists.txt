@@ -17,6 +17,7 @@ add_executable(shadecast_tests
   test_mesh_loader.cpp
   test_normals.cpp
   test_render.cpp
+  test_robustness.cpp
   test_scene_loader.cpp
   test_scenes.cpp
   test_sheet.cpp

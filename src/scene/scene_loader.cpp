@@ -59,6 +59,13 @@ class Reader {
     }
   }
 
+  // An object that may hold only `allowed` keys (require_object, then only_keys).
+  const json& object_of(const json& j, const std::string& field, std::initializer_list<const char*> allowed) const {
+    require_object(j, field);
+    only_keys(j, field, allowed);
+    return j;
+  }
+
   const json& required(const json& j, const std::string& field, const char* key) const {
     auto it = j.find(key);
     if (it == j.end()) fail(join(field, key), "is required");
@@ -185,9 +192,7 @@ TransformDesc read_transform(const Reader& r, const json& j, const std::string& 
   if (j.contains("translate")) t.translate = r.point(j["translate"], f + ".translate");
   if (j.contains("rotate_deg")) {
     const std::string rf = f + ".rotate_deg";
-    const json& rj = j["rotate_deg"];
-    r.require_object(rj, rf);
-    r.only_keys(rj, rf, {"axis", "angle"});
+    const json& rj = r.object_of(j["rotate_deg"], rf, {"axis", "angle"});
     t.rotate_axis = r.direction(r.required(rj, rf, "axis"), rf + ".axis");
     t.rotate_deg = r.number(r.required(rj, rf, "angle"), rf + ".angle");
   }
@@ -217,9 +222,7 @@ ObjectDesc read_object(const Reader& r, const json& j, const std::string& f,
   } else {
     o.kind = ObjectDesc::Kind::sphere;
     const std::string sf = f + ".sphere";
-    const json& sj = j["sphere"];
-    r.require_object(sj, sf);
-    r.only_keys(sj, sf, {"center", "radius"});
+    const json& sj = r.object_of(j["sphere"], sf, {"center", "radius"});
     o.center = r.point(r.required(sj, sf, "center"), sf + ".center");
     o.radius = r.number(r.required(sj, sf, "radius"), sf + ".radius");
     if (!(o.radius > 0)) r.fail(sf + ".radius", fmt::format("must be > 0 (got {})", o.radius));

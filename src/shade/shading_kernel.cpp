@@ -82,18 +82,16 @@ template <EquationTerms F>
     shade_batch<EquationTerms{SpecularTerm::spec, radial, cone}>(b, lights, sums);                           \
   }
 
-SHADECAST_KERNEL(kernel_none_0_0, none, false, false)
-SHADECAST_KERNEL(kernel_none_0_1, none, false, true)
-SHADECAST_KERNEL(kernel_none_1_0, none, true, false)
-SHADECAST_KERNEL(kernel_none_1_1, none, true, true)
-SHADECAST_KERNEL(kernel_phong_0_0, phong, false, false)
-SHADECAST_KERNEL(kernel_phong_0_1, phong, false, true)
-SHADECAST_KERNEL(kernel_phong_1_0, phong, true, false)
-SHADECAST_KERNEL(kernel_phong_1_1, phong, true, true)
-SHADECAST_KERNEL(kernel_blinn_0_0, blinn, false, false)
-SHADECAST_KERNEL(kernel_blinn_0_1, blinn, false, true)
-SHADECAST_KERNEL(kernel_blinn_1_0, blinn, true, false)
-SHADECAST_KERNEL(kernel_blinn_1_1, blinn, true, true)
+// The four radial x cone combinations of one specular term.
+#define SHADECAST_KERNELS(spec)                             \
+  SHADECAST_KERNEL(kernel_##spec##_0_0, spec, false, false) \
+  SHADECAST_KERNEL(kernel_##spec##_0_1, spec, false, true)  \
+  SHADECAST_KERNEL(kernel_##spec##_1_0, spec, true, false)  \
+  SHADECAST_KERNEL(kernel_##spec##_1_1, spec, true, true)
+SHADECAST_KERNELS(none)
+SHADECAST_KERNELS(phong)
+SHADECAST_KERNELS(blinn)
+#undef SHADECAST_KERNELS
 #undef SHADECAST_KERNEL
 
 }  // namespace

@@ -51,12 +51,6 @@ struct Accel::Impl {
 
 Accel::Accel(const Scene& scene, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
-  for (const Mesh& m : scene.meshes)
-    for (size_t t = 0; t < m.triangles.size(); ++t)
-      for (uint32_t v : m.triangles[t].v)
-        if (v >= m.positions.size())
-          throw std::invalid_argument(fmt::format("Accel: {}: triangle {} uses vertex {} of {}", m.source, t, v,
-                                                  m.positions.size()));
   d.device.reset(rtcNewDevice(nullptr));
   if (!d.device) throw std::runtime_error("Embree: cannot create a device (unsupported CPU?)");
   rtcSetDeviceErrorFunction(d.device.get(), keep_message, &d.last_error);
@@ -74,6 +68,11 @@ Accel::Accel(const Scene& scene, BuildQuality quality) : impl_(std::make_unique<
 
   unsigned id = 0;
   for (const Mesh& m : scene.meshes) {
+    for (size_t t = 0; t < m.triangles.size(); ++t)
+      for (uint32_t v : m.triangles[t].v)
+        if (v >= m.positions.size())
+          throw std::invalid_argument(fmt::format("Accel: {}: triangle {} uses vertex {} of {}", m.source, t, v,
+                                                  m.positions.size()));
     const Geometry g(rtcNewGeometry(d.device.get(), RTC_GEOMETRY_TYPE_TRIANGLE));
     d.check("creating a triangle geometry");
     rtcSetGeometryBuildQuality(g.get(), build);

@@ -205,7 +205,7 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
   if (settings.shading == ShadingMode::gouraud || settings.shading == ShadingMode::phong)
     for (const Mesh& m : scene.meshes)
       if (m.normals.size() != m.positions.size())
-        throw std::logic_error("render: " + m.source + " was prepared without vertex normals (VertexNormals::as_needed)");
+        throw std::logic_error("render: " + m.source + " was prepared without vertex normals (VertexNormals::none)");
   const Crop window = checked_window(settings);
   std::vector<std::string> light_names;
   for (const Light& l : scene.lights) light_names.push_back(l.name);

@@ -1,0 +1,142 @@
+// The fragile spots of the renderer's seams, each with a test that failed before it
+// was fixed: a copied scene keeps Embree's padding, an Accel that throws releases
+// every Embree handle, a NaN or an infinity is never stored as a plausible colour and
+// is reported, and a missing image plugin is said before any rendering.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "helpers.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+
+using namespace shadecast;
+using Catch::Matchers::Contains;
+
+namespace {
+
+Scene sphere_scene(const testing::TempDir& dir, const std::string& attenuation = "[1, 0.1, 0]") {
+  write_obj(make_uv_sphere(300, 1.0f), dir.file("s.obj"), true);
+  return prepare_scene(parse_scene(R"({
+    "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 40, "height": 30},
+    "ambient": [0.1, 0.1, 0.1],
+    "objects": [{"mesh": "s.obj", "material": {"kd": [0.6, 0.5, 0.4], "ks": [0.3, 0.3, 0.3], "ns": 20}}],
+    "lights": [{"type": "point", "position": [0, 0, 3], "color": [1, 1, 1], "attenuation": )" + attenuation + "}]}",
+                                   dir.file("s.json")));
+}
+
+}  // namespace
+
+TEST_CASE("a copied scene keeps the padding Embree's 16-byte vertex reads need", "[robustness]") {
+  testing::TempDir dir;
+  const Scene original = sphere_scene(dir);
+  const Scene copy = original;  // a std::vector's copy would have no spare capacity
+  for (const Mesh& m : copy.meshes) {
+    REQUIRE(m.positions.padded_size() == m.positions.size() + 1);
+    // Read the last position as Embree does, 16 bytes from its start: under
+    // AddressSanitizer a buffer without padding fails here.
+    unsigned char tail[16];
+    std::memcpy(tail, reinterpret_cast<const unsigned char*>(m.positions.data() + m.positions.size() - 1), 16);
+    CHECK(m.positions[m.positions.size()] == Vec3{0, 0, 0});
+  }
+  // The copy traces and shades exactly as the original.
+  const Accel a(original), b(copy);
+  const Framebuffer x = render(original, a, original.settings), y = render(copy, b, copy.settings);
+  REQUIRE(x.rgba.size() == y.rgba.size());
+  CHECK(std::memcmp(x.rgba.data(), y.rgba.data(), x.rgba.size() * sizeof(float)) == 0);
+}
+
+TEST_CASE("an Accel that throws halfway releases every Embree handle", "[robustness]") {
+  testing::TempDir dir;
+  Scene scene = sphere_scene(dir);
+  // Two meshes, the second with a triangle one past its vertices: the constructor has
+  // made Embree's device, scene and the first geometry when it throws. Without owners
+  // for them, LeakSanitizer reports Embree's allocations (-DSHADECAST_SANITIZE=ON).
+  scene.meshes.push_back(scene.meshes[0]);
+  scene.meshes[1].source = "second.obj";
+  scene.meshes[1].triangles[5].v[1] = uint32_t(scene.meshes[1].positions.size());
+  try {
+    const Accel accel(scene);
+    FAIL("no exception");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Contains("second.obj") && Contains("triangle 5"));
+  }
+  // Repaired, the same scene builds and traces.
+  scene.meshes[1].triangles[5].v[1] = 0;
+  const Accel good(scene);
+  CHECK(good.sphere_geometry() == 2);
+}
+
+TEST_CASE("a value that overflows to infinity or NaN is stored as 0 and counted, never as white", "[robustness]") {
+  testing::TempDir dir;
+  // a0 = 1e-45 (a denormal, accepted as positive): 1 / a0 overflows float, so every lit
+  // sample's diffuse term is infinite (NaN where N.L = 0 exactly).
+  const Scene scene = sphere_scene(dir, "[1e-45, 0, 0]");
+  const Accel accel(scene);
+  for (KernelRequest k : {KernelRequest::automatic, KernelRequest::generic})
+    for (ShadingMode m : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+      RenderSettings s = scene.settings;
+      s.kernel = k;
+      s.shading = m;
+      s.aovs.ambient = s.aovs.diffuse = k == KernelRequest::generic;
+      RenderReport report;
+      const Framebuffer fb = render(scene, accel, s, &report);
+      INFO(to_string(m) << (k == KernelRequest::generic ? " generic" : " specialised"));
+      CHECK(report.nonfinite_pixels > 100);  // the lit side of the sphere
+      size_t zero_covered = 0;
+      for (size_t i = 0; i < fb.pixels(); ++i) {
+        for (int c = 0; c < 4; ++c) REQUIRE(std::isfinite(fb.rgba[4 * i + c]));
+        zero_covered += fb.rgba[4 * i + 3] == 1 && fb.rgba[4 * i] == 0;
+      }
+      for (const Rgb& l : fb.layers) REQUIRE((std::isfinite(l.r) && std::isfinite(l.g) && std::isfinite(l.b)));
+      CHECK(zero_covered > 100);
+      // The centre, lit head-on, is 0 rather than FLT_MAX.
+      CHECK(fb.rgba[4 * fb.index(20, 15)] == 0.0f);
+    }
+  // The command line says so on stderr, even with --quiet, and in --stats.
+  std::ofstream(dir.file("s.json"))
+      << R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 40, "height": 30},
+            "objects": [{"mesh": "s.obj"}],
+            "lights": [{"type": "point", "position": [0, 0, 3], "color": [1, 1, 1], "attenuation": [1e-45, 0, 0]}]})";
+  const auto r = testing::run_shadecast("render " + dir.file("s.json") + " -o " + dir.file("o.exr") + " --quiet --stats", dir);
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.output, Contains("computed as NaN or infinity") && Contains("were written as 0"));
+  CHECK_THAT(r.output, Contains("non-finite"));
+}
+
+TEST_CASE("the image plugin is found beside the binary, through the environment, or its absence said first",
+          "[robustness][cli]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string scene = dir.write("s.json", R"({
+    "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 32, "height": 24},
+    "objects": [{"mesh": "tri.obj"}], "lights": []})");
+  // A copy of the executable alone in a folder: no plugin beside it.
+  std::filesystem::create_directories(dir.file("bin"));
+  const std::string exe = dir.file("bin/shadecast");
+  std::filesystem::copy_file(SHADECAST_BIN, exe);
+  const std::string plugin = (std::filesystem::path(SHADECAST_BIN).parent_path() / "libshadecast-images.so").string();
+  auto run = [&](const std::string& env) {
+    const std::string log = dir.file("log");
+    const int status = std::system((env + " " + exe + " render " + scene + " -o " + dir.file("o.exr") + " --stats > " +
+                                    log + " 2>&1").c_str());
+    std::ifstream in(log);
+    return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+                     std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())};
+  };
+  const auto [missing_code, missing] = run("SHADECAST_IMAGE_PLUGIN=");
+  INFO(missing);
+  CHECK(missing_code == 1);
+  CHECK_THAT(missing, Contains("cannot load the image writers") && Contains("tried"));
+  CHECK_THAT(missing, !Contains("trace + shade"));  // said before any rendering
+  CHECK_FALSE(std::filesystem::exists(dir.file("o.exr")));
+  const auto [found_code, found] = run("SHADECAST_IMAGE_PLUGIN=" + plugin);
+  INFO(found);
+  CHECK(found_code == 0);
+  CHECK(std::filesystem::exists(dir.file("o.exr")));
+}
