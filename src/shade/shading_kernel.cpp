@@ -52,7 +52,11 @@ template <EquationTerms F, bool Compensated>
 [[gnu::always_inline]] inline void add_lights(const PointBatch& b, std::span<const Light> lights, BatchSums& sum,
                                               BatchSums& carry) {
   for (const Light& l : lights)
-    with_light_type(l, [&](auto type) { add_light<F, decltype(type)::value, Compensated>(l, b, sum, carry); });
+    // always_inline: only what is inlined into the target_clones entry points below is
+    // compiled for AVX-512 / AVX2; a lambda left out of line would be baseline code.
+    with_light_type(l, [&](auto type) __attribute__((always_inline)) {
+      add_light<F, decltype(type)::value, Compensated>(l, b, sum, carry);
+    });
 }
 
 template <EquationTerms F>

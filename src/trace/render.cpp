@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
+#include <type_traits>
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
@@ -55,6 +56,16 @@ int block_pixels(int bx, int by, int x1, int y1, int* px, int* py) {
   return count;
 }
 
+// The primary rays of those pixels for stratified sample (i, j) of n x n: offsets
+// ((i + 0.5) / n, (j + 0.5) / n), as the spec says. Out of line on purpose: on its own
+// GCC vectorises the 16 directions' normalisation; inlined into the tile loop it did not
+// (measured: the tile loop 4% of the frame slower).
+[[gnu::noinline]] void sample_rays(const Camera& cam, const int* px, const int* py, int count, int i, int j, int n,
+                                   Vec3* dirs) {
+  const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
+  for (int k = 0; k < count; ++k) dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
+}
+
 // The per-sample AOVs of one pixel, from its centre sample.
 void write_aovs(Framebuffer& fb, size_t pixel, const Hit& h, const Surface& s, const Frame& f) {
   if (fb.aovs.z) fb.z[pixel] = h.t;
@@ -65,7 +76,8 @@ void write_aovs(Framebuffer& fb, size_t pixel, const Hit& h, const Surface& s, c
 
 // The box filter: a pixel's value is the mean of its n x n samples, through the last
 // guard (numerics.h). Returns whether some value was not finite.
-bool resolve(Framebuffer& fb, size_t pixel, Rgb sum, int covered, const Rgb* layer_sum, size_t nl, float inv) {
+SHADECAST_INLINE bool resolve(Framebuffer& fb, size_t pixel, Rgb sum, int covered, const Rgb* layer_sum, size_t nl,
+                              float inv) {
   bool nonfinite = false;
   float* out = &fb.rgba[4 * pixel];
   const Rgb mean = stored_value(inv * sum, nonfinite);
@@ -90,13 +102,20 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
   const int n = f.settings.supersample;
   const int aov_sample = n / 2;  // the sample nearest the pixel centre feeds the AOVs
   const Camera& cam = f.surfaces.camera;
-  const size_t nl = f.stride - 1;
+  // Only the generic kernel carries layers: for the others nl is a compile-time 0 and
+  // every layer loop below folds away.
+  constexpr bool layered = std::is_same_v<Lighting, LayeredLighting>;
+  const size_t nl = layered ? f.stride - 1 : 0, stride = layered ? f.stride : 1;
   Vec3 dirs[packet];
   Hit hits[packet];
   int px[packet], py[packet];
   Rgb sum[packet];
   int covered[packet];
-  std::vector<Rgb> layer_sum(packet * nl), scratch(f.stride);
+  // Per-sample layer sums and the Gouraud interpolation's values: on the stack when no
+  // layers are carried (the specialised kernels), so a tile allocates nothing then.
+  Rgb small[1];
+  std::vector<Rgb> layer_sum(packet * nl), big(nl > 0 ? stride : 0);
+  Rgb* scratch = nl > 0 ? big.data() : small;
   Lighting lighting(f.lighting);
   size_t nonfinite = 0;
 
@@ -112,9 +131,7 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
       };
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-          // Stratified sample (i, j) of n x n: offsets ((i + 0.5) / n, (j + 0.5) / n).
-          const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
-          for (int k = 0; k < count; ++k) dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
+          sample_rays(cam, px, py, count, i, j, n, dirs);
           accel.trace_packet(cam.eye, dirs, count, hits, f.ray_mode);
           if constexpr (Lighting::shades) {
             const bool aov = fb.aovs.any_sampled() && i == aov_sample && j == aov_sample;
@@ -125,7 +142,7 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
                 continue;
               }
               ++covered[k];
-              const Surface s = surface_at<M>(f.surfaces, h, dirs[k], aov && fb.aovs.n, scratch.data());
+              const Surface s = surface_at<M>(f.surfaces, h, dirs[k], aov && fb.aovs.n, stride, scratch);
               if (s.material) lighting.add({s.position, s.normal, s.to_eye}, *s.material, uint32_t(k));
               else add(uint32_t(k), s.values);
               if (aov) write_aovs(fb, fb.index(px[k], py[k]), h, s, f);

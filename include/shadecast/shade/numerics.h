@@ -133,12 +133,13 @@ struct CompensatedRgb {
 // only come from an overflowing product of absurd inputs or from a bug; it becomes 0,
 // never a plausible colour such as FLT_MAX white, and `nonfinite` is set so that the
 // renderer can count such pixels and the command line say so (docs/numerics.md).
-inline float stored_value(float v, bool& nonfinite) {
-  const bool finite = v >= -FLT_MAX && v <= FLT_MAX;  // false for NaN and both infinities
-  nonfinite = nonfinite || !finite;
-  return finite && v > 0 ? v : 0.0f;
+// Branch-free (| and & rather than || and &&): it runs once per pixel and channel.
+SHADECAST_INLINE float stored_value(float v, bool& nonfinite) {
+  const bool finite = std::fabs(v) <= FLT_MAX;  // false for NaN and both infinities
+  nonfinite = nonfinite | !finite;
+  return finite & (v > 0) ? v : 0.0f;
 }
-inline Rgb stored_value(Rgb c, bool& nonfinite) {
+SHADECAST_INLINE Rgb stored_value(Rgb c, bool& nonfinite) {
   return {stored_value(c.r, nonfinite), stored_value(c.g, nonfinite), stored_value(c.b, nonfinite)};
 }
 

@@ -35,9 +35,12 @@ struct Surface {
   const Rgb* values = nullptr;         // otherwise: its colour, then its layers
 };
 
-// `scratch` holds the prepass stride's values (Gouraud interpolates into it).
+// `stride` is the pre-pass's (1 + the layers carried; a compile-time 1 for the
+// specialised kernels, so their indexing folds away); `scratch` holds that many values
+// (Gouraud interpolates into it).
 template <ShadingMode M>
-SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 dir, bool want_normal, Rgb* scratch) {
+SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 dir, bool want_normal, size_t stride,
+                                    Rgb* scratch) {
   Surface s;
   const Vec3 eye = c.camera.eye;
   s.position = eye + h.t * dir;
@@ -53,16 +56,28 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
   }
   const Mesh& mesh = c.scene.meshes[h.geom];
   const MeshPrepass& pre = c.prepass.meshes[h.geom];
-  const Triangle& tri = mesh.triangles[h.prim];
-  const Vec3 ng = mesh.face_normals[h.prim];
-  const Vec3 p0 = mesh.positions[tri.v[0]];
-  const bool flip = c.two_sided && faces_away(ng, p0, eye);
+  // The two-sided test reads the triangle's corner and face normal: two cache misses a
+  // hit, paid by none and flat only when the N AOV is wanted.
+  auto seen_face_normal = [&](const Triangle& tri, bool& flip) {
+    const Vec3 ng = mesh.face_normals[h.prim];
+    flip = c.two_sided && faces_away(ng, mesh.positions[tri.v[0]], eye);
+    return ng;
+  };
   if constexpr (M == ShadingMode::none || M == ShadingMode::flat) {
-    if (want_normal) s.normal = flip ? -ng : ng;
-    s.values = M == ShadingMode::none ? &pre.unlit[mesh.material_ids[h.prim] * pre.stride]
-                                      : &pre.face[h.prim * pre.stride];
+    if (want_normal) {
+      bool flip;
+      const Vec3 ng = seen_face_normal(mesh.triangles[h.prim], flip);
+      s.normal = flip ? -ng : ng;
+    }
+    if constexpr (M == ShadingMode::flat) s.values = &pre.face[h.prim * stride];
+    else if (stride == 1) s.values = &mesh.materials[mesh.material_ids[h.prim]].kd;  // the unlit colour, no layers
+    else s.values = &pre.unlit[mesh.material_ids[h.prim] * stride];
     return s;
   } else {
+    const Triangle& tri = mesh.triangles[h.prim];
+    bool flip;
+    const Vec3 ng = seen_face_normal(tri, flip);
+    const Vec3 p0 = mesh.positions[tri.v[0]];
     Barycentrics b = from_hit_uv(h.u, h.v);
     if (c.screen_space)
       b = to_screen_space(b, c.camera.view_depth(p0), c.camera.view_depth(mesh.positions[tri.v[1]]),
@@ -72,7 +87,7 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
       s.normal = flip ? -n : n;
     }
     if constexpr (M == ShadingMode::gouraud) {
-      const size_t k = pre.stride;
+      const size_t k = stride;
       const Rgb* side = (flip ? pre.vertex_back : pre.vertex_front).data();
       const Rgb *c0 = side + tri.v[0] * k, *c1 = side + tri.v[1] * k, *c2 = side + tri.v[2] * k;
       for (size_t j = 0; j < k; ++j) scratch[j] = interpolate(c0[j], c1[j], c2[j], b);
