@@ -142,7 +142,7 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
                 continue;
               }
               ++covered[k];
-              const Surface s = surface_at<M>(f.surfaces, h, dirs[k], aov && fb.aovs.n, stride, scratch);
+              const Surface s = surface_at<M>(f.surfaces, h, dirs[k], aov && fb.aovs.n, aov && fb.aovs.p, stride, scratch);
               if (s.material) lighting.add({s.position, s.normal, s.to_eye}, *s.material, uint32_t(k));
               else add(uint32_t(k), s.values);
               if (aov) write_aovs(fb, fb.index(px[k], py[k]), h, s, f);

@@ -25,8 +25,10 @@ struct SurfaceContext {
 };
 
 struct Surface {
-  Vec3 position;  // the ray's true hit point, eye + t dir (the spec)
-  Vec3 to_eye;    // V = -dir
+  // The ray's true hit point, eye + t dir (the spec), and V = -dir: set for a point to
+  // light, and for any hit where `want_position` (the P AOV); otherwise unset.
+  Vec3 position;
+  Vec3 to_eye;
   // The shading normal on the side the eye sees: an exact sphere's, Phong's
   // interpolated one, the face normal for flat and none; for Gouraud the interpolated
   // one only where `want_normal` (the N AOV), otherwise unset.
@@ -39,13 +41,19 @@ struct Surface {
 // specialised kernels, so their indexing folds away); `scratch` holds that many values
 // (Gouraud interpolates into it).
 template <ShadingMode M>
-SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 dir, bool want_normal, size_t stride,
-                                    Rgb* scratch) {
+SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 dir, bool want_normal,
+                                    bool want_position, size_t stride, Rgb* scratch) {
   Surface s;
   const Vec3 eye = c.camera.eye;
-  s.position = eye + h.t * dir;
-  s.to_eye = -dir;
+  // Only what the hit needs is computed: none and flat, the bulk of their hits, read a
+  // value and nothing else (measured: 0.05 of the floor on none).
+  auto place = [&] {
+    s.position = eye + h.t * dir;
+    s.to_eye = -dir;
+  };
+  if (M == ShadingMode::phong || want_position) place();
   if (h.geom == c.sphere_geometry) {
+    if (M != ShadingMode::phong && !want_position) place();
     // Exact spheres are lit per pixel with their exact normal, (P - c) / r renormalised
     // (P carries the ray's rounding), whatever the shading mode.
     const Sphere& sphere = c.scene.spheres[h.prim];
