@@ -53,13 +53,17 @@ find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(FastFloat REQUIRED)
 
 add_library(shadecast_core STATIC
   src/base/allocator.cpp
   src/base/atomic_file.cpp
+  src/base/memory_stats.cpp
   src/scene/lights.cpp
   src/scene/mesh_generator.cpp
   src/scene/mesh_loader.cpp
+  src/scene/mtl_reader.cpp
+  src/scene/obj_reader.cpp
   src/scene/normals.cpp
   src/scene/scene.cpp
   src/scene/scene_info.cpp
@@ -79,7 +83,7 @@ add_library(shadecast_core STATIC
 target_include_directories(shadecast_core PUBLIC include)
 target_link_libraries(shadecast_core
   PUBLIC TBB::tbb fmt::fmt ${CMAKE_DL_LIBS}
-  PRIVATE embree tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
+  PRIVATE embree FastFloat::fast_float nlohmann_json::nlohmann_json)
 # Position-independent: the image plugin links the core too.
 set_target_properties(shadecast_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

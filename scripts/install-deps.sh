@@ -8,7 +8,7 @@ packages=(
   g++ cmake make pkg-config
   # libraries, each found by CMake's find_package
   libembree-dev libopenimageio-dev libtinyobjloader-dev libtbb-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev catch2
+  libcli11-dev nlohmann-json3-dev libfmt-dev catch2 libfast-float-dev
   # the rasterizer validation: OpenGL 4.5 through EGL (headless Mesa, llvmpipe)
   libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   # oiiotool / iinfo, to look at and assemble EXR files

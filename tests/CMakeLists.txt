@@ -14,6 +14,7 @@ add_executable(shadecast_tests
   test_lighting.cpp
   test_mesh_generator.cpp
   test_numerics.cpp
+  test_obj_reader.cpp
   test_mesh_loader.cpp
   test_normals.cpp
   test_render.cpp

@@ -1,6 +1,8 @@
 // OBJ + MTL loading: n-gons, per-corner normals, materials, and each kind of bad file.
 #include <catch2/catch.hpp>
 
+#include <fmt/format.h>
+
 #include "helpers.h"
 #include "shadecast/base/error.h"
 #include "shadecast/scene/mesh_loader.h"
@@ -125,9 +127,9 @@ TEST_CASE("bad OBJ files are refused with file and line", "[mesh_loader][errors]
     const std::string p = dir.write("vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//2\n");
     CHECK_THROWS_WITH(load_obj(p), Contains("vn.obj:5:") && Contains("normal 2"));
   }
-  SECTION("zero index fails to parse") {
+  SECTION("zero index is refused with its line") {
     const std::string p = dir.write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
-    CHECK_THROWS_WITH(load_obj(p), Contains("zero.obj") && Contains("line 4"));
+    CHECK_THROWS_WITH(load_obj(p), Contains("zero.obj:4:") && Contains("index 0"));
   }
   SECTION("no triangles") {
     const std::string p = dir.write("empty.obj", "v 0 0 0\nv 1 0 0\n");
@@ -147,12 +149,29 @@ TEST_CASE("bad OBJ files are refused with file and line", "[mesh_loader][errors]
   }
 }
 
-TEST_CASE("a face of more than 255 vertices is refused with its line (found by fuzzing)", "[mesh_loader][errors]") {
+TEST_CASE("a face of 300 corners loads (tinyobjloader's 255-corner limit is gone)", "[mesh_loader]") {
+  // A regular 300-gon in the XY plane: 298 triangles covering its area.
+  std::string obj;
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < 300; ++i)
+    obj += fmt::format("v {} {} 0\n", std::cos(2 * pi * i / 300), std::sin(2 * pi * i / 300));
+  obj += "f";
+  for (int i = 1; i <= 300; ++i) obj += fmt::format(" {}", i);
+  obj += "\n";
+  const Mesh m = parse_obj(obj, "", "big.obj");
+  CHECK(m.triangles.size() == 298);
+  CHECK(m.positions.size() == 300);
+  CHECK(area(m) == Approx(0.5 * 300 * std::sin(2 * pi / 300)).epsilon(1e-4));
+}
+
+TEST_CASE("the fuzzers' old 260-corner face now loads", "[mesh_loader]") {
   std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf";
   for (int i = 0; i < 260; ++i) {
     obj += ' ';
     obj += std::to_string(1 + i % 4);
   }
   obj += "\nf 1 2 3\n";
-  CHECK_THROWS_WITH(parse_obj(obj, "", "big.obj"), Contains("big.obj:6:") && Contains("more than 255"));
+  const Mesh m = parse_obj(obj, "", "big.obj");
+  CHECK(m.triangles.size() == 1 + 258 + 1);
+  CHECK(m.positions.size() == 4);
 }

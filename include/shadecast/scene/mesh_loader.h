@@ -1,25 +1,40 @@
-// Loads an OBJ (and the MTL files it names) with tinyobjloader into a Mesh.
+// Loads an OBJ (and the MTL files it names) into a Mesh with the project's own strict,
+// parallel reader (docs/obj.md; tinyobjloader is its test-side reference).
+// - every `v`, `vn`, `vt` and `f` token is checked: a malformed or non-finite number,
+//   missing coordinates, trailing characters, an index that is zero, out of range,
+//   fractional or beyond 32 bits, a face of fewer than three corners are each refused
+//   with InputError "FILE:LINE:COLUMN: ...";
+// - the text is split at line boundaries into chunks parsed by TBB tasks and merged with
+//   prefix counts, so the Mesh is the same, bit for bit, for any thread count and chunk
+//   size;
 // - n-gons are triangulated by ear clipping in the polygon's plane (so concave faces
 //   come out right), falling back to a fan for self-intersecting ones;
-// - each corner keeps its own `vn` index; a vertex is a distinct (v, vn, material);
-// - per-face materials (Ka, Kd, Ks, Ns), OpenGL's default material where none is named;
-// - errors (a parse failure, an index out of range, a negative or non-finite
-//   coefficient, no triangles at all) throw InputError naming the file and, where
-//   there is one, the line; a missing MTL file or a material name no MTL defines is a
-//   warning (Mesh::warnings) and those faces get the default material.
+// - each corner keeps its own `vn` index; a vertex is a distinct (v, vn, material),
+//   numbered in first-seen order;
+// - per-face materials (Ka, Kd, Ks, Ns; mtl_reader.h), OpenGL's default material where
+//   none is named; a negative or non-finite coefficient is refused;
+// - a missing MTL file or a material name no MTL defines is a warning (Mesh::warnings)
+//   and those faces get the default material; statements the renderer does not use
+//   (`vt`, `s`, `l`, `p`, curves, ...) are skipped with one warning per kind.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "shadecast/scene/mesh.h"
 
 namespace shadecast {
 
-Mesh load_obj(const std::string& path);
+struct ObjOptions {
+  int threads = 0;         // TBB threads for the parse; 0: TBB's default
+  size_t chunk_bytes = 0;  // bytes per parse task (rounded up to a line end); 0: automatic
+};
+
+Mesh load_obj(const std::string& path, const ObjOptions& options = {});
 
 // The same from text in memory (tests, fuzzing). The MTL text is given directly and is
 // read where the OBJ has an `mtllib` line (whatever file that line names).
-Mesh parse_obj(const std::string& obj_text, const std::string& mtl_text,
-               const std::string& name);
+Mesh parse_obj(const std::string& obj_text, const std::string& mtl_text, const std::string& name,
+               const ObjOptions& options = {});
 
 }  // namespace shadecast

@@ -1,0 +1,111 @@
+// The strict token and number scanning shared by the OBJ and MTL readers (docs/obj.md).
+// Text is a [p, end) range, not NUL-terminated (it may be a memory-mapped file). A line
+// ends at "\n", "\r\n" or a lone "\r"; blanks are spaces and tabs. A token ends at a
+// blank, a line end or the end of the text; a `#` that starts a token starts a comment
+// that runs to the end of the line.
+//
+// Numbers go through fast_float (correctly rounded, like strtod, but locale-free and
+// strict): the whole token must be the number, so `1,5`, `0x`, `abc` and an empty token
+// are errors, and `nan` / `inf` are read and then refused as non-finite by the callers.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include <fast_float/fast_float.h>
+
+namespace shadecast::text {
+
+inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
+inline bool is_eol(char c) { return c == '\n' || c == '\r'; }
+// The end of a token: a blank, a line end (or the end of the text, checked by callers).
+inline bool is_token_end(char c) { return is_blank(c) || is_eol(c); }
+
+inline const char* skip_blanks(const char* p, const char* end) {
+  while (p < end && is_blank(*p)) ++p;
+  return p;
+}
+inline const char* token_end(const char* p, const char* end) {
+  while (p < end && !is_token_end(*p)) ++p;
+  return p;
+}
+inline const char* line_end(const char* p, const char* end) {
+  while (p < end && !is_eol(*p)) ++p;
+  return p;
+}
+// Past the line end at p ("\r\n", "\n" or "\r"); p must be at a line end or `end`.
+inline const char* next_line(const char* p, const char* end) {
+  if (p < end && *p == '\r') ++p;
+  if (p < end && *p == '\n') ++p;
+  return p;
+}
+// True where nothing but blanks (and a comment) is left on the line.
+inline bool at_statement_end(const char* p, const char* end) { return p >= end || is_eol(*p) || *p == '#'; }
+
+// A token quoted for a message: at most 40 bytes, control bytes escaped.
+inline std::string quote(const char* b, const char* e) {
+  std::string out = "\"";
+  const bool cut = e - b > 40;
+  if (cut) e = b + 40;
+  for (const char* c = b; c < e; ++c) {
+    const unsigned char u = static_cast<unsigned char>(*c);
+    if (u < 0x20 || u == 0x7F || u == '"' || u == '\\') {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += *c;
+    }
+  }
+  return out + (cut ? "...\"" : "\"");
+}
+
+enum class NumberStatus { ok, missing, not_a_number, trailing, not_finite };
+
+struct NumberResult {
+  NumberStatus status;
+  const char* begin;  // the token (for messages)
+  const char* end;
+};
+
+// Reads one real at p (blanks before it skipped); on success p is past the number.
+// `+` is accepted before a digit or a dot (fast_float itself takes only `-`).
+inline NumberResult read_real(const char*& p, const char* end, double& out) {
+  p = skip_blanks(p, end);
+  if (at_statement_end(p, end)) return {NumberStatus::missing, p, p};
+  const char* const tok = p;
+  const char* q = p;
+  if (*q == '+' && q + 1 < end && (q[1] == '.' || (q[1] >= '0' && q[1] <= '9'))) ++q;
+  const auto r = fast_float::from_chars(q, end, out);
+  if (r.ec == std::errc::invalid_argument || r.ptr == q) return {NumberStatus::not_a_number, tok, token_end(tok, end)};
+  if (r.ptr < end && !is_token_end(*r.ptr)) return {NumberStatus::trailing, tok, token_end(tok, end)};
+  p = r.ptr;
+  // fast_float reads nan and inf; an out-of-range literal (1e999) is infinite too.
+  if (r.ec != std::errc() || !(out - out == 0)) return {NumberStatus::not_finite, tok, p};
+  return {NumberStatus::ok, tok, p};
+}
+
+// What went wrong with a number, for a message ("`v` coordinate 2 ...").
+inline std::string describe(const NumberResult& r) {
+  const std::string tok = quote(r.begin, r.end);
+  switch (r.status) {
+    case NumberStatus::missing: return "is missing";
+    case NumberStatus::not_finite: return tok + " is not a finite number";
+    case NumberStatus::trailing:
+    case NumberStatus::not_a_number: {
+      std::string_view t(r.begin, size_t(r.end - r.begin));
+      if (t.find(',') != std::string_view::npos)
+        return tok + " is not a number (a decimal comma? OBJ and MTL numbers use a point)";
+      if (r.status == NumberStatus::trailing) return tok + " is not a number (characters after the number)";
+      return tok + " is not a number";
+    }
+    case NumberStatus::ok: break;
+  }
+  return "";
+}
+
+}  // namespace shadecast::text

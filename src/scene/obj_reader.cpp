@@ -1,0 +1,689 @@
+// The strict, parallel OBJ reader (docs/obj.md).
+//
+// 1. The text is cut at line ends into chunks; TBB tasks parse them independently into
+//    per-chunk arrays: `v` in double, `vn` in float, face corners as 0-based indices
+//    (a relative index is kept aside with its chunk-local target), `usemtl`/`mtllib`
+//    events, skipped-statement counts, and the greatest index / smallest relative target
+//    of each kind. A syntax error stops its chunk; the first failed chunk in file order
+//    gives the message, so which error is reported does not depend on the chunking.
+// 2. Prefix counts over the chunks give every chunk its global `v`/`vn`/`vt` offsets;
+//    index ranges are checked against them (the chunk of the first bad index is parsed
+//    again, sequentially, to name its line), relative indices are resolved, the MTL files
+//    loaded and `usemtl` names resolved.
+// 3. The bounding-box centre (an order-independent min/max), positions relative to it in
+//    float and unit `vn` are computed per chunk in parallel; the doubles are freed.
+// 4. One sequential pass over the faces in file order deduplicates (v, vn, material)
+//    corners into vertices (first-seen numbering) and triangulates each face, exactly as
+//    the tinyobjloader-based loader did.
+#include "shadecast/scene/obj_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "shadecast/base/error.h"
+#include "shadecast/scene/mtl_reader.h"
+#include "shadecast/scene/text_scan.h"
+
+namespace shadecast {
+namespace {
+
+using namespace text;
+
+constexpr uint32_t none = 0xFFFFFFFFu;
+enum Kind { kv = 0, kvn = 1, kvt = 2 };
+constexpr const char* kind_name[3] = {"vertex", "normal", "texture coordinate"};
+constexpr const char* kind_lines[3] = {"`v`", "`vn`", "`vt`"};
+
+struct LocalError {
+  size_t line, column;
+  std::string message;
+};
+
+struct Relative {
+  Kind kind;
+  size_t slot;     // index into corner_v / corner_vn (unused for vt)
+  int64_t target;  // chunk-local 0-based target: local count + index (may be negative)
+};
+struct Usemtl {
+  size_t face;  // chunk-local face number it applies from
+  std::string name;
+  size_t line;  // chunk-local
+};
+struct Mtllib {
+  std::vector<std::string> names;
+  size_t line;
+};
+struct SkipCount {
+  std::string kind;
+  size_t count;
+};
+
+struct Chunk {
+  const char* begin = nullptr;
+  const char* end = nullptr;
+  std::vector<double> v;  // x y z per `v`
+  std::vector<float> vn;  // x y z per `vn`, float(double) as the old loader converted
+  uint64_t vt = 0;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // bounding box of this chunk's `v`
+  std::vector<uint32_t> corner_v, corner_vn, face_size;
+  std::vector<Relative> relative;
+  std::vector<Usemtl> usemtl;
+  std::vector<Mtllib> mtllib;
+  std::vector<SkipCount> skips;
+  uint64_t colours = 0;  // `v` lines carrying r g b
+  uint64_t max_index[3] = {0, 0, 0};
+  int64_t min_target[3] = {0, 0, 0};
+  size_t lines = 0;
+  bool failed = false;
+  LocalError error;
+};
+
+// Where the index checks of a second, checking parse of a chunk stand.
+struct Ranges {
+  uint64_t prefix[3];
+  uint64_t total[3];
+};
+
+// Statements of the OBJ format the renderer does not use, and why.
+struct Skipped {
+  const char* kind;
+  const char* why;
+};
+constexpr Skipped skipped_kinds[] = {
+    {"vt", "texture coordinates: the renderer does not texture; checked, then unused"},
+    {"s", "smoothing groups: normals come from `vn` or are averaged per position"},
+    {"l", "lines: only faces are rendered"},
+    {"p", "points: only faces are rendered"},
+    {"vp", "free-form geometry is not tessellated"}, {"cstype", "free-form geometry is not tessellated"},
+    {"deg", "free-form geometry is not tessellated"}, {"bmat", "free-form geometry is not tessellated"},
+    {"step", "free-form geometry is not tessellated"}, {"curv", "free-form geometry is not tessellated"},
+    {"curv2", "free-form geometry is not tessellated"}, {"surf", "free-form geometry is not tessellated"},
+    {"parm", "free-form geometry is not tessellated"}, {"trim", "free-form geometry is not tessellated"},
+    {"hole", "free-form geometry is not tessellated"}, {"scrv", "free-form geometry is not tessellated"},
+    {"sp", "free-form geometry is not tessellated"}, {"end", "free-form geometry is not tessellated"},
+    {"con", "free-form geometry is not tessellated"},
+    {"mg", "display and render attributes are not used"}, {"bevel", "display and render attributes are not used"},
+    {"c_interp", "display and render attributes are not used"},
+    {"d_interp", "display and render attributes are not used"}, {"lod", "display and render attributes are not used"},
+    {"usemap", "texture maps are not used"}, {"maplib", "texture maps are not used"},
+    {"shadow_obj", "display and render attributes are not used"},
+    {"trace_obj", "display and render attributes are not used"},
+    {"ctech", "free-form geometry is not tessellated"}, {"stech", "free-form geometry is not tessellated"},
+    {"call", "file inclusion is not supported"}, {"csh", "shell commands are not run"},
+    {"vw", "skin weights (a tinyobjloader extension) are not used"},
+};
+
+void count_skip(std::vector<SkipCount>& skips, std::string_view kind) {
+  for (SkipCount& s : skips)
+    if (s.kind == kind) {
+      ++s.count;
+      return;
+    }
+  // Garbage can make many kinds; past 32 they are counted together.
+  if (skips.size() >= 32) kind = "(other)";
+  for (SkipCount& s : skips)
+    if (s.kind == kind) {
+      ++s.count;
+      return;
+    }
+  skips.push_back({std::string(kind.size() > 24 ? kind.substr(0, 24) : kind), 1});
+}
+
+std::string unquoted(const std::string& s) {
+  const std::string q = quote(s.data(), s.data() + s.size());
+  return q.substr(1, q.size() - 2);
+}
+
+// Parses [c.begin, c.end). With `check`, every index is also checked against the
+// global counts (the error path: finds the line of the first bad index).
+void parse_chunk(Chunk& c, const Ranges* check) {
+  const char* p = c.begin;
+  const char* const end = c.end;
+  size_t line = 0;
+  const char* line_start = p;
+  uint64_t count[3] = {0, 0, 0};  // chunk-local v, vn, vt so far
+  auto fail = [&](const char* at, std::string message) {
+    throw LocalError{line, size_t(at - line_start) + 1, std::move(message)};
+  };
+
+  // One face-corner index at q: [+-]digits, nonzero, at most 32 bits.
+  auto read_index = [&](const char*& q, size_t corner, Kind kind) -> int64_t {
+    const char* const tok = q;
+    bool negative = false;
+    if (q < end && (*q == '-' || *q == '+')) negative = *q++ == '-';
+    const char* const digits = q;
+    uint64_t value = 0;
+    while (q < end && static_cast<unsigned char>(*q - '0') < 10) {
+      value = value * 10 + uint64_t(*q - '0');
+      if (value > 0xFFFFFFFFull) {
+        const char* e = q;
+        while (e < end && static_cast<unsigned char>(*e - '0') < 10) ++e;
+        fail(tok, fmt::format("face corner {}: {} index {} does not fit in 32 bits", corner, kind_name[kind],
+                              quote(tok, e)));
+      }
+      ++q;
+    }
+    if (q == digits) {
+      const char* e = q;
+      while (e < end && !is_token_end(*e) && *e != '/') ++e;
+      fail(tok, fmt::format("face corner {}: {} index {} is not a number", corner, kind_name[kind],
+                            tok == e ? std::string("(empty)") : quote(tok, e)));
+    }
+    if (q < end && (*q == '.' || *q == 'e' || *q == 'E')) {
+      const char* e = q;
+      while (e < end && !is_token_end(*e) && *e != '/') ++e;
+      fail(tok, fmt::format("face corner {}: {} index {} is not a whole number", corner, kind_name[kind],
+                            quote(tok, e)));
+    }
+    if (value == 0) fail(tok, fmt::format("face corner {}: {} index 0 (OBJ indices start at 1)", corner, kind_name[kind]));
+    const int64_t index = negative ? -int64_t(value) : int64_t(value);
+    if (check) {
+      const int64_t global = negative ? int64_t(check->prefix[kind] + count[kind]) + index : index - 1;
+      if (global < 0 || uint64_t(global) >= check->total[kind]) {
+        if (negative)
+          fail(tok, fmt::format("face corner {} refers to {} {} (relative) but only {} {} line{} precede it", corner,
+                                kind_name[kind], index, check->prefix[kind] + count[kind], kind_lines[kind],
+                                check->prefix[kind] + count[kind] == 1 ? "" : "s"));
+        fail(tok, fmt::format("face corner {} refers to {} {} but the file has {} ({} lines)", corner, kind_name[kind],
+                              index, check->total[kind], kind_lines[kind]));
+      }
+    }
+    return index;
+  };
+
+  // Stores one index of a corner; `slot` is its place in corner_v / corner_vn.
+  auto store = [&](int64_t index, Kind kind, std::vector<uint32_t>* out) {
+    if (index > 0) {
+      c.max_index[kind] = std::max(c.max_index[kind], uint64_t(index));
+      if (out) out->push_back(uint32_t(index - 1));
+    } else {
+      const int64_t target = int64_t(count[kind]) + index;
+      c.min_target[kind] = std::min(c.min_target[kind], target);
+      c.relative.push_back({kind, out ? out->size() : 0, target});
+      if (out) out->push_back(0);  // resolved after the prefix counts
+    }
+  };
+
+  // Reads `n` reals (the first `required` of them required) into `out`; returns how
+  // many there were.
+  auto read_reals = [&](const char* what, double* out, size_t required, size_t most, const char* form) -> size_t {
+    size_t n = 0;
+    for (;; ++n) {
+      double value;
+      const NumberResult r = read_real(p, end, value);
+      if (r.status == NumberStatus::missing) break;
+      if (n == most)
+        fail(r.begin, fmt::format("`{}` has more than {} values ({} expected)", what, most, form));
+      if (r.status != NumberStatus::ok) fail(r.begin, fmt::format("`{}` value {} {}", what, n + 1, describe(r)));
+      out[n] = value;
+    }
+    if (n < required) fail(p, fmt::format("`{}` has {} value{}; {} expected", what, n, n == 1 ? "" : "s", form));
+    return n;
+  };
+
+  while (p < end) {
+    ++line;
+    line_start = p;
+    p = skip_blanks(p, end);
+    const char* const kw = p;
+    p = token_end(p, end);
+    const size_t n = size_t(p - kw);
+    if (n == 0 || kw[0] == '#') {
+      p = line_end(p, end);
+    } else if (n == 1 && kw[0] == 'f') {
+      size_t corners = 0;
+      for (;;) {
+        p = skip_blanks(p, end);
+        if (at_statement_end(p, end)) break;
+        ++corners;
+        const int64_t v = read_index(p, corners, kv);
+        int64_t vn = 0;
+        if (p < end && *p == '/') {
+          ++p;
+          if (p < end && *p == '/') {
+            ++p;
+            vn = read_index(p, corners, kvn);
+          } else {
+            const int64_t vt = read_index(p, corners, kvt);
+            if (!check) store(vt, kvt, nullptr);
+            if (p < end && *p == '/') {
+              ++p;
+              vn = read_index(p, corners, kvn);
+            }
+          }
+        }
+        if (p < end && !is_token_end(*p)) {
+          const char* t = p;
+          while (t > line_start && !is_blank(t[-1])) --t;
+          fail(p, fmt::format("face corner {}: unexpected {} in {} (corners are v, v/vt, v//vn or v/vt/vn)", corners,
+                              quote(p, p + 1), quote(t, token_end(t, end))));
+        }
+        if (!check) {
+          store(v, kv, &c.corner_v);
+          if (vn == 0)
+            c.corner_vn.push_back(none);
+          else
+            store(vn, kvn, &c.corner_vn);
+        }
+      }
+      if (corners < 3)
+        fail(kw, fmt::format("a face needs at least 3 corners; this one has {}", corners));
+      if (!check) c.face_size.push_back(uint32_t(corners));
+    } else if (n == 1 && kw[0] == 'v') {
+      double x[6];
+      const size_t got = read_reals("v", x, 3, 6, "x y z, x y z w, or x y z r g b");
+      if (got == 5) fail(p, "`v` has 5 values; x y z, x y z w, or x y z r g b expected");
+      for (int i = 0; i < 3; ++i)
+        if (std::fabs(x[i]) > 1e37) fail(kw, fmt::format("`v` coordinate {} ({}) is out of float's range", i + 1, x[i]));
+      if (got == 6) ++c.colours;
+      if (!check) {
+        if (count[kv] == 0)
+          for (int i = 0; i < 3; ++i) c.lo[i] = c.hi[i] = x[i];
+        for (int i = 0; i < 3; ++i) {
+          c.lo[i] = std::min(c.lo[i], x[i]);
+          c.hi[i] = std::max(c.hi[i], x[i]);
+          c.v.push_back(x[i]);
+        }
+      }
+      ++count[kv];
+    } else if (n == 2 && kw[0] == 'v' && kw[1] == 'n') {
+      double x[3];
+      read_reals("vn", x, 3, 3, "x y z");
+      if (!check)
+        for (int i = 0; i < 3; ++i) c.vn.push_back(float(x[i]));
+      ++count[kvn];
+    } else if (n == 2 && kw[0] == 'v' && kw[1] == 't') {
+      double x[3];
+      read_reals("vt", x, 1, 3, "u [v [w]]");
+      ++count[kvt];
+      if (!check) count_skip(c.skips, "vt");
+    } else if (std::string_view(kw, n) == "usemtl") {
+      const char* b = skip_blanks(p, end);
+      const char* e = line_end(b, end);
+      while (e > b && is_blank(e[-1])) --e;
+      if (!check) c.usemtl.push_back({c.face_size.size(), std::string(b, e), line});
+      p = line_end(e, end);
+    } else if (std::string_view(kw, n) == "mtllib") {
+      // File names separated by blanks; `\ ` is a blank inside a name.
+      Mtllib lib{{}, line};
+      std::string name;
+      const char* q = skip_blanks(p, end);
+      const char* const e = line_end(q, end);
+      for (; q < e; ++q) {
+        if (*q == '\\' && q + 1 < e && is_blank(q[1])) {
+          name += *++q;
+        } else if (is_blank(*q)) {
+          if (!name.empty()) lib.names.push_back(std::move(name));
+          name.clear();
+        } else {
+          name += *q;
+        }
+      }
+      if (!name.empty()) lib.names.push_back(std::move(name));
+      if (!check) c.mtllib.push_back(std::move(lib));
+      p = e;
+    } else if ((n == 1 && (kw[0] == 'o' || kw[0] == 'g'))) {
+      p = line_end(p, end);  // object and group names: ignored
+    } else {
+      if (!check) count_skip(c.skips, std::string_view(kw, n));
+      p = line_end(p, end);
+    }
+    // A statement read above ends at its line end (or a comment).
+    p = skip_blanks(p, end);
+    if (p < end && *p == '#') p = line_end(p, end);
+    if (p < end && !is_eol(*p)) fail(p, fmt::format("unexpected {} after the `{}` statement", quote(p, token_end(p, end)),
+                                                    std::string_view(kw, n)));
+    p = next_line(p, end);
+  }
+  c.lines = line;
+  c.vt = count[kvt];
+}
+
+// Triangulates one polygon (indices into `pos`) by ear clipping in the plane that
+// drops the dominant axis of its Newell normal. Convex polygons give a fan-like result;
+// concave ones stay inside their outline. Self-intersecting or degenerate polygons,
+// where no ear can be found, fall back to a fan from the first corner. (Unchanged from
+// the tinyobjloader-based loader but for the work bound: a polygon of thousands of
+// corners, which that loader refused, is fanned once ear clipping has done 2^26
+// containment tests, so no face can take minutes.)
+void triangulate(const std::vector<uint32_t>& poly, const PaddedVector<Vec3>& pos, std::vector<Triangle>& out) {
+  const size_t n = poly.size();
+  if (n < 3) return;  // not a polygon
+  if (n == 3) {
+    out.push_back({{poly[0], poly[1], poly[2]}});
+    return;
+  }
+  Vec3 newell{0, 0, 0};
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 a = pos[poly[i]], b = pos[poly[(i + 1) % n]];
+    newell = newell + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  const float ax = std::fabs(newell.x), ay = std::fabs(newell.y), az = std::fabs(newell.z);
+  const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+  const float sign = newell[drop] >= 0 ? 1.0f : -1.0f;
+  auto p2 = [&](uint32_t i) {
+    const Vec3 p = pos[i];
+    switch (drop) {
+      case 0: return std::pair<double, double>{p.y, p.z};
+      case 1: return std::pair<double, double>{p.z, p.x};
+      default: return std::pair<double, double>{p.x, p.y};
+    }
+  };
+  auto orient = [](std::pair<double, double> a, std::pair<double, double> b, std::pair<double, double> c) {
+    return (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
+  };
+
+  size_t work = 0;
+  constexpr size_t work_bound = size_t(1) << 26;
+  std::vector<uint32_t> ring = poly;
+  while (ring.size() > 3) {
+    bool clipped = false;
+    const size_t m = ring.size();
+    for (size_t i = 0; i < m && !clipped && work < work_bound; ++i) {
+      const uint32_t a = ring[(i + m - 1) % m], b = ring[i], c = ring[(i + 1) % m];
+      const auto pa = p2(a), pb = p2(b), pc = p2(c);
+      if (sign * orient(pa, pb, pc) <= 0) continue;  // reflex or flat corner
+      bool contains = false;
+      for (size_t k = 0; k < m && !contains; ++k) {
+        const uint32_t q = ring[k];
+        if (q == a || q == b || q == c) continue;
+        const auto pq = p2(q);
+        contains = sign * orient(pa, pb, pq) >= 0 && sign * orient(pb, pc, pq) >= 0 && sign * orient(pc, pa, pq) >= 0;
+      }
+      work += m;
+      if (contains) continue;
+      out.push_back({{a, b, c}});
+      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) {  // no ear (degenerate or self-intersecting), or out of work: a fan
+      for (size_t i = 1; i + 1 < ring.size(); ++i) out.push_back({{ring[0], ring[i], ring[i + 1]}});
+      return;
+    }
+  }
+  out.push_back({{ring[0], ring[1], ring[2]}});
+}
+
+std::string why_skipped(const std::string& kind) {
+  for (const Skipped& s : skipped_kinds)
+    if (kind == s.kind) return s.why;
+  return "not an OBJ statement the reader knows";
+}
+
+}  // namespace
+
+Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& mtl, const ObjOptions& options,
+              const ChunkDone& chunk_done) {
+  const char* begin = text.data();
+  const char* const end = begin + text.size();
+  const auto byte = [&](size_t i) { return static_cast<unsigned char>(begin[i]); };
+  if (text.size() >= 2 && ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE)))
+    throw InputError(fmt::format("{}: the file is UTF-16 encoded; OBJ files must be ASCII or UTF-8", file));
+  if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) begin += 3;  // UTF-8 BOM
+
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  const size_t concurrency = size_t(std::max(1, arena.max_concurrency()));
+  const size_t size = size_t(end - begin);
+  const size_t chunk_bytes = options.chunk_bytes > 0
+                                 ? options.chunk_bytes
+                                 : std::clamp<size_t>(size / (8 * concurrency), size_t(1) << 16, size_t(1) << 22);
+
+  // 1. Chunks at line ends, parsed in parallel.
+  std::vector<Chunk> chunks;
+  for (const char* b = begin; b < end;) {
+    const char* e = b + std::min(chunk_bytes, size_t(end - b));
+    if (e < end) {
+      while (e < end && e[-1] != '\n') ++e;
+    }
+    Chunk c;
+    c.begin = b;
+    c.end = e;
+    chunks.push_back(std::move(c));
+    b = e;
+  }
+  const size_t nc = chunks.size();
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+      Chunk& c = chunks[i];
+      try {
+        parse_chunk(c, nullptr);
+      } catch (LocalError& e) {
+        c.failed = true;
+        c.error = std::move(e);
+      }
+      if (chunk_done) chunk_done(c.begin, c.end);
+    });
+  });
+  size_t first_line = 1;
+  for (const Chunk& c : chunks) {
+    if (c.failed)
+      throw InputError(
+          fmt::format("{}:{}:{}: {}", file, first_line + c.error.line - 1, c.error.column, c.error.message));
+    first_line += c.lines;
+  }
+
+  // 2. Prefix counts, index ranges, relative indices.
+  std::vector<Ranges> ranges(nc);
+  uint64_t total[3] = {0, 0, 0};
+  for (size_t i = 0; i < nc; ++i) {
+    const uint64_t local[3] = {chunks[i].v.size() / 3, chunks[i].vn.size() / 3, chunks[i].vt};
+    for (int k = 0; k < 3; ++k) {
+      ranges[i].prefix[k] = total[k];
+      total[k] += local[k];
+    }
+  }
+  for (int k = 0; k < 2; ++k)
+    if (total[k] >= none)
+      throw InputError(fmt::format("{}: more than {} {} lines", file, none - 1, kind_lines[k]));
+  first_line = 1;
+  for (size_t i = 0; i < nc; ++i) {
+    Chunk& c = chunks[i];
+    for (int k = 0; k < 3; ++k) ranges[i].total[k] = total[k];
+    bool bad = false;
+    for (int k = 0; k < 3; ++k)
+      bad = bad || c.max_index[k] > total[k] || int64_t(ranges[i].prefix[k]) + c.min_target[k] < 0;
+    if (bad) {
+      Chunk again;
+      again.begin = c.begin;
+      again.end = c.end;
+      try {
+        parse_chunk(again, &ranges[i]);
+      } catch (LocalError& e) {
+        throw InputError(fmt::format("{}:{}:{}: {}", file, first_line + e.line - 1, e.column, e.message));
+      }
+      throw InputError(fmt::format("{}: an index is out of range", file));  // not reached
+    }
+    first_line += c.lines;
+  }
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+      Chunk& c = chunks[i];
+      for (const Relative& r : c.relative) {
+        if (r.kind == kvt) continue;
+        const uint32_t global = uint32_t(int64_t(ranges[i].prefix[r.kind]) + r.target);
+        (r.kind == kv ? c.corner_v : c.corner_vn)[r.slot] = global;
+      }
+      std::vector<Relative>().swap(c.relative);
+    });
+  });
+
+  Mesh mesh;
+  mesh.source = file;
+
+  // Materials: every MTL an `mtllib` names (each file once), in file order; then the
+  // `usemtl` names against them (the first material of a name wins, as in tinyobjloader).
+  std::vector<NamedMaterial> named;
+  {
+    std::vector<std::string> loaded;
+    first_line = 1;
+    for (const Chunk& c : chunks) {
+      for (const Mtllib& lib : c.mtllib) {
+        if (lib.names.empty())
+          mesh.warnings.push_back(fmt::format("{}:{}: `mtllib` names no file", file, first_line + lib.line - 1));
+        for (const std::string& name : lib.names) {
+          if (std::find(loaded.begin(), loaded.end(), name) != loaded.end()) continue;
+          loaded.push_back(name);
+          const std::optional<MtlText> m = mtl ? mtl(name) : std::nullopt;
+          if (!m) {
+            mesh.warnings.push_back(fmt::format("{}:{}: material library \"{}\" not found; its materials get the "
+                                                "default material",
+                                                file, first_line + lib.line - 1, name));
+            continue;
+          }
+          std::vector<NamedMaterial> more;
+          try {
+            more = parse_mtl(m->text, m->file, mesh.warnings);
+          } catch (const InputError& e) {
+            // The OBJ first (the line that names the MTL), then the MTL's own file:line.
+            throw InputError(fmt::format("{}:{}: in the material library it names: {}", file,
+                                         first_line + lib.line - 1, e.what()));
+          }
+          for (NamedMaterial& nm : more) named.push_back(std::move(nm));
+        }
+      }
+      first_line += c.lines;
+    }
+  }
+  for (const NamedMaterial& nm : named) mesh.materials.push_back(nm.material);
+  const uint32_t default_id = uint32_t(mesh.materials.size());
+  auto material_id = [&, unknown = std::vector<std::string>()](const std::string& name, size_t line) mutable {
+    for (size_t i = 0; i < named.size(); ++i)
+      if (named[i].name == name) return uint32_t(i);
+    if (std::find(unknown.begin(), unknown.end(), name) == unknown.end()) {
+      unknown.push_back(name);
+      mesh.warnings.push_back(fmt::format("{}:{}: material \"{}\" is not defined by any MTL file; its faces get "
+                                          "the default material",
+                                          file, line, unquoted(name)));
+    }
+    return default_id;
+  };
+  // Resolved per event, in file order (so the warnings come in file order).
+  std::vector<std::vector<uint32_t>> event_material(nc);
+  first_line = 1;
+  for (size_t i = 0; i < nc; ++i) {
+    for (const Usemtl& u : chunks[i].usemtl) event_material[i].push_back(material_id(u.name, first_line + u.line - 1));
+    first_line += chunks[i].lines;
+  }
+
+  // Warnings for what was skipped, one per kind, in order of first appearance.
+  {
+    std::vector<SkipCount> skips;
+    uint64_t colours = 0;
+    for (const Chunk& c : chunks) {
+      colours += c.colours;
+      for (const SkipCount& s : c.skips) {
+        auto it = std::find_if(skips.begin(), skips.end(), [&](const SkipCount& t) { return t.kind == s.kind; });
+        if (it == skips.end())
+          skips.push_back(s);
+        else
+          it->count += s.count;
+      }
+    }
+    for (const SkipCount& s : skips)
+      mesh.warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({})", file, s.count, unquoted(s.kind),
+                                          s.count == 1 ? "" : "s", why_skipped(s.kind)));
+    if (colours > 0)
+      mesh.warnings.push_back(fmt::format("{}: ignored the r g b vertex colours of {} `v` line{} (colours come from "
+                                          "the material)",
+                                          file, colours, colours == 1 ? "" : "s"));
+  }
+
+  // 3. Bounding-box centre (min and max are exact, so the merge order cannot change
+  // them), positions relative to it in float, unit normals.
+  const size_t nv = size_t(total[kv]), nn = size_t(total[kvn]);
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  bool any = false;
+  for (const Chunk& c : chunks) {
+    if (c.v.empty()) continue;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = any ? std::min(lo[k], c.lo[k]) : c.lo[k];
+      hi[k] = any ? std::max(hi[k], c.hi[k]) : c.hi[k];
+    }
+    any = true;
+  }
+  mesh.offset = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
+  mesh.position_count = uint32_t(nv);
+  std::vector<Vec3> position(nv), normal(nn);
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+      Chunk& c = chunks[i];
+      Vec3* pos = position.data() + ranges[i].prefix[kv];
+      for (size_t j = 0; j < c.v.size() / 3; ++j)
+        pos[j] = {float(c.v[3 * j] - centre[0]), float(c.v[3 * j + 1] - centre[1]), float(c.v[3 * j + 2] - centre[2])};
+      Vec3* nrm = normal.data() + ranges[i].prefix[kvn];
+      // A `vn` of zero or non-finite length is "no normal": the averaged one is used.
+      for (size_t j = 0; j < c.vn.size() / 3; ++j)
+        nrm[j] = normalize_or(Vec3{c.vn[3 * j], c.vn[3 * j + 1], c.vn[3 * j + 2]}, Vec3{0, 0, 0});
+      std::vector<double>().swap(c.v);
+      std::vector<float>().swap(c.vn);
+    });
+  });
+
+  // 4. Vertices and triangles, in file order. A vertex is a distinct (v, vn, material)
+  // triple, as in an OpenGL vertex buffer drawn per material: Gouraud's vertex
+  // intensity depends on the material, so a vertex on a material boundary is two
+  // vertices. Found through a chain per OBJ position: first_of[v] is the first vertex
+  // made from position v, next_of[i] the next vertex with vertex i's position.
+  std::vector<uint32_t> first_of(nv, none), next_of, normal_of, material_of;
+  mesh.positions.reserve(nv);
+  mesh.normals.reserve(nv);
+  mesh.position_id.reserve(nv);
+  next_of.reserve(nv);
+  normal_of.reserve(nv);
+  material_of.reserve(nv);
+  size_t tri_total = 0;
+  for (const Chunk& c : chunks) {
+    for (uint32_t s : c.face_size) tri_total += s - 2;
+  }
+  mesh.triangles.reserve(tri_total);
+  mesh.material_ids.reserve(tri_total);
+  auto vertex = [&](uint32_t v, uint32_t vn, uint32_t material) -> uint32_t {
+    uint32_t* link = &first_of[v];
+    for (; *link != none; link = &next_of[*link])
+      if (normal_of[*link] == vn && material_of[*link] == material) return *link;
+    const uint32_t id = uint32_t(mesh.positions.size());
+    *link = id;
+    next_of.push_back(none);
+    normal_of.push_back(vn);
+    material_of.push_back(material);
+    mesh.positions.push_back(position[v]);
+    mesh.normals.push_back(vn != none ? normal[vn] : Vec3{0, 0, 0});
+    mesh.position_id.push_back(v);
+    return id;
+  };
+  uint32_t material = default_id;
+  bool uses_default = false;
+  std::vector<uint32_t> poly;
+  for (size_t i = 0; i < nc; ++i) {
+    Chunk& c = chunks[i];
+    size_t corner = 0, event = 0;
+    for (size_t f = 0; f < c.face_size.size(); ++f) {
+      while (event < c.usemtl.size() && c.usemtl[event].face <= f) material = event_material[i][event++];
+      uses_default = uses_default || material == default_id;
+      const size_t count = c.face_size[f];
+      poly.clear();
+      for (size_t k = 0; k < count; ++k, ++corner) poly.push_back(vertex(c.corner_v[corner], c.corner_vn[corner], material));
+      const size_t before = mesh.triangles.size();
+      triangulate(poly, mesh.positions, mesh.triangles);
+      mesh.material_ids.insert(mesh.material_ids.end(), mesh.triangles.size() - before, material);
+    }
+    // The events after the chunk's last face still set the material of the next chunk.
+    while (event < c.usemtl.size()) material = event_material[i][event++];
+    std::vector<uint32_t>().swap(c.corner_v);
+    std::vector<uint32_t>().swap(c.corner_vn);
+  }
+  if (mesh.triangles.empty())
+    throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));
+  if (uses_default) mesh.materials.push_back(Material{});
+  return mesh;
+}
+
+}  // namespace shadecast
