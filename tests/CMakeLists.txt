@@ -3,6 +3,7 @@ include(Catch)
 
 add_executable(shadecast_tests
   main.cpp
+  obj_oracle.cpp
   reference.cpp
   stability_cases.cpp
   test_camera.cpp
@@ -14,6 +15,7 @@ add_executable(shadecast_tests
   test_lighting.cpp
   test_mesh_generator.cpp
   test_numerics.cpp
+  test_obj_differential.cpp
   test_obj_reader.cpp
   test_mesh_loader.cpp
   test_normals.cpp
@@ -23,7 +25,8 @@ add_executable(shadecast_tests
   test_sheet.cpp
   test_transform.cpp
 )
-target_link_libraries(shadecast_tests PRIVATE shadecast_images Catch2::Catch2)
+# tinyobjloader is the oracle of the differential test (obj_oracle.cpp), not a dependency of the core.
+target_link_libraries(shadecast_tests PRIVATE shadecast_images Catch2::Catch2 tinyobjloader::tinyobjloader_double)
 if(SHADECAST_HAVE_GL)
   target_sources(shadecast_tests PRIVATE test_validate.cpp)
   target_link_libraries(shadecast_tests PRIVATE shadecast_raster)
