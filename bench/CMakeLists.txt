@@ -20,3 +20,27 @@ if(SHADECAST_BUILD_TESTS)
   add_test(NAME bench_smoke_throughput
            COMMAND throughput --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_RESULTS.md)
 endif()
+
+# Time to image from an OBJ (issue 12): bench/load against tinyobjloader (parse_only)
+# and llvmpipe doing the same job (gl_job: tinyobjloader through the tests' oracle, the
+# validation's OpenGL rasterizer).
+add_executable(peak_rss peak_rss.cpp)
+add_executable(load load.cpp)
+target_link_libraries(load PRIVATE shadecast_images CLI11::CLI11)
+if(SHADECAST_HAVE_GL)
+  add_executable(gl_job gl_job.cpp ${PROJECT_SOURCE_DIR}/tests/obj_oracle.cpp)
+  target_include_directories(gl_job PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(gl_job PRIVATE shadecast_images shadecast_raster tinyobjloader::tinyobjloader_double)
+  set(_gl_job "$<TARGET_FILE:gl_job>")
+  add_dependencies(load gl_job)
+else()
+  set(_gl_job "")
+endif()
+target_compile_definitions(load PRIVATE SHADECAST_EXE="$<TARGET_FILE:shadecast>"
+                                        SHADECAST_PARSE_ONLY="$<TARGET_FILE:parse_only>"
+                                        SHADECAST_GL_JOB="${_gl_job}"
+                                        SHADECAST_PEAK_RSS="$<TARGET_FILE:peak_rss>")
+add_dependencies(load shadecast parse_only peak_rss)
+if(SHADECAST_BUILD_TESTS)
+  add_test(NAME bench_smoke_load COMMAND load --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_load.md)
+endif()

@@ -18,6 +18,7 @@
 #include "shadecast/scene/obj_reader.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -142,209 +143,258 @@ std::string unquoted(const std::string& s) {
 }
 
 // Parses [c.begin, c.end). With `check`, every index is also checked against the
-// global counts (the error path: finds the line of the first bad index).
-void parse_chunk(Chunk& c, const Ranges* check) {
-  const char* p = c.begin;
-  const char* const end = c.end;
-  size_t line = 0;
-  const char* line_start = p;
-  uint64_t count[3] = {0, 0, 0};  // chunk-local v, vn, vt so far
-  auto fail = [&](const char* at, std::string message) {
-    throw LocalError{line, size_t(at - line_start) + 1, std::move(message)};
-  };
+// global counts (the error path: finds the line of the first bad index). The hot paths
+// (numbers, face corners) are inline; every message is built in a cold function.
+class ChunkParser {
+ public:
+  ChunkParser(Chunk& c, const Ranges* check) : c_(c), check_(check), p_(c.begin), end_(c.end), line_start_(c.begin) {
+    // Capacity guesses from the chunk's size (a corner takes 2 bytes at least, typically
+    // 6 to 16; a `v` or `vn` line 20 to 40): pages never written are never resident, and
+    // no vector is copied as it grows in the common case.
+    if (!check) {
+      const size_t bytes = size_t(c.end - c.begin);
+      c.corner_v.reserve(bytes / 10);
+      c.corner_vn.reserve(bytes / 10);
+      c.face_size.reserve(bytes / 30);
+      c.v.reserve(bytes / 16);
+      c.vn.reserve(bytes / 16);
+    }
+  }
 
-  // One face-corner index at q: [+-]digits, nonzero, at most 32 bits.
-  auto read_index = [&](const char*& q, size_t corner, Kind kind) -> int64_t {
-    const char* const tok = q;
+  void run() {
+    while (p_ < end_) {
+      ++line_;
+      line_start_ = p_;
+      p_ = skip_blanks(p_, end_);
+      const char* const kw = p_;
+      p_ = token_end(p_, end_);
+      const size_t n = size_t(p_ - kw);
+      if (n == 0 || kw[0] == '#') {
+        p_ = line_end(p_, end_);
+      } else if (n == 1 && kw[0] == 'f') {
+        face(kw);
+      } else if (n == 1 && kw[0] == 'v') {
+        vertex(kw);
+      } else if (n == 2 && kw[0] == 'v' && kw[1] == 'n') {
+        double x[3];
+        reals("vn", x, 3, 3, "x y z");
+        if (!check_)
+          for (int i = 0; i < 3; ++i) c_.vn.push_back(float(x[i]));
+        ++count_[kvn];
+      } else if (n == 2 && kw[0] == 'v' && kw[1] == 't') {
+        double x[3];
+        reals("vt", x, 1, 3, "u [v [w]]");
+        ++count_[kvt];
+        if (!check_) count_skip(c_.skips, "vt");
+      } else if (std::string_view(kw, n) == "usemtl") {
+        const char* b = skip_blanks(p_, end_);
+        const char* e = line_end(b, end_);
+        while (e > b && is_blank(e[-1])) --e;
+        if (!check_) c_.usemtl.push_back({c_.face_size.size(), std::string(b, e), line_});
+        p_ = line_end(e, end_);
+      } else if (std::string_view(kw, n) == "mtllib") {
+        mtllib();
+      } else if (n == 1 && (kw[0] == 'o' || kw[0] == 'g')) {
+        p_ = line_end(p_, end_);  // object and group names: ignored
+      } else {
+        if (!check_) count_skip(c_.skips, std::string_view(kw, n));
+        p_ = line_end(p_, end_);
+      }
+      // A statement read above ends at its line end (or a comment).
+      p_ = skip_blanks(p_, end_);
+      if (p_ < end_ && *p_ == '#') p_ = line_end(p_, end_);
+      if (p_ < end_ && !is_eol(*p_)) trailing(kw, n);
+      p_ = next_line(p_, end_);
+    }
+    c_.lines = line_;
+    c_.vt = count_[kvt];
+  }
+
+ private:
+  [[noreturn]] void fail(const char* at, std::string message) const {
+    throw LocalError{line_, size_t(at - line_start_) + 1, std::move(message)};
+  }
+  [[noreturn, gnu::noinline, gnu::cold]] void trailing(const char* kw, size_t n) const {
+    fail(p_, fmt::format("unexpected {} after the `{}` statement", quote(p_, token_end(p_, end_)), std::string_view(kw, n)));
+  }
+
+  void face(const char* kw) {
+    size_t corners = 0;
+    for (;;) {
+      p_ = skip_blanks(p_, end_);
+      if (at_statement_end(p_, end_)) break;
+      ++corners;
+      const int64_t v = index(corners, kv);
+      int64_t vn = 0;
+      if (p_ < end_ && *p_ == '/') {
+        ++p_;
+        if (p_ < end_ && *p_ == '/') {
+          ++p_;
+          vn = index(corners, kvn);
+        } else {
+          const int64_t vt = index(corners, kvt);
+          if (!check_) store(vt, kvt, nullptr);
+          if (p_ < end_ && *p_ == '/') {
+            ++p_;
+            vn = index(corners, kvn);
+          }
+        }
+      }
+      if (p_ < end_ && !is_token_end(*p_)) bad_corner(corners);
+      if (!check_) {
+        store(v, kv, &c_.corner_v);
+        if (vn == 0)
+          c_.corner_vn.push_back(none);
+        else
+          store(vn, kvn, &c_.corner_vn);
+      }
+    }
+    if (corners < 3) fail(kw, fmt::format("a face needs at least 3 corners; this one has {}", corners));
+    if (!check_) c_.face_size.push_back(uint32_t(corners));
+  }
+
+  [[noreturn, gnu::noinline, gnu::cold]] void bad_corner(size_t corner) const {
+    const char* t = p_;
+    while (t > line_start_ && !is_blank(t[-1])) --t;
+    fail(p_, fmt::format("face corner {}: unexpected {} in {} (corners are v, v/vt, v//vn or v/vt/vn)", corner,
+                         quote(p_, p_ + 1), quote(t, token_end(t, end_))));
+  }
+
+  // One face-corner index at p_: [+-]digits, 1 to 2^32 - 1.
+  int64_t index(size_t corner, Kind kind) {
+    const char* const tok = p_;
+    const char* q = p_;
     bool negative = false;
-    if (q < end && (*q == '-' || *q == '+')) negative = *q++ == '-';
+    if (q < end_ && (*q == '-' || *q == '+')) negative = *q++ == '-';
     const char* const digits = q;
     uint64_t value = 0;
-    while (q < end && static_cast<unsigned char>(*q - '0') < 10) {
-      value = value * 10 + uint64_t(*q - '0');
-      if (value > 0xFFFFFFFFull) {
-        const char* e = q;
-        while (e < end && static_cast<unsigned char>(*e - '0') < 10) ++e;
-        fail(tok, fmt::format("face corner {}: {} index {} does not fit in 32 bits", corner, kind_name[kind],
-                              quote(tok, e)));
-      }
-      ++q;
-    }
-    if (q == digits) {
-      const char* e = q;
-      while (e < end && !is_token_end(*e) && *e != '/') ++e;
-      fail(tok, fmt::format("face corner {}: {} index {} is not a number", corner, kind_name[kind],
-                            tok == e ? std::string("(empty)") : quote(tok, e)));
-    }
-    if (q < end && (*q == '.' || *q == 'e' || *q == 'E')) {
-      const char* e = q;
-      while (e < end && !is_token_end(*e) && *e != '/') ++e;
-      fail(tok, fmt::format("face corner {}: {} index {} is not a whole number", corner, kind_name[kind],
-                            quote(tok, e)));
-    }
-    if (value == 0) fail(tok, fmt::format("face corner {}: {} index 0 (OBJ indices start at 1)", corner, kind_name[kind]));
-    const int64_t index = negative ? -int64_t(value) : int64_t(value);
-    if (check) {
-      const int64_t global = negative ? int64_t(check->prefix[kind] + count[kind]) + index : index - 1;
-      if (global < 0 || uint64_t(global) >= check->total[kind]) {
-        if (negative)
-          fail(tok, fmt::format("face corner {} refers to {} {} (relative) but only {} {} line{} precede it", corner,
-                                kind_name[kind], index, check->prefix[kind] + count[kind], kind_lines[kind],
-                                check->prefix[kind] + count[kind] == 1 ? "" : "s"));
-        fail(tok, fmt::format("face corner {} refers to {} {} but the file has {} ({} lines)", corner, kind_name[kind],
-                              index, check->total[kind], kind_lines[kind]));
-      }
-    }
-    return index;
-  };
+    while (q < end_ && static_cast<unsigned char>(*q - '0') < 10 && q - digits < 11) value = value * 10 + uint64_t(*q++ - '0');
+    // No digits, zero, over 32 bits, or a fraction / exponent / 12th digit after them.
+    if (q == digits || value - 1 >= 0xFFFFFFFFull ||
+        (q < end_ && (*q == '.' || *q == 'e' || *q == 'E' || static_cast<unsigned char>(*q - '0') < 10)))
+      bad_index(tok, corner, kind);
+    p_ = q;
+    const int64_t i = negative ? -int64_t(value) : int64_t(value);
+    if (check_) check_range(tok, i, corner, kind);
+    return i;
+  }
 
-  // Stores one index of a corner; `slot` is its place in corner_v / corner_vn.
-  auto store = [&](int64_t index, Kind kind, std::vector<uint32_t>* out) {
+  [[noreturn, gnu::noinline, gnu::cold]] void bad_index(const char* tok, size_t corner, Kind kind) const {
+    const char* q = tok;
+    if (q < end_ && (*q == '-' || *q == '+')) ++q;
+    const char* const digits = q;
+    uint64_t value = 0;
+    bool over = false;
+    for (; q < end_ && static_cast<unsigned char>(*q - '0') < 10; ++q) {
+      value = value * 10 + uint64_t(*q - '0');
+      over = over || value > 0xFFFFFFFFull;
+      if (over) value = 0xFFFFFFFFFull;  // stays over, never wraps
+    }
+    const char* e = q;
+    while (e < end_ && !is_token_end(*e) && *e != '/') ++e;
+    const char* what = kind_name[kind];
+    if (q == digits)
+      fail(tok, fmt::format("face corner {}: {} index {} is not a number", corner, what,
+                            tok == e ? std::string("(empty)") : quote(tok, e)));
+    if (over) fail(tok, fmt::format("face corner {}: {} index {} does not fit in 32 bits", corner, what, quote(tok, q)));
+    if (q < end_ && (*q == '.' || *q == 'e' || *q == 'E'))
+      fail(tok, fmt::format("face corner {}: {} index {} is not a whole number", corner, what, quote(tok, e)));
+    fail(tok, fmt::format("face corner {}: {} index 0 (OBJ indices start at 1)", corner, what));
+  }
+
+  void check_range(const char* tok, int64_t index, size_t corner, Kind kind) const {
+    const uint64_t before = check_->prefix[kind] + count_[kind];
+    const int64_t global = index < 0 ? int64_t(before) + index : index - 1;
+    if (global >= 0 && uint64_t(global) < check_->total[kind]) return;
+    if (index < 0)
+      fail(tok, fmt::format("face corner {} refers to {} {} (relative) but only {} {} line{} precede it", corner,
+                            kind_name[kind], index, before, kind_lines[kind], before == 1 ? "" : "s"));
+    fail(tok, fmt::format("face corner {} refers to {} {} but the file has {} ({} lines)", corner, kind_name[kind],
+                          index, check_->total[kind], kind_lines[kind]));
+  }
+
+  // Stores one index of a corner into `out` (none for vt: only the range is kept).
+  void store(int64_t index, Kind kind, std::vector<uint32_t>* out) {
     if (index > 0) {
-      c.max_index[kind] = std::max(c.max_index[kind], uint64_t(index));
+      c_.max_index[kind] = std::max(c_.max_index[kind], uint64_t(index));
       if (out) out->push_back(uint32_t(index - 1));
     } else {
-      const int64_t target = int64_t(count[kind]) + index;
-      c.min_target[kind] = std::min(c.min_target[kind], target);
-      c.relative.push_back({kind, out ? out->size() : 0, target});
+      const int64_t target = int64_t(count_[kind]) + index;
+      c_.min_target[kind] = std::min(c_.min_target[kind], target);
+      c_.relative.push_back({kind, out ? out->size() : 0, target});
       if (out) out->push_back(0);  // resolved after the prefix counts
     }
-  };
+  }
 
-  // Reads `n` reals (the first `required` of them required) into `out`; returns how
-  // many there were.
-  auto read_reals = [&](const char* what, double* out, size_t required, size_t most, const char* form) -> size_t {
+  // Reads at least `required`, at most `most` reals into `out`; returns how many.
+  size_t reals(const char* what, double* out, size_t required, size_t most, const char* form) {
     size_t n = 0;
     for (;; ++n) {
       double value;
-      const NumberResult r = read_real(p, end, value);
+      const NumberResult r = read_real(p_, end_, value);
       if (r.status == NumberStatus::missing) break;
-      if (n == most)
-        fail(r.begin, fmt::format("`{}` has more than {} values ({} expected)", what, most, form));
-      if (r.status != NumberStatus::ok) fail(r.begin, fmt::format("`{}` value {} {}", what, n + 1, describe(r)));
+      if (n == most || r.status != NumberStatus::ok) bad_real(r, what, n, most, form);
       out[n] = value;
     }
-    if (n < required) fail(p, fmt::format("`{}` has {} value{}; {} expected", what, n, n == 1 ? "" : "s", form));
+    if (n < required) fail(p_, fmt::format("`{}` has {} value{}; {} expected", what, n, n == 1 ? "" : "s", form));
     return n;
-  };
-
-  while (p < end) {
-    ++line;
-    line_start = p;
-    p = skip_blanks(p, end);
-    const char* const kw = p;
-    p = token_end(p, end);
-    const size_t n = size_t(p - kw);
-    if (n == 0 || kw[0] == '#') {
-      p = line_end(p, end);
-    } else if (n == 1 && kw[0] == 'f') {
-      size_t corners = 0;
-      for (;;) {
-        p = skip_blanks(p, end);
-        if (at_statement_end(p, end)) break;
-        ++corners;
-        const int64_t v = read_index(p, corners, kv);
-        int64_t vn = 0;
-        if (p < end && *p == '/') {
-          ++p;
-          if (p < end && *p == '/') {
-            ++p;
-            vn = read_index(p, corners, kvn);
-          } else {
-            const int64_t vt = read_index(p, corners, kvt);
-            if (!check) store(vt, kvt, nullptr);
-            if (p < end && *p == '/') {
-              ++p;
-              vn = read_index(p, corners, kvn);
-            }
-          }
-        }
-        if (p < end && !is_token_end(*p)) {
-          const char* t = p;
-          while (t > line_start && !is_blank(t[-1])) --t;
-          fail(p, fmt::format("face corner {}: unexpected {} in {} (corners are v, v/vt, v//vn or v/vt/vn)", corners,
-                              quote(p, p + 1), quote(t, token_end(t, end))));
-        }
-        if (!check) {
-          store(v, kv, &c.corner_v);
-          if (vn == 0)
-            c.corner_vn.push_back(none);
-          else
-            store(vn, kvn, &c.corner_vn);
-        }
-      }
-      if (corners < 3)
-        fail(kw, fmt::format("a face needs at least 3 corners; this one has {}", corners));
-      if (!check) c.face_size.push_back(uint32_t(corners));
-    } else if (n == 1 && kw[0] == 'v') {
-      double x[6];
-      const size_t got = read_reals("v", x, 3, 6, "x y z, x y z w, or x y z r g b");
-      if (got == 5) fail(p, "`v` has 5 values; x y z, x y z w, or x y z r g b expected");
-      for (int i = 0; i < 3; ++i)
-        if (std::fabs(x[i]) > 1e37) fail(kw, fmt::format("`v` coordinate {} ({}) is out of float's range", i + 1, x[i]));
-      if (got == 6) ++c.colours;
-      if (!check) {
-        if (count[kv] == 0)
-          for (int i = 0; i < 3; ++i) c.lo[i] = c.hi[i] = x[i];
-        for (int i = 0; i < 3; ++i) {
-          c.lo[i] = std::min(c.lo[i], x[i]);
-          c.hi[i] = std::max(c.hi[i], x[i]);
-          c.v.push_back(x[i]);
-        }
-      }
-      ++count[kv];
-    } else if (n == 2 && kw[0] == 'v' && kw[1] == 'n') {
-      double x[3];
-      read_reals("vn", x, 3, 3, "x y z");
-      if (!check)
-        for (int i = 0; i < 3; ++i) c.vn.push_back(float(x[i]));
-      ++count[kvn];
-    } else if (n == 2 && kw[0] == 'v' && kw[1] == 't') {
-      double x[3];
-      read_reals("vt", x, 1, 3, "u [v [w]]");
-      ++count[kvt];
-      if (!check) count_skip(c.skips, "vt");
-    } else if (std::string_view(kw, n) == "usemtl") {
-      const char* b = skip_blanks(p, end);
-      const char* e = line_end(b, end);
-      while (e > b && is_blank(e[-1])) --e;
-      if (!check) c.usemtl.push_back({c.face_size.size(), std::string(b, e), line});
-      p = line_end(e, end);
-    } else if (std::string_view(kw, n) == "mtllib") {
-      // File names separated by blanks; `\ ` is a blank inside a name.
-      Mtllib lib{{}, line};
-      std::string name;
-      const char* q = skip_blanks(p, end);
-      const char* const e = line_end(q, end);
-      for (; q < e; ++q) {
-        if (*q == '\\' && q + 1 < e && is_blank(q[1])) {
-          name += *++q;
-        } else if (is_blank(*q)) {
-          if (!name.empty()) lib.names.push_back(std::move(name));
-          name.clear();
-        } else {
-          name += *q;
-        }
-      }
-      if (!name.empty()) lib.names.push_back(std::move(name));
-      if (!check) c.mtllib.push_back(std::move(lib));
-      p = e;
-    } else if ((n == 1 && (kw[0] == 'o' || kw[0] == 'g'))) {
-      p = line_end(p, end);  // object and group names: ignored
-    } else {
-      if (!check) count_skip(c.skips, std::string_view(kw, n));
-      p = line_end(p, end);
-    }
-    // A statement read above ends at its line end (or a comment).
-    p = skip_blanks(p, end);
-    if (p < end && *p == '#') p = line_end(p, end);
-    if (p < end && !is_eol(*p)) fail(p, fmt::format("unexpected {} after the `{}` statement", quote(p, token_end(p, end)),
-                                                    std::string_view(kw, n)));
-    p = next_line(p, end);
   }
-  c.lines = line;
-  c.vt = count[kvt];
-}
+  [[noreturn, gnu::noinline, gnu::cold]] void bad_real(const NumberResult& r, const char* what, size_t n, size_t most,
+                                                        const char* form) const {
+    if (n == most) fail(r.begin, fmt::format("`{}` has more than {} values ({} expected)", what, most, form));
+    fail(r.begin, fmt::format("`{}` value {} {}", what, n + 1, describe(r)));
+  }
+
+  void vertex(const char* kw) {
+    double x[6];
+    const size_t got = reals("v", x, 3, 6, "x y z, x y z w, or x y z r g b");
+    if (got == 5) fail(p_, "`v` has 5 values; x y z, x y z w, or x y z r g b expected");
+    for (int i = 0; i < 3; ++i)
+      if (std::fabs(x[i]) > 1e37) fail(kw, fmt::format("`v` coordinate {} ({}) is out of float's range", i + 1, x[i]));
+    if (got == 6) ++c_.colours;
+    if (!check_) {
+      if (count_[kv] == 0)
+        for (int i = 0; i < 3; ++i) c_.lo[i] = c_.hi[i] = x[i];
+      for (int i = 0; i < 3; ++i) {
+        c_.lo[i] = std::min(c_.lo[i], x[i]);
+        c_.hi[i] = std::max(c_.hi[i], x[i]);
+        c_.v.push_back(x[i]);
+      }
+    }
+    ++count_[kv];
+  }
+
+  void mtllib() {
+    // File names separated by blanks; `\ ` is a blank inside a name.
+    Mtllib lib{{}, line_};
+    std::string name;
+    const char* q = skip_blanks(p_, end_);
+    const char* const e = line_end(q, end_);
+    for (; q < e; ++q) {
+      if (*q == '\\' && q + 1 < e && is_blank(q[1])) {
+        name += *++q;
+      } else if (is_blank(*q)) {
+        if (!name.empty()) lib.names.push_back(std::move(name));
+        name.clear();
+      } else {
+        name += *q;
+      }
+    }
+    if (!name.empty()) lib.names.push_back(std::move(name));
+    if (!check_) c_.mtllib.push_back(std::move(lib));
+    p_ = e;
+  }
+
+  Chunk& c_;
+  const Ranges* const check_;
+  const char* p_;
+  const char* const end_;
+  const char* line_start_;
+  size_t line_ = 0;
+  uint64_t count_[3] = {0, 0, 0};  // chunk-local v, vn, vt so far
+};
+
+void parse_chunk(Chunk& c, const Ranges* check) { ChunkParser(c, check).run(); }
 
 // Triangulates one polygon (indices into `pos`) by ear clipping in the plane that
 // drops the dominant axis of its Newell normal. Convex polygons give a fan-like result;
@@ -435,6 +485,10 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
                                  ? options.chunk_bytes
                                  : std::clamp<size_t>(size / (8 * concurrency), size_t(1) << 16, size_t(1) << 22);
 
+  using clock = std::chrono::steady_clock;
+  const auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  auto t0 = clock::now();
+
   // 1. Chunks at line ends, parsed in parallel.
   std::vector<Chunk> chunks;
   for (const char* b = begin; b < end;) {
@@ -468,6 +522,13 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
           fmt::format("{}:{}:{}: {}", file, first_line + c.error.line - 1, c.error.column, c.error.message));
     first_line += c.lines;
   }
+
+  if (options.times) {
+    options.times->parse = since(t0);
+    options.times->bytes = size;
+    options.times->chunks = nc;
+  }
+  t0 = clock::now();
 
   // 2. Prefix counts, index ranges, relative indices.
   std::vector<Ranges> ranges(nc);
@@ -627,6 +688,9 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     });
   });
 
+  if (options.times) options.times->resolve = since(t0);
+  t0 = clock::now();
+
   // 4. Vertices and triangles, in file order. A vertex is a distinct (v, vn, material)
   // triple, as in an OpenGL vertex buffer drawn per material: Gouraud's vertex
   // intensity depends on the material, so a vertex on a material boundary is two
@@ -683,6 +747,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   if (mesh.triangles.empty())
     throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));
   if (uses_default) mesh.materials.push_back(Material{});
+  if (options.times) options.times->build = since(t0);
   return mesh;
 }
 

@@ -25,9 +25,18 @@
 
 namespace shadecast {
 
+// Where a load's time went (bench/load.cpp), in seconds.
+struct ObjTimes {
+  double parse = 0;    // the chunks, parsed in parallel (numbers, indices, statements)
+  double resolve = 0;  // prefix counts, index ranges, MTL files, positions relative to the centre
+  double build = 0;    // vertex dedup and triangulation, in file order
+  size_t bytes = 0, chunks = 0;
+};
+
 struct ObjOptions {
-  int threads = 0;         // TBB threads for the parse; 0: TBB's default
-  size_t chunk_bytes = 0;  // bytes per parse task (rounded up to a line end); 0: automatic
+  int threads = 0;           // TBB threads for the parse; 0: TBB's default
+  size_t chunk_bytes = 0;    // bytes per parse task (rounded up to a line end); 0: automatic
+  ObjTimes* times = nullptr;  // filled in where given
 };
 
 Mesh load_obj(const std::string& path, const ObjOptions& options = {});
