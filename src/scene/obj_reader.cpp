@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <climits>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -47,10 +48,13 @@ struct LocalError {
   std::string message;
 };
 
+// A relative (negative) index of a face corner, resolved once the prefix counts are
+// known. 8 bytes: a chunk holds at most 1 GiB (so fewer than 2^32 corners) and a file at
+// most 2^31 - 1 `v` / `vn` lines, so a valid target fits in 32 bits (an invalid one is
+// caught through Chunk::min_target, which is exact).
 struct Relative {
-  Kind kind;
-  size_t slot;     // index into corner_v / corner_vn (unused for vt)
-  int64_t target;  // chunk-local 0-based target: local count + index (may be negative)
+  uint32_t slot;   // index into corner_v / corner_vn
+  int32_t target;  // chunk-local 0-based target: local count + index (may be negative)
 };
 struct Usemtl {
   size_t face;  // chunk-local face number it applies from
@@ -74,7 +78,7 @@ struct Chunk {
   uint64_t vt = 0;
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // bounding box of this chunk's `v`
   std::vector<uint32_t> corner_v, corner_vn, face_size;
-  std::vector<Relative> relative;
+  std::vector<Relative> relative_v, relative_vn;
   std::vector<Usemtl> usemtl;
   std::vector<Mtllib> mtllib;
   std::vector<SkipCount> skips;
@@ -321,8 +325,11 @@ class ChunkParser {
     } else {
       const int64_t target = int64_t(count_[kind]) + index;
       c_.min_target[kind] = std::min(c_.min_target[kind], target);
-      c_.relative.push_back({kind, out ? out->size() : 0, target});
-      if (out) out->push_back(0);  // resolved after the prefix counts
+      if (out) {
+        (kind == kv ? c_.relative_v : c_.relative_vn)
+            .push_back({uint32_t(out->size()), int32_t(std::max<int64_t>(target, INT32_MIN))});
+        out->push_back(0);  // resolved after the prefix counts
+      }
     }
   }
 
@@ -482,7 +489,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   const size_t concurrency = size_t(std::max(1, arena.max_concurrency()));
   const size_t size = size_t(end - begin);
   const size_t chunk_bytes = options.chunk_bytes > 0
-                                 ? options.chunk_bytes
+                                 ? std::min(options.chunk_bytes, size_t(1) << 30)
                                  : std::clamp<size_t>(size / (8 * concurrency), size_t(1) << 16, size_t(1) << 22);
 
   using clock = std::chrono::steady_clock;
@@ -541,8 +548,8 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     }
   }
   for (int k = 0; k < 2; ++k)
-    if (total[k] >= none)
-      throw InputError(fmt::format("{}: more than {} {} lines", file, none - 1, kind_lines[k]));
+    if (total[k] > uint64_t(INT32_MAX))
+      throw InputError(fmt::format("{}: more than {} {} lines", file, INT32_MAX, kind_lines[k]));
   first_line = 1;
   for (size_t i = 0; i < nc; ++i) {
     Chunk& c = chunks[i];
@@ -566,12 +573,10 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   arena.execute([&] {
     tbb::parallel_for(size_t(0), nc, [&](size_t i) {
       Chunk& c = chunks[i];
-      for (const Relative& r : c.relative) {
-        if (r.kind == kvt) continue;
-        const uint32_t global = uint32_t(int64_t(ranges[i].prefix[r.kind]) + r.target);
-        (r.kind == kv ? c.corner_v : c.corner_vn)[r.slot] = global;
-      }
-      std::vector<Relative>().swap(c.relative);
+      for (const Relative& r : c.relative_v) c.corner_v[r.slot] = uint32_t(int64_t(ranges[i].prefix[kv]) + r.target);
+      for (const Relative& r : c.relative_vn) c.corner_vn[r.slot] = uint32_t(int64_t(ranges[i].prefix[kvn]) + r.target);
+      std::vector<Relative>().swap(c.relative_v);
+      std::vector<Relative>().swap(c.relative_vn);
     });
   });
 
