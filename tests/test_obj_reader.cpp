@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <fmt/format.h>
+
 #include "helpers.h"
 #include "shadecast/base/error.h"
 #include "shadecast/base/memory_stats.h"
@@ -341,4 +343,26 @@ TEST_CASE("peak_resident_bytes reads VmHWM", "[obj_reader]") {
   CHECK(after >= before);
   CHECK(after >= size_t(64) << 20);
   CHECK(big[4096] == char(4096));
+}
+
+TEST_CASE("skipped-statement warnings do not depend on the chunking (found by fuzzing)", "[obj_reader]") {
+  // 40 kinds of unknown statement, some with keywords longer than the 24 bytes a kind is
+  // named by, repeated in another order: the first 32 kinds are named, the rest lumped.
+  std::string obj = tri + "f 1 2 3\n";
+  for (int round = 0; round < 2; ++round)
+    for (int k = 0; k < 40; ++k) {
+      const int kind = round == 0 ? k : 39 - k;
+      obj += fmt::format("kw{}{} 1 2\n", kind, kind % 3 == 0 ? "_and_a_very_long_keyword_tail" : "");
+      if (kind % 7 == 0) obj += "f 1 2 3\n";
+    }
+  const Mesh whole = parse_obj(obj, "", "t.obj");
+  REQUIRE(whole.warnings.size() == 33);
+  CHECK_THAT(whole.warnings[0], Contains("skipped 2 `kw0_and_a_very_long_keyw` statements"));
+  CHECK_THAT(whole.warnings[32], Contains("skipped 16 more statements of 8 other unknown kinds"));
+  for (size_t chunk : {size_t(1), size_t(10), size_t(100)}) {
+    ObjOptions o;
+    o.chunk_bytes = chunk;
+    o.threads = 2;
+    CHECK(parse_obj(obj, "", "t.obj", o).warnings == whole.warnings);
+  }
 }

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <climits>
 #include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -70,6 +71,20 @@ struct SkipCount {
   size_t count;
 };
 
+// Counts a skipped statement by its keyword (its first 24 bytes), in order of first
+// appearance. Every kind is kept per chunk (so the merged counts and their order do
+// not depend on the chunking); the warnings name the first 32 and lump the rest.
+struct SkipCounts {
+  std::vector<SkipCount> list;
+  std::unordered_map<std::string, size_t> index;
+  void add(std::string_view kind, size_t n = 1) {
+    std::string key(kind.substr(0, 24));
+    auto [it, fresh] = index.try_emplace(key, list.size());
+    if (fresh) list.push_back({std::move(key), 0});
+    list[it->second].count += n;
+  }
+};
+
 struct Chunk {
   const char* begin = nullptr;
   const char* end = nullptr;
@@ -81,7 +96,7 @@ struct Chunk {
   std::vector<Relative> relative_v, relative_vn;
   std::vector<Usemtl> usemtl;
   std::vector<Mtllib> mtllib;
-  std::vector<SkipCount> skips;
+  SkipCounts skips;
   uint64_t colours = 0;  // `v` lines carrying r g b
   uint64_t max_index[3] = {0, 0, 0};
   int64_t min_target[3] = {0, 0, 0};
@@ -124,22 +139,6 @@ constexpr Skipped skipped_kinds[] = {
     {"call", "file inclusion is not supported"}, {"csh", "shell commands are not run"},
     {"vw", "skin weights (a tinyobjloader extension) are not used"},
 };
-
-void count_skip(std::vector<SkipCount>& skips, std::string_view kind) {
-  for (SkipCount& s : skips)
-    if (s.kind == kind) {
-      ++s.count;
-      return;
-    }
-  // Garbage can make many kinds; past 32 they are counted together.
-  if (skips.size() >= 32) kind = "(other)";
-  for (SkipCount& s : skips)
-    if (s.kind == kind) {
-      ++s.count;
-      return;
-    }
-  skips.push_back({std::string(kind.size() > 24 ? kind.substr(0, 24) : kind), 1});
-}
 
 std::string unquoted(const std::string& s) {
   const std::string q = quote(s.data(), s.data() + s.size());
@@ -189,7 +188,7 @@ class ChunkParser {
         double x[3];
         reals("vt", x, 1, 3, "u [v [w]]");
         ++count_[kvt];
-        if (!check_) count_skip(c_.skips, "vt");
+        if (!check_) c_.skips.add("vt");
       } else if (std::string_view(kw, n) == "usemtl") {
         const char* b = skip_blanks(p_, end_);
         const char* e = line_end(b, end_);
@@ -201,7 +200,7 @@ class ChunkParser {
       } else if (n == 1 && (kw[0] == 'o' || kw[0] == 'g')) {
         p_ = line_end(p_, end_);  // object and group names: ignored
       } else {
-        if (!check_) count_skip(c_.skips, std::string_view(kw, n));
+        if (!check_) c_.skips.add(std::string_view(kw, n));
         p_ = line_end(p_, end_);
       }
       // A statement read above ends at its line end (or a comment).
@@ -640,21 +639,27 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
 
   // Warnings for what was skipped, one per kind, in order of first appearance.
   {
-    std::vector<SkipCount> skips;
+    SkipCounts skips;
     uint64_t colours = 0;
-    for (const Chunk& c : chunks) {
+    for (Chunk& c : chunks) {
       colours += c.colours;
-      for (const SkipCount& s : c.skips) {
-        auto it = std::find_if(skips.begin(), skips.end(), [&](const SkipCount& t) { return t.kind == s.kind; });
-        if (it == skips.end())
-          skips.push_back(s);
-        else
-          it->count += s.count;
-      }
+      for (const SkipCount& s : c.skips.list) skips.add(s.kind, s.count);
+      c.skips = SkipCounts{};
     }
-    for (const SkipCount& s : skips)
+    size_t others = 0, other_kinds = 0;
+    for (size_t i = 0; i < skips.list.size(); ++i) {
+      const SkipCount& s = skips.list[i];
+      if (i >= 32) {
+        others += s.count;
+        ++other_kinds;
+        continue;
+      }
       mesh.warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({})", file, s.count, unquoted(s.kind),
                                           s.count == 1 ? "" : "s", why_skipped(s.kind)));
+    }
+    if (others > 0)
+      mesh.warnings.push_back(fmt::format("{}: skipped {} more statement{} of {} other unknown kinds", file, others,
+                                          others == 1 ? "" : "s", other_kinds));
     if (colours > 0)
       mesh.warnings.push_back(fmt::format("{}: ignored the r g b vertex colours of {} `v` line{} (colours come from "
                                           "the material)",

@@ -41,8 +41,9 @@ struct ObjOptions {
 
 Mesh load_obj(const std::string& path, const ObjOptions& options = {});
 
-// The same from text in memory (tests, fuzzing). The MTL text is given directly and is
-// read where the OBJ has an `mtllib` line (whatever file that line names).
+// The same from text in memory (tests, fuzzing). The MTL text is given directly and
+// stands for the first file an `mtllib` line names (whatever its name); any further MTL
+// file named reads as empty.
 Mesh parse_obj(const std::string& obj_text, const std::string& mtl_text, const std::string& name,
                const ObjOptions& options = {});
 
