@@ -22,11 +22,15 @@
 #include <cmath>
 #include <climits>
 #include <cstdint>
+#include <new>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include <sys/mman.h>
+
 #include <fmt/format.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -85,14 +89,114 @@ struct SkipCounts {
   }
 };
 
+// A growable array in its own anonymous mapping, advised for transparent huge pages.
+// The parse's arrays are written once, front to back: on this project's virtual machines
+// a first touch of a 4 KiB page costs about 10 us, so a million-triangle file's 30,000
+// page faults were most of its load; in 2 MiB pages they are a few dozen. Grows by
+// mremap (no copy). Only what is written becomes resident (in 2 MiB steps).
+template <class T>
+class ThpBuffer {
+ public:
+  ThpBuffer() = default;
+  ThpBuffer(const ThpBuffer&) = delete;
+  ThpBuffer& operator=(const ThpBuffer&) = delete;
+  ~ThpBuffer() { release(); }
+
+  size_t size() const { return size_; }
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  T& operator[](size_t i) { return data_[i]; }
+  const T& operator[](size_t i) const { return data_[i]; }
+  void push_back(const T& x) {
+    if (size_ == capacity_) grow(size_ + 1);
+    data_[size_++] = x;
+  }
+  // Size n; the new elements are whatever the mapping holds (zero where never written).
+  void resize_for_overwrite(size_t n) {
+    if (n > capacity_) grow(n);
+    size_ = n;
+  }
+  void release() {
+    if (data_) ::munmap(data_, bytes_);
+    data_ = nullptr;
+    size_ = capacity_ = bytes_ = 0;
+  }
+
+ private:
+  static constexpr size_t huge = size_t(2) << 20;
+  void grow(size_t need) {
+    const size_t want = std::max({need * sizeof(T), 2 * bytes_, huge});
+    const size_t bytes = (want + huge - 1) / huge * huge;
+    void* p;
+    if (!data_) {
+      // Over-map by 2 MiB and trim, so the array starts on a huge-page boundary.
+      void* raw = ::mmap(nullptr, bytes + huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+      if (raw == MAP_FAILED) throw std::bad_alloc();
+      const uintptr_t a = (uintptr_t(raw) + huge - 1) & ~uintptr_t(huge - 1);
+      if (a > uintptr_t(raw)) ::munmap(raw, a - uintptr_t(raw));
+      const uintptr_t tail = uintptr_t(raw) + bytes + huge - (a + bytes);
+      if (tail) ::munmap(reinterpret_cast<void*>(a + bytes), tail);
+      p = reinterpret_cast<void*>(a);
+    } else {
+      p = ::mremap(data_, bytes_, bytes, MREMAP_MAYMOVE);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+    }
+    ::madvise(p, bytes, MADV_HUGEPAGE);
+    data_ = static_cast<T*>(p);
+    bytes_ = bytes;
+    capacity_ = bytes / sizeof(T);
+  }
+
+  T* data_ = nullptr;
+  size_t size_ = 0, capacity_ = 0, bytes_ = 0;
+};
+
+// A chunk's run of elements in its thread's buffer (a thread parses a chunk from start
+// to end, so the run is contiguous). Pointers into it are stable once parsing is done.
+template <class T>
+struct Span {
+  ThpBuffer<T>* buffer = nullptr;
+  size_t first = 0, count = 0;
+  void open(ThpBuffer<T>& b) {
+    buffer = &b;
+    first = b.size();
+    count = 0;
+  }
+  void push_back(const T& x) {
+    buffer->push_back(x);
+    ++count;
+  }
+  size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  T& operator[](size_t i) { return (*buffer)[first + i]; }
+  const T& operator[](size_t i) const { return (*buffer)[first + i]; }
+  const T* begin() const { return count ? buffer->data() + first : nullptr; }
+  const T* end() const { return count ? buffer->data() + first + count : nullptr; }
+};
+
+// Each parse thread's arrays, shared by the chunks it parses.
+struct ThreadStore {
+  ThpBuffer<double> v;
+  ThpBuffer<float> vn;
+  ThpBuffer<uint32_t> corner_v, corner_vn, face_size;
+};
+
+// Advises the whole 2 MiB pages inside an array the reader is about to fill (the Mesh's
+// own vectors, from the heap) for transparent huge pages.
+void advise_huge(const void* p, size_t bytes) {
+  constexpr uintptr_t huge = uintptr_t(2) << 20;
+  const uintptr_t lo = (uintptr_t(p) + huge - 1) & ~(huge - 1), hi = (uintptr_t(p) + bytes) & ~(huge - 1);
+  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
+
 struct Chunk {
   const char* begin = nullptr;
   const char* end = nullptr;
-  std::vector<double> v;  // x y z per `v`
-  std::vector<float> vn;  // x y z per `vn`, float(double) as the old loader converted
+  Span<double> v;  // x y z per `v`
+  Span<float> vn;  // x y z per `vn`, float(double) as the old loader converted
   uint64_t vt = 0;
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // bounding box of this chunk's `v`
-  std::vector<uint32_t> corner_v, corner_vn, face_size;
+  Span<uint32_t> corner_v, corner_vn, face_size;
   std::vector<Relative> relative_v, relative_vn;
   std::vector<Usemtl> usemtl;
   std::vector<Mtllib> mtllib;
@@ -150,17 +254,14 @@ std::string unquoted(const std::string& s) {
 // (numbers, face corners) are inline; every message is built in a cold function.
 class ChunkParser {
  public:
-  ChunkParser(Chunk& c, const Ranges* check) : c_(c), check_(check), p_(c.begin), end_(c.end), line_start_(c.begin) {
-    // Capacity guesses from the chunk's size (a corner takes 2 bytes at least, typically
-    // 6 to 16; a `v` or `vn` line 20 to 40): pages never written are never resident, and
-    // no vector is copied as it grows in the common case.
-    if (!check) {
-      const size_t bytes = size_t(c.end - c.begin);
-      c.corner_v.reserve(bytes / 10);
-      c.corner_vn.reserve(bytes / 10);
-      c.face_size.reserve(bytes / 30);
-      c.v.reserve(bytes / 16);
-      c.vn.reserve(bytes / 16);
+  ChunkParser(Chunk& c, const Ranges* check, ThreadStore* store)
+      : c_(c), check_(check), p_(c.begin), end_(c.end), line_start_(c.begin) {
+    if (store) {
+      c.v.open(store->v);
+      c.vn.open(store->vn);
+      c.corner_v.open(store->corner_v);
+      c.corner_vn.open(store->corner_vn);
+      c.face_size.open(store->face_size);
     }
   }
 
@@ -317,7 +418,7 @@ class ChunkParser {
   }
 
   // Stores one index of a corner into `out` (none for vt: only the range is kept).
-  void store(int64_t index, Kind kind, std::vector<uint32_t>* out) {
+  void store(int64_t index, Kind kind, Span<uint32_t>* out) {
     if (index > 0) {
       c_.max_index[kind] = std::max(c_.max_index[kind], uint64_t(index));
       if (out) out->push_back(uint32_t(index - 1));
@@ -400,7 +501,7 @@ class ChunkParser {
   uint64_t count_[3] = {0, 0, 0};  // chunk-local v, vn, vt so far
 };
 
-void parse_chunk(Chunk& c, const Ranges* check) { ChunkParser(c, check).run(); }
+void parse_chunk(Chunk& c, const Ranges* check, ThreadStore* store) { ChunkParser(c, check, store).run(); }
 
 // Triangulates one polygon (indices into `pos`) by ear clipping in the plane that
 // drops the dominant axis of its Newell normal. Convex polygons give a fan-like result;
@@ -509,11 +610,12 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     b = e;
   }
   const size_t nc = chunks.size();
+  tbb::enumerable_thread_specific<ThreadStore> stores;
   arena.execute([&] {
     tbb::parallel_for(size_t(0), nc, [&](size_t i) {
       Chunk& c = chunks[i];
       try {
-        parse_chunk(c, nullptr);
+        parse_chunk(c, nullptr, &stores.local());
       } catch (LocalError& e) {
         c.failed = true;
         c.error = std::move(e);
@@ -561,7 +663,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       again.begin = c.begin;
       again.end = c.end;
       try {
-        parse_chunk(again, &ranges[i]);
+        parse_chunk(again, &ranges[i], nullptr);
       } catch (LocalError& e) {
         throw InputError(fmt::format("{}:{}:{}: {}", file, first_line + e.line - 1, e.column, e.message));
       }
@@ -682,7 +784,9 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   mesh.offset = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
   const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
   mesh.position_count = uint32_t(nv);
-  std::vector<Vec3> position(nv), normal(nn);
+  ThpBuffer<Vec3> position, normal;
+  position.resize_for_overwrite(nv);
+  normal.resize_for_overwrite(nn);
   arena.execute([&] {
     tbb::parallel_for(size_t(0), nc, [&](size_t i) {
       Chunk& c = chunks[i];
@@ -693,10 +797,12 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       // A `vn` of zero or non-finite length is "no normal": the averaged one is used.
       for (size_t j = 0; j < c.vn.size() / 3; ++j)
         nrm[j] = normalize_or(Vec3{c.vn[3 * j], c.vn[3 * j + 1], c.vn[3 * j + 2]}, Vec3{0, 0, 0});
-      std::vector<double>().swap(c.v);
-      std::vector<float>().swap(c.vn);
     });
   });
+  for (ThreadStore& st : stores) {
+    st.v.release();
+    st.vn.release();
+  }
 
   if (options.times) options.times->resolve = since(t0);
   t0 = clock::now();
@@ -706,19 +812,23 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   // intensity depends on the material, so a vertex on a material boundary is two
   // vertices. Found through a chain per OBJ position: first_of[v] is the first vertex
   // made from position v, next_of[i] the next vertex with vertex i's position.
-  std::vector<uint32_t> first_of(nv, none), next_of, normal_of, material_of;
+  ThpBuffer<uint32_t> first_of, next_of, normal_of, material_of;
+  first_of.resize_for_overwrite(nv);
+  std::fill(first_of.data(), first_of.data() + nv, none);
   mesh.positions.reserve(nv);
   mesh.normals.reserve(nv);
   mesh.position_id.reserve(nv);
-  next_of.reserve(nv);
-  normal_of.reserve(nv);
-  material_of.reserve(nv);
+  advise_huge(mesh.positions.data(), nv * sizeof(Vec3));
+  advise_huge(mesh.normals.data(), nv * sizeof(Vec3));
+  advise_huge(mesh.position_id.data(), nv * sizeof(uint32_t));
   size_t tri_total = 0;
   for (const Chunk& c : chunks) {
     for (uint32_t s : c.face_size) tri_total += s - 2;
   }
   mesh.triangles.reserve(tri_total);
   mesh.material_ids.reserve(tri_total);
+  advise_huge(mesh.triangles.data(), tri_total * sizeof(Triangle));
+  advise_huge(mesh.material_ids.data(), tri_total * sizeof(uint32_t));
   auto vertex = [&](uint32_t v, uint32_t vn, uint32_t material) -> uint32_t {
     uint32_t* link = &first_of[v];
     for (; *link != none; link = &next_of[*link])
@@ -751,9 +861,8 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     }
     // The events after the chunk's last face still set the material of the next chunk.
     while (event < c.usemtl.size()) material = event_material[i][event++];
-    std::vector<uint32_t>().swap(c.corner_v);
-    std::vector<uint32_t>().swap(c.corner_vn);
   }
+  stores.clear();
   if (mesh.triangles.empty())
     throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));
   if (uses_default) mesh.materials.push_back(Material{});
