@@ -191,8 +191,22 @@ int main(int argc, char** argv) {
   app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
   app.add_option("--stages", stage_args, "(child) SCENE.json OUT.exr: run the render stages and print their figures")
       ->expected(2);
+  std::string parse_child;
+  app.add_option("--parse", parse_child, "(child) OBJ: load it with the strict reader on --threads and print the times");
   CLI11_PARSE(app, argc, argv);
   if (!stage_args.empty()) return stages(stage_args[0], stage_args[1], threads);
+  if (!parse_child.empty()) {
+    keep_freed_memory();
+    ObjTimes times;
+    ObjOptions o;
+    o.threads = threads;
+    o.times = &times;
+    const auto t0 = clock_type::now();
+    const Mesh mesh = load_obj(parse_child, o);
+    std::printf("load_ms %.3f\nparse_ms %.3f\ntriangles %zu\npeak_mb %.1f\n", ms_since(t0), times.parse * 1e3,
+                mesh.triangles.size(), mb());
+    return mesh.triangles.empty() ? 1 : 0;
+  }
   if (smoke) {
     triangles = 2000;
     big = 8000;
@@ -255,25 +269,45 @@ int main(int argc, char** argv) {
 
   const Measured main = measure(triangles, repeats);
 
-  // Parse throughput in this process, 1 and 2 threads, interleaved (the file is in the
-  // page cache: it was just written and read).
+  // Parse throughput, 1 and 2 threads, each load in a fresh process (as the render
+  // command does it: a cold heap), interleaved; the file is in the page cache.
   std::vector<double> parse1, parse2, load1, load2;
   for (int r = 0; r < std::max(3, repeats); ++r)
     for (int t : {1, 2}) {
-      ObjTimes times;
-      ObjOptions o;
-      o.threads = t;
-      o.times = &times;
-      const auto t0 = clock_type::now();
-      const Mesh mesh = load_obj(obj, o);
-      const double ms = ms_since(t0);
-      ok = ok && !mesh.triangles.empty();
-      (t == 1 ? parse1 : parse2).push_back(times.parse * 1e3);
-      (t == 1 ? load1 : load2).push_back(ms);
+      const Run c = run({self, "--threads", std::to_string(t), "--parse", obj});
+      const auto v = values(c.out);
+      ok = ok && c.ms > 0 && v.count("parse_ms");
+      (t == 1 ? parse1 : parse2).push_back(v.count("parse_ms") ? v.at("parse_ms") : -1);
+      (t == 1 ? load1 : load2).push_back(v.count("load_ms") ? v.at("load_ms") : -1);
     }
   const double p1 = bench::median(parse1), p2 = bench::median(parse2), l1 = bench::median(load1),
                l2 = bench::median(load2);
   const double mbps2 = main.mbytes / (p2 / 1e3), mbps1 = main.mbytes / (p1 / 1e3);
+
+  // The floor of a render process: the same scene with a 2,000-triangle sphere at 64x36
+  // (process start, the image plugin, Embree, TBB, exit).
+  std::vector<double> floor_ms, floor_mb;
+  {
+    write_obj(make_uv_sphere(2000, 1.0f), (dir / "tiny.obj").string(), true);
+    const std::string tiny_scene = (dir / "tiny.json").string();
+    {
+      std::ifstream in(scene);
+      std::string text((std::istreambuf_iterator<char>(in)), {});
+      auto replace = [&](const std::string& a, const std::string& b) {
+        const auto at = text.find(a);
+        if (at != std::string::npos) text.replace(at, a.size(), b);
+      };
+      replace("sphere.obj", "tiny.obj");
+      replace(fmt::format("\"width\": {}, \"height\": {}", W, H), "\"width\": 64, \"height\": 36");
+      std::ofstream(tiny_scene) << text;
+    }
+    for (int r = 0; r < std::max(3, repeats); ++r) {
+      const Run f = run({exe, "render", tiny_scene, "-o", image, "--quiet", "--threads", std::to_string(threads)});
+      ok = ok && f.ms > 0;
+      floor_ms.push_back(f.ms);
+      floor_mb.push_back(f.peak_mb);
+    }
+  }
 
   Measured grown{};
   const bool with_big = big > 0;
@@ -311,10 +345,14 @@ int main(int argc, char** argv) {
         "llvmpipe", main.gl_stage.count("load_ms") ? main.gl_stage.at("load_ms") : 0.0,
         main.gl_stage.count("raster_ms") ? main.gl_stage.at("raster_ms") : 0.0,
         main.gl_stage.count("write_ms") ? main.gl_stage.at("write_ms") : 0.0, main.gl.ms, main.gl.peak_mb);
-  md += fmt::format("| `parse_only`: tinyobjloader's parse alone (the call: {:.0f} ms) | {:.0f} | {:.0f} |\n\n",
+  md += fmt::format("| `parse_only`: tinyobjloader's parse alone (the call: {:.0f} ms) | {:.0f} | {:.0f} |\n",
                     main.tiny_call_ms, main.tiny.ms, main.tiny.peak_mb);
   md += fmt::format(
-      "### Parse throughput (in process, file in the page cache)\n\n| threads | parse phase ms | MB/s | whole load_obj ms "
+      "| `shadecast render` of a 2,000-triangle sphere at 64x36 (the process's floor: start, image plugin, exit) | "
+      "{:.0f} | {:.0f} |\n\n",
+      bench::median(floor_ms), bench::median(floor_mb));
+  md += fmt::format(
+      "### Parse throughput (a fresh process per load, file in the page cache)\n\n| threads | parse phase ms | MB/s | whole load_obj ms "
       "|\n|---|---|---|---|\n| 1 | {:.0f} | {:.0f} | {:.0f} |\n| 2 | {:.0f} | {:.0f} | {:.0f} |\n\n"
       "Scaling 1 -> 2 threads: parse phase x{:.2f}, whole load x{:.2f}.\n\n",
       p1, mbps1, l1, p2, mbps2, l2, p1 / p2, l1 / l2);

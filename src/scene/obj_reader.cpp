@@ -111,6 +111,12 @@ class ThpBuffer {
     if (size_ == capacity_) grow(size_ + 1);
     data_[size_++] = x;
   }
+  void reserve(size_t n) {
+    if (n > capacity_) grow(n);
+  }
+  // Whether to use 2 MiB pages (before the first element; a small file's load does not:
+  // each touched huge page is 2 MiB resident).
+  void use_huge_pages(bool on) { huge_ = on; }
   // Size n; the new elements are whatever the mapping holds (zero where never written).
   void resize_for_overwrite(size_t n) {
     if (n > capacity_) grow(n);
@@ -123,12 +129,15 @@ class ThpBuffer {
   }
 
  private:
-  static constexpr size_t huge = size_t(2) << 20;
+  static constexpr size_t huge = size_t(2) << 20, small = size_t(64) << 10;
   void grow(size_t need) {
-    const size_t want = std::max({need * sizeof(T), 2 * bytes_, huge});
-    const size_t bytes = (want + huge - 1) / huge * huge;
+    // Huge pages: at least 2 MiB, 2 MiB-aligned, in 2 MiB steps. Otherwise (a small
+    // file, use_huge_pages(false)) 64 KiB steps and 4 KiB pages.
+    const size_t step = huge_ ? huge : small;
+    const size_t want = std::max({need * sizeof(T), 2 * bytes_, step});
+    const size_t bytes = (want + step - 1) / step * step;
     void* p;
-    if (!data_) {
+    if (!data_ && huge_) {
       // Over-map by 2 MiB and trim, so the array starts on a huge-page boundary.
       void* raw = ::mmap(nullptr, bytes + huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
       if (raw == MAP_FAILED) throw std::bad_alloc();
@@ -137,16 +146,20 @@ class ThpBuffer {
       const uintptr_t tail = uintptr_t(raw) + bytes + huge - (a + bytes);
       if (tail) ::munmap(reinterpret_cast<void*>(a + bytes), tail);
       p = reinterpret_cast<void*>(a);
+    } else if (!data_) {
+      p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
     } else {
       p = ::mremap(data_, bytes_, bytes, MREMAP_MAYMOVE);
       if (p == MAP_FAILED) throw std::bad_alloc();
     }
-    ::madvise(p, bytes, MADV_HUGEPAGE);
+    if (huge_) ::madvise(p, bytes, MADV_HUGEPAGE);
     data_ = static_cast<T*>(p);
     bytes_ = bytes;
     capacity_ = bytes / sizeof(T);
   }
 
+  bool huge_ = true;
   T* data_ = nullptr;
   size_t size_ = 0, capacity_ = 0, bytes_ = 0;
 };
@@ -192,6 +205,7 @@ void advise_huge(const void* p, size_t bytes) {
 struct Chunk {
   const char* begin = nullptr;
   const char* end = nullptr;
+  size_t file_bytes = 0;  // the whole text's size
   Span<double> v;  // x y z per `v`
   Span<float> vn;  // x y z per `vn`, float(double) as the old loader converted
   uint64_t vt = 0;
@@ -257,6 +271,16 @@ class ChunkParser {
   ChunkParser(Chunk& c, const Ranges* check, ThreadStore* store)
       : c_(c), check_(check), p_(c.begin), end_(c.end), line_start_(c.begin) {
     if (store) {
+      // A thread's first chunk decides its arrays' pages: huge ones for a big file.
+      if (store->corner_v.data() == nullptr && store->v.data() == nullptr && store->vn.data() == nullptr &&
+          store->face_size.data() == nullptr) {
+        const bool big = c.file_bytes >= (size_t(8) << 20);
+        store->v.use_huge_pages(big);
+        store->vn.use_huge_pages(big);
+        store->corner_v.use_huge_pages(big);
+        store->corner_vn.use_huge_pages(big);
+        store->face_size.use_huge_pages(big);
+      }
       c.v.open(store->v);
       c.vn.open(store->vn);
       c.corner_v.open(store->corner_v);
@@ -606,6 +630,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     Chunk c;
     c.begin = b;
     c.end = e;
+    c.file_bytes = size;
     chunks.push_back(std::move(c));
     b = e;
   }
@@ -785,6 +810,8 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
   mesh.position_count = uint32_t(nv);
   ThpBuffer<Vec3> position, normal;
+  position.use_huge_pages(size >= (size_t(8) << 20));
+  normal.use_huge_pages(size >= (size_t(8) << 20));
   position.resize_for_overwrite(nv);
   normal.resize_for_overwrite(nn);
   arena.execute([&] {
@@ -813,6 +840,8 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   // vertices. Found through a chain per OBJ position: first_of[v] is the first vertex
   // made from position v, next_of[i] the next vertex with vertex i's position.
   ThpBuffer<uint32_t> first_of, next_of, normal_of, material_of;
+  const bool big = size >= (size_t(8) << 20);
+  for (ThpBuffer<uint32_t>* b : {&first_of, &next_of, &normal_of, &material_of}) b->use_huge_pages(big);
   first_of.resize_for_overwrite(nv);
   std::fill(first_of.data(), first_of.data() + nv, none);
   mesh.positions.reserve(nv);
