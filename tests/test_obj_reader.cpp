@@ -366,3 +366,25 @@ TEST_CASE("skipped-statement warnings do not depend on the chunking (found by fu
     CHECK(parse_obj(obj, "", "t.obj", o).warnings == whole.warnings);
   }
 }
+
+TEST_CASE("a big file (huge-page buffers) is the same bit for bit for any thread count and chunk size",
+          "[obj_reader]") {
+  // Over 8 MiB: the reader's arrays use 2 MiB pages and grow by mremap.
+  testing::TempDir dir;
+  const std::string path = dir.file("big.obj");
+  write_obj(make_uv_sphere(110000, 2.0f), path, true);
+  REQUIRE(std::filesystem::file_size(path) > (size_t(8) << 20));
+  ObjOptions one;
+  one.threads = 1;
+  one.chunk_bytes = size_t(1) << 30;
+  const Mesh reference = load_obj(path, one);
+  CHECK(reference.triangles.size() >= 110000);
+  for (int threads : {2, 3})
+    for (size_t chunk : {size_t(0), size_t(65536), size_t(1) << 20}) {
+      INFO(threads << " threads, chunk " << chunk);
+      ObjOptions o;
+      o.threads = threads;
+      o.chunk_bytes = chunk;
+      require_identical(reference, load_obj(path, o));
+    }
+}
