@@ -882,6 +882,15 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       while (event < c.usemtl.size() && c.usemtl[event].face <= f) material = event_material[i][event++];
       uses_default = uses_default || material == default_id;
       const size_t count = c.face_size[f];
+      if (count == 3) {  // the common case, as triangulate() does it
+        const uint32_t a = vertex(c.corner_v[corner], c.corner_vn[corner], material);
+        const uint32_t b = vertex(c.corner_v[corner + 1], c.corner_vn[corner + 1], material);
+        const uint32_t d = vertex(c.corner_v[corner + 2], c.corner_vn[corner + 2], material);
+        corner += 3;
+        mesh.triangles.push_back({{a, b, d}});
+        mesh.material_ids.push_back(material);
+        continue;
+      }
       poly.clear();
       for (size_t k = 0; k < count; ++k, ++corner) poly.push_back(vertex(c.corner_v[corner], c.corner_vn[corner], material));
       const size_t before = mesh.triangles.size();
