@@ -17,7 +17,9 @@
 //     more than 255 corners, `usemtl` names with blanks (first word only) and statements
 //     glued to `usemtl` (`usemtlX` is usemtl X there);
 //   - tinyobjloader checks the indices of `l` and `p` lines and parses `vw`, which the
-//     strict reader skips with a warning.
+//     strict reader skips with a warning;
+//   - a comment after a statement (`f 1 2 3 # x`) is a comment here; tinyobjloader
+//     takes the `#` of a face line for an index and refuses the face (found by fuzzing).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -67,6 +69,14 @@ bool known_difference(const std::string& text) {
   for (const char* k : {"\nl", "\np", "\nvw", "\rl", "\rp", "\rvw", "\tl", "\tp", " l", " p"})
     if (contains(text, k)) return true;
   if (text.rfind("l", 0) == 0 || text.rfind("p", 0) == 0 || text.rfind("vw", 0) == 0) return true;
+  // A comment after a statement (`f 1 2 3 # x`): tinyobjloader reads `#` as an index
+  // (and refuses the face) or ignores it.
+  bool statement = false;
+  for (char c : text) {
+    if (c == '\n' || c == '\r') statement = false;
+    else if (c == '#' && statement) return true;
+    else if (c != ' ' && c != '\t') statement = true;
+  }
   // More than 255 corners on a line.
   size_t corners = 0;
   for (char c : text) {

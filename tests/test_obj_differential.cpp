@@ -136,6 +136,10 @@ const Known known[] = {
      "a face of 1,000 corners, which tinyobjloader misreads (its corner count is an unsigned char), refers to "
      "vertex 33 of 8",
      "refers to vertex 33 but the file has 8"},
+    {"diff-inline-comment.obj", Known::misread,
+     "tinyobjloader takes the `#` of a comment after a face for an index and refuses the file (found by "
+     "fuzz_obj_differential)",
+     ""},
     {"seed-odd-faces.obj", Known::both_refuse,
      "`f 1/ 2/ 3/`: empty texture-coordinate indices (and a relative index before the first vertex)",
      "texture coordinate index (empty) is not a number"},
