@@ -1,0 +1,911 @@
+// The strict, parallel OBJ reader (docs/obj.md).
+//
+// 1. The text is cut at line ends into chunks; TBB tasks parse them independently into
+//    per-chunk arrays: `v` in double, `vn` in float, face corners as 0-based indices
+//    (a relative index is kept aside with its chunk-local target), `usemtl`/`mtllib`
+//    events, skipped-statement counts, and the greatest index / smallest relative target
+//    of each kind. A syntax error stops its chunk; the first failed chunk in file order
+//    gives the message, so which error is reported does not depend on the chunking.
+// 2. Prefix counts over the chunks give every chunk its global `v`/`vn`/`vt` offsets;
+//    index ranges are checked against them (the chunk of the first bad index is parsed
+//    again, sequentially, to name its line), relative indices are resolved, the MTL files
+//    loaded and `usemtl` names resolved.
+// 3. The bounding-box centre (an order-independent min/max), positions relative to it in
+//    float and unit `vn` are computed per chunk in parallel; the doubles are freed.
+// 4. One sequential pass over the faces in file order deduplicates (v, vn, material)
+//    corners into vertices (first-seen numbering) and triangulates each face, exactly as
+//    the tinyobjloader-based loader did.
+#include "shadecast/scene/obj_reader.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <climits>
+#include <cstdint>
+#include <new>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <sys/mman.h>
+
+#include <fmt/format.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "shadecast/base/error.h"
+#include "shadecast/scene/mtl_reader.h"
+#include "shadecast/scene/text_scan.h"
+
+namespace shadecast {
+namespace {
+
+using namespace text;
+
+constexpr uint32_t none = 0xFFFFFFFFu;
+enum Kind { kv = 0, kvn = 1, kvt = 2 };
+constexpr const char* kind_name[3] = {"vertex", "normal", "texture coordinate"};
+constexpr const char* kind_lines[3] = {"`v`", "`vn`", "`vt`"};
+
+struct LocalError {
+  size_t line, column;
+  std::string message;
+};
+
+// A relative (negative) index of a face corner, resolved once the prefix counts are
+// known. 8 bytes: a chunk holds at most 1 GiB (so fewer than 2^32 corners) and a file at
+// most 2^31 - 1 `v` / `vn` lines, so a valid target fits in 32 bits (an invalid one is
+// caught through Chunk::min_target, which is exact).
+struct Relative {
+  uint32_t slot;   // index into corner_v / corner_vn
+  int32_t target;  // chunk-local 0-based target: local count + index (may be negative)
+};
+struct Usemtl {
+  size_t face;  // chunk-local face number it applies from
+  std::string name;
+  size_t line;  // chunk-local
+};
+struct Mtllib {
+  std::vector<std::string> names;
+  size_t line;
+};
+struct SkipCount {
+  std::string kind;
+  size_t count;
+};
+
+// Counts a skipped statement by its keyword (its first 24 bytes), in order of first
+// appearance. Every kind is kept per chunk (so the merged counts and their order do
+// not depend on the chunking); the warnings name the first 32 and lump the rest.
+struct SkipCounts {
+  std::vector<SkipCount> list;
+  std::unordered_map<std::string, size_t> index;
+  void add(std::string_view kind, size_t n = 1) {
+    std::string key(kind.substr(0, 24));
+    auto [it, fresh] = index.try_emplace(key, list.size());
+    if (fresh) list.push_back({std::move(key), 0});
+    list[it->second].count += n;
+  }
+};
+
+// A growable array in its own anonymous mapping, advised for transparent huge pages.
+// The parse's arrays are written once, front to back: on this project's virtual machines
+// a first touch of a 4 KiB page costs about 10 us, so a million-triangle file's 30,000
+// page faults were most of its load; in 2 MiB pages they are a few dozen. Grows by
+// mremap (no copy). Only what is written becomes resident (in 2 MiB steps).
+template <class T>
+class ThpBuffer {
+ public:
+  ThpBuffer() = default;
+  ThpBuffer(const ThpBuffer&) = delete;
+  ThpBuffer& operator=(const ThpBuffer&) = delete;
+  ~ThpBuffer() { release(); }
+
+  size_t size() const { return size_; }
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  T& operator[](size_t i) { return data_[i]; }
+  const T& operator[](size_t i) const { return data_[i]; }
+  void push_back(const T& x) {
+    if (size_ == capacity_) grow(size_ + 1);
+    data_[size_++] = x;
+  }
+  void reserve(size_t n) {
+    if (n > capacity_) grow(n);
+  }
+  // Whether to use 2 MiB pages (before the first element; a small file's load does not:
+  // each touched huge page is 2 MiB resident).
+  void use_huge_pages(bool on) { huge_ = on; }
+  // Size n; the new elements are whatever the mapping holds (zero where never written).
+  void resize_for_overwrite(size_t n) {
+    if (n > capacity_) grow(n);
+    size_ = n;
+  }
+  void release() {
+    if (data_) ::munmap(data_, bytes_);
+    data_ = nullptr;
+    size_ = capacity_ = bytes_ = 0;
+  }
+
+ private:
+  static constexpr size_t huge = size_t(2) << 20, small = size_t(64) << 10;
+  void grow(size_t need) {
+    // Huge pages: at least 2 MiB, 2 MiB-aligned, in 2 MiB steps. Otherwise (a small
+    // file, use_huge_pages(false)) 64 KiB steps and 4 KiB pages.
+    const size_t step = huge_ ? huge : small;
+    const size_t want = std::max({need * sizeof(T), 2 * bytes_, step});
+    const size_t bytes = (want + step - 1) / step * step;
+    void* p;
+    if (!data_ && huge_) {
+      // Over-map by 2 MiB and trim, so the array starts on a huge-page boundary.
+      void* raw = ::mmap(nullptr, bytes + huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+      if (raw == MAP_FAILED) throw std::bad_alloc();
+      const uintptr_t a = (uintptr_t(raw) + huge - 1) & ~uintptr_t(huge - 1);
+      if (a > uintptr_t(raw)) ::munmap(raw, a - uintptr_t(raw));
+      const uintptr_t tail = uintptr_t(raw) + bytes + huge - (a + bytes);
+      if (tail) ::munmap(reinterpret_cast<void*>(a + bytes), tail);
+      p = reinterpret_cast<void*>(a);
+    } else if (!data_) {
+      p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+    } else {
+      p = ::mremap(data_, bytes_, bytes, MREMAP_MAYMOVE);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+    }
+    if (huge_) ::madvise(p, bytes, MADV_HUGEPAGE);
+    data_ = static_cast<T*>(p);
+    bytes_ = bytes;
+    capacity_ = bytes / sizeof(T);
+  }
+
+  bool huge_ = true;
+  T* data_ = nullptr;
+  size_t size_ = 0, capacity_ = 0, bytes_ = 0;
+};
+
+// A chunk's run of elements in its thread's buffer (a thread parses a chunk from start
+// to end, so the run is contiguous). Pointers into it are stable once parsing is done.
+template <class T>
+struct Span {
+  ThpBuffer<T>* buffer = nullptr;
+  size_t first = 0, count = 0;
+  void open(ThpBuffer<T>& b) {
+    buffer = &b;
+    first = b.size();
+    count = 0;
+  }
+  void push_back(const T& x) {
+    buffer->push_back(x);
+    ++count;
+  }
+  size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  T& operator[](size_t i) { return (*buffer)[first + i]; }
+  const T& operator[](size_t i) const { return (*buffer)[first + i]; }
+  const T* begin() const { return count ? buffer->data() + first : nullptr; }
+  const T* end() const { return count ? buffer->data() + first + count : nullptr; }
+};
+
+// Each parse thread's arrays, shared by the chunks it parses.
+struct ThreadStore {
+  ThpBuffer<double> v;
+  ThpBuffer<float> vn;
+  ThpBuffer<uint32_t> corner_v, corner_vn, face_size;
+};
+
+// Advises the whole 2 MiB pages inside an array the reader is about to fill (the Mesh's
+// own vectors, from the heap) for transparent huge pages.
+void advise_huge(const void* p, size_t bytes) {
+  constexpr uintptr_t huge = uintptr_t(2) << 20;
+  const uintptr_t lo = (uintptr_t(p) + huge - 1) & ~(huge - 1), hi = (uintptr_t(p) + bytes) & ~(huge - 1);
+  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
+
+struct Chunk {
+  const char* begin = nullptr;
+  const char* end = nullptr;
+  size_t file_bytes = 0;  // the whole text's size
+  Span<double> v;  // x y z per `v`
+  Span<float> vn;  // x y z per `vn`, float(double) as the old loader converted
+  uint64_t vt = 0;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // bounding box of this chunk's `v`
+  Span<uint32_t> corner_v, corner_vn, face_size;
+  std::vector<Relative> relative_v, relative_vn;
+  std::vector<Usemtl> usemtl;
+  std::vector<Mtllib> mtllib;
+  SkipCounts skips;
+  uint64_t colours = 0;  // `v` lines carrying r g b
+  uint64_t max_index[3] = {0, 0, 0};
+  int64_t min_target[3] = {0, 0, 0};
+  size_t lines = 0;
+  bool failed = false;
+  LocalError error;
+};
+
+// Where the index checks of a second, checking parse of a chunk stand.
+struct Ranges {
+  uint64_t prefix[3];
+  uint64_t total[3];
+};
+
+// Statements of the OBJ format the renderer does not use, and why.
+struct Skipped {
+  const char* kind;
+  const char* why;
+};
+constexpr Skipped skipped_kinds[] = {
+    {"vt", "texture coordinates: the renderer does not texture; checked, then unused"},
+    {"s", "smoothing groups: normals come from `vn` or are averaged per position"},
+    {"l", "lines: only faces are rendered"},
+    {"p", "points: only faces are rendered"},
+    {"vp", "free-form geometry is not tessellated"}, {"cstype", "free-form geometry is not tessellated"},
+    {"deg", "free-form geometry is not tessellated"}, {"bmat", "free-form geometry is not tessellated"},
+    {"step", "free-form geometry is not tessellated"}, {"curv", "free-form geometry is not tessellated"},
+    {"curv2", "free-form geometry is not tessellated"}, {"surf", "free-form geometry is not tessellated"},
+    {"parm", "free-form geometry is not tessellated"}, {"trim", "free-form geometry is not tessellated"},
+    {"hole", "free-form geometry is not tessellated"}, {"scrv", "free-form geometry is not tessellated"},
+    {"sp", "free-form geometry is not tessellated"}, {"end", "free-form geometry is not tessellated"},
+    {"con", "free-form geometry is not tessellated"},
+    {"mg", "display and render attributes are not used"}, {"bevel", "display and render attributes are not used"},
+    {"c_interp", "display and render attributes are not used"},
+    {"d_interp", "display and render attributes are not used"}, {"lod", "display and render attributes are not used"},
+    {"usemap", "texture maps are not used"}, {"maplib", "texture maps are not used"},
+    {"shadow_obj", "display and render attributes are not used"},
+    {"trace_obj", "display and render attributes are not used"},
+    {"ctech", "free-form geometry is not tessellated"}, {"stech", "free-form geometry is not tessellated"},
+    {"call", "file inclusion is not supported"}, {"csh", "shell commands are not run"},
+    {"vw", "skin weights (a tinyobjloader extension) are not used"},
+};
+
+std::string unquoted(const std::string& s) {
+  const std::string q = quote(s.data(), s.data() + s.size());
+  return q.substr(1, q.size() - 2);
+}
+
+// Parses [c.begin, c.end). With `check`, every index is also checked against the
+// global counts (the error path: finds the line of the first bad index). The hot paths
+// (numbers, face corners) are inline; every message is built in a cold function.
+class ChunkParser {
+ public:
+  ChunkParser(Chunk& c, const Ranges* check, ThreadStore* store)
+      : c_(c), check_(check), p_(c.begin), end_(c.end), line_start_(c.begin) {
+    if (store) {
+      // A thread's first chunk decides its arrays' pages: huge ones for a big file.
+      if (store->corner_v.data() == nullptr && store->v.data() == nullptr && store->vn.data() == nullptr &&
+          store->face_size.data() == nullptr) {
+        const bool big = c.file_bytes >= (size_t(8) << 20);
+        store->v.use_huge_pages(big);
+        store->vn.use_huge_pages(big);
+        store->corner_v.use_huge_pages(big);
+        store->corner_vn.use_huge_pages(big);
+        store->face_size.use_huge_pages(big);
+      }
+      c.v.open(store->v);
+      c.vn.open(store->vn);
+      c.corner_v.open(store->corner_v);
+      c.corner_vn.open(store->corner_vn);
+      c.face_size.open(store->face_size);
+    }
+  }
+
+  void run() {
+    while (p_ < end_) {
+      ++line_;
+      line_start_ = p_;
+      p_ = skip_blanks(p_, end_);
+      const char* const kw = p_;
+      p_ = token_end(p_, end_);
+      const size_t n = size_t(p_ - kw);
+      if (n == 0 || kw[0] == '#') {
+        p_ = line_end(p_, end_);
+      } else if (n == 1 && kw[0] == 'f') {
+        face(kw);
+      } else if (n == 1 && kw[0] == 'v') {
+        vertex(kw);
+      } else if (n == 2 && kw[0] == 'v' && kw[1] == 'n') {
+        double x[3];
+        reals("vn", x, 3, 3, "x y z");
+        if (!check_)
+          for (int i = 0; i < 3; ++i) c_.vn.push_back(float(x[i]));
+        ++count_[kvn];
+      } else if (n == 2 && kw[0] == 'v' && kw[1] == 't') {
+        double x[3];
+        reals("vt", x, 1, 3, "u [v [w]]");
+        ++count_[kvt];
+        if (!check_) c_.skips.add("vt");
+      } else if (std::string_view(kw, n) == "usemtl") {
+        const char* b = skip_blanks(p_, end_);
+        const char* e = line_end(b, end_);
+        while (e > b && is_blank(e[-1])) --e;
+        if (!check_) c_.usemtl.push_back({c_.face_size.size(), std::string(b, e), line_});
+        p_ = line_end(e, end_);
+      } else if (std::string_view(kw, n) == "mtllib") {
+        mtllib();
+      } else if (n == 1 && (kw[0] == 'o' || kw[0] == 'g')) {
+        p_ = line_end(p_, end_);  // object and group names: ignored
+      } else {
+        if (!check_) c_.skips.add(std::string_view(kw, n));
+        p_ = line_end(p_, end_);
+      }
+      // A statement read above ends at its line end (or a comment).
+      p_ = skip_blanks(p_, end_);
+      if (p_ < end_ && *p_ == '#') p_ = line_end(p_, end_);
+      if (p_ < end_ && !is_eol(*p_)) trailing(kw, n);
+      p_ = next_line(p_, end_);
+    }
+    c_.lines = line_;
+    c_.vt = count_[kvt];
+  }
+
+ private:
+  [[noreturn]] void fail(const char* at, std::string message) const {
+    throw LocalError{line_, size_t(at - line_start_) + 1, std::move(message)};
+  }
+  [[noreturn, gnu::noinline, gnu::cold]] void trailing(const char* kw, size_t n) const {
+    fail(p_, fmt::format("unexpected {} after the `{}` statement", quote(p_, token_end(p_, end_)), std::string_view(kw, n)));
+  }
+
+  void face(const char* kw) {
+    size_t corners = 0;
+    for (;;) {
+      p_ = skip_blanks(p_, end_);
+      if (at_statement_end(p_, end_)) break;
+      ++corners;
+      const int64_t v = index(corners, kv);
+      int64_t vn = 0;
+      if (p_ < end_ && *p_ == '/') {
+        ++p_;
+        if (p_ < end_ && *p_ == '/') {
+          ++p_;
+          vn = index(corners, kvn);
+        } else {
+          const int64_t vt = index(corners, kvt);
+          if (!check_) store(vt, kvt, nullptr);
+          if (p_ < end_ && *p_ == '/') {
+            ++p_;
+            vn = index(corners, kvn);
+          }
+        }
+      }
+      if (p_ < end_ && !is_token_end(*p_)) bad_corner(corners);
+      if (!check_) {
+        store(v, kv, &c_.corner_v);
+        if (vn == 0)
+          c_.corner_vn.push_back(none);
+        else
+          store(vn, kvn, &c_.corner_vn);
+      }
+    }
+    if (corners < 3) fail(kw, fmt::format("a face needs at least 3 corners; this one has {}", corners));
+    if (!check_) c_.face_size.push_back(uint32_t(corners));
+  }
+
+  [[noreturn, gnu::noinline, gnu::cold]] void bad_corner(size_t corner) const {
+    const char* t = p_;
+    while (t > line_start_ && !is_blank(t[-1])) --t;
+    fail(p_, fmt::format("face corner {}: unexpected {} in {} (corners are v, v/vt, v//vn or v/vt/vn)", corner,
+                         quote(p_, p_ + 1), quote(t, token_end(t, end_))));
+  }
+
+  // One face-corner index at p_: [+-]digits, 1 to 2^32 - 1.
+  int64_t index(size_t corner, Kind kind) {
+    const char* const tok = p_;
+    const char* q = p_;
+    bool negative = false;
+    if (q < end_ && (*q == '-' || *q == '+')) negative = *q++ == '-';
+    const char* const digits = q;
+    uint64_t value = 0;
+    while (q < end_ && static_cast<unsigned char>(*q - '0') < 10 && q - digits < 11) value = value * 10 + uint64_t(*q++ - '0');
+    // No digits, zero, over 32 bits, or a fraction / exponent / 12th digit after them.
+    if (q == digits || value - 1 >= 0xFFFFFFFFull ||
+        (q < end_ && (*q == '.' || *q == 'e' || *q == 'E' || static_cast<unsigned char>(*q - '0') < 10)))
+      bad_index(tok, corner, kind);
+    p_ = q;
+    const int64_t i = negative ? -int64_t(value) : int64_t(value);
+    if (check_) check_range(tok, i, corner, kind);
+    return i;
+  }
+
+  [[noreturn, gnu::noinline, gnu::cold]] void bad_index(const char* tok, size_t corner, Kind kind) const {
+    const char* q = tok;
+    if (q < end_ && (*q == '-' || *q == '+')) ++q;
+    const char* const digits = q;
+    uint64_t value = 0;
+    bool over = false;
+    for (; q < end_ && static_cast<unsigned char>(*q - '0') < 10; ++q) {
+      value = value * 10 + uint64_t(*q - '0');
+      over = over || value > 0xFFFFFFFFull;
+      if (over) value = 0xFFFFFFFFFull;  // stays over, never wraps
+    }
+    const char* e = q;
+    while (e < end_ && !is_token_end(*e) && *e != '/') ++e;
+    const char* what = kind_name[kind];
+    if (q == digits)
+      fail(tok, fmt::format("face corner {}: {} index {} is not a number", corner, what,
+                            tok == e ? std::string("(empty)") : quote(tok, e)));
+    if (over) fail(tok, fmt::format("face corner {}: {} index {} does not fit in 32 bits", corner, what, quote(tok, q)));
+    if (q < end_ && (*q == '.' || *q == 'e' || *q == 'E'))
+      fail(tok, fmt::format("face corner {}: {} index {} is not a whole number", corner, what, quote(tok, e)));
+    fail(tok, fmt::format("face corner {}: {} index 0 (OBJ indices start at 1)", corner, what));
+  }
+
+  void check_range(const char* tok, int64_t index, size_t corner, Kind kind) const {
+    const uint64_t before = check_->prefix[kind] + count_[kind];
+    const int64_t global = index < 0 ? int64_t(before) + index : index - 1;
+    if (global >= 0 && uint64_t(global) < check_->total[kind]) return;
+    if (index < 0)
+      fail(tok, fmt::format("face corner {} refers to {} {} (relative) but only {} {} line{} precede it", corner,
+                            kind_name[kind], index, before, kind_lines[kind], before == 1 ? "" : "s"));
+    fail(tok, fmt::format("face corner {} refers to {} {} but the file has {} ({} lines)", corner, kind_name[kind],
+                          index, check_->total[kind], kind_lines[kind]));
+  }
+
+  // Stores one index of a corner into `out` (none for vt: only the range is kept).
+  void store(int64_t index, Kind kind, Span<uint32_t>* out) {
+    if (index > 0) {
+      c_.max_index[kind] = std::max(c_.max_index[kind], uint64_t(index));
+      if (out) out->push_back(uint32_t(index - 1));
+    } else {
+      const int64_t target = int64_t(count_[kind]) + index;
+      c_.min_target[kind] = std::min(c_.min_target[kind], target);
+      if (out) {
+        (kind == kv ? c_.relative_v : c_.relative_vn)
+            .push_back({uint32_t(out->size()), int32_t(std::max<int64_t>(target, INT32_MIN))});
+        out->push_back(0);  // resolved after the prefix counts
+      }
+    }
+  }
+
+  // Reads at least `required`, at most `most` reals into `out`; returns how many.
+  size_t reals(const char* what, double* out, size_t required, size_t most, const char* form) {
+    size_t n = 0;
+    for (;; ++n) {
+      double value;
+      const NumberResult r = read_real(p_, end_, value);
+      if (r.status == NumberStatus::missing) break;
+      if (n == most || r.status != NumberStatus::ok) bad_real(r, what, n, most, form);
+      out[n] = value;
+    }
+    if (n < required) fail(p_, fmt::format("`{}` has {} value{}; {} expected", what, n, n == 1 ? "" : "s", form));
+    return n;
+  }
+  [[noreturn, gnu::noinline, gnu::cold]] void bad_real(const NumberResult& r, const char* what, size_t n, size_t most,
+                                                        const char* form) const {
+    if (n == most) fail(r.begin, fmt::format("`{}` has more than {} values ({} expected)", what, most, form));
+    fail(r.begin, fmt::format("`{}` value {} {}", what, n + 1, describe(r)));
+  }
+
+  void vertex(const char* kw) {
+    double x[6];
+    const size_t got = reals("v", x, 3, 6, "x y z, x y z w, or x y z r g b");
+    if (got == 5) fail(p_, "`v` has 5 values; x y z, x y z w, or x y z r g b expected");
+    for (int i = 0; i < 3; ++i)
+      if (std::fabs(x[i]) > 1e37) fail(kw, fmt::format("`v` coordinate {} ({}) is out of float's range", i + 1, x[i]));
+    if (got == 6) ++c_.colours;
+    if (!check_) {
+      if (count_[kv] == 0)
+        for (int i = 0; i < 3; ++i) c_.lo[i] = c_.hi[i] = x[i];
+      for (int i = 0; i < 3; ++i) {
+        c_.lo[i] = std::min(c_.lo[i], x[i]);
+        c_.hi[i] = std::max(c_.hi[i], x[i]);
+        c_.v.push_back(x[i]);
+      }
+    }
+    ++count_[kv];
+  }
+
+  void mtllib() {
+    // File names separated by blanks; `\ ` is a blank inside a name.
+    Mtllib lib{{}, line_};
+    std::string name;
+    const char* q = skip_blanks(p_, end_);
+    const char* const e = line_end(q, end_);
+    for (; q < e; ++q) {
+      if (*q == '\\' && q + 1 < e && is_blank(q[1])) {
+        name += *++q;
+      } else if (is_blank(*q)) {
+        if (!name.empty()) lib.names.push_back(std::move(name));
+        name.clear();
+      } else {
+        name += *q;
+      }
+    }
+    if (!name.empty()) lib.names.push_back(std::move(name));
+    if (!check_) c_.mtllib.push_back(std::move(lib));
+    p_ = e;
+  }
+
+  Chunk& c_;
+  const Ranges* const check_;
+  const char* p_;
+  const char* const end_;
+  const char* line_start_;
+  size_t line_ = 0;
+  uint64_t count_[3] = {0, 0, 0};  // chunk-local v, vn, vt so far
+};
+
+void parse_chunk(Chunk& c, const Ranges* check, ThreadStore* store) { ChunkParser(c, check, store).run(); }
+
+// Triangulates one polygon (indices into `pos`) by ear clipping in the plane that
+// drops the dominant axis of its Newell normal. Convex polygons give a fan-like result;
+// concave ones stay inside their outline. Self-intersecting or degenerate polygons,
+// where no ear can be found, fall back to a fan from the first corner. (Unchanged from
+// the tinyobjloader-based loader but for the work bound: a polygon of thousands of
+// corners, which that loader refused, is fanned once ear clipping has done 2^26
+// containment tests, so no face can take minutes.)
+void triangulate(const std::vector<uint32_t>& poly, const PaddedVector<Vec3>& pos, std::vector<Triangle>& out) {
+  const size_t n = poly.size();
+  if (n < 3) return;  // not a polygon
+  if (n == 3) {
+    out.push_back({{poly[0], poly[1], poly[2]}});
+    return;
+  }
+  Vec3 newell{0, 0, 0};
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 a = pos[poly[i]], b = pos[poly[(i + 1) % n]];
+    newell = newell + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  const float ax = std::fabs(newell.x), ay = std::fabs(newell.y), az = std::fabs(newell.z);
+  const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+  const float sign = newell[drop] >= 0 ? 1.0f : -1.0f;
+  auto p2 = [&](uint32_t i) {
+    const Vec3 p = pos[i];
+    switch (drop) {
+      case 0: return std::pair<double, double>{p.y, p.z};
+      case 1: return std::pair<double, double>{p.z, p.x};
+      default: return std::pair<double, double>{p.x, p.y};
+    }
+  };
+  auto orient = [](std::pair<double, double> a, std::pair<double, double> b, std::pair<double, double> c) {
+    return (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
+  };
+
+  size_t work = 0;
+  constexpr size_t work_bound = size_t(1) << 26;
+  std::vector<uint32_t> ring = poly;
+  while (ring.size() > 3) {
+    bool clipped = false;
+    const size_t m = ring.size();
+    for (size_t i = 0; i < m && !clipped && work < work_bound; ++i) {
+      const uint32_t a = ring[(i + m - 1) % m], b = ring[i], c = ring[(i + 1) % m];
+      const auto pa = p2(a), pb = p2(b), pc = p2(c);
+      if (sign * orient(pa, pb, pc) <= 0) continue;  // reflex or flat corner
+      bool contains = false;
+      for (size_t k = 0; k < m && !contains; ++k) {
+        const uint32_t q = ring[k];
+        if (q == a || q == b || q == c) continue;
+        const auto pq = p2(q);
+        contains = sign * orient(pa, pb, pq) >= 0 && sign * orient(pb, pc, pq) >= 0 && sign * orient(pc, pa, pq) >= 0;
+      }
+      work += m;
+      if (contains) continue;
+      out.push_back({{a, b, c}});
+      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) {  // no ear (degenerate or self-intersecting), or out of work: a fan
+      for (size_t i = 1; i + 1 < ring.size(); ++i) out.push_back({{ring[0], ring[i], ring[i + 1]}});
+      return;
+    }
+  }
+  out.push_back({{ring[0], ring[1], ring[2]}});
+}
+
+std::string why_skipped(const std::string& kind) {
+  for (const Skipped& s : skipped_kinds)
+    if (kind == s.kind) return s.why;
+  return "not an OBJ statement the reader knows";
+}
+
+}  // namespace
+
+Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& mtl, const ObjOptions& options,
+              const ChunkDone& chunk_done) {
+  const char* begin = text.data();
+  const char* const end = begin + text.size();
+  const auto byte = [&](size_t i) { return static_cast<unsigned char>(begin[i]); };
+  if (text.size() >= 2 && ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE)))
+    throw InputError(fmt::format("{}: the file is UTF-16 encoded; OBJ files must be ASCII or UTF-8", file));
+  if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) begin += 3;  // UTF-8 BOM
+
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  const size_t concurrency = size_t(std::max(1, arena.max_concurrency()));
+  const size_t size = size_t(end - begin);
+  const size_t chunk_bytes = options.chunk_bytes > 0
+                                 ? std::min(options.chunk_bytes, size_t(1) << 30)
+                                 : std::clamp<size_t>(size / (8 * concurrency), size_t(1) << 16, size_t(1) << 22);
+
+  using clock = std::chrono::steady_clock;
+  const auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  auto t0 = clock::now();
+
+  // 1. Chunks at line ends, parsed in parallel.
+  std::vector<Chunk> chunks;
+  for (const char* b = begin; b < end;) {
+    const char* e = b + std::min(chunk_bytes, size_t(end - b));
+    if (e < end) {
+      while (e < end && e[-1] != '\n') ++e;
+    }
+    Chunk c;
+    c.begin = b;
+    c.end = e;
+    c.file_bytes = size;
+    chunks.push_back(std::move(c));
+    b = e;
+  }
+  const size_t nc = chunks.size();
+  tbb::enumerable_thread_specific<ThreadStore> stores;
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+      Chunk& c = chunks[i];
+      try {
+        parse_chunk(c, nullptr, &stores.local());
+      } catch (LocalError& e) {
+        c.failed = true;
+        c.error = std::move(e);
+      }
+      if (chunk_done) chunk_done(c.begin, c.end);
+    });
+  });
+  size_t first_line = 1;
+  for (const Chunk& c : chunks) {
+    if (c.failed)
+      throw InputError(
+          fmt::format("{}:{}:{}: {}", file, first_line + c.error.line - 1, c.error.column, c.error.message));
+    first_line += c.lines;
+  }
+
+  if (options.times) {
+    options.times->parse = since(t0);
+    options.times->bytes = size;
+    options.times->chunks = nc;
+  }
+  t0 = clock::now();
+
+  // 2. Prefix counts, index ranges, relative indices.
+  std::vector<Ranges> ranges(nc);
+  uint64_t total[3] = {0, 0, 0};
+  for (size_t i = 0; i < nc; ++i) {
+    const uint64_t local[3] = {chunks[i].v.size() / 3, chunks[i].vn.size() / 3, chunks[i].vt};
+    for (int k = 0; k < 3; ++k) {
+      ranges[i].prefix[k] = total[k];
+      total[k] += local[k];
+    }
+  }
+  for (int k = 0; k < 2; ++k)
+    if (total[k] > uint64_t(INT32_MAX))
+      throw InputError(fmt::format("{}: more than {} {} lines", file, INT32_MAX, kind_lines[k]));
+  first_line = 1;
+  for (size_t i = 0; i < nc; ++i) {
+    Chunk& c = chunks[i];
+    for (int k = 0; k < 3; ++k) ranges[i].total[k] = total[k];
+    bool bad = false;
+    for (int k = 0; k < 3; ++k)
+      bad = bad || c.max_index[k] > total[k] || int64_t(ranges[i].prefix[k]) + c.min_target[k] < 0;
+    if (bad) {
+      Chunk again;
+      again.begin = c.begin;
+      again.end = c.end;
+      try {
+        parse_chunk(again, &ranges[i], nullptr);
+      } catch (LocalError& e) {
+        throw InputError(fmt::format("{}:{}:{}: {}", file, first_line + e.line - 1, e.column, e.message));
+      }
+      throw InputError(fmt::format("{}: an index is out of range", file));  // not reached
+    }
+    first_line += c.lines;
+  }
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+      Chunk& c = chunks[i];
+      for (const Relative& r : c.relative_v) c.corner_v[r.slot] = uint32_t(int64_t(ranges[i].prefix[kv]) + r.target);
+      for (const Relative& r : c.relative_vn) c.corner_vn[r.slot] = uint32_t(int64_t(ranges[i].prefix[kvn]) + r.target);
+      std::vector<Relative>().swap(c.relative_v);
+      std::vector<Relative>().swap(c.relative_vn);
+    });
+  });
+
+  Mesh mesh;
+  mesh.source = file;
+
+  // Materials: every MTL an `mtllib` names (each file once), in file order; then the
+  // `usemtl` names against them (the first material of a name wins, as in tinyobjloader).
+  std::vector<NamedMaterial> named;
+  {
+    std::vector<std::string> loaded;
+    first_line = 1;
+    for (const Chunk& c : chunks) {
+      for (const Mtllib& lib : c.mtllib) {
+        if (lib.names.empty())
+          mesh.warnings.push_back(fmt::format("{}:{}: `mtllib` names no file", file, first_line + lib.line - 1));
+        for (const std::string& name : lib.names) {
+          if (std::find(loaded.begin(), loaded.end(), name) != loaded.end()) continue;
+          loaded.push_back(name);
+          const std::optional<MtlText> m = mtl ? mtl(name) : std::nullopt;
+          if (!m) {
+            mesh.warnings.push_back(fmt::format("{}:{}: material library \"{}\" not found; its materials get the "
+                                                "default material",
+                                                file, first_line + lib.line - 1, name));
+            continue;
+          }
+          std::vector<NamedMaterial> more;
+          try {
+            more = parse_mtl(m->text, m->file, mesh.warnings);
+          } catch (const InputError& e) {
+            // The OBJ first (the line that names the MTL), then the MTL's own file:line.
+            throw InputError(fmt::format("{}:{}: in the material library it names: {}", file,
+                                         first_line + lib.line - 1, e.what()));
+          }
+          for (NamedMaterial& nm : more) named.push_back(std::move(nm));
+        }
+      }
+      first_line += c.lines;
+    }
+  }
+  for (const NamedMaterial& nm : named) mesh.materials.push_back(nm.material);
+  const uint32_t default_id = uint32_t(mesh.materials.size());
+  auto material_id = [&, unknown = std::vector<std::string>()](const std::string& name, size_t line) mutable {
+    for (size_t i = 0; i < named.size(); ++i)
+      if (named[i].name == name) return uint32_t(i);
+    if (std::find(unknown.begin(), unknown.end(), name) == unknown.end()) {
+      unknown.push_back(name);
+      mesh.warnings.push_back(fmt::format("{}:{}: material \"{}\" is not defined by any MTL file; its faces get "
+                                          "the default material",
+                                          file, line, unquoted(name)));
+    }
+    return default_id;
+  };
+  // Resolved per event, in file order (so the warnings come in file order).
+  std::vector<std::vector<uint32_t>> event_material(nc);
+  first_line = 1;
+  for (size_t i = 0; i < nc; ++i) {
+    for (const Usemtl& u : chunks[i].usemtl) event_material[i].push_back(material_id(u.name, first_line + u.line - 1));
+    first_line += chunks[i].lines;
+  }
+
+  // Warnings for what was skipped, one per kind, in order of first appearance.
+  {
+    SkipCounts skips;
+    uint64_t colours = 0;
+    for (Chunk& c : chunks) {
+      colours += c.colours;
+      for (const SkipCount& s : c.skips.list) skips.add(s.kind, s.count);
+      c.skips = SkipCounts{};
+    }
+    size_t others = 0, other_kinds = 0;
+    for (size_t i = 0; i < skips.list.size(); ++i) {
+      const SkipCount& s = skips.list[i];
+      if (i >= 32) {
+        others += s.count;
+        ++other_kinds;
+        continue;
+      }
+      mesh.warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({})", file, s.count, unquoted(s.kind),
+                                          s.count == 1 ? "" : "s", why_skipped(s.kind)));
+    }
+    if (others > 0)
+      mesh.warnings.push_back(fmt::format("{}: skipped {} more statement{} of {} other unknown kinds", file, others,
+                                          others == 1 ? "" : "s", other_kinds));
+    if (colours > 0)
+      mesh.warnings.push_back(fmt::format("{}: ignored the r g b vertex colours of {} `v` line{} (colours come from "
+                                          "the material)",
+                                          file, colours, colours == 1 ? "" : "s"));
+  }
+
+  // 3. Bounding-box centre (min and max are exact, so the merge order cannot change
+  // them), positions relative to it in float, unit normals.
+  const size_t nv = size_t(total[kv]), nn = size_t(total[kvn]);
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  bool any = false;
+  for (const Chunk& c : chunks) {
+    if (c.v.empty()) continue;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = any ? std::min(lo[k], c.lo[k]) : c.lo[k];
+      hi[k] = any ? std::max(hi[k], c.hi[k]) : c.hi[k];
+    }
+    any = true;
+  }
+  mesh.offset = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+  const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
+  mesh.position_count = uint32_t(nv);
+  ThpBuffer<Vec3> position, normal;
+  position.use_huge_pages(size >= (size_t(8) << 20));
+  normal.use_huge_pages(size >= (size_t(8) << 20));
+  position.resize_for_overwrite(nv);
+  normal.resize_for_overwrite(nn);
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+      Chunk& c = chunks[i];
+      Vec3* pos = position.data() + ranges[i].prefix[kv];
+      for (size_t j = 0; j < c.v.size() / 3; ++j)
+        pos[j] = {float(c.v[3 * j] - centre[0]), float(c.v[3 * j + 1] - centre[1]), float(c.v[3 * j + 2] - centre[2])};
+      Vec3* nrm = normal.data() + ranges[i].prefix[kvn];
+      // A `vn` of zero or non-finite length is "no normal": the averaged one is used.
+      for (size_t j = 0; j < c.vn.size() / 3; ++j)
+        nrm[j] = normalize_or(Vec3{c.vn[3 * j], c.vn[3 * j + 1], c.vn[3 * j + 2]}, Vec3{0, 0, 0});
+    });
+  });
+  for (ThreadStore& st : stores) {
+    st.v.release();
+    st.vn.release();
+  }
+
+  if (options.times) options.times->resolve = since(t0);
+  t0 = clock::now();
+
+  // 4. Vertices and triangles, in file order. A vertex is a distinct (v, vn, material)
+  // triple, as in an OpenGL vertex buffer drawn per material: Gouraud's vertex
+  // intensity depends on the material, so a vertex on a material boundary is two
+  // vertices. Found through a chain per OBJ position: first_of[v] is the first vertex
+  // made from position v, next_of[i] the next vertex with vertex i's position.
+  ThpBuffer<uint32_t> first_of, next_of, normal_of, material_of;
+  const bool big = size >= (size_t(8) << 20);
+  for (ThpBuffer<uint32_t>* b : {&first_of, &next_of, &normal_of, &material_of}) b->use_huge_pages(big);
+  first_of.resize_for_overwrite(nv);
+  std::fill(first_of.data(), first_of.data() + nv, none);
+  mesh.positions.reserve(nv);
+  mesh.normals.reserve(nv);
+  mesh.position_id.reserve(nv);
+  advise_huge(mesh.positions.data(), nv * sizeof(Vec3));
+  advise_huge(mesh.normals.data(), nv * sizeof(Vec3));
+  advise_huge(mesh.position_id.data(), nv * sizeof(uint32_t));
+  size_t tri_total = 0;
+  for (const Chunk& c : chunks) {
+    for (uint32_t s : c.face_size) tri_total += s - 2;
+  }
+  mesh.triangles.reserve(tri_total);
+  mesh.material_ids.reserve(tri_total);
+  advise_huge(mesh.triangles.data(), tri_total * sizeof(Triangle));
+  advise_huge(mesh.material_ids.data(), tri_total * sizeof(uint32_t));
+  auto vertex = [&](uint32_t v, uint32_t vn, uint32_t material) -> uint32_t {
+    uint32_t* link = &first_of[v];
+    for (; *link != none; link = &next_of[*link])
+      if (normal_of[*link] == vn && material_of[*link] == material) return *link;
+    const uint32_t id = uint32_t(mesh.positions.size());
+    *link = id;
+    next_of.push_back(none);
+    normal_of.push_back(vn);
+    material_of.push_back(material);
+    mesh.positions.push_back(position[v]);
+    mesh.normals.push_back(vn != none ? normal[vn] : Vec3{0, 0, 0});
+    mesh.position_id.push_back(v);
+    return id;
+  };
+  uint32_t material = default_id;
+  bool uses_default = false;
+  std::vector<uint32_t> poly;
+  for (size_t i = 0; i < nc; ++i) {
+    Chunk& c = chunks[i];
+    size_t corner = 0, event = 0;
+    for (size_t f = 0; f < c.face_size.size(); ++f) {
+      while (event < c.usemtl.size() && c.usemtl[event].face <= f) material = event_material[i][event++];
+      uses_default = uses_default || material == default_id;
+      const size_t count = c.face_size[f];
+      if (count == 3) {  // the common case, as triangulate() does it
+        const uint32_t a = vertex(c.corner_v[corner], c.corner_vn[corner], material);
+        const uint32_t b = vertex(c.corner_v[corner + 1], c.corner_vn[corner + 1], material);
+        const uint32_t d = vertex(c.corner_v[corner + 2], c.corner_vn[corner + 2], material);
+        corner += 3;
+        mesh.triangles.push_back({{a, b, d}});
+        mesh.material_ids.push_back(material);
+        continue;
+      }
+      poly.clear();
+      for (size_t k = 0; k < count; ++k, ++corner) poly.push_back(vertex(c.corner_v[corner], c.corner_vn[corner], material));
+      const size_t before = mesh.triangles.size();
+      triangulate(poly, mesh.positions, mesh.triangles);
+      mesh.material_ids.insert(mesh.material_ids.end(), mesh.triangles.size() - before, material);
+    }
+    // The events after the chunk's last face still set the material of the next chunk.
+    while (event < c.usemtl.size()) material = event_material[i][event++];
+  }
+  stores.clear();
+  if (mesh.triangles.empty())
+    throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));
+  if (uses_default) mesh.materials.push_back(Material{});
+  if (options.times) options.times->build = since(t0);
+  return mesh;
+}
+
+}  // namespace shadecast
