@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
                                     [](const ObjectDesc& o) { return oracle::load_obj_tinyobj(o.mesh_path); });
   const auto t1 = std::chrono::steady_clock::now();
   Rasterizer raster;
-  const RasterFrame frame = raster.render(scene, RasterPipeline::shaders);
+  const RasterFrame frame = raster.render(scene, scene.settings, RasterPipeline::shaders);
   const auto t2 = std::chrono::steady_clock::now();
   write_image(argv[2], frame.image);
   const auto t3 = std::chrono::steady_clock::now();

@@ -121,6 +121,7 @@ int stages(const std::string& scene_path, const std::string& out, int threads) {
   keep_freed_memory();
   auto t0 = clock_type::now();
   SceneDesc desc = load_scene(scene_path);
+  const VertexNormals normals = vertex_normals_for(desc.settings.shading);
   ObjTimes obj;
   double load_ms = 0, load_peak = 0;
   const Scene scene = prepare_scene(
@@ -135,7 +136,7 @@ int stages(const std::string& scene_path, const std::string& out, int threads) {
         load_peak = mb();
         return m;
       },
-      VertexNormals::as_needed);
+      normals);
   const double prepare_ms = ms_since(t0);
   std::printf("parse_ms %.2f\nresolve_ms %.2f\nbuild_ms %.2f\nload_ms %.2f\nload_peak_mb %.1f\n", obj.parse * 1e3,
               obj.resolve * 1e3, obj.build * 1e3, load_ms, load_peak);
@@ -143,9 +144,9 @@ int stages(const std::string& scene_path, const std::string& out, int threads) {
   t0 = clock_type::now();
   const Accel accel(scene, BuildQuality::fast);
   std::printf("bvh_ms %.2f\nbvh_peak_mb %.1f\n", ms_since(t0), mb());
-  RenderOptions o;
+  RenderSettings o = scene.settings;
   o.threads = threads;
-  RenderTimes times;
+  RenderReport times;
   t0 = clock_type::now();
   const Framebuffer fb = render(scene, accel, o, &times);
   std::printf("render_ms %.2f\nprepass_ms %.2f\ntrace_shade_ms %.2f\nrender_peak_mb %.1f\n", ms_since(t0),

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
+#include "shadecast/base/memory_stats.h"
 #include "shadecast/cli/progress.h"
 #include "shadecast/io/image_formats.h"
 #include "shadecast/scene/mesh_generator.h"
@@ -66,6 +67,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
   if (!c.quiet) print_warnings(scene);
   const double load_s = since(t0);
+  const double load_peak_mb = double(peak_resident_bytes()) / 1e6;
 
   RenderSettings settings = c.overrides.applied_to(scene.settings);
   settings.aovs = c.aovs;
@@ -83,6 +85,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   t0 = Clock::now();
   const Accel accel(scene, fast_bvh ? BuildQuality::fast : BuildQuality::quality);
   const double bvh_s = since(t0);
+  const double bvh_peak_mb = double(peak_resident_bytes()) / 1e6;
 
   for (int f = first; f <= last; ++f) {
     if (!cameras.empty()) settings.camera = c.overrides.applied_to(cameras[size_t(f)]);
@@ -95,6 +98,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     const Framebuffer fb =
         render(scene, accel, settings, &report, [&](size_t done, size_t total) { progress.update(done, total); });
     progress.finish();
+    const double render_peak_mb = double(peak_resident_bytes()) / 1e6;
 
     t0 = Clock::now();
     make_parent(output);
@@ -104,23 +108,26 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
       write.write_image(preview, fb, default_exr_compression);
     }
     const double write_s = since(t0);
+    const double write_peak_mb = double(peak_resident_bytes()) / 1e6;
     report_nonfinite(report, output);
     if (c.stats) {
       const double rays = double(fb.pixels()) * settings.supersample * settings.supersample;
       fmt::print(stderr, "{}", describe_features(report.features, report.kernel));
+      // Peak memory is the process's high-water mark (VmHWM) at the end of each stage.
       fmt::print(stderr,
-                 "load          {:9.3f} ms\n"
-                 "bvh build     {:9.3f} ms  ({})\n"
-                 "pre-pass      {:9.3f} ms  ({})\n"
-                 "trace + shade {:9.3f} ms  ({:.2f} Mrays/s)\n"
-                 "write         {:9.3f} ms\n"
+                 "load          {:9.3f} ms  peak {:7.1f} MB\n"
+                 "bvh build     {:9.3f} ms  peak {:7.1f} MB  ({})\n"
+                 "pre-pass      {:9.3f} ms                  ({})\n"
+                 "trace + shade {:9.3f} ms  peak {:7.1f} MB  ({:.2f} Mrays/s)\n"
+                 "write         {:9.3f} ms  peak {:7.1f} MB\n"
                  "non-finite    {:9} pixels\n",
-                 load_s * 1e3, bvh_s * 1e3, fast_bvh ? "fast" : "quality", report.prepass_s * 1e3,
+                 load_s * 1e3, load_peak_mb, bvh_s * 1e3, bvh_peak_mb, fast_bvh ? "fast" : "quality",
+                 report.prepass_s * 1e3,
                  settings.shading == ShadingMode::flat      ? "flat: per face"
                  : settings.shading == ShadingMode::gouraud ? "gouraud: per vertex"
                                                             : "none needed",
-                 report.trace_shade_s * 1e3, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
-                 report.nonfinite_pixels);
+                 report.trace_shade_s * 1e3, render_peak_mb, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
+                 write_peak_mb, report.nonfinite_pixels);
     }
     if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", output, preview.empty() ? "" : " and " + preview);
   }
