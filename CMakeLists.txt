@@ -76,6 +76,7 @@ add_library(shadecast_core STATIC
   src/trace/render.cpp
   src/io/image_formats.cpp
   src/io/image_plugin.cpp
+  src/validate/image_check.cpp
   src/validate/sheet.cpp
 )
 target_include_directories(shadecast_core PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -85,7 +86,7 @@ target_include_directories(shadecast_core PUBLIC include PRIVATE ${CMAKE_CURRENT
 # an executable and a plugin agree exactly when they come from the same sources.
 include(GNUInstallDirs)
 set(_abi_headers
-  include/shadecast/io/image_plugin.h include/shadecast/io/sheet_image.h include/shadecast/io/image_formats.h
+  include/shadecast/io/image_plugin.h include/shadecast/io/image_reader.h include/shadecast/io/sheet_image.h include/shadecast/io/image_formats.h
   include/shadecast/trace/framebuffer.h include/shadecast/scene/render_settings.h
   include/shadecast/shade/layers.h include/shadecast/base/vec3.h include/shadecast/base/index.h)
 set(_abi "${PROJECT_VERSION}")
@@ -114,7 +115,7 @@ set_target_properties(shadecast_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # OpenImageIO's side (image_plugin.h): linked directly by the tests and benchmarks, and
 # built into libshadecast-images.so, which the executable loads on a second thread.
-add_library(shadecast_images STATIC src/io/image_io.cpp src/io/sheet_image.cpp src/io/heat_map.cpp)
+add_library(shadecast_images STATIC src/io/image_io.cpp src/io/image_reader.cpp src/io/sheet_image.cpp src/io/heat_map.cpp)
 target_link_libraries(shadecast_images PUBLIC shadecast_core OpenImageIO::OpenImageIO)
 set_target_properties(shadecast_images PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(shadecast_image_plugin MODULE src/io/image_plugin_entry.cpp)

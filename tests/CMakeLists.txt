@@ -25,7 +25,7 @@ add_executable(shadecast_tests
 )
 target_link_libraries(shadecast_tests PRIVATE shadecast_images Catch2::Catch2)
 if(SHADECAST_HAVE_GL)
-  target_sources(shadecast_tests PRIVATE test_validate.cpp)
+  target_sources(shadecast_tests PRIVATE test_validate.cpp test_validate_image.cpp)
   target_link_libraries(shadecast_tests PRIVATE shadecast_raster)
 else()
   message(STATUS "tests/test_validate.cpp skipped: no OpenGL")

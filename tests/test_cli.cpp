@@ -5,7 +5,11 @@
 
 #include <cstring>
 
+#include <fstream>
+
+#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
 #include "helpers.h"
 
@@ -197,4 +201,91 @@ TEST_CASE("render with kernel generic writes the same EXR bits and stats name th
   CHECK(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(float)) == 0);
   const auto bad = testing::run_shadecast("render " + scene + " -o " + dir.file("c.exr") + " --kernel fast", dir);
   CHECK(bad.exit_code != 0);
+}
+
+TEST_CASE("validate --image: exit 0 held, 3 exceeded, 1 bad input; the JSON report", "[cli][validate]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  const std::string scene = dir.write("s.json", good_scene);
+  REQUIRE(testing::run_shadecast("render " + scene + " -o " + dir.file("good.exr") + " --preview " +
+                                     dir.file("good.png") + " --quiet", dir).exit_code == 0);
+  REQUIRE(testing::run_shadecast("render " + scene + " -o " + dir.file("flat.exr") + " --shading flat --quiet", dir)
+              .exit_code == 0);
+  REQUIRE(testing::run_shadecast("render " + scene + " -o " + dir.file("small.exr") + " --width 16 --quiet", dir)
+              .exit_code == 0);
+
+  const auto held = testing::run_shadecast("validate " + scene + " --image " + dir.file("good.exr") + " --json " +
+                                               dir.file("out/r.json") + " --diff " + dir.file("heat.png"), dir);
+  INFO(held.output);
+  REQUIRE(held.exit_code == 0);
+  CHECK_THAT(held.output, Contains("held"));
+  CHECK(std::filesystem::exists(dir.file("heat.png")));
+  std::ifstream in(dir.file("out/r.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["verdict"] == "held");
+  CHECK(j["width"] == 32);
+  CHECK(j["tolerances"]["max_error"] == 1e-4);
+  CHECK(j["tolerances"]["coverage_from"] == "alpha");
+  CHECK(j["max_abs"] == 0.0);  // the same renderer's own image
+  CHECK_FALSE(j.contains("diagnosis"));
+  // Judged: the pixels whose 3x3 neighbourhood the image covers (one triangle, so no
+  // edges inside), counted here from the file's alpha.
+  auto image = OIIO::ImageInput::open(dir.file("good.exr"));
+  REQUIRE(image);
+  std::vector<float> px(32 * 24 * 4);
+  REQUIRE(image->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  size_t interior = 0;
+  for (int y = 1; y < 23; ++y)
+    for (int x = 1; x < 31; ++x) {
+      bool all = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) all = all && px[4 * ((y + dy) * 32 + x + dx) + 3] > 0.5f;
+      interior += all;
+    }
+  CHECK(interior > 20);
+  CHECK(j["judged"] == interior);
+
+  const auto png = testing::run_shadecast("validate " + scene + " --image " + dir.file("good.png"), dir);
+  CHECK(png.exit_code == 0);
+  CHECK_THAT(png.output, Contains("coverage from the background colour"));
+
+  const auto exceeded = testing::run_shadecast("validate " + scene + " --image " + dir.file("flat.exr") + " --json " +
+                                                   dir.file("bad.json"), dir);
+  CHECK(exceeded.exit_code == 3);
+  CHECK_THAT(exceeded.output, Contains("EXCEEDED"));
+  std::ifstream bad_in(dir.file("bad.json"));
+  const nlohmann::json b = nlohmann::json::parse(bad_in);
+  CHECK(b["verdict"] == "exceeded");
+  CHECK(b["over_bound"].get<size_t>() > 0);
+  CHECK(b["diagnosis"]["hypotheses"].size() >= 8);
+  // The same image judged as flat, the mode it was rendered in, holds.
+  CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("flat.exr") + " --mode flat", dir)
+            .exit_code == 0);
+
+  const auto size = testing::run_shadecast("validate " + scene + " --image " + dir.file("small.exr"), dir);
+  CHECK(size.exit_code == 1);
+  CHECK_THAT(size.output, Contains("small.exr: 16 x 12 pixels, but"));
+  CHECK_THAT(size.output, Contains("32 x 24"));
+
+  OIIO::ImageBuf grey(OIIO::ImageSpec(32, 24, 1, OIIO::TypeDesc::UINT8));
+  REQUIRE(grey.write(dir.file("grey.png")));
+  const auto channels = testing::run_shadecast("validate " + scene + " --image " + dir.file("grey.png"), dir);
+  CHECK(channels.exit_code == 1);
+  CHECK_THAT(channels.output, Contains("grey.png: 1 channel(s); expected RGB or RGBA"));
+
+  // No alpha, and the background is the object's colour: coverage cannot be told.
+  const std::string same = dir.write("same.json", R"({
+    "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 32, "height": 24},
+    "shading": "none", "background": [0.5, 0.5, 0.5],
+    "objects": [{"mesh": "tri.obj", "material": {"kd": [0.5, 0.5, 0.5]}}], "lights": []
+  })");
+  REQUIRE(testing::run_shadecast("render " + same + " -o " + dir.file("same.png") + " --quiet", dir).exit_code == 0);
+  const auto no_alpha = testing::run_shadecast("validate " + same + " --image " + dir.file("same.png"), dir);
+  CHECK(no_alpha.exit_code == 1);
+  CHECK_THAT(no_alpha.output, Contains("same.png: has no alpha channel"));
+
+  CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("good.exr") + " --mode flat,phong", dir)
+            .exit_code == 1);
+  CHECK(testing::run_shadecast("validate " + scene + " --json " + dir.file("x.json"), dir).exit_code == 1);
+  CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("good.bmp"), dir).exit_code == 1);
 }

@@ -1,10 +1,12 @@
 #include "shadecast/cli/commands.h"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 #include <fmt/format.h>
 
+#include "shadecast/base/atomic_file.h"
 #include "shadecast/base/error.h"
 #include "shadecast/cli/progress.h"
 #include "shadecast/io/image_formats.h"
@@ -14,6 +16,7 @@
 #include "shadecast/scene/scene_loader.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/render.h"
+#include "shadecast/validate/image_check.h"
 #include "shadecast/validate/sheet.h"
 #ifdef SHADECAST_HAVE_GL
 #include "shadecast/validate/validate.h"
@@ -151,7 +154,42 @@ int run_sheet(const SheetCommand& c, ImagePlugin& images) {
   return 0;
 }
 
+namespace {
+
+// validate --image: another renderer's image against the ray caster (image_check.h);
+// no OpenGL needed.
+int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
+  const Scene scene = prepare_scene(load_scene(c.scene));
+  RenderSettings settings = scene.settings;
+  if (c.mode) settings.shading = *c.mode;
+  const ImageFunctions& io = images.get();
+  const ImageFile image = io.read_image(c.image);
+  ImageCheckOptions o;
+  o.max_error = c.max_error;
+  o.threads = c.threads;
+  const ImageCheck check = check_image(scene, settings, image, c.image, o);
+  fmt::print("{}", format_image_check(check));
+  if (!c.diff.empty()) {
+    make_parent(c.diff);
+    io.write_heat_map(c.diff, check.width, check.height, check.error);
+  }
+  if (!c.json.empty()) {
+    make_parent(c.json);
+    const std::string text = image_check_json(check);
+    write_atomically(c.json, [&](const std::string& tmp) {
+      std::FILE* f = std::fopen(tmp.c_str(), "wb");
+      if (!f) throw std::runtime_error(fmt::format("{}: cannot write the report", c.json));
+      const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+      if ((std::fclose(f) != 0) || !ok) throw std::runtime_error(fmt::format("{}: cannot write the report", c.json));
+    });
+  }
+  return check.held ? 0 : 3;
+}
+
+}  // namespace
+
 int run_validate(const ValidateCommand& c, ImagePlugin& images) {
+  if (!c.image.empty()) return run_validate_image(c, images);
 #ifdef SHADECAST_HAVE_GL
   const Scene scene = prepare_scene(load_scene(c.scene));
   const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();

@@ -200,10 +200,16 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   sheet->add_option("--threads", sheet_cmd.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
 
   ValidateCommand val_cmd;
-  std::string val_modes = "all";
-  auto* validate = app.add_subcommand("validate", "Compare the ray caster with an OpenGL rasterizer, pixel by pixel");
+  std::string val_modes;
+  auto* validate = app.add_subcommand(
+      "validate", "Compare the ray caster with an OpenGL rasterizer, or with your renderer's image (--image), pixel by pixel");
   validate->add_option("scene", val_cmd.scene, "Scene file (JSON)")->required();
-  validate->add_option("--mode", val_modes, "Comma-separated: none, flat, gouraud, phong, fixed (Mesa's fixed function), or all");
+  validate->add_option("--image", val_cmd.image,
+                       "Judge this image of the scene (linear EXR, or 8/16-bit sRGB PNG, JPEG or TIFF) instead of OpenGL's");
+  validate->add_option("--json", val_cmd.json, "With --image: write the whole report, with the tolerances, as JSON");
+  validate->add_option("--mode", val_modes,
+                       "Comma-separated: none, flat, gouraud, phong, fixed (Mesa's fixed function), or all (default); "
+                       "with --image one mode, default the scene's");
   validate->add_option("--diff", val_cmd.diff, "Write a false-colour heat map of |ray - raster| (PNG; one per mode, suffixed)");
   validate->add_option("--max-error", val_cmd.max_error, "Bound on the max abs error over compared pixels (exit 3 above it)")
       ->check(CLI::NonNegativeNumber);
@@ -233,7 +239,19 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   }
   // validate
   if (!std::isfinite(val_cmd.max_error)) throw InputError("--max-error: must be a finite number");
-  if (val_modes == "all") {
+  if (!val_cmd.diff.empty()) check_image_path(val_cmd.diff, "--diff");
+  if (!val_cmd.image.empty()) {
+    if (!is_readable_image_path(val_cmd.image))
+      throw InputError(fmt::format("{}: --image: unknown image format (use .exr, .png, .jpg or .tif)", val_cmd.image));
+    if (!val_modes.empty()) {
+      const std::vector<ShadingMode> m = shading_modes(val_modes, "--mode");
+      if (m.size() != 1) throw InputError("--mode: with --image, name one mode (none, flat, gouraud or phong)");
+      val_cmd.mode = m[0];
+    }
+    return val_cmd;
+  }
+  if (!val_cmd.json.empty()) throw InputError("--json: needs --image (the report of another renderer's image)");
+  if (val_modes.empty() || val_modes == "all") {
     val_cmd.modes = {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
   } else {
     val_cmd.fixed_function = false;
@@ -246,7 +264,6 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     }
     if (val_cmd.modes.empty() && !val_cmd.fixed_function) throw InputError("--mode: names no mode");
   }
-  if (!val_cmd.diff.empty()) check_image_path(val_cmd.diff, "--diff");
   return val_cmd;
 }
 

@@ -20,8 +20,19 @@ float srgb_encode(float linear) {
   return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
+float srgb_decode(float encoded) {
+  const float x = std::isfinite(encoded) ? std::clamp(encoded, 0.0f, 1.0f) : 0.0f;
+  return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+}
+
 bool is_supported_image_path(const std::string& path) { return image_kind(path) != ImageKind::unknown; }
 bool ends_with_exr(const std::string& path) { return image_kind(path) == ImageKind::exr; }
+
+bool is_readable_image_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return is_supported_image_path(path) || ext == ".tif" || ext == ".tiff";
+}
 
 const std::vector<std::string>& exr_compressions() {
   // OpenEXR's lossless codecs (the lossy ones, pxr24, b44, dwa, would change the data).

@@ -5,10 +5,11 @@
 #include "shadecast/io/heat_map.h"
 #include "shadecast/io/image_io.h"
 #include "shadecast/io/image_plugin.h"
+#include "shadecast/io/image_reader.h"
 
 extern "C" __attribute__((visibility("default"))) const shadecast::ImageFunctions* shadecast_image_functions(
     const char* abi) {
   static const shadecast::ImageFunctions table{&shadecast::write_image, &shadecast::write_sheet,
-                                               &shadecast::write_heat_map};
+                                               &shadecast::write_heat_map, &shadecast::read_image};
   return abi && std::strcmp(abi, shadecast::image_plugin_abi()) == 0 ? &table : nullptr;
 }

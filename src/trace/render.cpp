@@ -57,12 +57,14 @@ int block_pixels(int bx, int by, int x1, int y1, int* px, int* py) {
 }
 
 // The primary rays of those pixels for stratified sample (i, j) of n x n: offsets
-// ((i + 0.5) / n, (j + 0.5) / n), as the spec says. Out of line on purpose: on its own
+// ((i + 0.5) / n, (j + 0.5) / n), as the spec says, plus the settings' sample offset
+// (0 unless validation asks for another position). Out of line on purpose: on its own
 // GCC vectorises the 16 directions' normalisation; inlined into the tile loop it did not
 // (measured: the tile loop 4% of the frame slower).
 [[gnu::noinline]] void sample_rays(const Camera& cam, const int* px, const int* py, int count, int i, int j, int n,
-                                   Vec3* dirs) {
-  const float ox = (float(i) + 0.5f) / float(n), oy = (float(j) + 0.5f) / float(n);
+                                   float shift_x, float shift_y, Vec3* dirs) {
+  // + 0 (the default shift) leaves the offsets' bits as they are.
+  const float ox = (float(i) + 0.5f) / float(n) + shift_x, oy = (float(j) + 0.5f) / float(n) + shift_y;
   for (int k = 0; k < count; ++k) dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
 }
 
@@ -131,7 +133,7 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
       };
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-          sample_rays(cam, px, py, count, i, j, n, dirs);
+          sample_rays(cam, px, py, count, i, j, n, f.settings.sample_offset_x, f.settings.sample_offset_y, dirs);
           accel.trace_packet(cam.eye, dirs, count, hits, f.ray_mode);
           if constexpr (Lighting::shades) {
             const bool aov = fb.aovs.any_sampled() && i == aov_sample && j == aov_sample;

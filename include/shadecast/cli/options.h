@@ -55,6 +55,10 @@ struct SheetCommand {
 
 struct ValidateCommand {
   std::string scene, diff;
+  // --image: judge this file (another renderer's image) instead of rendering OpenGL's;
+  // then `mode` is the one mode checked (unset: the scene's own) and --json may be given.
+  std::string image, json;
+  std::optional<ShadingMode> mode;
   std::vector<ShadingMode> modes;
   bool fixed_function = true;
   double max_error = 1e-4;

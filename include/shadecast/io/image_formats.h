@@ -16,6 +16,8 @@ ImageKind image_kind(const std::string& path);
 // True when `path` names a format write_image knows (by extension).
 bool is_supported_image_path(const std::string& path);
 bool ends_with_exr(const std::string& path);
+// What read_image (image_reader.h) takes: those and .tif, .tiff.
+bool is_readable_image_path(const std::string& path);
 
 // EXR compression: one of exr_compressions(). The default, none, is what bench/targets
 // measured cheapest: a 1920x1080 RGBA frame in 56 ms (33 MB) against 105 ms for rle
@@ -26,5 +28,7 @@ const std::vector<std::string>& exr_compressions();  // the lossless OpenEXR cod
 
 // The sRGB transfer function (IEC 61966-2-1) for one linear value in [0, 1].
 float srgb_encode(float linear);
+// Its inverse, for an encoded value in [0, 1] (clamped; not finite: 0).
+float srgb_decode(float encoded);
 
 }  // namespace shadecast

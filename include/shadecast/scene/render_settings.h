@@ -76,6 +76,10 @@ struct RenderSettings {
   std::optional<Crop> crop;
   KernelRequest kernel = KernelRequest::automatic;
   int threads = 0;  // 0: all cores
+  // Moves every sample by this much, in pixels (x right, y down): 0 samples the
+  // stratified positions (the pixel centre at one sample). Validation renders with it
+  // (a renderer that samples pixel corners; the other triangle at an edge tie-break).
+  float sample_offset_x = 0, sample_offset_y = 0;
 };
 
 }  // namespace shadecast

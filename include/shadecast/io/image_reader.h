@@ -1,0 +1,31 @@
+// Reading an image made elsewhere (`shadecast validate SCENE --image FILE`), as plain
+// values: the plugin (image_plugin.h) decodes it with OpenImageIO, the core compares
+// (validate/image_check.h) without knowing OpenImageIO.
+// - Float files (EXR, float TIFF): taken as linear, as they are.
+// - 8- and 16-bit files (PNG, JPEG, TIFF): taken as sRGB-encoded and decoded to linear
+//   with the IEC 61966-2-1 curve (image_formats.h, srgb_decode); alpha stays linear.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shadecast {
+
+struct ImageFile {
+  int width = 0, height = 0;
+  int channels = 0;          // in the file: 3 (RGB) or 4 (RGBA) are usable
+  bool has_alpha = false;    // the file names an alpha channel (A)
+  std::vector<float> rgba;   // 4 floats per pixel, linear; A = 1 where the file has none
+  std::string format;        // OpenImageIO's name: "openexr", "png", "jpeg", "tiff", ...
+  int bits = 0;              // per channel in the file: 8, 16, 32
+  bool is_float = false;     // half or float samples
+  bool srgb_decoded = false; // integer samples, decoded from sRGB
+  bool jpeg = false;         // lossy: judged by the looser rule (docs/validation.md)
+};
+
+// Throws std::runtime_error naming `path` when it cannot be read. Channels beyond the
+// fourth are ignored; a file of 1 or 2 channels is returned as it is (channels says so)
+// with rgba empty, for the caller to refuse with its own message.
+ImageFile read_image(const std::string& path);
+
+}  // namespace shadecast

@@ -1,0 +1,49 @@
+#include "shadecast/io/image_reader.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include "shadecast/io/image_formats.h"
+
+namespace shadecast {
+
+ImageFile read_image(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, OIIO::geterror()));
+  const OIIO::ImageSpec spec = in->spec();
+  ImageFile f;
+  f.width = spec.width;
+  f.height = spec.height;
+  f.channels = spec.nchannels;
+  f.format = in->format_name();
+  f.jpeg = f.format == "jpeg";
+  f.is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
+               spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+  f.bits = int(spec.format.size()) * 8;
+  f.srgb_decoded = !f.is_float;
+  if (f.channels < 3) {
+    in->close();
+    return f;
+  }
+  f.has_alpha = spec.alpha_channel == 3 || (f.channels >= 4 && spec.channelnames.size() > 3 && spec.channelnames[3] == "A");
+  const int nc = std::min(f.channels, 4);
+  std::vector<float> px(size_t(f.width) * size_t(f.height) * size_t(nc));
+  const bool ok = in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data());
+  const std::string err = ok ? "" : in->geterror();
+  in->close();
+  if (!ok) throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, err));
+  f.rgba.assign(size_t(f.width) * size_t(f.height) * 4, 1.0f);
+  for (size_t i = 0; i < size_t(f.width) * size_t(f.height); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float v = px[i * size_t(nc) + size_t(c)];
+      f.rgba[4 * i + size_t(c)] = f.srgb_decoded ? srgb_decode(v) : v;
+    }
+    if (f.has_alpha) f.rgba[4 * i + 3] = px[i * size_t(nc) + 3];
+  }
+  return f;
+}
+
+}  // namespace shadecast

@@ -1,0 +1,178 @@
+// validate --image: images made by the project's own OpenGL path (Rasterizer::render)
+// written to files through OpenImageIO must pass; deliberately wrong ones must fail,
+// and the diagnosis must name the slip.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "helpers.h"
+#include "shadecast/io/image_formats.h"
+#include "shadecast/io/image_io.h"
+#include "shadecast/io/image_reader.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/validate/image_check.h"
+#include "shadecast/validate/validate.h"
+
+using namespace shadecast;
+
+namespace {
+
+constexpr double bound = 1e-4;
+
+Rasterizer& gl() {
+  static Rasterizer r;
+  return r;
+}
+
+Scene small(const std::string& name, int width) {
+  SceneDesc desc = load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/" + name);
+  desc.settings.camera.height = std::max(1, desc.settings.camera.height * width / desc.settings.camera.width);
+  desc.settings.camera.width = width;
+  return prepare_scene(std::move(desc));
+}
+
+RenderSettings one_sample(const Scene& scene) {
+  RenderSettings s = scene.settings;
+  s.supersample = 1;
+  return s;
+}
+
+// Another renderer's image as it would write it: the GL frame, the scene's background
+// where nothing was drawn (OpenGL cleared to 0), alpha = coverage.
+Framebuffer gl_image(const Scene& scene, const RenderSettings& settings) {
+  Framebuffer fb = gl().render(scene, settings, RasterPipeline::shaders).image;
+  for (size_t i = 0; i < fb.pixels(); ++i)
+    if (fb.rgba[4 * i + 3] == 0) {
+      fb.rgba[4 * i] = scene.background.r;
+      fb.rgba[4 * i + 1] = scene.background.g;
+      fb.rgba[4 * i + 2] = scene.background.b;
+    }
+  return fb;
+}
+
+ImageCheck check_file(const Scene& scene, const RenderSettings& settings, const std::string& path) {
+  const ImageCheck c = check_image(scene, settings, read_image(path), path, {bound});
+  UNSCOPED_INFO(format_image_check(c));
+  return c;
+}
+
+// A 16-bit TIFF through OpenImageIO's own linear -> sRGB conversion.
+void write_tiff16(const std::string& path, const Framebuffer& fb) {
+  OIIO::ImageBuf buf(OIIO::ImageSpec(fb.width, fb.height, 4, OIIO::TypeDesc::FLOAT), (void*)fb.rgba.data());
+  OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::channels(buf, 3, {});
+  OIIO::ImageBuf clamped = OIIO::ImageBufAlgo::clamp(rgb, 0.0f, 1.0f);
+  OIIO::ImageBuf srgb = OIIO::ImageBufAlgo::colorconvert(clamped, "linear", "sRGB");
+  REQUIRE(srgb.write(path, OIIO::TypeDesc::UINT16));
+}
+
+}  // namespace
+
+TEST_CASE("OpenGL's images pass: EXR, 8-bit PNG, 16-bit TIFF", "[validate][image]") {
+  testing::TempDir dir;
+  const Scene scene = small("showcase.json", 240);
+  const RenderSettings settings = one_sample(scene);
+  const Framebuffer img = gl_image(scene, settings);
+  write_image(dir.file("gl.exr"), img);
+  write_image(dir.file("gl.png"), img);
+  write_tiff16(dir.file("gl.tif"), img);
+
+  const ImageCheck exr = check_file(scene, settings, dir.file("gl.exr"));
+  CHECK(exr.held);
+  CHECK(exr.file.has_alpha);
+  CHECK(exr.judged > 20000);
+  CHECK(exr.max_abs <= bound);
+  CHECK(exr.max_abs > 0);  // a different renderer: not the same bits
+  CHECK(exr.highlight > 0);
+  CHECK(exr.fit_as_given < 0);  // no diagnosis when the bound holds
+
+  // 8 bits: half a code of sRGB at 1 is decode(1) - decode(1 - 0.5/255) in linear.
+  const double half_code = 1.0 - std::pow((1.0 - 0.5 / 255 + 0.055) / 1.055, 2.4);
+  const ImageCheck png = check_file(scene, settings, dir.file("gl.png"));
+  CHECK(png.held);
+  CHECK_FALSE(png.file.has_alpha);
+  CHECK(png.tolerances.coverage == "background");
+  CHECK(png.tolerances.code_bits == 8);
+  CHECK(png.judged == exr.judged);  // coverage from the background colour is the alpha's
+  CHECK(png.max_abs > 1e-3);        // quantisation shows...
+  CHECK(png.max_abs <= half_code + bound);  // ...within half a code
+
+  const ImageCheck tif = check_file(scene, settings, dir.file("gl.tif"));
+  CHECK(tif.held);
+  CHECK(tif.tolerances.code_bits == 16);
+  CHECK(tif.max_abs < png.max_abs / 50);  // 256 times finer codes
+}
+
+TEST_CASE("flat shading: the facet step at an edge tie-break does not fail a correct image", "[validate][image]") {
+  testing::TempDir dir;
+  const Scene scene = small("attenuation.json", 400);
+  RenderSettings settings = one_sample(scene);
+  settings.shading = ShadingMode::flat;
+  const RasterFrame frame = gl().render(scene, settings, RasterPipeline::shaders);
+  write_image(dir.file("flat.exr"), frame.image);
+  const ImageCheck c = check_file(scene, settings, dir.file("flat.exr"));
+  CHECK(c.held);
+  // The validation's own comparison of the same frame, by triangle ids, finds the pixels
+  // where the two renderers picked different triangles; the image check, which has no
+  // ids from the other side, must find them from values alone.
+  RenderSettings ids = settings;
+  ids.aovs.id = true;
+  const Accel accel(scene);
+  const ModeReport truth = compare(scene, render(scene, accel, ids), frame, "flat");
+  INFO(format_reports({truth}));
+  REQUIRE(truth.triangle_mismatch > 0);
+  CHECK(c.tie_breaks >= 1);
+  CHECK(c.tie_breaks <= truth.triangle_mismatch + truth.edge_pixels);
+}
+
+TEST_CASE("wrong images fail and the diagnosis names the slip", "[validate][image]") {
+  testing::TempDir dir;
+  const Scene scene = small("showcase.json", 240);
+  const RenderSettings settings = one_sample(scene);
+  auto diagnose = [&](const std::string& file, const Framebuffer& fb) {
+    write_image(dir.file(file), fb);
+    return check_file(scene, settings, dir.file(file));
+  };
+  auto named = [](const ImageCheck& c, const std::string& words) {
+    REQUIRE_FALSE(c.held);
+    REQUIRE(c.fit_as_given > 0);
+    REQUIRE(c.explanation);
+    CHECK_THAT(c.explanation->name, Catch::Matchers::Contains(words));
+    CHECK(c.explanation->rmse < 0.5 * c.fit_as_given);
+  };
+
+  SECTION("ns x 1.5") {
+    Scene wrong = scene;
+    for (Mesh& m : wrong.meshes)
+      for (Material& mat : m.materials) mat.ns *= 1.5f;
+    named(diagnose("ns.exr", gl_image(wrong, settings)), "ns x 1.5");
+  }
+  SECTION("Blinn for Phong") {
+    RenderSettings blinn = settings;
+    blinn.specular_model = SpecularModel::blinn;
+    named(diagnose("blinn.exr", gl_image(scene, blinn)), "Blinn");
+  }
+  SECTION("per-vertex lighting for Phong") {
+    RenderSettings gouraud = settings;
+    gouraud.shading = ShadingMode::gouraud;
+    named(diagnose("gouraud.exr", gl_image(scene, gouraud)), "per-vertex");
+  }
+  SECTION("sRGB applied twice") {
+    Framebuffer fb = gl_image(scene, settings);
+    for (size_t i = 0; i < fb.pixels(); ++i)
+      for (int c = 0; c < 3; ++c) fb.rgba[4 * i + size_t(c)] = srgb_encode(fb.rgba[4 * i + size_t(c)]);
+    named(diagnose("twice.png", fb), "sRGB applied twice");  // encoded again by the PNG writer
+  }
+  SECTION("a half-pixel camera shift") {
+    // A renderer that samples pixel corners: the ray caster moved by half a pixel (the
+    // GL path has no sub-pixel camera shift).
+    RenderSettings shifted = settings;
+    shifted.sample_offset_x = shifted.sample_offset_y = -0.5f;
+    const Accel accel(scene);
+    named(diagnose("shift.exr", render(scene, accel, shifted)), "half-pixel");
+  }
+}
