@@ -337,3 +337,31 @@ TEST_CASE("the three ray modes find the same hits", "[render][accel]") {
     }
   CHECK(hits_seen > 50);
 }
+
+TEST_CASE("a sample offset of whole pixels moves the image by that many pixels, bit for bit", "[render]") {
+  testing::TempDir dir;
+  dir.write("quad.obj", quad_obj);
+  const std::string json = fmt::format(R"({{ {}, "shading": "phong", "ambient": [0.1, 0.1, 0.1],
+    "objects": [{{"mesh": "quad.obj", "transform": {{"rotate_deg": {{"axis": [1, 1, 0], "angle": 35}}}},
+                  "material": {{"kd": [0.6, 0.3, 0.9], "ks": [0.5, 0.5, 0.5], "ns": 20}}}}],
+    "lights": [{{"type": "point", "position": [1, 2, 3], "color": [1, 1, 1]}}]}})", camera(40, 30));
+  const Scene scene = prepare_scene(parse_scene(json, dir.file("scene.json")));
+  const Accel accel(scene);
+  RenderSettings s = scene.settings;
+  const Framebuffer base = render(scene, accel, s);
+  s.sample_offset_x = 1;  // pixel x is sampled where pixel x + 1 was: (x + 1.5) = ((x + 1) + 0.5) exactly
+  s.sample_offset_y = -2;
+  const Framebuffer moved = render(scene, accel, s);
+  size_t covered = 0;
+  for (int y = 2; y < 30; ++y)
+    for (int x = 0; x < 39; ++x) {
+      const float* a = &moved.rgba[4 * moved.index(x, y)];
+      const float* b = &base.rgba[4 * base.index(x + 1, y - 2)];
+      CHECK(std::memcmp(a, b, 4 * sizeof(float)) == 0);
+      covered += a[3] > 0;
+    }
+  CHECK(covered > 100);
+  s.sample_offset_x = 0.5f;  // and a half pixel is not a whole one
+  const Framebuffer half = render(scene, accel, s);
+  CHECK(std::memcmp(half.rgba.data(), moved.rgba.data(), half.rgba.size() * sizeof(float)) != 0);
+}

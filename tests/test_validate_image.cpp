@@ -101,10 +101,32 @@ TEST_CASE("OpenGL's images pass: EXR, 8-bit PNG, 16-bit TIFF", "[validate][image
   CHECK(png.max_abs > 1e-3);        // quantisation shows...
   CHECK(png.max_abs <= half_code + bound);  // ...within half a code
 
+  // JPEG: lossy, judged by the looser rule, and said so.
+  write_image(dir.file("gl.jpg"), img);
+  const ImageCheck jpg = check_file(scene, settings, dir.file("gl.jpg"));
+  CHECK(jpg.file.jpeg);
+  CHECK(jpg.held);
+  CHECK(jpg.tolerances.allowed_fraction > 0);
+  CHECK(jpg.max_abs > png.max_abs);  // the loss shows beyond the quantisation
+  CHECK_THAT(format_image_check(jpg), Catch::Matchers::Contains("JPEG: lossy"));
+
   const ImageCheck tif = check_file(scene, settings, dir.file("gl.tif"));
   CHECK(tif.held);
   CHECK(tif.tolerances.code_bits == 16);
   CHECK(tif.max_abs < png.max_abs / 50);  // 256 times finer codes
+}
+
+TEST_CASE("swapped attenuation coefficients are named", "[validate][image]") {
+  testing::TempDir dir;
+  const Scene scene = small("attenuation.json", 240);
+  const RenderSettings settings = one_sample(scene);
+  Scene wrong = scene;
+  for (Light& l : wrong.lights) std::swap(l.a1, l.a2);
+  write_image(dir.file("att.exr"), gl_image(wrong, settings));
+  const ImageCheck c = check_file(scene, settings, dir.file("att.exr"));
+  REQUIRE_FALSE(c.held);
+  REQUIRE(c.explanation);
+  CHECK_THAT(c.explanation->name, Catch::Matchers::Contains("a1 and a2 swapped"));
 }
 
 TEST_CASE("flat shading: the facet step at an edge tie-break does not fail a correct image", "[validate][image]") {
@@ -166,6 +188,15 @@ TEST_CASE("wrong images fail and the diagnosis names the slip", "[validate][imag
     for (size_t i = 0; i < fb.pixels(); ++i)
       for (int c = 0; c < 3; ++c) fb.rgba[4 * i + size_t(c)] = srgb_encode(fb.rgba[4 * i + size_t(c)]);
     named(diagnose("twice.png", fb), "sRGB applied twice");  // encoded again by the PNG writer
+  }
+  SECTION("a mirrored image") {
+    Framebuffer fb = gl_image(scene, settings);
+    Framebuffer mirrored = fb;
+    for (int y = 0; y < fb.height; ++y)
+      for (int x = 0; x < fb.width; ++x)
+        for (int c = 0; c < 4; ++c)
+          mirrored.rgba[4 * fb.index(x, y) + size_t(c)] = fb.rgba[4 * fb.index(fb.width - 1 - x, y) + size_t(c)];
+    named(diagnose("mirrored.exr", mirrored), "mirrored");
   }
   SECTION("a half-pixel camera shift") {
     // A renderer that samples pixel corners: the ray caster moved by half a pixel (the

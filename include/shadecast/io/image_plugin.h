@@ -3,7 +3,7 @@
 // starts loading on a second thread while the main thread parses the scene and its OBJ
 // files. Debian's OpenImageIO pulls in about 260 shared libraries, and loading and
 // relocating them took 0.37 s of every run before main() (bench/RESULTS.md, time to
-// image); now the parse hides it. The plugin only encodes and composes images: every
+// image); now the parse hides it. The plugin only encodes, composes and reads images: every
 // frame, panel and error map is computed by the core and handed over as plain values.
 // Tests and benchmarks link the same code directly (shadecast_images).
 #pragma once
