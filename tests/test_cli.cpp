@@ -245,6 +245,11 @@ TEST_CASE("validate --image: exit 0 held, 3 exceeded, 1 bad input; the JSON repo
   CHECK(interior > 20);
   CHECK(j["judged"] == interior);
 
+  // An EXR with AOV channels: colour read by the channel names.
+  REQUIRE(testing::run_shadecast("render " + scene + " -o " + dir.file("aov.exr") + " --aov z,n,id,terms --quiet", dir)
+              .exit_code == 0);
+  CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("aov.exr"), dir).exit_code == 0);
+
   const auto png = testing::run_shadecast("validate " + scene + " --image " + dir.file("good.png"), dir);
   CHECK(png.exit_code == 0);
   CHECK_THAT(png.output, Contains("coverage from the background colour"));

@@ -183,6 +183,11 @@ TEST_CASE("wrong images fail and the diagnosis names the slip", "[validate][imag
     gouraud.shading = ShadingMode::gouraud;
     named(diagnose("gouraud.exr", gl_image(scene, gouraud)), "per-vertex");
   }
+  SECTION("screen-space interpolation for perspective-correct") {
+    RenderSettings screen = settings;
+    screen.interpolation = Interpolation::screen;
+    named(diagnose("screen.exr", gl_image(scene, screen)), "screen-space");
+  }
   SECTION("sRGB applied twice") {
     Framebuffer fb = gl_image(scene, settings);
     for (size_t i = 0; i < fb.pixels(); ++i)

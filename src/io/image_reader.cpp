@@ -28,20 +28,28 @@ ImageFile read_image(const std::string& path) {
     in->close();
     return f;
   }
-  f.has_alpha = spec.alpha_channel == 3 || (f.channels >= 4 && spec.channelnames.size() > 3 && spec.channelnames[3] == "A");
-  const int nc = std::min(f.channels, 4);
-  std::vector<float> px(size_t(f.width) * size_t(f.height) * size_t(nc));
-  const bool ok = in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data());
+  // R, G, B and A by name where the file names them (an EXR with AOV channels), else
+  // the first three or four channels.
+  int index[4] = {spec.channelindex("R"), spec.channelindex("G"), spec.channelindex("B"), spec.channelindex("A")};
+  if (index[0] < 0 || index[1] < 0 || index[2] < 0) {
+    index[0] = 0, index[1] = 1, index[2] = 2;
+    index[3] = f.channels >= 4 ? 3 : -1;
+  }
+  if (index[3] < 0 && spec.alpha_channel >= 0) index[3] = spec.alpha_channel;
+  f.has_alpha = index[3] >= 0;
+  const size_t nc = size_t(f.channels);
+  std::vector<float> px(size_t(f.width) * size_t(f.height) * nc);
+  const bool ok = in->read_image(0, 0, 0, f.channels, OIIO::TypeDesc::FLOAT, px.data());
   const std::string err = ok ? "" : in->geterror();
   in->close();
   if (!ok) throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, err));
   f.rgba.assign(size_t(f.width) * size_t(f.height) * 4, 1.0f);
   for (size_t i = 0; i < size_t(f.width) * size_t(f.height); ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const float v = px[i * size_t(nc) + size_t(c)];
-      f.rgba[4 * i + size_t(c)] = f.srgb_decoded ? srgb_decode(v) : v;
+    for (size_t c = 0; c < 3; ++c) {
+      const float v = px[i * nc + size_t(index[c])];
+      f.rgba[4 * i + c] = f.srgb_decoded ? srgb_decode(v) : v;
     }
-    if (f.has_alpha) f.rgba[4 * i + 3] = px[i * size_t(nc) + 3];
+    if (f.has_alpha) f.rgba[4 * i + 3] = px[i * nc + size_t(index[3])];
   }
   return f;
 }

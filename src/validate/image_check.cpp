@@ -104,7 +104,7 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
                        const std::string& image_path, const ImageCheckOptions& options) {
   const RenderSettings settings = reference_settings(given, options.threads);
   const int w = settings.camera.width, h = settings.camera.height;
-  if (image.channels < 3 || image.channels > 4)
+  if (image.channels < 3)
     throw InputError(fmt::format("{}: {} channel(s); expected RGB or RGBA", image_path, image.channels));
   if (image.width != w || image.height != h)
     throw InputError(fmt::format("{}: {} x {} pixels, but {} renders {} x {} (its camera's width and height)",
@@ -114,6 +114,7 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
   c.scene = scene.path;
   c.image = image_path;
   c.mode = to_string(settings.shading);
+  if (settings.shading == ShadingMode::flat) c.mode += fmt::format(" ({})", to_string(settings.specular_model));
   if (settings.shading == ShadingMode::gouraud || settings.shading == ShadingMode::phong)
     c.mode += fmt::format(" ({}, {})", to_string(settings.specular_model), to_string(settings.interpolation));
   c.width = w;
@@ -445,6 +446,9 @@ std::string format_image_check(const ImageCheck& c) {
   s += fmt::format("  coverage: reference only {} at edge / {} isolated, image only {} / {} ({:.3g}% of covered)\n",
                    c.only_reference_at_edge, c.only_reference_isolated, c.only_image_at_edge, c.only_image_isolated,
                    100 * c.coverage_disagreement());
+  if (c.judged == 0)
+    s += "  no pixel judged: nothing is covered inside a mesh by both (exact spheres are not judged: a rasterizer "
+         "draws triangles)\n";
   if (!c.worst.empty()) {
     s += "  worst pixels (x, y: error, over the bound by, class, reference -> image):\n";
     for (const PixelNote& p : c.worst)
@@ -506,7 +510,7 @@ std::string image_check_json(const ImageCheck& c) {
   j["max_abs"] = c.max_abs;
   j["p999"] = c.p999;
   j["share_over_1e-3"] = c.share_over_1e3;
-  j["share_over_1/255"] = c.share_over_255;
+  j["share_over_1_255"] = c.share_over_255;
   j["over_bound"] = c.over_bound;
   j["share_over_bound"] = c.share_over_bound;
   j["worst_excess"] = c.worst_excess;

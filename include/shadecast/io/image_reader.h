@@ -13,7 +13,7 @@ namespace shadecast {
 
 struct ImageFile {
   int width = 0, height = 0;
-  int channels = 0;          // in the file: 3 (RGB) or 4 (RGBA) are usable
+  int channels = 0;          // in the file: at least 3 are usable
   bool has_alpha = false;    // the file names an alpha channel (A)
   std::vector<float> rgba;   // 4 floats per pixel, linear; A = 1 where the file has none
   std::string format;        // OpenImageIO's name: "openexr", "png", "jpeg", "tiff", ...
@@ -23,9 +23,11 @@ struct ImageFile {
   bool jpeg = false;         // lossy: judged by the looser rule (docs/validation.md)
 };
 
-// Throws std::runtime_error naming `path` when it cannot be read. Channels beyond the
-// fourth are ignored; a file of 1 or 2 channels is returned as it is (channels says so)
-// with rgba empty, for the caller to refuse with its own message.
+// Throws std::runtime_error naming `path` when it cannot be read. Colour is taken from
+// the channels named R, G, B (and A) where the file names them (an EXR with AOVs), else
+// from the first three (or four); others are ignored. A file of 1 or 2 channels is
+// returned as it is (channels says so) with rgba empty, for the caller to refuse with
+// its own message.
 ImageFile read_image(const std::string& path);
 
 }  // namespace shadecast
