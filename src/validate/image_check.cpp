@@ -137,8 +137,9 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
   t.coverage = image.has_alpha ? "alpha" : "background";
   c.tolerances = t;
 
-  // The reference, and four renders moved by 1/1024 pixel: at a pixel centre on a
-  // shared edge, one of them sees the other triangle.
+  // The reference, and 16 renders moved by 1/1024 and 1/128 pixel in 8 directions: at a
+  // pixel centre on (or, after a rasterizer's vertex snapping, near) a shared edge, one
+  // of them sees the other triangle.
   RenderSettings ref_settings = settings;
   ref_settings.aovs.p = true;
   ref_settings.aovs.specular = true;  // the highlight class
