@@ -333,8 +333,8 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
   c.held = c.judged > 0 && within && c.coverage_disagreement() <= t.coverage_disagreement;
   if (c.held || !options.diagnose) return c;
 
-  // The diagnosis: the whole image (RGB, every pixel; the background where the image's
-  // alpha says uncovered) against renders under each hypothesis.
+  // The diagnosis: the image (RGB; the background where its alpha says uncovered)
+  // against renders under each hypothesis, over the pixels inside the meshes.
   std::vector<float> theirs(ref.pixels() * 3);
   for (size_t i = 0; i < ref.pixels(); ++i) {
     const bool bg_px = image.has_alpha && !img_cov[i];
@@ -458,7 +458,7 @@ std::string format_image_check(const ImageCheck& c) {
                        p.image.g, p.image.b);
   }
   if (c.fit_as_given >= 0) {
-    s += fmt::format("  diagnosis: whole-image rmse {:.3g} for the scene as given; under each hypothesis:\n",
+    s += fmt::format("  diagnosis: rmse inside the meshes {:.3g} for the scene as given; under each hypothesis:\n",
                      c.fit_as_given);
     for (const Hypothesis& h : c.hypotheses)
       s += fmt::format("    {:.3g} ({:.3g}x)  {}\n", h.rmse, c.fit_as_given > 0 ? h.rmse / c.fit_as_given : 0.0,

@@ -69,7 +69,7 @@ struct PixelNote {
 
 struct Hypothesis {
   std::string name;
-  double rmse = 0;  // of the whole image (RGB, every pixel) against that render
+  double rmse = 0;  // over the pixels inside the meshes (RGB), against that render
 };
 
 struct ImageCheck {
