@@ -65,6 +65,7 @@ add_library(shadecast_core STATIC
   src/scene/mtl_reader.cpp
   src/scene/obj_reader.cpp
   src/scene/normals.cpp
+  src/scene/polygons.cpp
   src/scene/render_settings.cpp
   src/scene/scene.cpp
   src/scene/scene_info.cpp
@@ -72,12 +73,14 @@ add_library(shadecast_core STATIC
   src/scene/transform.cpp
   src/shade/features.cpp
   src/shade/interpolation.cpp
+  src/shade/scanline.cpp
   src/shade/prepass.cpp
   src/shade/shading_kernel.cpp
   src/trace/accel.cpp
   src/trace/camera.cpp
   src/trace/framebuffer.cpp
   src/trace/render.cpp
+  src/trace/surface.cpp
   src/io/image_formats.cpp
   src/io/image_plugin.cpp
   src/validate/image_check.cpp

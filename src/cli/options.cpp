@@ -41,6 +41,7 @@ AovSet parse_aovs(const std::string& list) {
     else if (item == "n") a.n = true;
     else if (item == "p") a.p = true;
     else if (item == "id") a.id = true;
+    else if (item == "face") a.face = true;
     else if (item == "ambient") a.ambient = true;
     else if (item == "diffuse") a.diffuse = true;
     else if (item == "specular") a.specular = true;
@@ -48,7 +49,7 @@ AovSet parse_aovs(const std::string& list) {
     else if (item == "lights") a.lights = true;
     else
       throw InputError(fmt::format(
-          "--aov: unknown channel \"{}\" (expected z, n, p, id, ambient, diffuse, specular, terms, lights)", item));
+          "--aov: unknown channel \"{}\" (expected z, n, p, id, face, ambient, diffuse, specular, terms, lights)", item));
   }
   return a;
 }
@@ -76,7 +77,7 @@ void check_frame_pattern(const std::string& path, const char* option) {
 
 // The values CLI11 collects, before they are checked into a Command.
 struct RenderArgs {
-  std::string scene, output, preview, shading, specular, aov, kernel = "auto", tile, cameras,
+  std::string scene, output, preview, shading, specular, polygons, flat_point, aov, kernel = "auto", tile, cameras,
       compression = default_exr_compression, bvh = "auto";
   std::optional<int> frame, width, height, supersample;
   int threads = 0;
@@ -95,6 +96,17 @@ RenderCommand render_command(const RenderArgs& a) {
     c.overrides.specular_model = parse_specular_model(a.specular);
     if (!c.overrides.specular_model)
       throw InputError(fmt::format("--specular: unknown model \"{}\" (expected phong or blinn)", a.specular));
+  }
+  if (!a.polygons.empty()) {
+    c.overrides.polygons = parse_polygon_mode(a.polygons);
+    if (!c.overrides.polygons)
+      throw InputError(fmt::format("--polygons: unknown mode \"{}\" (expected lecture or triangles)", a.polygons));
+  }
+  if (!a.flat_point.empty()) {
+    c.overrides.flat_point = parse_flat_point(a.flat_point);
+    if (!c.overrides.flat_point)
+      throw InputError(
+          fmt::format("--flat-point: unknown point \"{}\" (expected centroid or first_vertex)", a.flat_point));
   }
   c.overrides.width = a.width;
   c.overrides.height = a.height;
@@ -131,6 +143,8 @@ CameraDesc SettingsOverrides::applied_to(CameraDesc c) const {
 RenderSettings SettingsOverrides::applied_to(RenderSettings s) const {
   if (shading) s.shading = *shading;
   if (specular_model) s.specular_model = *specular_model;
+  if (polygons) s.polygons = *polygons;
+  if (flat_point) s.flat_point = *flat_point;
   if (supersample) s.supersample = *supersample;
   s.camera = applied_to(s.camera);
   s.threads = threads;
@@ -155,11 +169,14 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
   render->add_option("--shading", r.shading, "Override the shading mode: none, flat, gouraud, phong");
   render->add_option("--specular", r.specular, "Override the specular model: phong, blinn");
+  render->add_option("--polygons", r.polygons,
+                     "Override what one surface is: lecture (an OBJ face), triangles (each triangle)");
+  render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex");
   render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
   render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
   render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, 64));
   render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
-  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,ambient,diffuse,specular,terms,lights");
+  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");

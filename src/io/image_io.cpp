@@ -20,6 +20,7 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, con
   if (fb.aovs.n) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
   if (fb.aovs.p) names.insert(names.end(), {"P.X", "P.Y", "P.Z"});
   if (fb.aovs.id) names.push_back("id");
+  if (fb.aovs.face) names.push_back("face");
   // Layers, in EXR's layer.channel naming so oiiotool and viewers list them as layers.
   std::vector<size_t> layer_slots;  // which of fb.layers each written layer is
   const char* terms[] = {"ambient", "diffuse", "specular"};
@@ -45,10 +46,11 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, con
   spec.channelnames = names;
   spec.alpha_channel = 3;
   spec.z_channel = fb.aovs.z ? 4 : -1;
-  const int id_channel = fb.aovs.id ? int(std::find(names.begin(), names.end(), "id") - names.begin()) : -1;
-  if (fb.aovs.id) {
+  // The index channels are integers (uint32), the rest float.
+  if (fb.aovs.id || fb.aovs.face) {
     spec.channelformats.assign(names.size(), OIIO::TypeDesc::FLOAT);
-    spec.channelformats[size_t(id_channel)] = OIIO::TypeDesc::UINT32;
+    for (size_t c = 0; c < names.size(); ++c)
+      if (names[c] == "id" || names[c] == "face") spec.channelformats[c] = OIIO::TypeDesc::UINT32;
   }
   spec.attribute("compression", compression);
 
@@ -67,6 +69,7 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, con
       put(px + c++, (*v)[i].z);
     }
     if (fb.aovs.id) px[c++] = fb.id[i];
+    if (fb.aovs.face) px[c++] = fb.face[i];
     const Rgb* layers = fb.layers.data() + i * fb.layer_set.count();
     for (size_t slot : layer_slots) {
       put(px + c++, layers[slot].r);
@@ -102,7 +105,7 @@ void write_image(const std::string& path, const Framebuffer& fb, const std::stri
   if (kind == ImageKind::exr) {
     exr = pack_exr(fb, spec, compression);
     data = exr.data();
-    format = fb.aovs.id ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::FLOAT;  // UNKNOWN: native per channel
+    format = fb.aovs.id || fb.aovs.face ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::FLOAT;  // UNKNOWN: native per channel
   } else {
     preview = pack_preview(fb, spec);
     data = preview.data();

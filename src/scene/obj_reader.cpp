@@ -36,6 +36,7 @@
 
 #include "shadecast/base/error.h"
 #include "shadecast/scene/mtl_reader.h"
+#include "shadecast/scene/polygons.h"
 #include "shadecast/scene/text_scan.h"
 
 namespace shadecast {
@@ -541,11 +542,7 @@ void triangulate(const std::vector<uint32_t>& poly, const PaddedVector<Vec3>& po
     out.push_back({{poly[0], poly[1], poly[2]}});
     return;
   }
-  Vec3 newell{0, 0, 0};
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3 a = pos[poly[i]], b = pos[poly[(i + 1) % n]];
-    newell = newell + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-  }
+  const Vec3 newell = newell_sum(pos.data(), poly.data(), n);
   const float ax = std::fabs(newell.x), ay = std::fabs(newell.y), az = std::fabs(newell.z);
   const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
   const float sign = newell[drop] >= 0 ? 1.0f : -1.0f;
@@ -850,9 +847,19 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   advise_huge(mesh.positions.data(), nv * sizeof(Vec3));
   advise_huge(mesh.normals.data(), nv * sizeof(Vec3));
   advise_huge(mesh.position_id.data(), nv * sizeof(uint32_t));
-  size_t tri_total = 0;
+  size_t tri_total = 0, face_total = 0, corner_total = 0;
   for (const Chunk& c : chunks) {
-    for (uint32_t s : c.face_size) tri_total += s - 2;
+    for (uint32_t s : c.face_size) tri_total += s - 2, corner_total += s;
+    face_total += c.face_size.size();
+  }
+  // Faces of more than three corners are kept as polygons (mesh.h, MeshPolygons); a
+  // mesh of triangles keeps none.
+  const bool keep_polygons = tri_total != face_total;
+  MeshPolygons& polygons = mesh.polygons;
+  if (keep_polygons) {
+    polygons.face_of.reserve(tri_total);
+    polygons.corner_start.reserve(face_total + 1);
+    polygons.corners.reserve(corner_total);
   }
   mesh.triangles.reserve(tri_total);
   mesh.material_ids.reserve(tri_total);
@@ -889,6 +896,11 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
         corner += 3;
         mesh.triangles.push_back({{a, b, d}});
         mesh.material_ids.push_back(material);
+        if (keep_polygons) {
+          polygons.face_of.push_back(uint32_t(polygons.corner_start.size()));
+          polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
+          polygons.corners.insert(polygons.corners.end(), {a, b, d});
+        }
         continue;
       }
       poly.clear();
@@ -896,10 +908,16 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       const size_t before = mesh.triangles.size();
       triangulate(poly, mesh.positions, mesh.triangles);
       mesh.material_ids.insert(mesh.material_ids.end(), mesh.triangles.size() - before, material);
+      // triangulate() always cuts an n-gon into n - 2 triangles (ear clipping or fan).
+      polygons.face_of.insert(polygons.face_of.end(), mesh.triangles.size() - before,
+                              uint32_t(polygons.corner_start.size()));
+      polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
+      polygons.corners.insert(polygons.corners.end(), poly.begin(), poly.end());
     }
     // The events after the chunk's last face still set the material of the next chunk.
     while (event < c.usemtl.size()) material = event_material[i][event++];
   }
+  if (keep_polygons) polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
   stores.clear();
   if (mesh.triangles.empty())
     throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));

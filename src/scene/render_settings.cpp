@@ -17,6 +17,8 @@ const char* to_string(SpecularModel m) { return m == SpecularModel::phong ? "pho
 const char* to_string(Interpolation m) {
   return m == Interpolation::perspective ? "perspective" : "screen";
 }
+const char* to_string(PolygonMode m) { return m == PolygonMode::lecture ? "lecture" : "triangles"; }
+const char* to_string(FlatPoint m) { return m == FlatPoint::centroid ? "centroid" : "first_vertex"; }
 std::optional<ShadingMode> parse_shading_mode(const std::string& s) {
   for (auto m : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
     if (s == to_string(m)) return m;
@@ -24,6 +26,17 @@ std::optional<ShadingMode> parse_shading_mode(const std::string& s) {
 }
 std::optional<SpecularModel> parse_specular_model(const std::string& s) {
   for (auto m : {SpecularModel::phong, SpecularModel::blinn})
+    if (s == to_string(m)) return m;
+  return std::nullopt;
+}
+
+std::optional<PolygonMode> parse_polygon_mode(const std::string& s) {
+  for (auto m : {PolygonMode::lecture, PolygonMode::triangles})
+    if (s == to_string(m)) return m;
+  return std::nullopt;
+}
+std::optional<FlatPoint> parse_flat_point(const std::string& s) {
+  for (auto m : {FlatPoint::centroid, FlatPoint::first_vertex})
     if (s == to_string(m)) return m;
   return std::nullopt;
 }

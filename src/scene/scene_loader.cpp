@@ -267,9 +267,10 @@ LightDesc read_light(const Reader& r, const json& j, const std::string& f) {
   }
   if (l.type == LightType::spot) {
     l.cutoff_deg = r.number(r.required(j, f, "cutoff_deg"), f + ".cutoff_deg");
-    if (!((l.cutoff_deg > 0 && l.cutoff_deg <= 90) || l.cutoff_deg == 180))
-      r.fail(f + ".cutoff_deg",
-             fmt::format("must be in (0, 90] or exactly 180 (got {})", l.cutoff_deg));
+    // Any half-angle in (0, 180]: the lecture sets no limit (OpenGL's (0, 90] or 180 is
+    // an API choice); 180 is "no cone".
+    if (!(l.cutoff_deg > 0 && l.cutoff_deg <= 180))
+      r.fail(f + ".cutoff_deg", fmt::format("must be in (0, 180] (got {})", l.cutoff_deg));
     if (j.contains("exponent")) l.exponent = r.non_negative(j["exponent"], f + ".exponent");
   }
   return l;
@@ -330,8 +331,8 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
   Reader r(path);
   r.require_object(root, "(top level)");
   r.only_keys(root, "",
-              {"camera", "shading", "specular_model", "interpolation", "two_sided", "supersample",
-               "ambient", "background", "objects", "lights"});
+              {"camera", "shading", "specular_model", "interpolation", "polygons", "flat_point", "two_sided",
+               "supersample", "ambient", "background", "objects", "lights"});
 
   SceneDesc s;
   s.path = path;
@@ -353,6 +354,18 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
     if (v == "perspective") s.settings.interpolation = Interpolation::perspective;
     else if (v == "screen") s.settings.interpolation = Interpolation::screen;
     else r.fail("interpolation", fmt::format("unknown mode \"{}\" (expected perspective or screen)", v));
+  }
+  if (root.contains("polygons")) {
+    const std::string v = r.string(root["polygons"], "polygons");
+    auto m = parse_polygon_mode(v);
+    if (!m) r.fail("polygons", fmt::format("unknown mode \"{}\" (expected lecture or triangles)", v));
+    s.settings.polygons = *m;
+  }
+  if (root.contains("flat_point")) {
+    const std::string v = r.string(root["flat_point"], "flat_point");
+    auto m = parse_flat_point(v);
+    if (!m) r.fail("flat_point", fmt::format("unknown point \"{}\" (expected centroid or first_vertex)", v));
+    s.settings.flat_point = *m;
   }
   if (root.contains("two_sided")) s.settings.two_sided = r.boolean(root["two_sided"], "two_sided");
   if (root.contains("supersample"))

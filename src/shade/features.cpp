@@ -107,7 +107,7 @@ std::string describe_features(const FeatureSet& f, const KernelChoice& k) {
                               f.two_sided ? "two-sided" : "one-sided"));
   line("supersample", fmt::format("{} x {}", f.supersample, f.supersample));
   std::string aovs;
-  for (auto [on, name] : {std::pair{f.aovs.z, "z"}, {f.aovs.n, "n"}, {f.aovs.p, "p"}, {f.aovs.id, "id"},
+  for (auto [on, name] : {std::pair{f.aovs.z, "z"}, {f.aovs.n, "n"}, {f.aovs.p, "p"}, {f.aovs.id, "id"}, {f.aovs.face, "face"},
                           {f.aovs.ambient, "ambient"}, {f.aovs.diffuse, "diffuse"}, {f.aovs.specular, "specular"},
                           {f.aovs.lights, "lights"}})
     if (on) {

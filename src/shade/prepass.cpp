@@ -6,6 +6,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "shadecast/scene/normals.h"
+#include "shadecast/scene/polygons.h"
 #include "shadecast/shade/interpolation.h"
 
 namespace shadecast {
@@ -30,26 +32,52 @@ void light_items(const LightingSetup& setup, size_t count, std::vector<Rgb>& out
   });
 }
 
-bool faces_away(const PrepassView& view, const Mesh& mesh, size_t t) {
-  return view.two_sided && faces_away(mesh.face_normals[t], mesh.positions[mesh.triangles[t].v[0]], view.eye);
+// The two-sided rule's side for triangle t, decided on its polygon's plane (polygons.h).
+bool faces_away(const PrepassView& view, const Mesh& mesh, size_t t, uint32_t polygon) {
+  const FacePlane plane = shading_plane(mesh, t, polygon);
+  return view.two_sided && faces_away(plane.normal, plane.corner, view.eye);
 }
 
+// One value per triangle: its own, or its polygon's, lit once at the polygon's first
+// triangle and copied to the others (one colour per polygon, the lecture's flat).
 template <class Lighting>
 void flat_pass(const PrepassView& view, const LightingSetup& setup, const Mesh& mesh, MeshPrepass& out) {
-  out.face.resize(mesh.triangles.size() * out.stride);
-  light_items<Lighting>(setup, mesh.triangles.size(), out.face, [&](size_t t, SurfacePoint& s, const Material*& m) {
+  const size_t nt = mesh.triangles.size(), k = out.stride;
+  out.face.resize(nt * k);
+  auto polygon_of = [&](size_t t) { return shading_polygon(mesh, t, view.polygons); };
+  auto first_of_polygon = [&](size_t t, uint32_t polygon) {
+    return polygon == no_index || t == 0 || mesh.polygons.face_of[t - 1] != polygon;
+  };
+  light_items<Lighting>(setup, nt, out.face, [&](size_t t, SurfacePoint& s, const Material*& m) {
+    const uint32_t polygon = polygon_of(t);
+    if (!first_of_polygon(t, polygon)) return false;
     const Triangle& tri = mesh.triangles[t];
-    s.position = centroid(mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]);
-    s.normal = faces_away(view, mesh, t) ? -mesh.face_normals[t] : mesh.face_normals[t];
+    const bool at_vertex = view.flat_point == FlatPoint::first_vertex;
+    if (polygon == no_index)
+      s.position = at_vertex ? mesh.positions[tri.v[0]]
+                             : centroid(mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]);
+    else
+      s.position = at_vertex ? mesh.positions[mesh.polygons.corners_of(polygon)[0]] : polygon_mean(mesh, polygon);
+    const Vec3 n = shading_plane(mesh, t, polygon).normal;
+    s.normal = faces_away(view, mesh, t, polygon) ? -n : n;
     s.to_eye = normalize_or(view.eye - s.position, s.normal);
     m = &mesh.materials[mesh.material_ids[t]];
     return true;
   });
+  if (mesh.polygons.empty() || view.polygons != PolygonMode::lecture) return;
+  // A polygon's triangles are consecutive (the reader cuts one face at a time), so each
+  // copies from the one before it, in order.
+  for (size_t t = 1; t < nt; ++t) {
+    const uint32_t polygon = polygon_of(t);
+    if (polygon != no_index && !first_of_polygon(t, polygon))
+      std::copy(&out.face[(t - 1) * k], &out.face[(t - 1) * k] + k, &out.face[t * k]);
+  }
 }
 
 template <class Lighting>
 void gouraud_pass(const PrepassView& view, const LightingSetup& setup, const Mesh& mesh, MeshPrepass& out) {
   const size_t nv = mesh.positions.size();
+  const std::vector<Vec3>& normals = vertex_normals(mesh, view.polygons);
   // Mark the sides some triangle reads: bit 0 front, bit 1 back. A flag is set once per
   // vertex and side (an atomic or only where it is still clear), so marking is one pass.
   std::vector<uint8_t> sides(nv, 0);
@@ -57,7 +85,7 @@ void gouraud_pass(const PrepassView& view, const LightingSetup& setup, const Mes
   tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangles.size()), [&](const tbb::blocked_range<size_t>& r) {
     bool away_here = false;
     for (size_t t = r.begin(); t < r.end(); ++t) {
-      const bool away = faces_away(view, mesh, t);
+      const bool away = faces_away(view, mesh, t, shading_polygon(mesh, t, view.polygons));
       away_here = away_here || away;
       const uint8_t bit = away ? 2 : 1;
       for (uint32_t v : mesh.triangles[t].v) {
@@ -74,7 +102,7 @@ void gouraud_pass(const PrepassView& view, const LightingSetup& setup, const Mes
     light_items<Lighting>(setup, nv, values, [&](size_t v, SurfacePoint& s, const Material*& m) {
       if (!(sides[v] & bit)) return false;  // no triangle shows this side (or uses v at all)
       s.position = mesh.positions[v];
-      s.normal = side == 0 ? mesh.normals[v] : -mesh.normals[v];
+      s.normal = side == 0 ? normals[v] : -normals[v];
       s.to_eye = normalize_or(view.eye - s.position, s.normal);
       m = &mesh.materials[mesh.vertex_materials[v]];
       return true;

@@ -14,6 +14,7 @@ Framebuffer::Framebuffer(int w, int h, AovSet a, const std::vector<std::string>&
   if (a.n) normal.assign(n, Vec3{0, 0, 0});
   if (a.p) position.assign(n, Vec3{0, 0, 0});
   if (a.id) id.assign(n, miss_id);
+  if (a.face) face.assign(n, miss_id);
 }
 
 }  // namespace shadecast

@@ -38,6 +38,7 @@ struct Frame {
   const SurfaceContext& surfaces;
   const LightingSetup& lighting;
   const std::vector<uint32_t>& first_id;
+  const std::vector<uint32_t>& first_face;
   DVec3 origin;
   Rgb background;
   size_t stride;  // 1 + the layers carried
@@ -74,6 +75,10 @@ void write_aovs(Framebuffer& fb, size_t pixel, const Hit& h, const Surface& s, c
   if (fb.aovs.n) fb.normal[pixel] = s.normal;
   if (fb.aovs.p) fb.position[pixel] = to_float(f.origin + to_double(s.position));
   if (fb.aovs.id) fb.id[pixel] = f.first_id[h.geom] + h.prim;
+  if (fb.aovs.face) {
+    const std::vector<Mesh>& meshes = f.surfaces.scene.meshes;
+    fb.face[pixel] = f.first_face[h.geom] + (h.geom < meshes.size() ? obj_face(meshes[h.geom], h.prim) : h.prim);
+  }
 }
 
 // The box filter: a pixel's value is the mean of its n x n samples, through the last
@@ -217,6 +222,17 @@ std::vector<uint32_t> first_primitive_ids(const Scene& scene) {
   return first;
 }
 
+std::vector<uint32_t> first_face_ids(const Scene& scene) {
+  std::vector<uint32_t> first;
+  uint32_t next = 0;
+  for (const Mesh& m : scene.meshes) {
+    first.push_back(next);
+    next += uint32_t(obj_face_count(m));
+  }
+  first.push_back(next);  // the spheres, one face each
+  return first;
+}
+
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings& settings, RenderReport* report,
                    const TileProgress& on_tile) {
   const FeatureSet features = derive_features(scene, settings);
@@ -244,14 +260,17 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     auto t0 = std::chrono::steady_clock::now();
-    const Prepass pre = run_prepass(scene, {settings.shading, settings.two_sided, camera.eye}, lighting);
+    const Prepass pre = run_prepass(
+        scene, {settings.shading, settings.two_sided, camera.eye, settings.polygons, settings.flat_point}, lighting);
     r.prepass_s = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    const std::vector<uint32_t> first_id = first_primitive_ids(scene);
+    const std::vector<uint32_t> first_id = first_primitive_ids(scene), first_face = first_face_ids(scene);
     const SurfaceContext surfaces{scene, pre, camera, settings.two_sided,
-                                  settings.interpolation == Interpolation::screen, accel.sphere_geometry()};
-    const Frame frame{settings, surfaces, lighting, first_id, scene.origin, scene.background, 1 + fb.layer_set.count()};
+                                  settings.interpolation == Interpolation::screen, accel.sphere_geometry(),
+                                  settings.polygons};
+    const Frame frame{settings,     surfaces,         lighting, first_id, first_face, scene.origin,
+                      scene.background, 1 + fb.layer_set.count()};
     r.nonfinite_pixels = kernel.generic
                              ? render_mode<LayeredLighting>(settings.shading, frame, accel, window, fb, on_tile)
                              : render_mode<BatchLighting>(settings.shading, frame, accel, window, fb, on_tile);
@@ -267,8 +286,8 @@ double trace_only(const Scene& scene, const Accel& accel, const RenderSettings& 
   const Prepass none;
   const SurfaceContext surfaces{scene, none, camera, settings.two_sided, false, accel.sphere_geometry()};
   const LightingSetup lighting{};
-  const std::vector<uint32_t> first_id;
-  const Frame frame{settings, surfaces, lighting, first_id, scene.origin, scene.background, 1, mode};
+  const std::vector<uint32_t> first_id, first_face;
+  const Frame frame{settings, surfaces, lighting, first_id, first_face, scene.origin, scene.background, 1, mode};
   Framebuffer unused(0, 0, AovSet{});
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   const auto t0 = std::chrono::steady_clock::now();

@@ -10,7 +10,7 @@ struct Light {
   vec4 axis;           // spot: V_light
   vec4 color;          // I_l
   vec4 attenuation;    // a0, a1, a2, min_distance
-  vec4 cone;           // has_cone, (unused), one_minus_cos_cutoff, exponent
+  vec4 cone;           // has_cone, cos_cutoff, one_minus_cos_cutoff, exponent
 };
 struct Material {
   vec4 ka, kd, ks;     // rgb
@@ -47,9 +47,8 @@ float radial_attenuation(Light l, float d) {
 // mirrors spot_attenuation (lighting.h)
 float spot_attenuation(Light l, vec3 light_to_point) {
   if (l.cone.x == 0.0) return 1.0;
-  if (!(dot(light_to_point, l.axis.xyz) > 0.0)) return 0.0;
   float x = one_minus_cos(light_to_point, l.axis.xyz);
-  if (!(x <= l.cone.z)) return 0.0;
+  if (!(x <= l.cone.z) && !(dot(light_to_point, l.axis.xyz) >= l.cone.y)) return 0.0;
   return pow_one_minus(x, l.cone.w);
 }
 // mirrors diffuse_factor (lighting.h)

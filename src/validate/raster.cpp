@@ -162,7 +162,7 @@ GlLight gl_light(const Light& l) {
           {l.axis.x, l.axis.y, l.axis.z, 0},
           {l.color.r, l.color.g, l.color.b, 0},
           {l.a0, l.a1, l.a2, l.min_distance},
-          {l.has_cone ? 1.0f : 0.0f, 0.0f, l.one_minus_cos_cutoff, l.exponent}};
+          {l.has_cone ? 1.0f : 0.0f, l.cos_cutoff, l.one_minus_cos_cutoff, l.exponent}};
 }
 GlMaterial gl_material(const Material& m) {
   return {{m.ka.r, m.ka.g, m.ka.b, 0}, {m.kd.r, m.kd.g, m.kd.b, 0}, {m.ks.r, m.ks.g, m.ks.b, 0}, {m.ns, 0, 0, 0}};
@@ -380,6 +380,9 @@ std::optional<std::string> Rasterizer::fixed_function_limits(const Scene& scene)
   for (const Light& l : scene.lights)
     if (l.type == LightType::spot && l.exponent > 128)
       return fmt::format("spot exponent {} (OpenGL's GL_SPOT_EXPONENT is at most 128)", l.exponent);
+  for (const Light& l : scene.lights)
+    if (l.type == LightType::spot && l.cutoff_deg > 90 && l.cutoff_deg < 180)
+      return fmt::format("spot cutoff {} degrees (OpenGL's GL_SPOT_CUTOFF is in [0, 90] or 180)", l.cutoff_deg);
   return std::nullopt;
 }
 

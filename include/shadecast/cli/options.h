@@ -18,6 +18,8 @@ namespace shadecast::cli {
 struct SettingsOverrides {
   std::optional<ShadingMode> shading;
   std::optional<SpecularModel> specular_model;
+  std::optional<PolygonMode> polygons;
+  std::optional<FlatPoint> flat_point;
   std::optional<int> width, height;  // one alone keeps the camera's aspect ratio
   std::optional<int> supersample;
   int threads = 0;

@@ -18,6 +18,25 @@ struct Triangle {
   uint32_t v[3];
 };
 
+// The OBJ faces of a mesh with more than three corners, kept as polygons: the lecture
+// shades a polygon as one surface (docs/model.md, "Polygons"), while Embree traces the
+// triangles the reader cut it into. Empty when every face is a triangle, so a triangle
+// mesh pays nothing. Face f's corners are corners[corner_start[f], corner_start[f + 1])
+// (vertex indices, in the OBJ's order); a face of three corners is its own triangle.
+struct MeshPolygons {
+  std::vector<uint32_t> face_of;       // per triangle: the OBJ face (0-based, file order) it came from
+  std::vector<uint32_t> corner_start;  // per face, plus one past the end
+  std::vector<uint32_t> corners;
+  // Derived by prepare_mesh(): each face's unit normal by Newell's method (normals.h),
+  // zero for a face with no area.
+  std::vector<Vec3> normals;
+
+  bool empty() const { return face_of.empty(); }
+  size_t face_count() const { return corner_start.empty() ? 0 : corner_start.size() - 1; }
+  uint32_t corner_count(uint32_t f) const { return corner_start[f + 1] - corner_start[f]; }
+  const uint32_t* corners_of(uint32_t f) const { return corners.data() + corner_start[f]; }
+};
+
 struct Mesh {
   std::string source;  // the OBJ file, for messages
 
@@ -40,11 +59,18 @@ struct Mesh {
 
   std::vector<Triangle> triangles;
   std::vector<uint32_t> material_ids;  // per triangle, into `materials`
+  // The faces the triangles came from, where some face is not a triangle (above).
+  MeshPolygons polygons;
   std::vector<Material> materials;
 
   // Derived by prepare_mesh() (normals.h): unit geometric normal per triangle (from the
   // winding, counter-clockwise = front), zero for a zero-area triangle.
   std::vector<Vec3> face_normals;
+  // Derived by prepare_mesh() only where `polygons` is not empty and some vertex normal
+  // was averaged: the averaged normals with every triangle counted as its own polygon
+  // (what `polygons: "triangles"` renders, and what a rasterizer is given). Empty
+  // otherwise, meaning "the same as `normals`" (normals.h, vertex_normals()).
+  std::vector<Vec3> triangle_normals;
   // Derived by prepare_mesh(): each vertex's material (normals.h, vertex_material_ids),
   // and which entries of `materials` some triangle uses (an MTL file may define more;
   // the feature set reads this instead of scanning the triangles every frame).

@@ -4,6 +4,7 @@
 
 #include "shadecast/base/index.h"
 #include "shadecast/scene/mesh.h"
+#include "shadecast/scene/render_settings.h"
 
 namespace shadecast {
 
@@ -11,17 +12,26 @@ namespace shadecast {
 // the zero vector for a zero-area triangle (which has no plane).
 Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2);
 
-// Fills mesh.face_normals, then every vertex normal left zero by the loader (no `vn`,
-// or a `vn` of zero length) with the lecture's averaged normal
+// Fills mesh.face_normals and the polygons' Newell normals (polygons.h), then every
+// vertex normal left zero by the loader (no `vn`, or a `vn` of zero length) with the
+// lecture's averaged normal
 //     N_v = sum_i N_i / |sum_i N_i|
-// over the unit normals N_i of the faces that share the vertex's OBJ position
-// (zero-area faces contribute nothing). Where that sum is zero (faces around the vertex
+// over the unit normals N_i of the polygons that share the vertex's OBJ position, each
+// polygon once (zero-area faces contribute nothing). Where a mesh has polygons, the
+// same average with each triangle counted instead goes to mesh.triangle_normals, what
+// `polygons: "triangles"` renders. Where that sum is zero (faces around the vertex
 // cancel) the vertex takes the normal of the first non-degenerate face that uses it,
 // and +Z where there is none; documented in docs/model.md.
 // Also fills mesh.vertex_materials (below). With vertex_normals false (a scene
 // rendered flat or unlit) the vertex normals are dropped instead: no averaging, and
 // mesh.normals is left empty.
 void prepare_mesh(Mesh& mesh, bool vertex_normals = true);
+
+// The vertex normals a render in `mode` reads: the lecture's (polygons counted) or,
+// for `triangles`, those with each triangle counted, where they differ.
+inline const std::vector<Vec3>& vertex_normals(const Mesh& mesh, PolygonMode mode) {
+  return mode == PolygonMode::triangles && !mesh.triangle_normals.empty() ? mesh.triangle_normals : mesh.normals;
+}
 
 // The material of each vertex: the loader splits vertices per material
 // (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no

@@ -16,10 +16,23 @@ namespace shadecast {
 enum class ShadingMode { none, flat, gouraud, phong };
 enum class SpecularModel { phong, blinn };
 enum class Interpolation { perspective, screen };
+// What a shading mode treats as one surface (docs/model.md, "Polygons"): `lecture`, the
+// OBJ face (a quad or n-gon is one polygon: one flat colour, counted once in N_v,
+// interpolated by the scanline rule over its whole outline); `triangles`, each
+// triangle the reader cut it into (what a rasterizer does, and what `validate` uses).
+enum class PolygonMode { lecture, triangles };
+// Where flat shading evaluates the equation for a polygon (the lecture: "vértices,
+// centroide"): the mean of its vertices (the spec's default), or its first vertex in
+// the OBJ's order (OpenGL's provoking vertex for GL_POLYGON; a triangle's corner 0).
+enum class FlatPoint { centroid, first_vertex };
 
 const char* to_string(ShadingMode m);
 const char* to_string(SpecularModel m);
 const char* to_string(Interpolation m);
+const char* to_string(PolygonMode m);
+const char* to_string(FlatPoint m);
+std::optional<PolygonMode> parse_polygon_mode(const std::string& s);
+std::optional<FlatPoint> parse_flat_point(const std::string& s);
 std::optional<ShadingMode> parse_shading_mode(const std::string& s);
 std::optional<SpecularModel> parse_specular_model(const std::string& s);
 
@@ -34,18 +47,19 @@ struct CameraDesc {
   int height = 480;
 };
 
-// Which AOV channels a render fills (--aov z,n,p,id,ambient,diffuse,specular,lights).
+// Which AOV channels a render fills (--aov z,n,p,id,face,ambient,diffuse,specular,lights).
 struct AovSet {
   bool z = false;    // Z: hit distance
   bool n = false;    // N.X N.Y N.Z: shading normal after the two-sided flip
   bool p = false;    // P.X P.Y P.Z: hit position
   bool id = false;   // id: primitive index (uint32)
+  bool face = false; // face: the OBJ face (polygon) the hit triangle came from, scene-wide (uint32)
   // The equation's terms, each an RGB layer (ambient.R ambient.G ambient.B, ...).
   bool ambient = false, diffuse = false, specular = false;
   bool lights = false;  // one RGB layer per light: light.<name>.R ...
 
   // The per-sample AOVs, taken from one sample rather than filtered.
-  bool any_sampled() const { return z || n || p || id; }
+  bool any_sampled() const { return z || n || p || id || face; }
   bool any_term() const { return ambient || diffuse || specular; }
 };
 
@@ -68,6 +82,8 @@ struct RenderSettings {
   ShadingMode shading = ShadingMode::phong;
   SpecularModel specular_model = SpecularModel::phong;
   Interpolation interpolation = Interpolation::perspective;
+  PolygonMode polygons = PolygonMode::lecture;
+  FlatPoint flat_point = FlatPoint::centroid;
   bool two_sided = true;
   int supersample = 1;  // n x n stratified samples per pixel
   AovSet aovs;

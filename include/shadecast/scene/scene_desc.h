@@ -22,7 +22,7 @@ struct LightDesc {
   Vec3 direction{0, 0, -1}; // directional: where the light travels; spot: cone axis
   Rgb color{1, 1, 1};
   float attenuation[3] = {1, 0, 0};  // a0, a1, a2 (point, spot)
-  float cutoff_deg = 180;            // spot: half-angle in (0, 90], or 180 = no cone
+  float cutoff_deg = 180;            // spot: half-angle in (0, 180]; 180 = no cone
   float exponent = 0;                // spot: a_l >= 0
 };
 

@@ -47,19 +47,25 @@ SHADECAST_INLINE float radial_attenuation(const Light& l, float d) {
 }
 
 // Angular attenuation of a spot (lecture: "Atenuação Angular de Intensidade"):
-// cos^a_l(phi) inside the cone, 0 outside, where cos(phi) = V_obj . V_light and V_obj is
-// the unit vector from the light to P. A spot without a cone (cutoff 180) is a point
-// light: 1. Both the cone test and the power use 1 - cos(phi) without cancellation, so
-// a cone of 0.01 degrees (1 - cos = 1.5e-8, below float's epsilon) and an exponent of
-// 1e6 are resolved. Behind the spot (V_obj . V_light <= 0) is outside: cutoffs are <= 90.
+// cos^a_l(phi) inside the cone, 0 outside, where c = cos(phi) = V_obj . V_light and
+// V_obj is the unit vector from the light to P. The cone's half-angle theta is any angle
+// in (0, 180) (the lecture sets no limit); the boundary c = cos(theta) is inside. A spot
+// without a cone (cutoff 180) is a point light: 1.
+// Inside is decided twice and either suffices: 1 - c <= 1 - cos(theta) with 1 - c taken
+// without cancellation (one_minus_cos), which resolves a cone of 0.01 degrees
+// (1 - cos = 1.5e-8, below float's epsilon); and c >= cos(theta) directly, which holds
+// the boundary exactly for wide cones (c = 0 at theta = 90: 1 - c rounds either way of
+// 1 there). The power uses 1 - c too, so an exponent of 1e6 is resolved. Behind the
+// light's plane (c < 0, only inside a cone wider than 90 degrees) cos^a_l is taken as
+// max(c, 0)^a_l with 0^0 = 1: such a cone adds light there only with exponent 0.
 // spot_cone_attenuation is the case with a cone; a spot without one is lit as a point
 // light (light_share below), which keeps a loop-invariant branch out of the kernels.
 SHADECAST_INLINE float spot_cone_attenuation(const Light& l, Vec3 light_to_point) {
   const float x = one_minus_cos(light_to_point, l.axis);
   const float p = pow_one_minus(x, l.exponent);
-  // int & rather than &&: both comparisons always evaluated, which GCC vectorises in
-  // every clone (with && the baseline SSE clone keeps some loops scalar).
-  const int inside = int(dot(light_to_point, l.axis) > 0) & int(x <= l.one_minus_cos_cutoff);
+  // int | rather than ||: both comparisons always evaluated, which GCC vectorises in
+  // every clone (with || the baseline SSE clone keeps some loops scalar).
+  const int inside = int(x <= l.one_minus_cos_cutoff) | int(dot(light_to_point, l.axis) >= l.cos_cutoff);
   return p * (inside ? 1.0f : 0.0f);  // a multiply, not a select: it vectorises
 }
 inline float spot_attenuation(const Light& l, Vec3 light_to_point) {

@@ -17,8 +17,10 @@ namespace shadecast {
 // layers (layers.h). Item i's colour is at [i * stride].
 struct MeshPrepass {
   size_t stride = 1;
-  // flat: per triangle, lit at its centroid with its face normal on the side the eye
-  // sees (the two-sided rule).
+  // flat: per triangle, lit at its centroid (or first vertex) with its face normal on
+  // the side the eye sees (the two-sided rule); a triangle of a lecture polygon holds
+  // its polygon's value, lit once at the polygon's mean (or first corner) with its
+  // Newell normal.
   std::vector<Rgb> face;
   // gouraud: per vertex, lit with the vertex normal N on the front and with -N on the
   // back. The two-sided rule decides per triangle which side the eye sees, so a vertex
@@ -40,6 +42,8 @@ struct PrepassView {
   ShadingMode shading = ShadingMode::phong;
   bool two_sided = true;
   Vec3 eye;  // camera-relative, as the scene's positions
+  PolygonMode polygons = PolygonMode::lecture;
+  FlatPoint flat_point = FlatPoint::centroid;
 };
 
 // Runs the pass the shading mode needs (nothing for phong), lighting with the batch

@@ -26,6 +26,7 @@ struct Framebuffer {
   std::vector<Vec3> normal;
   std::vector<Vec3> position;
   std::vector<uint32_t> id;
+  std::vector<uint32_t> face;  // the OBJ face (polygon), scene-wide; miss_id where nothing
   // Layer values, box-filtered like RGBA: pixel i's layer k at [i * layer_set.count() + k].
   LayerSet layer_set;
   std::vector<Rgb> layers;

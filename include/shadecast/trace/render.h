@@ -45,5 +45,8 @@ double trace_only(const Scene& scene, const Accel& accel, const RenderSettings& 
 // then the spheres. Entry g is the first id of geometry g (mesh g; the spheres at
 // meshes.size()), so a hit's id is first[geom] + prim.
 std::vector<uint32_t> first_primitive_ids(const Scene& scene);
+// The same for the face AOV: where each mesh's OBJ faces start, scene-wide (polygons.h,
+// obj_face), then the spheres, one face each.
+std::vector<uint32_t> first_face_ids(const Scene& scene);
 
 }  // namespace shadecast

@@ -6,6 +6,8 @@
 // structs only (no Embree), so it is unit-tested on its own.
 #pragma once
 
+#include "shadecast/scene/normals.h"
+#include "shadecast/scene/polygons.h"
 #include "shadecast/scene/scene.h"
 #include "shadecast/shade/interpolation.h"
 #include "shadecast/shade/prepass.h"
@@ -22,6 +24,7 @@ struct SurfaceContext {
   bool two_sided = true;
   bool screen_space = false;  // Interpolation::screen: the lecture's scanline weights
   uint32_t sphere_geometry = 0;
+  PolygonMode polygons = PolygonMode::lecture;  // what one surface is (polygons.h)
 };
 
 struct Surface {
@@ -36,6 +39,14 @@ struct Surface {
   const Material* material = nullptr;  // set: a point to light per pixel
   const Rgb* values = nullptr;         // otherwise: its colour, then its layers
 };
+
+// The weights of polygon `polygon`'s corners at the sample along `dir`, by the lecture's
+// scanline rule (scanline.h) over its projection, perspective-correct unless
+// `c.screen_space`. nullptr where some corner is at or behind the eye (no projection
+// exists; the hit triangle's own barycentrics are used instead, as to_screen_space
+// does). The array is the calling thread's, valid until its next call. Out of line:
+// only the triangles of polygons under `polygons: "lecture"` come here.
+const double* polygon_weights(const SurfaceContext& c, const Mesh& mesh, uint32_t polygon, Vec3 dir);
 
 // `stride` is the pre-pass's (1 + the layers carried; a compile-time 1 for the
 // specialised kernels, so their indexing folds away); `scratch` holds that many values
@@ -64,19 +75,23 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
   }
   const Mesh& mesh = c.scene.meshes[h.geom];
   const MeshPrepass& pre = c.prepass.meshes[h.geom];
-  // The two-sided test reads the triangle's corner and face normal: two cache misses a
-  // hit, paid by none and flat only when the N AOV is wanted.
-  auto seen_face_normal = [&](const Triangle& tri, bool& flip) {
-    const Vec3 ng = mesh.face_normals[h.prim];
-    flip = c.two_sided && faces_away(ng, mesh.positions[tri.v[0]], eye);
-    return ng;
+  // The polygon the hit triangle is shaded as part of (no_index: the triangle itself,
+  // always so in a mesh of triangles).
+  const uint32_t polygon = shading_polygon(mesh, h.prim, c.polygons);
+  // The two-sided test reads the triangle's (or polygon's) corner and face normal: two
+  // cache misses a hit, paid by none and flat only when the N AOV is wanted.
+  auto seen_face_normal = [&](bool& flip) {
+    const FacePlane plane = shading_plane(mesh, h.prim, polygon);
+    flip = c.two_sided && faces_away(plane.normal, plane.corner, eye);
+    return plane.normal;
   };
   if constexpr (M == ShadingMode::none || M == ShadingMode::flat) {
     if (want_normal) {
       bool flip;
-      const Vec3 ng = seen_face_normal(mesh.triangles[h.prim], flip);
+      const Vec3 ng = seen_face_normal(flip);
       s.normal = flip ? -ng : ng;
     }
+    // flat: the pre-pass gave every triangle of a polygon the polygon's value.
     if constexpr (M == ShadingMode::flat) s.values = &pre.face[h.prim * stride];
     else if (stride == 1) s.values = &mesh.materials[mesh.material_ids[h.prim]].kd;  // the unlit colour, no layers
     else s.values = &pre.unlit[mesh.material_ids[h.prim] * stride];
@@ -84,19 +99,42 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
   } else {
     const Triangle& tri = mesh.triangles[h.prim];
     bool flip;
-    const Vec3 ng = seen_face_normal(tri, flip);
+    const Vec3 ng = seen_face_normal(flip);
+    const std::vector<Vec3>& normals = vertex_normals(mesh, c.polygons);
+    const Rgb* side = M == ShadingMode::gouraud ? (flip ? pre.vertex_back : pre.vertex_front).data() : nullptr;
+    const double* weights = polygon == no_index ? nullptr : polygon_weights(c, mesh, polygon, dir);
+    if (weights) {
+      // The lecture's polygon: every corner weighted by the scanline rule.
+      const uint32_t* corners = mesh.polygons.corners_of(polygon);
+      const uint32_t n = mesh.polygons.corner_count(polygon);
+      if (M == ShadingMode::phong || want_normal) {
+        Vec3 sum{0, 0, 0};
+        for (uint32_t i = 0; i < n; ++i) sum = sum + float(weights[i]) * normals[corners[i]];
+        const Vec3 nv = normalize_or(sum, ng, cancelled_length2);  // as phong_normal
+        s.normal = flip ? -nv : nv;
+      }
+      if constexpr (M == ShadingMode::gouraud) {
+        const size_t k = stride;
+        for (size_t j = 0; j < k; ++j) scratch[j] = Rgb{0, 0, 0};
+        for (uint32_t i = 0; i < n; ++i)
+          for (size_t j = 0; j < k; ++j) scratch[j] = scratch[j] + float(weights[i]) * side[corners[i] * k + j];
+        s.values = scratch;
+      } else {
+        s.material = &mesh.materials[mesh.material_ids[h.prim]];
+      }
+      return s;
+    }
     const Vec3 p0 = mesh.positions[tri.v[0]];
     Barycentrics b = from_hit_uv(h.u, h.v);
     if (c.screen_space)
       b = to_screen_space(b, c.camera.view_depth(p0), c.camera.view_depth(mesh.positions[tri.v[1]]),
                           c.camera.view_depth(mesh.positions[tri.v[2]]));
     if (M == ShadingMode::phong || want_normal) {
-      const Vec3 n = phong_normal(mesh.normals[tri.v[0]], mesh.normals[tri.v[1]], mesh.normals[tri.v[2]], b, ng);
+      const Vec3 n = phong_normal(normals[tri.v[0]], normals[tri.v[1]], normals[tri.v[2]], b, ng);
       s.normal = flip ? -n : n;
     }
     if constexpr (M == ShadingMode::gouraud) {
       const size_t k = stride;
-      const Rgb* side = (flip ? pre.vertex_back : pre.vertex_front).data();
       const Rgb *c0 = side + tri.v[0] * k, *c1 = side + tri.v[1] * k, *c2 = side + tri.v[2] * k;
       for (size_t j = 0; j < k; ++j) scratch[j] = interpolate(c0[j], c1[j], c2[j], b);
       s.values = scratch;
