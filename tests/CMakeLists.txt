@@ -19,6 +19,7 @@ add_executable(shadecast_tests
   test_obj_reader.cpp
   test_mesh_loader.cpp
   test_normals.cpp
+  test_polygons.cpp
   test_render.cpp
   test_robustness.cpp
   test_scene_loader.cpp

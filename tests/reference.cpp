@@ -1,5 +1,6 @@
 #include "reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -34,8 +35,11 @@ D3 shade(D3 p, D3 n, D3 eye, const shadecast::Material& m,
       f_rad = 1.0 / (l.attenuation[0] + l.attenuation[1] * d + l.attenuation[2] * d * d);
       if (l.type == LightType::spot && l.cutoff_deg != 180) {
         const double c = dot(-1.0 * L, normalize(d3(l.direction)));
-        const double cos_theta = std::cos(l.cutoff_deg * std::numbers::pi / 180);
-        f_ang = c >= cos_theta ? std::pow(c, double(l.exponent)) : 0.0;
+        // cos(theta) as sin(90 - theta): exactly 0 at 90 degrees, where the boundary
+        // c = cos(theta) = 0 is inside. Behind the light's plane (c < 0, a cone wider
+        // than 90 degrees) c^a is taken as max(c, 0)^a, 0^0 = 1 (docs/model.md).
+        const double cos_theta = std::sin((90.0 - l.cutoff_deg) * std::numbers::pi / 180);
+        f_ang = c >= cos_theta ? std::pow(std::max(c, 0.0), double(l.exponent)) : 0.0;
       }
     }
     const double nl = dot(n, L);
@@ -99,8 +103,8 @@ long double spot(D3 to_point, D3 axis3, long double cutoff_deg, long double expo
   load(a, axis3);
   const long double la = std::sqrt(ldot(a, a)), lp = std::sqrt(ldot(p, p));
   const long double c = ldot(p, a) / (la * lp);
-  const long double cos_theta = std::cos(cutoff_deg * 3.14159265358979323846264338327950288L / 180);
-  return c >= cos_theta ? std::pow(c, exponent) : 0.0L;
+  const long double cos_theta = std::sin((90 - cutoff_deg) * 3.14159265358979323846264338327950288L / 180);
+  return c >= cos_theta ? std::pow(std::max(c, 0.0L), exponent) : 0.0L;
 }
 
 D3 ray_direction(const shadecast::CameraDesc& c, double x, double y, double ox, double oy) {

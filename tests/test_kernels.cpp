@@ -96,7 +96,7 @@ struct RandomScene {
       }
       if (l.type == LightType::spot) {
         l.direction = {-float(l.position.x) * u(0.1f, 0.3f), -float(l.position.y) * u(0.1f, 0.3f), -1};
-        l.cutoff_deg = cones && coin(0.8) ? u(5, 90) : 180;
+        l.cutoff_deg = cones && coin(0.8) ? u(5, 170) : 180;  // wide cones too
         l.exponent = coin(0.2) ? 0.0f : u(0, 30);
       }
       d.lights.push_back(l);

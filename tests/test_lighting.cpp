@@ -94,6 +94,40 @@ TEST_CASE("spot cone: cos^a inside the cutoff, 0 outside, 1 without a cone", "[l
   CHECK(spot_attenuation(hard, toward(46)) == 0.0f);
 }
 
+TEST_CASE("spot cones wider than 90 degrees, and the boundary c = cos(theta) inside for every cutoff", "[lighting]") {
+  auto toward = [](double deg) {
+    return Vec3{float(std::sin(deg * pi / 180)), float(-std::cos(deg * pi / 180)), 0};
+  };
+  // The issue's case: cutoff 90, exponent 0, a point exactly on the light's plane
+  // (c = 0 exactly, since V_obj = (1, 0, 0) and V_light = (0, -1, 0)): inside.
+  const Light ninety = spot_light({0, 0, 0}, {0, -1, 0}, 90, 0);
+  CHECK(ninety.cos_cutoff == 0.0f);
+  CHECK(spot_attenuation(ninety, {1, 0, 0}) == 1.0f);
+  CHECK(spot_attenuation(ninety, {0, 0, -1}) == 1.0f);
+  CHECK(spot_attenuation(ninety, toward(90.01)) == 0.0f);
+  // A cone of 135 degrees with exponent 0 lights behind the light's plane up to the
+  // cutoff; with an exponent, max(c, 0)^a is 0 there (docs/model.md).
+  const Light wide = spot_light({0, 0, 0}, {0, -1, 0}, 135, 0);
+  CHECK(wide.has_cone);
+  CHECK(spot_attenuation(wide, toward(100)) == 1.0f);
+  CHECK(spot_attenuation(wide, toward(134.9)) == 1.0f);
+  CHECK(spot_attenuation(wide, toward(135.1)) == 0.0f);
+  CHECK(spot_attenuation(wide, toward(179)) == 0.0f);
+  const Light wide4 = spot_light({0, 0, 0}, {0, -1, 0}, 135, 4);
+  CHECK(spot_attenuation(wide4, toward(60)) == Approx(std::pow(0.5, 4)));
+  CHECK(spot_attenuation(wide4, toward(100)) == 0.0f);
+  // The boundary exactly: a direction whose cosine with the axis is exactly cos(theta)
+  // in float (axis (0, 0, -1), V_obj with z = -cos(theta) chosen so that the float dot
+  // product is that value), for cutoffs on both sides of 90.
+  for (float cutoff : {10.0f, 45.0f, 60.0f, 89.0f, 90.0f, 91.0f, 120.0f, 150.0f, 179.0f}) {
+    const Light l = spot_light({0, 0, 0}, {0, 0, -1}, cutoff, 0);
+    const Vec3 on_edge{std::sqrt(std::max(0.0f, 1 - l.cos_cutoff * l.cos_cutoff)), 0, -l.cos_cutoff};
+    INFO("cutoff " << cutoff);
+    CHECK(dot(on_edge, l.axis) == l.cos_cutoff);
+    CHECK(spot_attenuation(l, on_edge) == 1.0f);
+  }
+}
+
 TEST_CASE("diffuse is max(N.L, 0)", "[lighting]") {
   const Vec3 n{0, 0, 1};
   CHECK(diffuse_factor(n, {0, 0, 1}) == 1.0f);

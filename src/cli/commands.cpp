@@ -14,6 +14,7 @@
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/scene/scene.h"
 #include "shadecast/scene/scene_info.h"
+#include "shadecast/scene/polygons.h"
 #include "shadecast/scene/scene_loader.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/render.h"
@@ -165,8 +166,18 @@ namespace {
 
 // validate --image: another renderer's image against the ray caster (image_check.h);
 // no OpenGL needed.
+// Validation compares with a rasterizer, which draws each triangle on its own: say so
+// where that differs from the lecture's polygons the scene renders with.
+void say_polygons_as_triangles(const Scene& scene) {
+  if (const size_t n = polygon_count(scene.meshes); n > 0 && scene.settings.polygons == PolygonMode::lecture)
+    fmt::print("note: {} face{} of more than 3 corners compared as triangles (polygons: triangles), as a "
+               "rasterizer draws them\n",
+               n, n == 1 ? "" : "s");
+}
+
 int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
   const Scene scene = prepare_scene(load_scene(c.scene));
+  say_polygons_as_triangles(scene);
   RenderSettings settings = scene.settings;
   if (c.mode) settings.shading = *c.mode;
   const ImageFunctions& io = images.get();
@@ -210,6 +221,7 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   fmt::print("{}: {} x {}, {} triangles; rasterizer: {}\n", c.scene, scene.settings.camera.width,
              scene.settings.camera.height, scene.triangle_count(), raster.renderer());
   fmt::print("{}", format_reports(reports));
+  say_polygons_as_triangles(scene);
   if (!skipped.empty()) fmt::print("{}\n", skipped);
   bool held = true;
   for (const ModeReport& r : reports) held = held && r.holds(c.max_error);

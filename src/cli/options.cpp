@@ -206,13 +206,16 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
 
   SheetCommand sheet_cmd;
   std::string sheet_modes;
-  bool sheet_terms = false, sheet_error = false;
+  bool sheet_terms = false, sheet_error = false, sheet_polygons = false;
   auto* sheet = app.add_subcommand("sheet", "A labelled PNG of the scene per shading mode, per term, or its error");
   sheet->add_option("scene", sheet_cmd.scene, "Scene file (JSON)")->required();
   sheet->add_option("-o,--output", sheet_cmd.output, "Output .png or .jpg")->required();
   sheet->add_option("--modes", sheet_modes, "Comma-separated shading modes (default none,flat,gouraud,phong; flat,gouraud,phong with --error)");
   auto* terms_flag = sheet->add_flag("--terms", sheet_terms, "Panels ambient | diffuse | specular | final for the scene's mode");
-  sheet->add_flag("--error", sheet_error, "Per mode, the difference against Phong at 4x4 supersampling, false-coloured")->excludes(terms_flag);
+  auto* error_flag = sheet->add_flag("--error", sheet_error, "Per mode, the difference against Phong at 4x4 supersampling, false-coloured")->excludes(terms_flag);
+  sheet->add_flag("--polygons", sheet_polygons, "Per mode (default flat,gouraud), the lecture's polygons beside their triangles")
+      ->excludes(terms_flag)
+      ->excludes(error_flag);
   sheet->add_option("--width", sheet_cmd.width, "Panel width (keeps the aspect ratio)")->check(CLI::Range(16, 8192));
   sheet->add_option("--threads", sheet_cmd.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
 
@@ -249,8 +252,12 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     if (ends_with_exr(sheet_cmd.output))
       throw InputError(fmt::format("{}: -o: a sheet is a .png or .jpg", sheet_cmd.output));
     SheetOptions& o = sheet_cmd.options;
-    o.kind = sheet_terms ? SheetKind::terms : sheet_error ? SheetKind::error : SheetKind::modes;
+    o.kind = sheet_terms      ? SheetKind::terms
+             : sheet_error    ? SheetKind::error
+             : sheet_polygons ? SheetKind::polygons
+                              : SheetKind::modes;
     if (sheet_error) o.modes = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
+    if (sheet_polygons) o.modes = {ShadingMode::flat, ShadingMode::gouraud};
     if (!sheet_modes.empty()) o.modes = shading_modes(sheet_modes, "--modes");
     return sheet_cmd;
   }

@@ -32,9 +32,14 @@ std::vector<Light> prepare_lights(const std::vector<LightDesc>& descs, float sce
       l.cutoff_deg = d.cutoff_deg;
       const double half_sine = std::sin(theta / 2);
       l.one_minus_cos_cutoff = l.has_cone ? float(2 * half_sine * half_sine) : 2.0f;
-      // sin(90 - theta) rather than cos(theta): the subtraction is exact in degrees, so
-      // a 90-degree cone's boundary is c = 0 exactly (cos(pi / 2) is 6e-17 in double).
-      l.cos_cutoff = l.has_cone ? float(std::sin((90.0 - double(d.cutoff_deg)) * std::numbers::pi / 180.0)) : -1.0f;
+      // The direct test c >= cos(theta) (lighting.h), for wide cones only: below 60
+      // degrees float's cos(theta) is too close to 1 to separate directions (a 0.01-degree
+      // cone's rounds to 1), and 2, above any cosine, turns the test off. sin(90 - theta)
+      // rather than cos(theta): the subtraction is exact in degrees, so a 90-degree
+      // cone's boundary is c = 0 exactly (cos(pi / 2) is 6e-17 in double).
+      l.cos_cutoff = l.has_cone && d.cutoff_deg >= 60
+                         ? float(std::sin((90.0 - double(d.cutoff_deg)) * std::numbers::pi / 180.0))
+                         : 2.0f;
     }
     out.push_back(l);
   }

@@ -21,6 +21,13 @@ Vec3 polygon_mean(const Mesh& m, uint32_t f) {
   return to_float(DVec3{sum.x / n, sum.y / n, sum.z / n});
 }
 
+size_t polygon_count(const std::vector<Mesh>& meshes) {
+  size_t n = 0;
+  for (const Mesh& m : meshes)
+    for (size_t f = 0; f < m.polygons.face_count(); ++f) n += m.polygons.corner_count(uint32_t(f)) > 3;
+  return n;
+}
+
 void compute_polygon_normals(Mesh& m) {
   MeshPolygons& p = m.polygons;
   p.normals.resize(p.face_count());

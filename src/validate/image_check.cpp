@@ -56,8 +56,9 @@ Ids ids_of(const Scene& scene, const Framebuffer& fb) {
 }
 
 // The settings every reference render shares: the pixel centres, one sample, the
-// whole frame, the id AOV.
+// whole frame, the id AOV, and every triangle its own polygon (what a rasterizer draws).
 RenderSettings reference_settings(RenderSettings s, int threads) {
+  s.polygons = PolygonMode::triangles;
   s.supersample = 1;
   s.crop.reset();
   s.aovs = AovSet{};

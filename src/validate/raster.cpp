@@ -8,6 +8,7 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 
+#include "shadecast/scene/normals.h"
 #include "shadecast/shade/interpolation.h"
 #include "shadecast/validate/lighting_glsl.h"
 
@@ -190,7 +191,9 @@ struct GlMesh {
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     if (client_arrays) glVertexPointer(3, GL_FLOAT, 0, nullptr);
-    normals = buffer(GL_ARRAY_BUFFER, m.normals.data(), m.normals.size() * sizeof(Vec3));
+    // A rasterizer draws triangles: the normals averaged with each triangle counted.
+    const std::vector<Vec3>& vn = vertex_normals(m, PolygonMode::triangles);
+    normals = buffer(GL_ARRAY_BUFFER, vn.data(), vn.size() * sizeof(Vec3));
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     if (client_arrays) glNormalPointer(GL_FLOAT, 0, nullptr);

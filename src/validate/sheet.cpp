@@ -49,16 +49,28 @@ void add_panel(Sheet& sheet, SheetPanelImage image, SheetPanel info) {
   sheet.panels.push_back(std::move(info));
 }
 
-void mode_panels(Sheet& sheet, const Scene& scene, const Accel& accel, const RenderSettings& s, const SheetOptions& o) {
-  for (ShadingMode m : o.modes) {
-    const Timed r = render_mode(scene, accel, s, m, s.supersample, {});
-    SheetPanel info;
-    info.frame_ms = r.ms;
-    info.label = fmt::format("{} | {} tris | {:.1f} ms", to_string(m), scene.triangle_count(), r.ms);
-    add_panel(sheet, {SheetPanelImage::Kind::display_rgb, {}, display(r.fb.pixels(), [&](size_t i) { return rgb_at(r.fb, i); })},
-              info);
-  }
-  sheet.image.title = fmt::format("{}: shading modes (time per frame: pre-pass + trace + shade)", scene.path);
+// One panel per mode, or with `by_polygons` two per mode: the lecture's polygons, then
+// their triangles (what a rasterizer draws).
+void mode_panels(Sheet& sheet, const Scene& scene, const Accel& accel, const RenderSettings& s, const SheetOptions& o,
+                 bool by_polygons) {
+  const std::vector<PolygonMode> variants =
+      by_polygons ? std::vector<PolygonMode>{PolygonMode::lecture, PolygonMode::triangles} : std::vector{s.polygons};
+  for (ShadingMode m : o.modes)
+    for (PolygonMode p : variants) {
+      RenderSettings ps = s;
+      ps.polygons = p;
+      const Timed r = render_mode(scene, accel, ps, m, s.supersample, {});
+      SheetPanel info;
+      info.frame_ms = r.ms;
+      const std::string what = by_polygons ? fmt::format("{}, {}", to_string(m), to_string(p)) : to_string(m);
+      info.label = fmt::format("{} | {} tris | {:.1f} ms", what, scene.triangle_count(), r.ms);
+      add_panel(sheet,
+                {SheetPanelImage::Kind::display_rgb, {}, display(r.fb.pixels(), [&](size_t i) { return rgb_at(r.fb, i); })},
+                info);
+    }
+  sheet.image.title = by_polygons
+                          ? fmt::format("{}: each mode on the lecture's polygons, then on their triangles", scene.path)
+                          : fmt::format("{}: shading modes (time per frame: pre-pass + trace + shade)", scene.path);
 }
 
 void term_panels(Sheet& sheet, const Scene& scene, const Accel& accel, const RenderSettings& s) {
@@ -136,7 +148,8 @@ Sheet make_sheet(const Scene& scene, const RenderSettings& settings, const Sheet
   sheet.image.panel_width = settings.camera.width;
   sheet.image.panel_height = settings.camera.height;
   switch (options.kind) {
-    case SheetKind::modes: mode_panels(sheet, scene, accel, settings, options); break;
+    case SheetKind::modes: mode_panels(sheet, scene, accel, settings, options, false); break;
+    case SheetKind::polygons: mode_panels(sheet, scene, accel, settings, options, true); break;
     case SheetKind::terms: term_panels(sheet, scene, accel, settings); break;
     case SheetKind::error: error_panels(sheet, scene, accel, settings, options); break;
   }

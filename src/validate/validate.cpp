@@ -122,6 +122,8 @@ ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame
 std::vector<ModeReport> validate(const Scene& scene, Rasterizer& raster, const RenderSettings& base,
                                  const ValidateOptions& options, std::string* skipped) {
   RenderSettings settings = base;
+  // A rasterizer draws triangles: its quads are two, each interpolated on its own.
+  settings.polygons = PolygonMode::triangles;
   settings.supersample = 1;  // both sample the pixel centres
   settings.threads = options.threads;
   settings.aovs = AovSet{};

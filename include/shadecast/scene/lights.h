@@ -21,7 +21,7 @@ struct Light {
   bool has_cone = false;   // spot with cutoff_deg != 180
   float cutoff_deg = 180;  // theta, as the scene gives it (OpenGL's GL_SPOT_CUTOFF takes it)
   float one_minus_cos_cutoff = 2;  // 1 - cos(theta) = 2 sin^2(theta / 2), from double
-  float cos_cutoff = -1;           // cos(theta) = sin(90 - theta), from double: exactly 0 at 90
+  float cos_cutoff = 2;  // cos(theta) = sin(90 - theta) from double (exactly 0 at 90) for theta >= 60; else 2 (off)
   float min_distance = 0;  // radial attenuation's d is clamped to at least this
   float exponent = 0;      // a_l
   std::string name;        // the scene's name, or its index

@@ -56,6 +56,10 @@ inline FacePlane shading_plane(const Mesh& m, size_t t, uint32_t polygon) {
 // vertices"), summed in double so the order of a large polygon's corners does not show.
 Vec3 polygon_mean(const Mesh& m, uint32_t f);
 
+// How many faces of these meshes have more than three corners: the polygons on which
+// `lecture` and `triangles` differ.
+size_t polygon_count(const std::vector<Mesh>& meshes);
+
 // Fills m.polygons.normals: each face's Newell normal, normalised (zero for no area).
 void compute_polygon_normals(Mesh& m);
 

@@ -53,9 +53,9 @@ SHADECAST_INLINE float radial_attenuation(const Light& l, float d) {
 // without a cone (cutoff 180) is a point light: 1.
 // Inside is decided twice and either suffices: 1 - c <= 1 - cos(theta) with 1 - c taken
 // without cancellation (one_minus_cos), which resolves a cone of 0.01 degrees
-// (1 - cos = 1.5e-8, below float's epsilon); and c >= cos(theta) directly, which holds
-// the boundary exactly for wide cones (c = 0 at theta = 90: 1 - c rounds either way of
-// 1 there). The power uses 1 - c too, so an exponent of 1e6 is resolved. Behind the
+// (1 - cos = 1.5e-8, below float's epsilon); and, for cones of 60 degrees or more,
+// c >= cos(theta) directly, which holds the boundary exactly there (c = 0 at theta =
+// 90, where 1 - c rounds either way of 1; lights.h turns it off for narrower cones). The power uses 1 - c too, so an exponent of 1e6 is resolved. Behind the
 // light's plane (c < 0, only inside a cone wider than 90 degrees) cos^a_l is taken as
 // max(c, 0)^a_l with 0^0 = 1: such a cone adds light there only with exponent 0.
 // spot_cone_attenuation is the case with a cone; a spot without one is lit as a point

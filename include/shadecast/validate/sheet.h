@@ -1,5 +1,6 @@
 // Comparison sheets: the lecture's comparison slides for any scene.
 // - modes: the scene rendered in each shading mode side by side;
+// - polygons: per mode, the lecture's polygons beside their triangles;
 // - terms: ambient | diffuse | specular | final for the settings' own mode;
 // - error: for each mode, the difference against a reference (the scene in Phong at
 //   4 x 4 supersampling) as a false-colour map, so Gouraud's misshapen highlights and
@@ -16,7 +17,7 @@
 
 namespace shadecast {
 
-enum class SheetKind { modes, terms, error };
+enum class SheetKind { modes, polygons, terms, error };
 
 struct SheetOptions {
   SheetKind kind = SheetKind::modes;
