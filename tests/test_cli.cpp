@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include <fstream>
+#include <set>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
@@ -113,6 +114,42 @@ TEST_CASE("bad input: one message with file and field, non-zero exit, no output"
   CHECK_THAT(f.output, Contains("unknown image format"));
   CHECK_THAT(f.output, !Contains("cannot open mesh"));
   CHECK_FALSE(std::filesystem::exists(dir.file("o.tga")));
+}
+
+TEST_CASE("--polygons and --flat-point override the scene; the face AOV is an integer channel", "[cli][polygons]") {
+  // A planar trapezoid lit flat: one colour as a polygon, two as its triangles.
+  testing::TempDir dir;
+  dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0.6 1 0\nv -0.6 1 0\nf 1 2 3 4\n");
+  const std::string scene = dir.write("s.json", good_scene);
+  auto colours = [&](const std::string& options) {
+    const auto r = testing::run_shadecast(
+        "render " + scene + " -o " + dir.file("o.exr") + " --shading flat --aov face --quiet " + options, dir);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    auto in = OIIO::ImageInput::open(dir.file("o.exr"));
+    REQUIRE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    REQUIRE(spec.nchannels == 5);
+    CHECK(spec.channelnames[4] == "face");
+    CHECK(spec.channelformat(4) == OIIO::TypeDesc::UINT32);
+    std::vector<float> px(size_t(spec.width) * spec.height * 4);
+    REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+    std::set<float> seen;
+    for (size_t i = 0; i < px.size(); i += 4)
+      if (px[i + 3] > 0) seen.insert(px[i]);
+    return seen;
+  };
+  const auto lecture = colours(""), triangles = colours("--polygons triangles"),
+             at_vertex = colours("--flat-point first_vertex");
+  CHECK(lecture.size() == 1);
+  CHECK(triangles.size() == 2);
+  REQUIRE(at_vertex.size() == 1);
+  CHECK(*at_vertex.begin() != *lecture.begin());
+  const auto bad = testing::run_shadecast("render " + scene + " -o " + dir.file("b.exr") + " --polygons quads", dir);
+  CHECK(bad.exit_code != 0);
+  CHECK_THAT(bad.output, Contains("--polygons: unknown mode \"quads\""));
+  const auto info = testing::run_shadecast("info " + scene, dir);
+  CHECK_THAT(info.output, Contains("1 faces of more than 3 corners, shaded as polygons (lecture)"));
 }
 
 TEST_CASE("info names counts and what the scene uses", "[cli]") {

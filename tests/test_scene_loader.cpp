@@ -37,6 +37,8 @@ TEST_CASE("defaults are the spec's", "[scene_loader]") {
   CHECK(s.settings.shading == ShadingMode::phong);
   CHECK(s.settings.specular_model == SpecularModel::phong);
   CHECK(s.settings.interpolation == Interpolation::perspective);
+  CHECK(s.settings.polygons == PolygonMode::lecture);
+  CHECK(s.settings.flat_point == FlatPoint::centroid);
   CHECK(s.settings.two_sided);
   CHECK(s.settings.supersample == 1);
   CHECK(s.ambient == Rgb{0, 0, 0});
@@ -49,6 +51,7 @@ TEST_CASE("the spec's example scene reads every key", "[scene_loader]") {
     "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0],
                "fov_y": 40, "width": 640, "height": 480},
     "shading": "gouraud", "specular_model": "blinn", "interpolation": "screen",
+    "polygons": "triangles", "flat_point": "first_vertex",
     "two_sided": false, "supersample": 3,
     "ambient": [0.1, 0.2, 0.3], "background": [0.5, 0, 0],
     "objects": [
@@ -67,6 +70,8 @@ TEST_CASE("the spec's example scene reads every key", "[scene_loader]") {
   CHECK(s.settings.shading == ShadingMode::gouraud);
   CHECK(s.settings.specular_model == SpecularModel::blinn);
   CHECK(s.settings.interpolation == Interpolation::screen);
+  CHECK(s.settings.polygons == PolygonMode::triangles);
+  CHECK(s.settings.flat_point == FlatPoint::first_vertex);
   CHECK_FALSE(s.settings.two_sided);
   CHECK(s.settings.supersample == 3);
   CHECK(s.ambient.b == 0.3f);
@@ -93,6 +98,8 @@ TEST_CASE("bad scene files name the file and the field", "[scene_loader][errors]
   const std::vector<Case> cases = {
       {edit("\"fov_y\"", "\"fovy\""), "camera.fovy: unknown key"},
       {edit("\"objects\"", "\"object\""), "object: unknown key"},
+      {edit("\"objects\"", "\"polygons\": \"quads\", \"objects\""), "polygons: unknown mode \"quads\""},
+      {edit("\"objects\"", "\"flat_point\": \"vertex\", \"objects\""), "flat_point: unknown point \"vertex\""},
       {edit("\"width\": 64", "\"width\": \"64\""), "camera.width: must be an integer"},
       {edit("\"width\": 64", "\"width\": 0"), "camera.width: must be in [1"},
       {edit("\"fov_y\": 40", "\"fov_y\": 180"), "camera.fov_y"},

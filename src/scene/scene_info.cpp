@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "shadecast/scene/polygons.h"
+
 namespace shadecast {
 
 std::string describe_scene(const Scene& scene) {
@@ -27,6 +29,8 @@ std::string describe_scene(const Scene& scene) {
   line("objects", fmt::format("{} ({} meshes, {} exact spheres)", scene.object_count, scene.meshes.size(),
                               scene.spheres.size()));
   line("triangles", fmt::format("{}", scene.triangle_count()));
+  line("polygons", fmt::format("{} faces of more than 3 corners, shaded as {}", polygon_count(scene.meshes),
+                               d.polygons == PolygonMode::lecture ? "polygons (lecture)" : "their triangles"));
   line("vertices", fmt::format("{}", vertices));
   line("materials", fmt::format("{} defined", materials));
   line("lights", fmt::format("{} ({} point, {} directional, {} spot)", scene.lights.size(), point,
