@@ -421,7 +421,7 @@ TEST_CASE("N_v counts each polygon once at each corner, and `triangles` counts t
   CHECK(&vertex_normals(mesh, PolygonMode::triangles) == &mesh.triangle_normals);
 }
 
-TEST_CASE("Gouraud over two non-coplanar quads follows the scanline rule with the polygons' N_v", "[polygons]") {
+TEST_CASE("two non-coplanar quads sharing an edge: flat, Gouraud and Phong with the polygons' N_v", "[polygons]") {
   const double a = 60 * std::numbers::pi / 180;
   const std::vector<D3> p{{-1, -1, 0}, {1, -1, 0}, {1, 0, 0}, {-1, 0, 0},
                           {-1, std::cos(a), std::sin(a)}, {1, std::cos(a), std::sin(a)}};
@@ -430,37 +430,53 @@ TEST_CASE("Gouraud over two non-coplanar quads follows the scanline rule with th
   obj += "f 1 2 3 4\nf 4 3 6 5\n";
   CameraDesc cam = camera_desc();
   cam.position = {0.3, -2.5, 3.5};
+  const D3 na = newell_normal({p[0], p[1], p[2], p[3]}), nb = newell_normal({p[3], p[2], p[5], p[4]});
+  const D3 shared = ref::normalize(na + nb);
+  const D3 normal_at[6] = {na, na, shared, shared, nb, nb};
+  const std::vector<std::vector<size_t>> quads{{0, 1, 2, 3}, {3, 2, 5, 4}};
+  const D3 eye = ref::d3(cam.position);
   for (Interpolation interp : {Interpolation::perspective, Interpolation::screen}) {
-    INFO(to_string(interp));
-    const SceneDesc desc = scene_desc(cam, ShadingMode::gouraud, interp);
-    const Scene scene = scene_of(obj, desc);
-    const Accel accel(scene);
-    const Framebuffer fb = render(scene, accel, scene.settings);
-    const D3 na = newell_normal({p[0], p[1], p[2], p[3]}), nb = newell_normal({p[3], p[2], p[5], p[4]});
-    const D3 shared = ref::normalize(na + nb);
-    const D3 eye = ref::d3(cam.position);
-    auto shade = [&](size_t i, D3 n) {
-      return ref::shade(p[i], n, eye, material, desc.lights, ref::d3(desc.ambient), SpecularModel::phong);
-    };
-    const std::vector<std::vector<size_t>> quads{{0, 1, 2, 3}, {3, 2, 5, 4}};
-    const D3 normal_at[6] = {na, na, shared, shared, nb, nb};
-    size_t interior = 0, off = 0;
-    for (const auto& q : quads) {
-      std::vector<Projected> s;
-      std::vector<D3> values;
-      for (size_t i : q) s.push_back(project(cam, p[i])), values.push_back(shade(i, normal_at[i]));
-      for (int y = 0; y < cam.height; ++y)
-        for (int x = 0; x < cam.width; ++x) {
-          const size_t i = fb.index(x, y);
-          if (fb.rgba[4 * i + 3] == 0 || distance_to_outline(s, x + 0.5, y + 0.5) < 2) continue;
-          const auto want = scanline_reference(s, values, x + 0.5, y + 0.5, interp == Interpolation::perspective);
-          if (!want) continue;
-          ++interior;
-          off += !close(D3{fb.rgba[4 * i], fb.rgba[4 * i + 1], fb.rgba[4 * i + 2]}, *want);
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+      INFO(to_string(interp) << ", " << to_string(mode));
+      const SceneDesc desc = scene_desc(cam, mode, interp);
+      const Scene scene = scene_of(obj, desc);
+      const Accel accel(scene);
+      RenderSettings settings = scene.settings;
+      settings.aovs.n = true;
+      const Framebuffer fb = render(scene, accel, settings);
+      auto shade = [&](D3 at, D3 n) {
+        return ref::shade(at, n, eye, material, desc.lights, ref::d3(desc.ambient), SpecularModel::phong);
+      };
+      size_t interior = 0, off = 0;
+      for (const auto& q : quads) {
+        std::vector<Projected> s;
+        std::vector<D3> corners, values, normals;
+        for (size_t i : q) {
+          s.push_back(project(cam, p[i]));
+          corners.push_back(p[i]);
+          values.push_back(shade(p[i], normal_at[i]));
+          normals.push_back(normal_at[i]);
         }
+        D3 mean;
+        for (const D3& c : corners) mean = mean + 0.25 * c;
+        const D3 flat = shade(mean, newell_normal(corners));
+        const bool persp = interp == Interpolation::perspective;
+        for (int y = 0; y < cam.height; ++y)
+          for (int x = 0; x < cam.width; ++x) {
+            const size_t i = fb.index(x, y);
+            if (fb.rgba[4 * i + 3] == 0 || distance_to_outline(s, x + 0.5, y + 0.5) < 2) continue;
+            const auto normal = scanline_reference(s, normals, x + 0.5, y + 0.5, persp);
+            if (!normal) continue;
+            ++interior;
+            const D3 got{fb.rgba[4 * i], fb.rgba[4 * i + 1], fb.rgba[4 * i + 2]};
+            if (mode == ShadingMode::flat) off += !close(got, flat);
+            if (mode == ShadingMode::gouraud) off += !close(got, *scanline_reference(s, values, x + 0.5, y + 0.5, persp));
+            if (mode == ShadingMode::phong) off += !close(ref::d3(fb.normal[i]), ref::normalize(*normal));
+          }
+      }
+      CHECK(interior > 1000);
+      CHECK(off == 0);
     }
-    CHECK(interior > 1000);
-    CHECK(off == 0);
   }
 }
 
