@@ -22,9 +22,16 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
+// The setting `name` names, through one of render_settings.h's parse_* functions, or an
+// error naming the option and what it accepts.
+template <class Parse>
+auto named_setting(const std::string& name, Parse parse, const char* option, const char* noun, const char* expected) {
+  if (auto m = parse(name)) return *m;
+  throw InputError(fmt::format("{}: unknown {} \"{}\" (expected {})", option, noun, name, expected));
+}
+
 ShadingMode shading_mode(const std::string& name, const char* option) {
-  if (auto m = parse_shading_mode(name)) return *m;
-  throw InputError(fmt::format("{}: unknown mode \"{}\" (expected none, flat, gouraud or phong)", option, name));
+  return named_setting(name, parse_shading_mode, option, "mode", "none, flat, gouraud or phong");
 }
 
 std::vector<ShadingMode> shading_modes(const std::string& list, const char* option) {
@@ -92,22 +99,13 @@ RenderCommand render_command(const RenderArgs& a) {
   check_image_path(c.output, "-o");
   if (!c.preview.empty()) check_image_path(c.preview, "--preview");
   if (!a.shading.empty()) c.overrides.shading = shading_mode(a.shading, "--shading");
-  if (!a.specular.empty()) {
-    c.overrides.specular_model = parse_specular_model(a.specular);
-    if (!c.overrides.specular_model)
-      throw InputError(fmt::format("--specular: unknown model \"{}\" (expected phong or blinn)", a.specular));
-  }
-  if (!a.polygons.empty()) {
-    c.overrides.polygons = parse_polygon_mode(a.polygons);
-    if (!c.overrides.polygons)
-      throw InputError(fmt::format("--polygons: unknown mode \"{}\" (expected lecture or triangles)", a.polygons));
-  }
-  if (!a.flat_point.empty()) {
-    c.overrides.flat_point = parse_flat_point(a.flat_point);
-    if (!c.overrides.flat_point)
-      throw InputError(
-          fmt::format("--flat-point: unknown point \"{}\" (expected centroid or first_vertex)", a.flat_point));
-  }
+  if (!a.specular.empty())
+    c.overrides.specular_model = named_setting(a.specular, parse_specular_model, "--specular", "model", "phong or blinn");
+  if (!a.polygons.empty())
+    c.overrides.polygons = named_setting(a.polygons, parse_polygon_mode, "--polygons", "mode", "lecture or triangles");
+  if (!a.flat_point.empty())
+    c.overrides.flat_point =
+        named_setting(a.flat_point, parse_flat_point, "--flat-point", "point", "centroid or first_vertex");
   c.overrides.width = a.width;
   c.overrides.height = a.height;
   c.overrides.supersample = a.supersample;

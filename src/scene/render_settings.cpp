@@ -1,6 +1,7 @@
 #include "shadecast/scene/render_settings.h"
 
 #include <cstdint>
+#include <initializer_list>
 
 namespace shadecast {
 
@@ -19,26 +20,30 @@ const char* to_string(Interpolation m) {
 }
 const char* to_string(PolygonMode m) { return m == PolygonMode::lecture ? "lecture" : "triangles"; }
 const char* to_string(FlatPoint m) { return m == FlatPoint::centroid ? "centroid" : "first_vertex"; }
-std::optional<ShadingMode> parse_shading_mode(const std::string& s) {
-  for (auto m : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
+namespace {
+// The value among `values` whose to_string() is `s`.
+template <class E>
+std::optional<E> named(const std::string& s, std::initializer_list<E> values) {
+  for (E m : values)
     if (s == to_string(m)) return m;
   return std::nullopt;
+}
+}  // namespace
+
+std::optional<ShadingMode> parse_shading_mode(const std::string& s) {
+  return named(s, {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong});
 }
 std::optional<SpecularModel> parse_specular_model(const std::string& s) {
-  for (auto m : {SpecularModel::phong, SpecularModel::blinn})
-    if (s == to_string(m)) return m;
-  return std::nullopt;
+  return named(s, {SpecularModel::phong, SpecularModel::blinn});
 }
-
+std::optional<Interpolation> parse_interpolation(const std::string& s) {
+  return named(s, {Interpolation::perspective, Interpolation::screen});
+}
 std::optional<PolygonMode> parse_polygon_mode(const std::string& s) {
-  for (auto m : {PolygonMode::lecture, PolygonMode::triangles})
-    if (s == to_string(m)) return m;
-  return std::nullopt;
+  return named(s, {PolygonMode::lecture, PolygonMode::triangles});
 }
 std::optional<FlatPoint> parse_flat_point(const std::string& s) {
-  for (auto m : {FlatPoint::centroid, FlatPoint::first_vertex})
-    if (s == to_string(m)) return m;
-  return std::nullopt;
+  return named(s, {FlatPoint::centroid, FlatPoint::first_vertex});
 }
 
 Crop tile_of(int width, int height, int i, int n) {

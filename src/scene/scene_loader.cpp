@@ -337,36 +337,19 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
   SceneDesc s;
   s.path = path;
   s.settings.camera = read_camera(r, r.required(root, "", "camera"), "camera");
-  if (root.contains("shading")) {
-    const std::string v = r.string(root["shading"], "shading");
-    auto m = parse_shading_mode(v);
-    if (!m) r.fail("shading", fmt::format("unknown mode \"{}\" (expected none, flat, gouraud or phong)", v));
-    s.settings.shading = *m;
-  }
-  if (root.contains("specular_model")) {
-    const std::string v = r.string(root["specular_model"], "specular_model");
-    auto m = parse_specular_model(v);
-    if (!m) r.fail("specular_model", fmt::format("unknown model \"{}\" (expected phong or blinn)", v));
-    s.settings.specular_model = *m;
-  }
-  if (root.contains("interpolation")) {
-    const std::string v = r.string(root["interpolation"], "interpolation");
-    if (v == "perspective") s.settings.interpolation = Interpolation::perspective;
-    else if (v == "screen") s.settings.interpolation = Interpolation::screen;
-    else r.fail("interpolation", fmt::format("unknown mode \"{}\" (expected perspective or screen)", v));
-  }
-  if (root.contains("polygons")) {
-    const std::string v = r.string(root["polygons"], "polygons");
-    auto m = parse_polygon_mode(v);
-    if (!m) r.fail("polygons", fmt::format("unknown mode \"{}\" (expected lecture or triangles)", v));
-    s.settings.polygons = *m;
-  }
-  if (root.contains("flat_point")) {
-    const std::string v = r.string(root["flat_point"], "flat_point");
-    auto m = parse_flat_point(v);
-    if (!m) r.fail("flat_point", fmt::format("unknown point \"{}\" (expected centroid or first_vertex)", v));
-    s.settings.flat_point = *m;
-  }
+  // A setting named by one of its values (render_settings.h's parse_*).
+  auto choice = [&](const char* key, auto parse, const char* noun, const char* expected, auto& out) {
+    if (!root.contains(key)) return;
+    const std::string v = r.string(root[key], key);
+    const auto m = parse(v);
+    if (!m) r.fail(key, fmt::format("unknown {} \"{}\" (expected {})", noun, v, expected));
+    out = *m;
+  };
+  choice("shading", parse_shading_mode, "mode", "none, flat, gouraud or phong", s.settings.shading);
+  choice("specular_model", parse_specular_model, "model", "phong or blinn", s.settings.specular_model);
+  choice("interpolation", parse_interpolation, "mode", "perspective or screen", s.settings.interpolation);
+  choice("polygons", parse_polygon_mode, "mode", "lecture or triangles", s.settings.polygons);
+  choice("flat_point", parse_flat_point, "point", "centroid or first_vertex", s.settings.flat_point);
   if (root.contains("two_sided")) s.settings.two_sided = r.boolean(root["two_sided"], "two_sided");
   if (root.contains("supersample"))
     s.settings.supersample = r.positive_int(root["supersample"], "supersample", 64);

@@ -35,6 +35,7 @@ std::optional<PolygonMode> parse_polygon_mode(const std::string& s);
 std::optional<FlatPoint> parse_flat_point(const std::string& s);
 std::optional<ShadingMode> parse_shading_mode(const std::string& s);
 std::optional<SpecularModel> parse_specular_model(const std::string& s);
+std::optional<Interpolation> parse_interpolation(const std::string& s);
 
 struct CameraDesc {
   // Points are kept in double from the file on, so a scene far from the origin keeps
