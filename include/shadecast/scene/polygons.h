@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "shadecast/base/index.h"
 #include "shadecast/scene/mesh.h"
@@ -21,6 +22,16 @@ namespace shadecast {
 // cross product it weights every edge, so a slightly non-planar polygon gets the
 // normal of its best-fitting plane and no corner's choice tilts it.
 Vec3 newell_sum(const Vec3* positions, const uint32_t* corners, size_t n);
+
+// Cuts one OBJ face (corner indices into `pos`) into n - 2 triangles, appended to `out`,
+// by ear clipping in the plane that drops the dominant axis of its Newell normal.
+// Convex polygons give a fan-like result; concave ones stay inside their outline.
+// Self-intersecting or degenerate polygons, where no ear can be found, fall back to a
+// fan from the first corner. (Unchanged from the tinyobjloader-based loader but for the
+// work bound: a polygon of thousands of corners, which that loader refused, is fanned
+// once ear clipping has done 2^26 containment tests, so no face can take minutes.) The
+// OBJ reader and the tests' tinyobjloader oracle both call it.
+void triangulate(const std::vector<uint32_t>& poly, const PaddedVector<Vec3>& pos, std::vector<Triangle>& out);
 
 // The polygon triangle t is shaded as part of: its OBJ face where the mode is `lecture`
 // and that face has more than three corners; no_index where the triangle is its own
