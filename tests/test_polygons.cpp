@@ -486,8 +486,9 @@ TEST_CASE("scanline weights on a triangle are its screen-space barycentrics", "[
   const ScreenPoint c[3] = {{1, 1}, {9, 3}, {4, 8}};
   ScanlineCrossing scratch[3];
   for (ScreenPoint p : {ScreenPoint{4, 4}, ScreenPoint{6, 3.5}, ScreenPoint{4.2, 7}}) {
-    double w[3];
-    scanline_weights(c, 3, p, w, scratch);
+    CornerWeight cw[4];
+    double w[3] = {0, 0, 0};
+    for (size_t k = 0, n = scanline_weights(c, 3, p, cw, scratch); k < n; ++k) w[cw[k].corner] += cw[k].weight;
     CHECK(w[0] + w[1] + w[2] == Approx(1).margin(1e-12));
     CHECK(w[0] * c[0].x + w[1] * c[1].x + w[2] * c[2].x == Approx(p.x).margin(1e-12));
     CHECK(w[0] * c[0].y + w[1] * c[1].y + w[2] * c[2].y == Approx(p.y).margin(1e-12));

@@ -26,6 +26,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// A number no other frame of this process has (SurfaceContext::frame).
+uint64_t next_frame_id() {
+  static std::atomic<uint64_t> last{0};
+  return ++last;
+}
+
 // The trace-only floor's "lighting": nothing is reconstructed, lit or stored.
 struct NoLighting {
   static constexpr bool shades = false;
@@ -268,7 +274,7 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
     const std::vector<uint32_t> first_id = first_primitive_ids(scene), first_face = first_face_ids(scene);
     const SurfaceContext surfaces{scene, pre, camera, settings.two_sided,
                                   settings.interpolation == Interpolation::screen, accel.sphere_geometry(),
-                                  settings.polygons};
+                                  settings.polygons, next_frame_id()};
     const Frame frame{settings,     surfaces,         lighting, first_id, first_face, scene.origin,
                       scene.background, 1 + fb.layer_set.count()};
     r.nonfinite_pixels = kernel.generic

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace shadecast {
 
@@ -18,8 +20,8 @@ struct ScreenPoint {
   double x, y;
 };
 
-// Writes to weights[0, n) the weight of each corner at sample p under the scanline
-// rule on the polygon corners[0, n) (any n >= 3; convex, concave, either winding):
+// The weight of the corners at sample p under the scanline rule on the polygon
+// corners[0, n) (any n >= 3; convex, concave, either winding):
 //  1. the scan line y = p.y cuts the edges (c_i, c_j) with y_i != y_j and p.y in
 //     [min(y_i, y_j), max(y_i, y_j)) (half-open, so a vertex on the line is counted
 //     once and a horizontal edge never), each at a point with weights
@@ -28,22 +30,44 @@ struct ScreenPoint {
 //     polygon is a union of spans); the span that holds p.x gives the sample the
 //     weights (x_b - p.x) / (x_b - x_a) of its left end and (p.x - x_a) / (x_b - x_a)
 //     of its right end (I_p).
-// A sample that rounding puts just outside (above the top vertex, beyond a span's end,
-// between two spans) takes the nearest span and is clamped onto it, so the weights are
-// always a convex combination. `scratch` holds n entries.
+// So at most four corners (the two edges' ends) carry weight: they are written to
+// `out` (room for 4), and their number returned; the others weigh 0. A sample that
+// rounding puts just outside (above the top vertex, beyond a span's end, between two
+// spans) takes the nearest span and is clamped onto it, so the weights are always a
+// convex combination; a polygon with no height (every corner on one scan line) is
+// interpolated in x between its leftmost and rightmost corners. `scratch` holds n entries.
+struct CornerWeight {
+  uint32_t corner;
+  double weight;
+};
+// Crossings at the same x are ordered by edge, so the weights never depend on the
+// order in which the edges were visited (with or without `edges`, below).
 struct ScanlineCrossing {
   double x;
   size_t i, j;  // the edge's corners
   double t;     // weight of c_j; c_i gets 1 - t
 };
-void scanline_weights(const ScreenPoint* corners, size_t n, ScreenPoint p, double* weights,
-                      ScanlineCrossing* scratch);
+
+// A large polygon's edges bucketed by y (n buckets over its height), so that a scan
+// line's crossings are looked for among the few edges of one bucket instead of all n:
+// the weights are the same, found in O(1) instead of O(n) per sample on a disk of
+// 10,000 corners. Empty (`start` empty) where bucketing would hold more than 8n
+// entries (edges that each span much of the height), and the plain loop is used.
+struct ScanlineEdges {
+  double y_min = 0, y_max = 0, bucket_height = 1;
+  std::vector<uint32_t> start;  // bucket k's edges: edges[start[k], start[k + 1])
+  std::vector<uint32_t> edges;  // edge i runs from corner i to corner i + 1 mod n
+};
+ScanlineEdges bucket_edges(const ScreenPoint* corners, size_t n);
+
+size_t scanline_weights(const ScreenPoint* corners, size_t n, ScreenPoint p, CornerWeight* out,
+                        ScanlineCrossing* scratch, const ScanlineEdges* edges = nullptr);
 
 // The same rule done perspective-correctly: value / w and 1 / w interpolated with the
 // screen weights, then divided, i.e. each weight scaled by 1 / w_i and the sum made 1
-// (w_i = depth[i], the corner's view depth, OpenGL's clip-space w). Returns false,
-// leaving `weights` as they are, where some corner is at or behind the eye (w_i <= 0):
-// a rasterizer would clip the polygon there and no screen-space rule exists.
-bool perspective_weights(const double* depth, size_t n, double* weights);
+// (w_i = depth[corner], the corner's view depth, OpenGL's clip-space w). The caller
+// has checked that every corner is in front of the eye (w_i > 0; behind it a
+// rasterizer would clip the polygon and no screen-space rule exists).
+void perspective_weights(const double* depth, CornerWeight* weights, size_t count);
 
 }  // namespace shadecast

@@ -11,6 +11,7 @@
 #include "shadecast/scene/scene.h"
 #include "shadecast/shade/interpolation.h"
 #include "shadecast/shade/prepass.h"
+#include "shadecast/shade/scanline.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/camera.h"
 
@@ -25,6 +26,9 @@ struct SurfaceContext {
   bool screen_space = false;  // Interpolation::screen: the lecture's scanline weights
   uint32_t sphere_geometry = 0;
   PolygonMode polygons = PolygonMode::lecture;  // what one surface is (polygons.h)
+  // Unique per frame (render() draws it from a counter): polygon_weights() keeps a
+  // polygon's projection per thread for the frame it was made in, never beyond.
+  uint64_t frame = 0;
 };
 
 struct Surface {
@@ -42,11 +46,11 @@ struct Surface {
 
 // The weights of polygon `polygon`'s corners at the sample along `dir`, by the lecture's
 // scanline rule (scanline.h) over its projection, perspective-correct unless
-// `c.screen_space`. nullptr where some corner is at or behind the eye (no projection
+// `c.screen_space`: written to `out` (room for 4: at most four corners carry weight),
+// their number returned. 0 where some corner is at or behind the eye (no projection
 // exists; the hit triangle's own barycentrics are used instead, as to_screen_space
-// does). The array is the calling thread's, valid until its next call. Out of line:
-// only the triangles of polygons under `polygons: "lecture"` come here.
-const double* polygon_weights(const SurfaceContext& c, const Mesh& mesh, uint32_t polygon, Vec3 dir);
+// does). Out of line: only the triangles of polygons under `polygons: "lecture"` come here.
+size_t polygon_weights(const SurfaceContext& c, const Mesh& mesh, uint32_t polygon, Vec3 dir, CornerWeight* out);
 
 // `stride` is the pre-pass's (1 + the layers carried; a compile-time 1 for the
 // specialised kernels, so their indexing folds away); `scratch` holds that many values
@@ -102,22 +106,23 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
     const Vec3 ng = seen_face_normal(flip);
     const std::vector<Vec3>& normals = vertex_normals(mesh, c.polygons);
     const Rgb* side = M == ShadingMode::gouraud ? (flip ? pre.vertex_back : pre.vertex_front).data() : nullptr;
-    const double* weights = polygon == no_index ? nullptr : polygon_weights(c, mesh, polygon, dir);
-    if (weights) {
-      // The lecture's polygon: every corner weighted by the scanline rule.
+    CornerWeight weights[4];
+    const size_t n = polygon == no_index ? 0 : polygon_weights(c, mesh, polygon, dir, weights);
+    if (n > 0) {
+      // The lecture's polygon: its corners weighted by the scanline rule.
       const uint32_t* corners = mesh.polygons.corners_of(polygon);
-      const uint32_t n = mesh.polygons.corner_count(polygon);
       if (M == ShadingMode::phong || want_normal) {
         Vec3 sum{0, 0, 0};
-        for (uint32_t i = 0; i < n; ++i) sum = sum + float(weights[i]) * normals[corners[i]];
+        for (size_t i = 0; i < n; ++i) sum = sum + float(weights[i].weight) * normals[corners[weights[i].corner]];
         const Vec3 nv = normalize_or(sum, ng, cancelled_length2);  // as phong_normal
         s.normal = flip ? -nv : nv;
       }
       if constexpr (M == ShadingMode::gouraud) {
         const size_t k = stride;
         for (size_t j = 0; j < k; ++j) scratch[j] = Rgb{0, 0, 0};
-        for (uint32_t i = 0; i < n; ++i)
-          for (size_t j = 0; j < k; ++j) scratch[j] = scratch[j] + float(weights[i]) * side[corners[i] * k + j];
+        for (size_t i = 0; i < n; ++i)
+          for (size_t j = 0; j < k; ++j)
+            scratch[j] = scratch[j] + float(weights[i].weight) * side[corners[weights[i].corner] * k + j];
         s.values = scratch;
       } else {
         s.material = &mesh.materials[mesh.material_ids[h.prim]];
