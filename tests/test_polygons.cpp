@@ -146,6 +146,14 @@ std::vector<PolygonCase> cases() {
     hexn.push_back({0.3 * std::cos(t + 1), 0.3 * std::sin(t + 2), 1});
   }
   out.push_back({"non-planar hexagon", hex, hexn, false});
+  // A wavy disk of 48 corners: past the 32 from which the renderer buckets edges.
+  std::vector<D3> wavy, wavyn;
+  for (int k = 0; k < 48; ++k) {
+    const double t = k * std::numbers::pi / 24, r = 1.1 + 0.12 * std::sin(6 * t);
+    wavy.push_back(tilt(r * std::cos(t), r * std::sin(t)));
+    wavyn.push_back({0.4 * std::cos(2 * t), 0.3 * std::sin(3 * t), 1});
+  }
+  out.push_back({"wavy 48-gon", wavy, wavyn, true});
   return out;
 }
 
@@ -509,4 +517,35 @@ TEST_CASE("the face AOV names the OBJ face; a mesh of triangles keeps no polygon
   CHECK(shading_polygon(mixed, 1, PolygonMode::lecture) == 0);
   CHECK(shading_polygon(mixed, 2, PolygonMode::lecture) == no_index);  // a triangle face
   CHECK(shading_polygon(mixed, 1, PolygonMode::triangles) == no_index);
+}
+
+TEST_CASE("bucketed edges give a large polygon's scanline weights to the bit", "[polygons]") {
+  // A wavy disk of 400 corners, its radius 1 +- 0.2 twenty times round (concave: scan
+  // lines near the top and bottom cut several bumps, several spans), and samples over
+  // its whole bounding box, rows through its corners included.
+  std::vector<ScreenPoint> c;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 2 * std::numbers::pi * k / 400, r = 1 + 0.2 * std::sin(20 * t);
+    c.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  const ScanlineEdges edges = bucket_edges(c.data(), c.size());
+  REQUIRE_FALSE(edges.start.empty());
+  std::vector<ScanlineCrossing> scratch(c.size());
+  size_t compared = 0;
+  auto same = [&](ScreenPoint p) {
+    CornerWeight plain[4], bucketed[4];
+    const size_t n = scanline_weights(c.data(), c.size(), p, plain, scratch.data());
+    const size_t m = scanline_weights(c.data(), c.size(), p, bucketed, scratch.data(), &edges);
+    bool ok = n == m;
+    for (size_t k = 0; ok && k < n; ++k)
+      ok = plain[k].corner == bucketed[k].corner && plain[k].weight == bucketed[k].weight;
+    ++compared;
+    return ok;
+  };
+  size_t differ = 0;
+  for (int i = 0; i <= 150; ++i)
+    for (int j = 0; j <= 150; ++j) differ += !same({-1.25 + 2.5 * i / 150, -1.25 + 2.5 * j / 150});
+  for (const ScreenPoint& corner : c) differ += !same({corner.x * 0.5, corner.y});
+  CHECK(compared > 20000);
+  CHECK(differ == 0);
 }
