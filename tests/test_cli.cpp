@@ -116,7 +116,7 @@ TEST_CASE("bad input: one message with file and field, non-zero exit, no output"
   CHECK_FALSE(std::filesystem::exists(dir.file("o.tga")));
 }
 
-TEST_CASE("--polygons and --flat-point override the scene, and the face AOV is an integer channel", "[cli][polygons]") {
+TEST_CASE("render with --polygons and --flat-point overrides the scene, and the face AOV is an integer channel", "[cli][polygons]") {
   // A planar trapezoid lit flat: one colour as a polygon, two as its triangles.
   testing::TempDir dir;
   dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0.6 1 0\nv -0.6 1 0\nf 1 2 3 4\n");
