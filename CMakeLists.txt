@@ -54,10 +54,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(FastFloat REQUIRED)
+# SHA-256 of the inputs an image records (base/content_hash.h).
+find_package(OpenSSL REQUIRED)
 
 add_library(shadecast_core STATIC
   src/base/allocator.cpp
   src/base/atomic_file.cpp
+  src/base/content_hash.cpp
   src/base/memory_stats.cpp
   src/scene/lights.cpp
   src/scene/mesh_generator.cpp
@@ -78,8 +81,10 @@ add_library(shadecast_core STATIC
   src/trace/camera.cpp
   src/trace/framebuffer.cpp
   src/trace/render.cpp
+  src/io/band_assembly.cpp
   src/io/image_formats.cpp
   src/io/image_plugin.cpp
+  src/io/provenance.cpp
   src/validate/image_check.cpp
   src/validate/sheet.cpp
 )
@@ -91,6 +96,7 @@ target_include_directories(shadecast_core PUBLIC include PRIVATE ${CMAKE_CURRENT
 include(GNUInstallDirs)
 set(_abi_headers
   include/shadecast/io/image_plugin.h include/shadecast/io/image_reader.h include/shadecast/io/sheet_image.h include/shadecast/io/image_formats.h
+  include/shadecast/io/exr_image.h
   include/shadecast/trace/framebuffer.h include/shadecast/scene/render_settings.h
   include/shadecast/shade/layers.h include/shadecast/base/vec3.h include/shadecast/base/index.h)
 set(_abi "${PROJECT_VERSION}")
@@ -113,13 +119,13 @@ file(COPY_FILE "${CMAKE_CURRENT_BINARY_DIR}/generated/image_plugin_abi.h.new"
      "${CMAKE_CURRENT_BINARY_DIR}/generated/image_plugin_abi.h" ONLY_IF_DIFFERENT)
 target_link_libraries(shadecast_core
   PUBLIC TBB::tbb fmt::fmt ${CMAKE_DL_LIBS}
-  PRIVATE embree FastFloat::fast_float nlohmann_json::nlohmann_json)
+  PRIVATE embree FastFloat::fast_float nlohmann_json::nlohmann_json OpenSSL::Crypto)
 # Position-independent: the image plugin links the core too.
 set_target_properties(shadecast_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # OpenImageIO's side (image_plugin.h): linked directly by the tests and benchmarks, and
 # built into libshadecast-images.so, which the executable loads on a second thread.
-add_library(shadecast_images STATIC src/io/image_io.cpp src/io/image_reader.cpp src/io/sheet_image.cpp src/io/heat_map.cpp)
+add_library(shadecast_images STATIC src/io/exr_file.cpp src/io/image_io.cpp src/io/image_reader.cpp src/io/sheet_image.cpp src/io/heat_map.cpp)
 target_link_libraries(shadecast_images PUBLIC shadecast_core OpenImageIO::OpenImageIO)
 set_target_properties(shadecast_images PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(shadecast_image_plugin MODULE src/io/image_plugin_entry.cpp)

@@ -10,7 +10,9 @@
 #include "shadecast/base/error.h"
 #include "shadecast/base/memory_stats.h"
 #include "shadecast/cli/progress.h"
+#include "shadecast/io/band_assembly.h"
 #include "shadecast/io/image_formats.h"
+#include "shadecast/io/provenance.h"
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/scene/scene.h"
 #include "shadecast/scene/scene_info.h"
@@ -51,6 +53,60 @@ void report_nonfinite(const RenderReport& r, const std::string& output) {
 
 }  // namespace
 
+namespace {
+
+// One frame (or band) to make: its settings and where it goes.
+struct FrameJob {
+  int frame = 0;
+  RenderSettings settings;
+  std::string output, preview;
+  ImageMetadata provenance;
+};
+
+// The frames of the camera sequence this process renders: --frame N, --frames A:B:S or
+// all of them (one frame, 0, without a sequence).
+std::vector<int> frames_to_render(const RenderCommand& c, size_t camera_count) {
+  if (c.cameras.empty()) return {0};
+  const int last_camera = int(camera_count) - 1;
+  if (c.frame && *c.frame > last_camera)
+    throw InputError(fmt::format("--frame {}: {} holds {} cameras (frames 0 to {})", *c.frame, c.cameras,
+                                 camera_count, last_camera));
+  if (c.frames && c.frames->last > last_camera)
+    throw InputError(fmt::format("--frames {}:{}: {} holds {} cameras (frames 0 to {})", c.frames->first,
+                                 c.frames->last, c.cameras, camera_count, last_camera));
+  const FrameRange r = c.frame ? FrameRange{*c.frame, *c.frame, 1} : c.frames.value_or(FrameRange{0, last_camera, 1});
+  std::vector<int> frames;
+  for (int f = r.first; f <= r.last; f += r.step) frames.push_back(f);
+  return frames;
+}
+
+// --skip-existing: true when the frame's files are all there and its EXR records the
+// provenance it would be made with now. Files are only ever renamed into place whole,
+// so one that exists is complete; one made otherwise is made again (and said so).
+bool already_made(const FrameJob& job, const ImageFunctions& io, bool quiet) {
+  std::error_code ec;
+  if (!std::filesystem::exists(job.output, ec)) return false;
+  std::string why;
+  if (!job.preview.empty() && !std::filesystem::exists(job.preview, ec)) {
+    why = fmt::format("its preview {} is missing", job.preview);
+  } else {
+    try {
+      why = provenance_difference(job.provenance, io.read_exr(job.output, false).attributes);
+    } catch (const std::exception& e) {
+      why = fmt::format("it cannot be read ({})", e.what());
+    }
+  }
+  if (!quiet) {
+    if (why.empty())
+      fmt::print(stderr, "skipped {}: it exists and records the same provenance\n", job.output);
+    else
+      fmt::print(stderr, "rendering {} again: {}\n", job.output, why);
+  }
+  return why.empty();
+}
+
+}  // namespace
+
 int run_render(const RenderCommand& c, ImagePlugin& images) {
   // Load: the scene and its camera sequence. A sequence's first camera is the scene's
   // camera (its position is the origin every frame is traced relative to, so one BVH
@@ -60,15 +116,14 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   std::vector<CameraDesc> cameras;
   if (!c.cameras.empty()) {
     cameras = load_cameras(c.cameras);
-    if (c.frame && *c.frame >= int(cameras.size()))
-      throw InputError(fmt::format("--frame {}: {} holds {} cameras (frames 0 to {})", *c.frame, c.cameras,
-                                   cameras.size(), cameras.size() - 1));
     desc.settings.camera = cameras[0];
   }
+  const std::vector<int> frames = frames_to_render(c, cameras.size());
   // Prepare, keeping vertex normals only where the frames' shading mode reads them.
   const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
   if (!c.quiet) print_warnings(scene);
+  const InputHashes inputs = hash_inputs(scene, c.cameras);
   const double load_s = since(t0);
   const double load_peak_mb = double(peak_resident_bytes()) / 1e6;
 
@@ -80,41 +135,59 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
                                  settings.camera.height));
   const ImageFunctions& write = images.get();  // a missing plugin is said before any rendering
 
+  std::vector<FrameJob> jobs;
+  for (const int f : frames) {
+    FrameJob job;
+    job.frame = f;
+    job.settings = settings;
+    if (!cameras.empty()) job.settings.camera = c.overrides.applied_to(cameras[size_t(f)]);
+    if (c.tile)
+      job.settings.crop = tile_of(job.settings.camera.width, job.settings.camera.height, c.tile->first, c.tile->second);
+    job.output = cameras.empty() ? c.output : frame_path(c.output, f);
+    job.preview = cameras.empty() || c.preview.empty() ? c.preview : frame_path(c.preview, f);
+    jobs.push_back(std::move(job));
+  }
+
   // One frame: Embree's fast (Morton) build, 4 to 5 times quicker on a 1M-triangle mesh
   // for a floor about 8% slower; several frames amortise the SAH build (bench/RESULTS.md).
-  const int first = c.frame.value_or(0);
-  const int last = cameras.empty() ? 0 : c.frame ? *c.frame : int(cameras.size()) - 1;
-  const bool fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && first == last);
+  // Counted over the frames this process renders, after --skip-existing.
+  const auto provenance_of = [&](const FrameJob& job, bool fast) {
+    return provenance_metadata({SHADECAST_VERSION, inputs, job.settings, c.tile,
+                                cameras.empty() ? std::nullopt : std::optional<int>(job.frame), fast ? "fast" : "quality"});
+  };
+  if (c.skip_existing) {
+    for (FrameJob& job : jobs) job.provenance = provenance_of(job, false);
+    std::erase_if(jobs, [&](const FrameJob& job) { return already_made(job, write, c.quiet); });
+    if (jobs.empty()) return 0;
+  }
+  const bool fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && jobs.size() == 1);
   t0 = Clock::now();
   const Accel accel(scene, fast_bvh ? BuildQuality::fast : BuildQuality::quality);
   const double bvh_s = since(t0);
   const double bvh_peak_mb = double(peak_resident_bytes()) / 1e6;
 
-  for (int f = first; f <= last; ++f) {
-    if (!cameras.empty()) settings.camera = c.overrides.applied_to(cameras[size_t(f)]);
-    if (c.tile) settings.crop = tile_of(settings.camera.width, settings.camera.height, c.tile->first, c.tile->second);
-    const std::string output = cameras.empty() ? c.output : frame_path(c.output, f);
-    const std::string preview = cameras.empty() || c.preview.empty() ? c.preview : frame_path(c.preview, f);
-
+  for (FrameJob& job : jobs) {
+    const RenderSettings& frame_settings = job.settings;
+    job.provenance = provenance_of(job, fast_bvh);
     Progress progress(!c.quiet);
     RenderReport report;
     const Framebuffer fb =
-        render(scene, accel, settings, &report, [&](size_t done, size_t total) { progress.update(done, total); });
+        render(scene, accel, frame_settings, &report, [&](size_t done, size_t total) { progress.update(done, total); });
     progress.finish();
     const double render_peak_mb = double(peak_resident_bytes()) / 1e6;
 
     t0 = Clock::now();
-    make_parent(output);
-    write.write_image(output, fb, c.compression);
-    if (!preview.empty()) {
-      make_parent(preview);
-      write.write_image(preview, fb, default_exr_compression);
+    make_parent(job.output);
+    write.write_image(job.output, fb, c.compression, job.provenance);
+    if (!job.preview.empty()) {
+      make_parent(job.preview);
+      write.write_image(job.preview, fb, default_exr_compression, job.provenance);
     }
     const double write_s = since(t0);
     const double write_peak_mb = double(peak_resident_bytes()) / 1e6;
-    report_nonfinite(report, output);
+    report_nonfinite(report, job.output);
     if (c.stats) {
-      const double rays = double(fb.pixels()) * settings.supersample * settings.supersample;
+      const double rays = double(fb.pixels()) * frame_settings.supersample * frame_settings.supersample;
       fmt::print(stderr, "{}", describe_features(report.features, report.kernel));
       // Peak memory is the process's high-water mark (VmHWM) at the end of each stage.
       fmt::print(stderr,
@@ -126,14 +199,27 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
                  "non-finite    {:9} pixels\n",
                  load_s * 1e3, load_peak_mb, bvh_s * 1e3, bvh_peak_mb, fast_bvh ? "fast" : "quality",
                  report.prepass_s * 1e3,
-                 settings.shading == ShadingMode::flat      ? "flat: per face"
-                 : settings.shading == ShadingMode::gouraud ? "gouraud: per vertex"
-                                                            : "none needed",
+                 frame_settings.shading == ShadingMode::flat      ? "flat: per face"
+                 : frame_settings.shading == ShadingMode::gouraud ? "gouraud: per vertex"
+                                                                  : "none needed",
                  report.trace_shade_s * 1e3, render_peak_mb, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
                  write_peak_mb, report.nonfinite_pixels);
     }
-    if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", output, preview.empty() ? "" : " and " + preview);
+    if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", job.output, job.preview.empty() ? "" : " and " + job.preview);
   }
+  return 0;
+}
+
+int run_assemble(const AssembleCommand& c, ImagePlugin& images) {
+  const ImageFunctions& io = images.get();
+  std::vector<ExrImage> parts;
+  for (const std::string& p : c.parts) parts.push_back(io.read_exr(p, true));
+  ExrImage whole = assemble_bands(parts, c.parts);
+  parts.clear();
+  if (c.compression) whole.compression = *c.compression;
+  make_parent(c.output);
+  io.write_exr(c.output, whole);
+  if (!c.quiet) fmt::print(stderr, "wrote {} from {} bands\n", c.output, c.parts.size());
   return 0;
 }
 

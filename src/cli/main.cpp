@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
           else if constexpr (std::is_same_v<C, sc::cli::InfoCommand>) return sc::cli::run_info(c);
           else if constexpr (std::is_same_v<C, sc::cli::SheetCommand>) return sc::cli::run_sheet(c, images);
           else if constexpr (std::is_same_v<C, sc::cli::ValidateCommand>) return sc::cli::run_validate(c, images);
+          else if constexpr (std::is_same_v<C, sc::cli::AssembleCommand>) return sc::cli::run_assemble(c, images);
           else return sc::cli::run_mesh(c);
         },
         command);

@@ -1,5 +1,7 @@
 #include "shadecast/cli/options.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -69,6 +71,30 @@ std::pair<int, int> parse_tile(const std::string& text) {
   return {i, n};
 }
 
+// "--frames A:B[:S]": non-negative integers, nothing else, A <= B, S >= 1. That B is
+// inside the camera sequence is checked once it is read.
+FrameRange parse_frames(const std::string& text) {
+  const std::string usage =
+      fmt::format("--frames {}: expected A:B or A:B:S, frames A to B (inclusive) every S frames", text);
+  std::vector<int> numbers;
+  size_t begin = 0;
+  while (true) {
+    const size_t end = std::min(text.find(':', begin), text.size());
+    int value = -1;
+    const char *first = text.data() + begin, *last = text.data() + end;
+    const auto [ptr, ec] = std::from_chars(first, last, value);
+    if (first == last || *first == '-' || *first == '+' || ec != std::errc() || ptr != last) throw InputError(usage);
+    numbers.push_back(value);
+    if (end == text.size()) break;
+    begin = end + 1;
+  }
+  if (numbers.size() < 2 || numbers.size() > 3) throw InputError(usage);
+  const FrameRange r{numbers[0], numbers[1], numbers.size() == 3 ? numbers[2] : 1};
+  if (r.first > r.last) throw InputError(fmt::format("--frames {}: the first frame is after the last", text));
+  if (r.step < 1) throw InputError(fmt::format("--frames {}: the step must be at least 1", text));
+  return r;
+}
+
 void check_frame_pattern(const std::string& path, const char* option) {
   if (path.find('#') == std::string::npos)
     throw InputError(fmt::format("{}: {}: with --cameras the name needs a run of '#' for the frame number", path, option));
@@ -78,9 +104,10 @@ void check_frame_pattern(const std::string& path, const char* option) {
 struct RenderArgs {
   std::string scene, output, preview, shading, specular, aov, kernel = "auto", tile, cameras,
       compression = default_exr_compression, bvh = "auto";
+  std::string frames;
   std::optional<int> frame, width, height, supersample;
   int threads = 0;
-  bool quiet = false, stats = false;
+  bool quiet = false, stats = false, skip_existing = false;
 };
 
 RenderCommand render_command(const RenderArgs& a) {
@@ -106,6 +133,14 @@ RenderCommand render_command(const RenderArgs& a) {
   c.cameras = a.cameras;
   c.frame = a.frame;
   if (c.frame && c.cameras.empty()) throw InputError("--frame: needs --cameras (a camera sequence)");
+  if (!a.frames.empty()) {
+    c.frames = parse_frames(a.frames);
+    if (c.cameras.empty()) throw InputError("--frames: needs --cameras (a camera sequence)");
+  }
+  c.skip_existing = a.skip_existing;
+  if (c.skip_existing && !ends_with_exr(c.output))
+    throw InputError(fmt::format("{}: -o: --skip-existing needs an EXR (only EXR files record their provenance)",
+                                 c.output));
   if (!c.cameras.empty()) {
     check_frame_pattern(c.output, "-o");
     if (!c.preview.empty()) check_frame_pattern(c.preview, "--preview");
@@ -164,7 +199,12 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
   render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
-  render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(CLI::NonNegativeNumber);
+  auto* frame_option =
+      render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(CLI::NonNegativeNumber);
+  render->add_option("--frames", r.frames, "With --cameras: render frames A to B (inclusive) every S: A:B or A:B:S")
+      ->excludes(frame_option);
+  render->add_flag("--skip-existing", r.skip_existing,
+                   "Do not render a frame or band again whose EXR exists and records the same provenance");
   render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (default, fastest), rle, zips, zip, piz")
       ->check(CLI::IsMember(exr_compressions()));
   render->add_option("--bvh", r.bvh, "BVH build: auto (fast for one frame, quality for --cameras), fast, quality")
@@ -215,6 +255,16 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   validate->add_option("--threads", val_cmd.threads, "Ray-caster threads (0 = all cores)")->check(CLI::Range(0, 4096));
 
+  AssembleCommand assemble_cmd;
+  std::string assemble_compression;
+  auto* assemble = app.add_subcommand(
+      "assemble", "Compose the whole frame from its bands (render --tile i/n), refusing bands of another render");
+  assemble->add_option("parts", assemble_cmd.parts, "The bands' EXR files, in any order")->required();
+  assemble->add_option("-o,--output", assemble_cmd.output, "The whole frame (.exr)")->required();
+  assemble->add_option("--exr-compression", assemble_compression, "Lossless EXR codec (default: the bands')")
+      ->check(CLI::IsMember(exr_compressions()));
+  assemble->add_flag("--quiet", assemble_cmd.quiet, "No summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -222,6 +272,12 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   }
 
   if (*render) return render_command(r);
+  if (*assemble) {
+    if (!ends_with_exr(assemble_cmd.output))
+      throw InputError(fmt::format("{}: -o: the assembled frame is an EXR", assemble_cmd.output));
+    if (!assemble_compression.empty()) assemble_cmd.compression = assemble_compression;
+    return assemble_cmd;
+  }
   if (*info) return info_cmd;
   if (*mesh) {
     mesh_cmd.normals = !no_normals;

@@ -14,7 +14,8 @@ namespace {
 
 // Packs the EXR's channels, pixel-interleaved, as 32-bit words: every channel is 4
 // bytes (float or uint32), so one buffer holds them in their native formats.
-std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, const std::string& compression) {
+std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, const std::string& compression,
+                               const ImageMetadata& metadata) {
   std::vector<std::string> names = {"R", "G", "B", "A"};
   if (fb.aovs.z) names.push_back("Z");
   if (fb.aovs.n) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
@@ -51,6 +52,7 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, con
     spec.channelformats[size_t(id_channel)] = OIIO::TypeDesc::UINT32;
   }
   spec.attribute("compression", compression);
+  for (const ImageAttribute& a : metadata) spec.attribute(a.name, a.value);
 
   const size_t nc = names.size();
   std::vector<uint32_t> buf(fb.pixels() * nc);
@@ -87,7 +89,8 @@ std::vector<float> pack_preview(const Framebuffer& fb, OIIO::ImageSpec& spec) {
 
 }  // namespace
 
-void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
+void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression,
+                 const ImageMetadata& metadata) {
   if (std::find(exr_compressions().begin(), exr_compressions().end(), compression) == exr_compressions().end())
     throw std::invalid_argument(fmt::format("unknown EXR compression \"{}\"", compression));
   const ImageKind kind = image_kind(path);
@@ -100,7 +103,7 @@ void write_image(const std::string& path, const Framebuffer& fb, const std::stri
   const void* data = nullptr;
   OIIO::TypeDesc format;
   if (kind == ImageKind::exr) {
-    exr = pack_exr(fb, spec, compression);
+    exr = pack_exr(fb, spec, compression, metadata);
     data = exr.data();
     format = fb.aovs.id ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::FLOAT;  // UNKNOWN: native per channel
   } else {

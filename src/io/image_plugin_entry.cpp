@@ -2,6 +2,7 @@
 // writers, built from the same sources the tests link directly.
 #include <cstring>
 
+#include "shadecast/io/exr_file.h"
 #include "shadecast/io/heat_map.h"
 #include "shadecast/io/image_io.h"
 #include "shadecast/io/image_plugin.h"
@@ -10,6 +11,7 @@
 extern "C" __attribute__((visibility("default"))) const shadecast::ImageFunctions* shadecast_image_functions(
     const char* abi) {
   static const shadecast::ImageFunctions table{&shadecast::write_image, &shadecast::write_sheet,
-                                               &shadecast::write_heat_map, &shadecast::read_image};
+                                               &shadecast::write_heat_map, &shadecast::read_image,
+                                               &shadecast::read_exr,       &shadecast::write_exr};
   return abi && std::strcmp(abi, shadecast::image_plugin_abi()) == 0 ? &table : nullptr;
 }

@@ -72,16 +72,20 @@ Mesh load_obj(const std::string& path, const ObjOptions& options) {
   const MappedFile file(path);
   // MTL files are looked up beside the OBJ (a relative name) or where an absolute name says.
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  std::vector<std::string> material_files;
   const MtlLookup lookup = [&](const std::string& name) -> std::optional<MtlText> {
     const std::filesystem::path p = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dir / name;
     std::error_code e;
     if (!std::filesystem::is_regular_file(p, e)) return std::nullopt;
     std::ifstream in(p, std::ios::binary);
     if (!in) return std::nullopt;
+    material_files.push_back(p.string());
     return MtlText{p.string(), std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
   };
-  return read_obj(file.text(), path, lookup, options,
-                  [&](const char* b, const char* e) { file.release(b, e); });
+  Mesh mesh = read_obj(file.text(), path, lookup, options,
+                       [&](const char* b, const char* e) { file.release(b, e); });
+  mesh.material_files = std::move(material_files);
+  return mesh;
 }
 
 Mesh parse_obj(const std::string& obj_text, const std::string& mtl_text, const std::string& name,

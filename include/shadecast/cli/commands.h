@@ -13,5 +13,6 @@ int run_info(const InfoCommand& c);
 int run_sheet(const SheetCommand& c, ImagePlugin& images);
 int run_validate(const ValidateCommand& c, ImagePlugin& images);
 int run_mesh(const MeshCommand& c);
+int run_assemble(const AssembleCommand& c, ImagePlugin& images);
 
 }  // namespace shadecast::cli

@@ -29,6 +29,11 @@ struct SettingsOverrides {
 
 enum class BvhChoice { automatic, fast, quality };
 
+// --frames A:B[:S]: frames A, A + S, ... up to B (inclusive) of a camera sequence.
+struct FrameRange {
+  int first = 0, last = 0, step = 1;
+};
+
 struct RenderCommand {
   std::string scene, output, preview;
   SettingsOverrides overrides;
@@ -37,9 +42,21 @@ struct RenderCommand {
   std::optional<std::pair<int, int>> tile;  // i of n
   std::string cameras;                      // a camera sequence, or empty
   std::optional<int> frame;
+  std::optional<FrameRange> frames;
   std::string compression;
   BvhChoice bvh = BvhChoice::automatic;
   bool quiet = false, stats = false;
+  // A frame (or band) whose outputs exist and whose EXR records the provenance it
+  // would be made with now is not rendered again (io/provenance.h).
+  bool skip_existing = false;
+};
+
+// shadecast assemble: the whole frame from its bands (io/band_assembly.h).
+struct AssembleCommand {
+  std::vector<std::string> parts;
+  std::string output;
+  std::optional<std::string> compression;  // unset: the bands' own
+  bool quiet = false;
 };
 
 struct InfoCommand {
@@ -72,7 +89,7 @@ struct MeshCommand {
   bool normals = true;
 };
 
-using Command = std::variant<RenderCommand, InfoCommand, SheetCommand, ValidateCommand, MeshCommand>;
+using Command = std::variant<RenderCommand, InfoCommand, SheetCommand, ValidateCommand, MeshCommand, AssembleCommand>;
 
 // Parses argv. Returns the command, or the exit code when the command line has been
 // answered (--help, --version) or refused (the message is printed, naming the option).

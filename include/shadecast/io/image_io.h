@@ -6,18 +6,21 @@
 // The image is written to a temporary file beside the target and renamed over it, so a
 // failed write never leaves a partial image behind. Errors throw std::runtime_error
 // naming the file.
+// `metadata`: string attributes of the EXR header (the provenance, io/provenance.h);
+// previews carry none.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "shadecast/trace/framebuffer.h"
+#include "shadecast/io/exr_image.h"
 #include "shadecast/io/image_formats.h"
 
 namespace shadecast {
 
 void write_image(const std::string& path, const Framebuffer& fb,
-                 const std::string& compression = default_exr_compression);
+                 const std::string& compression = default_exr_compression, const ImageMetadata& metadata = {});
 
 
 }  // namespace shadecast

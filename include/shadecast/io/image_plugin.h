@@ -1,5 +1,6 @@
 // The image writers and the reader (OpenImageIO's side of shadecast: EXR and preview output, sheet
-// layout, heat maps; reading another renderer's image) live in a plugin, libshadecast-images.so, that the command line
+// layout, heat maps; reading another renderer's image; shadecast's own EXR parts read
+// back and the assembled frame written) live in a plugin, libshadecast-images.so, that the command line
 // starts loading on a second thread while the main thread parses the scene and its OBJ
 // files. Debian's OpenImageIO pulls in about 260 shared libraries, and loading and
 // relocating them took 0.37 s of every run before main() (bench/RESULTS.md, time to
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "shadecast/io/exr_image.h"
 #include "shadecast/io/image_reader.h"
 #include "shadecast/io/sheet_image.h"
 #include "shadecast/trace/framebuffer.h"
@@ -19,10 +21,14 @@
 namespace shadecast {
 
 struct ImageFunctions {
-  void (*write_image)(const std::string& path, const Framebuffer& fb, const std::string& compression);
+  void (*write_image)(const std::string& path, const Framebuffer& fb, const std::string& compression,
+                      const ImageMetadata& metadata);  // image_io.h
   void (*write_sheet)(const std::string& path, const SheetImage& sheet);
   void (*write_heat_map)(const std::string& path, int width, int height, const std::vector<float>& error);
   ImageFile (*read_image)(const std::string& path);  // validate --image (image_reader.h)
+  // render --skip-existing, assemble (exr_file.h)
+  ExrImage (*read_exr)(const std::string& path, bool pixels);
+  void (*write_exr)(const std::string& path, const ExrImage& image);
 };
 
 // The plugin's ABI: a hash the build computes from every header whose types cross the

@@ -20,6 +20,9 @@ struct Triangle {
 
 struct Mesh {
   std::string source;  // the OBJ file, for messages
+  // The MTL files the loader read for it, in the order read (an image's provenance
+  // hashes them with the OBJ: io/provenance.h).
+  std::vector<std::string> material_files;
 
   // One entry per vertex, where a vertex is a distinct OBJ (v, vn, material) triple
   // (all triangles that use a vertex share its material). Padded: Embree reads vertex

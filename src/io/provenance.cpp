@@ -1,0 +1,112 @@
+#include "shadecast/io/provenance.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "shadecast/base/content_hash.h"
+
+namespace shadecast {
+namespace {
+
+std::string joined(const std::vector<std::string>& items, const char* separator) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : separator) + s;
+  return out;
+}
+
+std::string aov_list(const AovSet& a) {
+  std::vector<std::string> names;
+  const std::pair<bool, const char*> all[] = {{a.z, "z"},           {a.n, "n"},
+                                              {a.p, "p"},           {a.id, "id"},
+                                              {a.ambient, "ambient"}, {a.diffuse, "diffuse"},
+                                              {a.specular, "specular"}, {a.lights, "lights"}};
+  for (const auto& [on, name] : all)
+    if (on) names.emplace_back(name);
+  return names.empty() ? "none" : joined(names, ",");
+}
+
+// The first space-separated item (a setting, a file's hash) that differs, when both
+// values have as many; else the whole values.
+std::string first_difference(const std::string& found, const std::string& expected) {
+  const auto items = [](const std::string& v) {
+    std::vector<std::string> out;
+    for (size_t b = 0; b <= v.size();) {
+      const size_t e = std::min(v.find(' ', b), v.size());
+      out.push_back(v.substr(b, e - b));
+      b = e + 1;
+    }
+    return out;
+  };
+  const std::vector<std::string> f = items(found), e = items(expected);
+  if (f.size() == e.size())
+    for (size_t i = 0; i < f.size(); ++i)
+      if (f[i] != e[i]) return fmt::format("\"{}\" (expected \"{}\")", f[i], e[i]);
+  return fmt::format("\"{}\" (expected \"{}\")", found, expected);
+}
+
+}  // namespace
+
+InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path) {
+  InputHashes h;
+  h.scene = sha256_of_file(scene.path);
+  for (const Mesh& m : scene.meshes) {
+    h.meshes.push_back(sha256_of_file(m.source));
+    for (const std::string& mtl : m.material_files) h.materials.push_back(sha256_of_file(mtl));
+  }
+  if (!cameras_path.empty()) h.cameras = sha256_of_file(cameras_path);
+  return h;
+}
+
+std::string settings_text(const RenderSettings& s) {
+  const CameraDesc& c = s.camera;
+  // fmt's "{}" writes the shortest text that reads back as the same number.
+  return fmt::format(
+      "camera.position=[{},{},{}] camera.look_at=[{},{},{}] camera.up=[{},{},{}] camera.fov_y={} "
+      "camera.width={} camera.height={} shading={} specular_model={} interpolation={} two_sided={} "
+      "supersample={} aov={} kernel={} sample_offset=[{},{}]",
+      c.position.x, c.position.y, c.position.z, c.look_at.x, c.look_at.y, c.look_at.z, c.up.x, c.up.y, c.up.z,
+      c.fov_y, c.width, c.height, to_string(s.shading), to_string(s.specular_model), to_string(s.interpolation),
+      s.two_sided, s.supersample, aov_list(s.aovs), s.kernel == KernelRequest::generic ? "generic" : "auto",
+      s.sample_offset_x, s.sample_offset_y);
+}
+
+ImageMetadata provenance_metadata(const Provenance& p) {
+  ImageMetadata m = {
+      {"shadecast:version", p.version},
+      {"shadecast:scene_sha256", p.inputs.scene},
+      {"shadecast:settings", settings_text(p.settings)},
+      {"shadecast:bvh", p.bvh},
+  };
+  // An empty list is left out: OpenImageIO reads an empty string attribute as absent.
+  if (!p.inputs.meshes.empty()) m.push_back({"shadecast:meshes_sha256", joined(p.inputs.meshes, " ")});
+  if (!p.inputs.materials.empty()) m.push_back({"shadecast:materials_sha256", joined(p.inputs.materials, " ")});
+  if (!p.inputs.cameras.empty()) m.push_back({"shadecast:cameras_sha256", p.inputs.cameras});
+  if (p.frame) m.push_back({"shadecast:frame", std::to_string(*p.frame)});
+  if (p.tile) m.push_back({"shadecast:tile", fmt::format("{}/{}", p.tile->first, p.tile->second)});
+  return m;
+}
+
+const std::string* find_attribute(const ImageMetadata& m, const std::string& name) {
+  const auto it = std::find_if(m.begin(), m.end(), [&](const ImageAttribute& a) { return a.name == name; });
+  return it == m.end() ? nullptr : &it->value;
+}
+
+std::string provenance_difference(const ImageMetadata& expected, const ImageMetadata& found,
+                                  const std::vector<std::string>& ignored) {
+  const auto compared = [&](const std::string& name) {
+    return name != informative_attribute && std::find(ignored.begin(), ignored.end(), name) == ignored.end();
+  };
+  for (const ImageAttribute& e : expected) {
+    if (!compared(e.name)) continue;
+    const std::string* f = find_attribute(found, e.name);
+    if (!f) return fmt::format("has no {}", e.name);
+    if (*f != e.value) return fmt::format("{}: {}", e.name, first_difference(*f, e.value));
+  }
+  for (const ImageAttribute& f : found)
+    if (compared(f.name) && f.name.starts_with(provenance_attribute_prefix) && !find_attribute(expected, f.name))
+      return fmt::format("has {} \"{}\" (expected none)", f.name, f.value);
+  return "";
+}
+
+}  // namespace shadecast
