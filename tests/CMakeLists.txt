@@ -9,6 +9,7 @@ add_executable(shadecast_tests
   test_camera.cpp
   test_foreign_inputs.cpp
   test_cli.cpp
+  test_farm.cpp
   test_interpolation.cpp
   test_kernels.cpp
   test_layers.cpp

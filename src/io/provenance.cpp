@@ -72,18 +72,15 @@ std::string settings_text(const RenderSettings& s) {
 }
 
 ImageMetadata provenance_metadata(const Provenance& p) {
-  ImageMetadata m = {
-      {"shadecast:version", p.version},
-      {"shadecast:scene_sha256", p.inputs.scene},
-      {"shadecast:settings", settings_text(p.settings)},
-      {"shadecast:bvh", p.bvh},
-  };
+  ImageMetadata m = {{"shadecast:version", p.version}, {"shadecast:scene_sha256", p.inputs.scene}};
   // An empty list is left out: OpenImageIO reads an empty string attribute as absent.
   if (!p.inputs.meshes.empty()) m.push_back({"shadecast:meshes_sha256", joined(p.inputs.meshes, " ")});
   if (!p.inputs.materials.empty()) m.push_back({"shadecast:materials_sha256", joined(p.inputs.materials, " ")});
   if (!p.inputs.cameras.empty()) m.push_back({"shadecast:cameras_sha256", p.inputs.cameras});
+  m.push_back({"shadecast:settings", settings_text(p.settings)});
   if (p.frame) m.push_back({"shadecast:frame", std::to_string(*p.frame)});
   if (p.tile) m.push_back({"shadecast:tile", fmt::format("{}/{}", p.tile->first, p.tile->second)});
+  m.push_back({"shadecast:bvh", p.bvh});
   return m;
 }
 

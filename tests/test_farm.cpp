@@ -1,0 +1,393 @@
+// What a render farm relies on (docs/output.md, "Splitting one image or an animation
+// over machines"): --frames renders exactly the frames it names, every EXR records its
+// provenance (hashes checked against coreutils' sha256sum, not the code under test),
+// --skip-existing keeps only what was made alike, and `shadecast assemble` gives the
+// whole frame's bits or refuses by name. The real engines (Slurm, GNU parallel) are
+// driven by tests/farm/*.sh.
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+
+#include <OpenImageIO/imageio.h>
+
+#include "helpers.h"
+#include "shadecast/base/content_hash.h"
+#include "shadecast/io/band_assembly.h"
+#include "shadecast/io/exr_file.h"
+#include "shadecast/io/provenance.h"
+
+using namespace shadecast;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const char* scene_text = R"({
+  "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 32, "height": 24},
+  "ambient": [0.1, 0.1, 0.1],
+  "objects": [{"mesh": "quad.obj"}, {"sphere": {"center": [0.6, 0.3, 0.2], "radius": 0.4}}],
+  "lights": [{"type": "point", "name": "key", "position": [2, 2, 4], "color": [1, 1, 1]}]
+})";
+const char* quad_obj = "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nusemtl red\nf 1 2 3 4\n";
+const char* quad_mtl = "newmtl red\nKa 0.2 0 0\nKd 0.8 0.1 0.1\nKs 0.5 0.5 0.5\nNs 20\n";
+const char* cams_text = R"([
+  {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12},
+  {"position": [1, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12},
+  {"position": [2, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12},
+  {"position": [2, 1, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12},
+  {"position": [1, 1, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12},
+  {"position": [0, 1, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12}])";
+
+struct Farm {
+  testing::TempDir dir;
+  std::string scene, cams;
+  Farm() {
+    dir.write("quad.obj", quad_obj);
+    dir.write("quad.mtl", quad_mtl);
+    scene = dir.write("s.json", scene_text);
+    cams = dir.write("cams.json", cams_text);
+  }
+  testing::RunResult run(const std::string& args) const { return testing::run_shadecast(args, dir); }
+};
+
+// coreutils' SHA-256 of a file: an implementation the code under test does not share.
+std::string sha256sum(const std::string& path) {
+  std::FILE* p = ::popen(("sha256sum '" + path + "'").c_str(), "r");
+  REQUIRE(p);
+  char hex[65] = {};
+  const size_t n = std::fread(hex, 1, 64, p);
+  ::pclose(p);
+  REQUIRE(n == 64);
+  return hex;
+}
+
+// An EXR as OpenImageIO reads it: every channel's 32-bit words in the file's own
+// formats (a float's bits, the id's integer), the windows and the string attributes.
+struct ExrBits {
+  int x = 0, y = 0, width = 0, height = 0, full_width = 0, full_height = 0;
+  std::vector<std::string> channels;
+  std::vector<std::string> formats;
+  std::vector<uint32_t> words;
+  std::map<std::string, std::string> attributes;  // shadecast:...
+};
+
+ExrBits read_bits(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  REQUIRE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  ExrBits b;
+  b.x = spec.x, b.y = spec.y, b.width = spec.width, b.height = spec.height;
+  b.full_width = spec.full_width, b.full_height = spec.full_height;
+  for (int c = 0; c < spec.nchannels; ++c) {
+    b.channels.push_back(spec.channelnames[size_t(c)]);
+    b.formats.push_back(spec.channelformat(c).c_str());
+    REQUIRE(spec.channelformat(c).size() == 4);
+  }
+  b.words.resize(size_t(spec.width) * spec.height * spec.nchannels);
+  REQUIRE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, b.words.data()));
+  for (const OIIO::ParamValue& p : spec.extra_attribs)
+    if (p.name().string().rfind("shadecast:", 0) == 0) b.attributes[p.name().string()] = p.get_string();
+  return b;
+}
+
+std::string attribute(const std::string& path, const std::string& name) {
+  const ExrBits b = read_bits(path);
+  const auto it = b.attributes.find(name);
+  return it == b.attributes.end() ? "(none)" : it->second;
+}
+
+ino_t inode(const std::string& path) {
+  struct stat st {};
+  REQUIRE(::stat(path.c_str(), &st) == 0);
+  return st.st_ino;
+}
+
+}  // namespace
+
+TEST_CASE("sha256_of_file gives FIPS 180-2's test vectors", "[farm][provenance]") {
+  testing::TempDir dir;
+  CHECK(sha256_of_file(dir.write("abc", "abc")) == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(sha256_of_file(dir.write("empty", "")) == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  // Past one read buffer (1 MiB): against coreutils.
+  const std::string big = dir.write("big", std::string(3 << 20, 'x') + "tail");
+  CHECK(sha256_of_file(big) == sha256sum(big));
+  CHECK_THROWS_WITH(sha256_of_file(dir.file("nothere")), Contains("nothere: cannot read"));
+}
+
+TEST_CASE("--frames renders exactly frames A, A+S, ... <= B, each as --frame N does", "[farm][frames]") {
+  Farm f;
+  const auto r = f.run("render " + f.scene + " --cameras " + f.cams + " --frames 1:5:2 -o " + f.dir.file("a/f_#.exr") +
+                       " --aov id,z --quiet");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (int k = 0; k < 6; ++k)
+    CHECK(std::filesystem::exists(f.dir.file("a/f_" + std::to_string(k) + ".exr")) == (k == 1 || k == 3 || k == 5));
+  // Frame 4 alone: the range A:B with the step 1 and with A = B.
+  REQUIRE(f.run("render " + f.scene + " --cameras " + f.cams + " --frames 4:4 -o " + f.dir.file("b/f_#.exr") + " --quiet")
+              .exit_code == 0);
+  CHECK(std::filesystem::exists(f.dir.file("b/f_4.exr")));
+  CHECK(std::distance(std::filesystem::directory_iterator(f.dir.file("b")), {}) == 1);
+  for (int k : {1, 3, 5}) {
+    const std::string one = f.dir.file("c/f_" + std::to_string(k) + ".exr");
+    REQUIRE(f.run("render " + f.scene + " --cameras " + f.cams + " --frame " + std::to_string(k) + " -o " +
+                  f.dir.file("c/f_#.exr") + " --aov id,z --quiet")
+                .exit_code == 0);
+    const ExrBits a = read_bits(f.dir.file("a/f_" + std::to_string(k) + ".exr")), c = read_bits(one);
+    CHECK(a.words == c.words);
+    CHECK(a.attributes.at("shadecast:frame") == std::to_string(k));
+    // Three frames in one process: the SAH build; one frame: the fast one.
+    CHECK(a.attributes.at("shadecast:bvh") == "quality");
+    CHECK(c.attributes.at("shadecast:bvh") == "fast");
+  }
+}
+
+TEST_CASE("--frames is checked strictly: one message, exit 1, nothing written", "[farm][frames][errors]") {
+  Farm f;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--frames 4:2", "--frames 4:2: the first frame is after the last"},
+      {"--frames 0:5:0", "--frames 0:5:0: the step must be at least 1"},
+      {"--frames 0:6", "--frames 0:6: " + f.cams + " holds 6 cameras (frames 0 to 5)"},
+      {"--frames 2", "--frames 2: expected A:B or A:B:S"},
+      {"--frames 1:2:3:4", "expected A:B or A:B:S"},
+      {"--frames -1:2", "expected A:B or A:B:S"},
+      {"--frames 1:x", "expected A:B or A:B:S"},
+      {"--frames 1:2:", "expected A:B or A:B:S"},
+      {"--frames 1:99999999999", "expected A:B or A:B:S"},
+  };
+  for (const auto& [args, expect] : cases) {
+    const auto r = f.run("render " + f.scene + " --cameras " + f.cams + " " + args + " -o " + f.dir.file("e/f_#.exr"));
+    INFO(args << ": " << r.output);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Contains(expect));
+    CHECK_FALSE(std::filesystem::exists(f.dir.file("e")));
+  }
+  const auto no_cams = f.run("render " + f.scene + " --frames 0:1 -o " + f.dir.file("e/f_#.exr"));
+  CHECK(no_cams.exit_code == 1);
+  CHECK_THAT(no_cams.output, Contains("--frames: needs --cameras"));
+  const auto both = f.run("render " + f.scene + " --cameras " + f.cams + " --frames 0:1 --frame 1 -o " + f.dir.file("e/f_#.exr"));
+  CHECK(both.exit_code != 0);
+  CHECK_THAT(both.output, Contains("--frame excludes --frames"));
+  const auto png = f.run("render " + f.scene + " -o " + f.dir.file("e.png") + " --skip-existing");
+  CHECK(png.exit_code == 1);
+  CHECK_THAT(png.output, Contains("--skip-existing needs an EXR"));
+}
+
+TEST_CASE("every EXR records its provenance: content hashes, settings, tile and frame", "[farm][provenance]") {
+  Farm f;
+  const auto r = f.run("render " + f.scene + " --cameras " + f.cams + " --frame 2 --tile 1/3 --shading gouraud -o " +
+                       f.dir.file("f_#.exr") + " --quiet");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const ExrBits b = read_bits(f.dir.file("f_2.exr"));
+  const auto version = f.run("--version");
+  CHECK_THAT(version.output, Contains("shadecast " + b.attributes.at("shadecast:version")));
+  CHECK(b.attributes.at("shadecast:scene_sha256") == sha256sum(f.scene));
+  CHECK(b.attributes.at("shadecast:meshes_sha256") == sha256sum(f.dir.file("quad.obj")));
+  CHECK(b.attributes.at("shadecast:materials_sha256") == sha256sum(f.dir.file("quad.mtl")));
+  CHECK(b.attributes.at("shadecast:cameras_sha256") == sha256sum(f.cams));
+  CHECK(b.attributes.at("shadecast:frame") == "2");
+  CHECK(b.attributes.at("shadecast:tile") == "1/3");
+  CHECK(b.attributes.at("shadecast:bvh") == "fast");
+  const std::string& s = b.attributes.at("shadecast:settings");
+  for (const char* item : {"camera.position=[2,0,4]", "camera.width=16", "camera.height=12", "shading=gouraud",
+                           "specular_model=phong", "supersample=1", "aov=none", "two_sided=true"})
+    CHECK_THAT(s, Contains(item));
+  CHECK_THAT(s, !Contains("threads"));  // the bits do not depend on it
+
+  // Content, not paths: the same files elsewhere give the same provenance.
+  testing::TempDir elsewhere;
+  for (const char* name : {"quad.obj", "quad.mtl", "s.json", "cams.json"})
+    std::filesystem::copy_file(f.dir.file(name), elsewhere.file(name));
+  REQUIRE(testing::run_shadecast("render " + elsewhere.file("s.json") + " --cameras " + elsewhere.file("cams.json") +
+                                     " --frame 2 --tile 1/3 --shading gouraud -o " + elsewhere.file("f_#.exr") + " --quiet",
+                                 elsewhere)
+              .exit_code == 0);
+  CHECK(read_bits(elsewhere.file("f_2.exr")).attributes == b.attributes);
+  // A changed MTL is a changed input.
+  elsewhere.write("quad.mtl", std::string(quad_mtl) + "# edited\n");
+  REQUIRE(testing::run_shadecast("render " + elsewhere.file("s.json") + " -o " + elsewhere.file("g.exr") + " --quiet",
+                                 elsewhere)
+              .exit_code == 0);
+  CHECK(attribute(elsewhere.file("g.exr"), "shadecast:materials_sha256") == sha256sum(elsewhere.file("quad.mtl")));
+  CHECK(attribute(elsewhere.file("g.exr"), "shadecast:materials_sha256") != b.attributes.at("shadecast:materials_sha256"));
+  // No sequence, no tile: neither is recorded.
+  CHECK(attribute(elsewhere.file("g.exr"), "shadecast:frame") == "(none)");
+  CHECK(attribute(elsewhere.file("g.exr"), "shadecast:tile") == "(none)");
+}
+
+TEST_CASE("--skip-existing renders only what is missing or was made otherwise", "[farm][skip]") {
+  Farm f;
+  const std::string out = f.dir.file("seq/f_#.exr");
+  const std::string render = "render " + f.scene + " --cameras " + f.cams + " -o " + out;
+  REQUIRE(f.run(render + " --frames 0:3 --quiet").exit_code == 0);
+  const auto frame = [&](int k) { return f.dir.file("seq/f_" + std::to_string(k) + ".exr"); };
+  std::filesystem::remove(frame(2));
+  const ino_t kept[] = {inode(frame(0)), inode(frame(1)), inode(frame(3))};
+
+  // Frames 0 to 5: 2, 4 and 5 are missing; one frame rendered would take the fast build,
+  // three take the SAH one.
+  const auto r = f.run(render + " --skip-existing --stats");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (int k : {0, 1, 3}) CHECK_THAT(r.output, Contains("skipped " + frame(k) + ": it exists and records the same provenance"));
+  for (int k : {2, 4, 5}) CHECK_THAT(r.output, Contains("wrote " + frame(k)));
+  CHECK_THAT(r.output, !Contains("wrote " + frame(0)));
+  CHECK_THAT(r.output, Contains("(quality)"));
+  CHECK(inode(frame(0)) == kept[0]);  // not rewritten: a rename would give a new inode
+  CHECK(inode(frame(1)) == kept[1]);
+  CHECK(inode(frame(3)) == kept[2]);
+
+  // All there: nothing rendered, no BVH built.
+  const auto none = f.run(render + " --skip-existing --stats");
+  CHECK(none.exit_code == 0);
+  CHECK_THAT(none.output, !Contains("wrote"));
+  CHECK_THAT(none.output, !Contains("bvh build"));
+
+  // A frame that is not an image, and one made with other settings, are made again;
+  // one missing frame alone takes the fast build.
+  f.dir.write("seq/f_1.exr", "not an image");
+  const auto flat = f.run("render " + f.scene + " --cameras " + f.cams + " -o " + out + " --frames 1:2 --shading flat --skip-existing --stats");
+  INFO(flat.output);
+  CHECK_THAT(flat.output, Contains("rendering " + frame(1) + " again: it cannot be read"));
+  CHECK_THAT(flat.output, Contains("rendering " + frame(2) + " again: shadecast:settings: \"shading=phong\" (expected \"shading=flat\")"));
+  CHECK(attribute(frame(2), "shadecast:settings").find("shading=flat") != std::string::npos);
+  std::filesystem::remove(frame(1));
+  const auto one = f.run("render " + f.scene + " --cameras " + f.cams + " -o " + out + " --frames 1:2 --shading flat --skip-existing --stats");
+  INFO(one.output);
+  CHECK_THAT(one.output, Contains("(fast)"));
+  CHECK_THAT(one.output, Contains("skipped " + frame(2)));
+  CHECK_THAT(one.output, Contains("wrote " + frame(1)));
+
+  // An edited mesh changes every frame's provenance.
+  const std::string old_mesh = sha256sum(f.dir.file("quad.obj"));
+  f.dir.write("quad.obj", std::string(quad_obj) + "# edited\n");
+  const auto edited = f.run(render + " --skip-existing");
+  INFO(edited.output);
+  CHECK_THAT(edited.output, Contains("rendering " + frame(0) + " again: shadecast:meshes_sha256: \"" + old_mesh +
+                                     "\" (expected \"" + sha256sum(f.dir.file("quad.obj")) + "\")"));
+  CHECK(attribute(frame(3), "shadecast:meshes_sha256") == sha256sum(f.dir.file("quad.obj")));
+
+  // A band is checked as a frame is: its tile is part of its provenance.
+  REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("band.exr") + " --tile 0/2 --quiet").exit_code == 0);
+  const auto other = f.run("render " + f.scene + " -o " + f.dir.file("band.exr") + " --tile 1/2 --skip-existing");
+  CHECK_THAT(other.output, Contains("shadecast:tile: \"0/2\" (expected \"1/2\")"));
+  CHECK(attribute(f.dir.file("band.exr"), "shadecast:tile") == "1/2");
+}
+
+TEST_CASE("assemble: bands give the whole frame's bits in every channel, or are refused by name", "[farm][assemble]") {
+  Farm f;
+  const std::string settings = " --aov z,n,p,id,terms,lights --supersample 2 --quiet";
+  REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("whole.exr") + settings).exit_code == 0);
+  std::string parts;
+  for (int i = 0; i < 5; ++i) {
+    const std::string part = f.dir.file("parts/p" + std::to_string(i) + ".exr");
+    REQUIRE(f.run("render " + f.scene + " -o " + part + " --tile " + std::to_string(i) + "/5" + settings).exit_code == 0);
+    parts = " " + part + parts;  // any order
+  }
+  const auto r = f.run("assemble" + parts + " -o " + f.dir.file("out/full.exr"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const ExrBits whole = read_bits(f.dir.file("whole.exr")), full = read_bits(f.dir.file("out/full.exr"));
+  CHECK(full.channels == whole.channels);
+  CHECK(full.formats == whole.formats);
+  CHECK(std::find(full.formats.begin(), full.formats.end(), "uint") != full.formats.end());  // id
+  CHECK(full.width == 32);
+  CHECK(full.height == 24);
+  CHECK(full.x == 0);
+  CHECK(full.y == 0);
+  CHECK(full.words == whole.words);
+  CHECK(full.attributes == whole.attributes);  // what the whole frame records, no tile
+
+  const auto refused = [&](const std::string& args, const std::string& expect) {
+    const auto x = f.run("assemble " + args + " -o " + f.dir.file("x.exr"));
+    INFO(args << ": " << x.output);
+    CHECK(x.exit_code == 1);
+    CHECK_THAT(x.output, Contains(expect));
+    CHECK_FALSE(std::filesystem::exists(f.dir.file("x.exr")));
+  };
+  const auto part = [&](int i) { return f.dir.file("parts/p" + std::to_string(i) + ".exr"); };
+  refused(part(0) + " " + part(1) + " " + part(3), "bands 2/5, 4/5 missing (3 of 5 bands given)");
+  refused(part(0) + " " + part(1) + " " + part(2) + " " + part(3), "band 4/5 missing");
+  refused(part(0) + " " + part(1) + " " + part(2) + " " + part(3) + " " + part(4) + " " + part(2),
+          part(2) + ": band 2/5 given twice, also by " + part(2));
+  refused(f.dir.file("whole.exr"), "whole.exr: not a band: it has no shadecast:tile");
+  refused(part(0) + " " + f.dir.file("nothere.exr"), "nothere.exr: cannot read image");
+  // A stale band: rendered from another version of the mesh.
+  f.dir.write("quad.obj", std::string(quad_obj) + "# edited\n");
+  REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("stale/p3.exr") + " --tile 3/5" + settings).exit_code == 0);
+  refused(part(0) + " " + part(1) + " " + part(2) + " " + f.dir.file("stale/p3.exr") + " " + part(4),
+          f.dir.file("stale/p3.exr") + ": made by another render than " + part(0) + ": shadecast:meshes_sha256");
+  // A band of another split.
+  REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("stale/q.exr") + " --tile 1/4" + settings).exit_code == 0);
+  refused(part(0) + " " + f.dir.file("stale/q.exr"), "q.exr: band 1/4 is of another split than " + part(0) + " (of 5 bands)");
+}
+
+TEST_CASE("assemble_bands composes rows and keeps 32-bit ids; write_exr and read_exr keep them", "[farm][assemble]") {
+  // A 3 x 7 frame of two channels (float, uint32) in 3 bands; pixel (x, y) holds x + 10 y
+  // and an id past float's exact integers.
+  const int w = 3, h = 7, n = 3;
+  const auto value = [](int x, int y, int c) { return c == 0 ? uint32_t(x + 10 * y) : uint32_t(16777217 + x + 7 * y); };
+  std::vector<ExrImage> parts;
+  std::vector<std::string> names;
+  for (int i = n - 1; i >= 0; --i) {
+    ExrImage p;
+    p.full_width = p.width = w;
+    p.full_height = h;
+    p.y0 = int(int64_t(h) * i / n);  // the rows tile_of gives: 0-2, 2-4, 4-7
+    p.height = int(int64_t(h) * (i + 1) / n) - p.y0;
+    p.channels = {"R", "id"};
+    p.uint_channel = {false, true};
+    p.compression = "zip";
+    p.attributes = {{"shadecast:scene_sha256", "abc"}, {"shadecast:tile", std::to_string(i) + "/3"}};
+    for (int y = p.y0; y < p.y0 + p.height; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int c = 0; c < 2; ++c) p.words.push_back(value(x, y, c));
+    parts.push_back(p);
+    names.push_back("band" + std::to_string(i));
+  }
+  const ExrImage whole = assemble_bands(parts, names);
+  CHECK(whole.width == w);
+  CHECK(whole.height == h);
+  CHECK(whole.compression == "zip");
+  CHECK(whole.attributes == ImageMetadata{{"shadecast:scene_sha256", "abc"}});
+  REQUIRE(whole.words.size() == size_t(w * h * 2));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 2; ++c) CHECK(whole.words[size_t((y * w + x) * 2 + c)] == value(x, y, c));
+
+  testing::TempDir dir;
+  write_exr(dir.file("w.exr"), whole);
+  const ExrImage back = read_exr(dir.file("w.exr"), true);
+  CHECK(back.words == whole.words);
+  CHECK(back.uint_channel == whole.uint_channel);
+  CHECK(back.compression == "zip");
+  CHECK(back.attributes == whole.attributes);
+  CHECK(read_exr(dir.file("w.exr"), false).words.empty());
+
+  // A band whose data window is not its rows, and one made otherwise.
+  std::vector<ExrImage> shifted = parts;
+  shifted[0].y0 -= 1;
+  CHECK_THROWS_WITH(assemble_bands(shifted, names), Contains("band2: band 2/3 should hold rows [4, 7) of the frame; it holds [3, 6)"));
+  std::vector<ExrImage> stale = parts;
+  stale[1].attributes[0].value = "abd";
+  CHECK_THROWS_WITH(assemble_bands(stale, names),
+                    Contains("band1: made by another render than band2: shadecast:scene_sha256: \"abd\" (expected \"abc\")"));
+}
+
+TEST_CASE("provenance_difference compares every shadecast attribute but the BVH build", "[farm][provenance]") {
+  const ImageMetadata a = {{"shadecast:version", "1"}, {"shadecast:bvh", "fast"}, {"shadecast:settings", "x=1 y=2"}};
+  ImageMetadata b = a;
+  b[1].value = "quality";
+  CHECK(provenance_difference(a, b).empty());
+  b[2].value = "x=1 y=3";
+  CHECK(provenance_difference(a, b) == "shadecast:settings: \"y=3\" (expected \"y=2\")");
+  CHECK(provenance_difference(a, {a[0], a[1]}) == "has no shadecast:settings");
+  ImageMetadata extra = a;
+  extra.push_back({"shadecast:tile", "0/2"});
+  CHECK(provenance_difference(a, extra) == "has shadecast:tile \"0/2\" (expected none)");
+  CHECK(provenance_difference(a, extra, {"shadecast:tile"}).empty());
+}
