@@ -51,3 +51,14 @@ catch_discover_tests(shadecast_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "${_test
 # asserted by test_numerics.cpp).
 add_executable(stability_report stability_report.cpp stability_cases.cpp reference.cpp)
 target_link_libraries(stability_report PRIVATE shadecast_core)
+
+# The real engines (tests/farm/): a one-node Slurm cluster (as root) and GNU parallel
+# render bands and frame ranges; exit 77 (skipped) where they cannot run, a failure
+# under CI=true. They share the machine's cores, so they do not run together.
+add_executable(exr_same_bits farm/exr_same_bits.cpp)
+target_link_libraries(exr_same_bits PRIVATE OpenImageIO::OpenImageIO)
+foreach(_engine slurm parallel)
+  add_test(NAME farm_${_engine}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${_engine}.sh $<TARGET_FILE:shadecast> $<TARGET_FILE:exr_same_bits>)
+  set_tests_properties(farm_${_engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK farm)
+endforeach()
