@@ -19,6 +19,11 @@ packages=(
   gnuplot-nox
   # OBJ files nobody here wrote (good, odd and malformed), for tests/test_foreign_inputs.cpp
   assimp-testmodels
+  # SHA-256 of the inputs every EXR records (base/content_hash.h)
+  libssl-dev
+  # the render farms tests/farm/ drives: a one-node Slurm cluster, GNU parallel;
+  # exrheader, to read the provenance attributes
+  slurm-wlm munge parallel openexr
 )
 
 sudo=""

@@ -39,9 +39,9 @@ cams=$farm_dir/orbit.json  # 12 cameras, 320 x 200
 frame_count=12
 per_task=3
 band_count=6
-# About 0.5 s a frame on one core: slow enough that a task can be killed between two
+# About 0.4 s a frame on one core: slow enough that a task can be killed between two
 # of its frames, small enough that each scenario takes seconds.
-frame_options=(--supersample 10)
+frame_options=(--supersample 8)
 band_options=(--width 320 --supersample 4 --aov z,n,id,terms)
 
 work=$(mktemp -d /tmp/shadecast-farm.XXXXXX)
@@ -64,6 +64,15 @@ bands_scenario() {
   shadecast assemble "$work"/parts/part_*.exr -o "$work/full.exr"
   "$same_bits" "$work/whole.exr" "$work/full.exr" || fail "the assembled bands differ from the whole frame"
   echo "assembled $band_count bands = the whole frame, bit for bit in every channel"
+  # The provenance as the usual tools show it: the scene's hash as coreutils computes it.
+  local scene_hash
+  scene_hash=$(sha256sum "$scene" | cut -c1-64)
+  iinfo -v "$work/full.exr" | grep -q "shadecast:scene_sha256: \"$scene_hash\"" ||
+    fail "iinfo -v does not show the scene's SHA-256: $(iinfo -v "$work/full.exr")"
+  if command -v exrheader > /dev/null; then
+    exrheader "$work/full.exr" | grep -q "shadecast:scene_sha256 (type string): \"$scene_hash\"" ||
+      fail "exrheader does not show the scene's SHA-256"
+  fi
   local parts=() i
   for i in $(seq 0 $((band_count - 1))); do [ "$i" = 3 ] || parts+=("$work/parts/part_$i.exr"); done
   if shadecast assemble "${parts[@]}" -o "$work/bad.exr" 2> "$work/missing.log"; then fail "assemble took 5 of 6 bands"; fi
