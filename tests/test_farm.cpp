@@ -118,7 +118,7 @@ TEST_CASE("sha256_of_file gives FIPS 180-2's test vectors", "[farm][provenance]"
   CHECK_THROWS_WITH(sha256_of_file(dir.file("nothere")), Contains("nothere: cannot read"));
 }
 
-TEST_CASE("--frames renders exactly frames A, A+S, ... <= B, each as --frame N does", "[farm][frames]") {
+TEST_CASE("render --frames renders exactly frames A, A+S, ... <= B, each as --frame N does", "[farm][frames]") {
   Farm f;
   const auto r = f.run("render " + f.scene + " --cameras " + f.cams + " --frames 1:5:2 -o " + f.dir.file("a/f_#.exr") +
                        " --aov id,z --quiet");
@@ -145,7 +145,7 @@ TEST_CASE("--frames renders exactly frames A, A+S, ... <= B, each as --frame N d
   }
 }
 
-TEST_CASE("--frames is checked strictly: one message, exit 1, nothing written", "[farm][frames][errors]") {
+TEST_CASE("render --frames is checked strictly: one message, exit 1, nothing written", "[farm][frames][errors]") {
   Farm f;
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--frames 4:2", "--frames 4:2: the first frame is after the last"},
@@ -219,7 +219,7 @@ TEST_CASE("every EXR records its provenance: content hashes, settings, tile and 
   CHECK(attribute(elsewhere.file("g.exr"), "shadecast:tile") == "(none)");
 }
 
-TEST_CASE("--skip-existing renders only what is missing or was made otherwise", "[farm][skip]") {
+TEST_CASE("render --skip-existing renders only what is missing or was made otherwise", "[farm][skip]") {
   Farm f;
   const std::string out = f.dir.file("seq/f_#.exr");
   const std::string render = "render " + f.scene + " --cameras " + f.cams + " -o " + out;
@@ -321,6 +321,17 @@ TEST_CASE("assemble: bands give the whole frame's bits in every channel, or are 
   REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("stale/p3.exr") + " --tile 3/5" + settings).exit_code == 0);
   refused(part(0) + " " + part(1) + " " + part(2) + " " + f.dir.file("stale/p3.exr") + " " + part(4),
           f.dir.file("stale/p3.exr") + ": made by another render than " + part(0) + ": shadecast:meshes_sha256");
+  // A band of another version of the scene file (the same scene, a key moved).
+  std::string edited_scene = scene_text;
+  edited_scene.replace(edited_scene.find("  \"ambient\""), 2, "");
+  std::filesystem::create_directories(f.dir.file("other"));
+  const std::string other = f.dir.write("other/s.json", edited_scene);
+  f.dir.write("other/quad.obj", quad_obj);  // as the good bands' mesh was
+  f.dir.write("other/quad.mtl", quad_mtl);
+  REQUIRE(f.run("render " + other + " -o " + f.dir.file("stale/p4.exr") + " --tile 4/5" + settings).exit_code == 0);
+  refused(part(0) + " " + part(1) + " " + part(2) + " " + part(3) + " " + f.dir.file("stale/p4.exr"),
+          f.dir.file("stale/p4.exr") + ": made by another render than " + part(0) + ": shadecast:scene_sha256: \"" +
+              sha256sum(other) + "\" (expected \"" + sha256sum(f.scene) + "\")");
   // A band of another split.
   REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("stale/q.exr") + " --tile 1/4" + settings).exit_code == 0);
   refused(part(0) + " " + f.dir.file("stale/q.exr"), "q.exr: band 1/4 is of another split than " + part(0) + " (of 5 bands)");

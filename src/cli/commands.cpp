@@ -51,10 +51,6 @@ void report_nonfinite(const RenderReport& r, const std::string& output) {
                output, r.nonfinite_pixels);
 }
 
-}  // namespace
-
-namespace {
-
 // One frame (or band) to make: its settings and where it goes.
 struct FrameJob {
   int frame = 0;
