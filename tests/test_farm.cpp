@@ -337,7 +337,7 @@ TEST_CASE("assemble: bands give the whole frame's bits in every channel, or are 
   refused(part(0) + " " + f.dir.file("stale/q.exr"), "q.exr: band 1/4 is of another split than " + part(0) + " (of 5 bands)");
 }
 
-TEST_CASE("assemble_bands composes rows and keeps 32-bit ids; write_exr and read_exr keep them", "[farm][assemble]") {
+TEST_CASE("assemble_bands composes rows and keeps 32-bit ids, and write_exr and read_exr keep them", "[farm][assemble]") {
   // A 3 x 7 frame of two channels (float, uint32) in 3 bands; pixel (x, y) holds x + 10 y
   // and an id past float's exact integers.
   const int w = 3, h = 7, n = 3;

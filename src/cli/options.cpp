@@ -207,7 +207,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
                    "Do not render a frame or band again whose EXR exists and records the same provenance");
   render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (default, fastest), rle, zips, zip, piz")
       ->check(CLI::IsMember(exr_compressions()));
-  render->add_option("--bvh", r.bvh, "BVH build: auto (fast for one frame, quality for --cameras), fast, quality")
+  render->add_option("--bvh", r.bvh, "BVH build: auto (fast when this process renders one frame, else quality), fast, quality")
       ->check(CLI::IsMember({"auto", "fast", "quality"}));
   render->add_option("--kernel", r.kernel, "auto: specialised for the scene's features; generic: the general kernel")
       ->check(CLI::IsMember({"auto", "generic"}));

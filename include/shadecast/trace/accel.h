@@ -23,7 +23,7 @@ struct Hit {
 
 // How the BVH is built: Embree's default SAH build (`quality`, the best traversal) or
 // its Morton build (`fast`: RTC_BUILD_QUALITY_LOW, about 2.5x quicker to build, slower to
-// trace). `shadecast render` picks fast for one frame, quality for a camera sequence
+// trace). `shadecast render` picks fast when it renders one frame, quality for more
 // (bench/RESULTS.md measures both).
 enum class BuildQuality { quality, fast };
 
