@@ -63,6 +63,8 @@ struct AovSet {
   bool any_sampled() const { return z || n || p || id || face; }
   bool any_term() const { return ambient || diffuse || specular; }
 };
+// The channels asked for, as --aov names them ("z,n,id"), or "none".
+std::string to_string(const AovSet& a);
 
 // A crop window of the image, [x0, x1) x [y0, y1) in pixels (row 0 at the top).
 struct Crop {
