@@ -65,6 +65,7 @@ add_library(shadecast_core STATIC
   src/scene/mtl_reader.cpp
   src/scene/obj_reader.cpp
   src/scene/normals.cpp
+  src/scene/render_options.cpp
   src/scene/render_settings.cpp
   src/scene/scene.cpp
   src/scene/scene_info.cpp
@@ -155,10 +156,13 @@ if(SHADECAST_HAVE_GL)
 endif()
 set_target_properties(shadecast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# The executable and its plugin (io/image_plugin.h finds it there from bin/). The
-# library, headers and CMake package are issue 15's.
+# The executable and its plugin (io/image_plugin.h finds it there from bin/).
 install(TARGETS shadecast RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS shadecast_image_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/shadecast)
+
+# The library, its headers, the CMake package, the Python module and the .deb
+# (cmake/library.cmake; docs/api.md, docs/python.md).
+include(cmake/library.cmake)
 
 if(SHADECAST_BUILD_TESTS)
   enable_testing()

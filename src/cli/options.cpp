@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -12,46 +11,6 @@
 
 namespace shadecast::cli {
 namespace {
-
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-ShadingMode shading_mode(const std::string& name, const char* option) {
-  if (auto m = parse_shading_mode(name)) return *m;
-  throw InputError(fmt::format("{}: unknown mode \"{}\" (expected none, flat, gouraud or phong)", option, name));
-}
-
-std::vector<ShadingMode> shading_modes(const std::string& list, const char* option) {
-  std::vector<ShadingMode> out;
-  for (const std::string& item : split(list)) out.push_back(shading_mode(item, option));
-  if (out.empty()) throw InputError(fmt::format("{}: names no mode", option));
-  return out;
-}
-
-AovSet parse_aovs(const std::string& list) {
-  AovSet a;
-  for (const std::string& item : split(list)) {
-    if (item == "z") a.z = true;
-    else if (item == "n") a.n = true;
-    else if (item == "p") a.p = true;
-    else if (item == "id") a.id = true;
-    else if (item == "ambient") a.ambient = true;
-    else if (item == "diffuse") a.diffuse = true;
-    else if (item == "specular") a.specular = true;
-    else if (item == "terms") a.ambient = a.diffuse = a.specular = true;
-    else if (item == "lights") a.lights = true;
-    else
-      throw InputError(fmt::format(
-          "--aov: unknown channel \"{}\" (expected z, n, p, id, ambient, diffuse, specular, terms, lights)", item));
-  }
-  return a;
-}
 
 void check_image_path(const std::string& path, const char* option) {
   if (!is_supported_image_path(path))
@@ -90,17 +49,13 @@ RenderCommand render_command(const RenderArgs& a) {
   c.preview = a.preview;
   check_image_path(c.output, "-o");
   if (!c.preview.empty()) check_image_path(c.preview, "--preview");
-  if (!a.shading.empty()) c.overrides.shading = shading_mode(a.shading, "--shading");
-  if (!a.specular.empty()) {
-    c.overrides.specular_model = parse_specular_model(a.specular);
-    if (!c.overrides.specular_model)
-      throw InputError(fmt::format("--specular: unknown model \"{}\" (expected phong or blinn)", a.specular));
-  }
+  if (!a.shading.empty()) c.overrides.shading = parse_shading_option(a.shading, "--shading");
+  if (!a.specular.empty()) c.overrides.specular_model = parse_specular_option(a.specular);
   c.overrides.width = a.width;
   c.overrides.height = a.height;
   c.overrides.supersample = a.supersample;
   c.overrides.threads = a.threads;
-  c.aovs = parse_aovs(a.aov);
+  c.aovs = parse_aov_option(a.aov);
   c.kernel = a.kernel == "generic" ? KernelRequest::generic : KernelRequest::automatic;
   if (!a.tile.empty()) c.tile = parse_tile(a.tile);
   c.cameras = a.cameras;
@@ -118,24 +73,6 @@ RenderCommand render_command(const RenderArgs& a) {
 }
 
 }  // namespace
-
-CameraDesc SettingsOverrides::applied_to(CameraDesc c) const {
-  const double aspect = double(c.width) / c.height;
-  if (width) c.width = *width;
-  if (height) c.height = *height;
-  if (width && !height) c.height = std::max(1, int(std::lround(*width / aspect)));
-  if (height && !width) c.width = std::max(1, int(std::lround(*height * aspect)));
-  return c;
-}
-
-RenderSettings SettingsOverrides::applied_to(RenderSettings s) const {
-  if (shading) s.shading = *shading;
-  if (specular_model) s.specular_model = *specular_model;
-  if (supersample) s.supersample = *supersample;
-  s.camera = applied_to(s.camera);
-  s.threads = threads;
-  return s;
-}
 
 std::string frame_path(const std::string& pattern, int frame) {
   const size_t a = pattern.find('#'), b = pattern.find_first_not_of('#', a);
@@ -155,10 +92,10 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
   render->add_option("--shading", r.shading, "Override the shading mode: none, flat, gouraud, phong");
   render->add_option("--specular", r.specular, "Override the specular model: phong, blinn");
-  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
-  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
-  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, 64));
-  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
+  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(CLI::Range(1, max_image_side));
+  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, max_image_side));
+  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, max_supersample));
+  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, max_threads));
   render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
@@ -234,7 +171,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     SheetOptions& o = sheet_cmd.options;
     o.kind = sheet_terms ? SheetKind::terms : sheet_error ? SheetKind::error : SheetKind::modes;
     if (sheet_error) o.modes = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
-    if (!sheet_modes.empty()) o.modes = shading_modes(sheet_modes, "--modes");
+    if (!sheet_modes.empty()) o.modes = parse_shading_list(sheet_modes, "--modes");
     return sheet_cmd;
   }
   // validate
@@ -244,7 +181,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     if (!is_readable_image_path(val_cmd.image))
       throw InputError(fmt::format("{}: --image: unknown image format (use .exr, .png, .jpg or .tif)", val_cmd.image));
     if (!val_modes.empty()) {
-      const std::vector<ShadingMode> m = shading_modes(val_modes, "--mode");
+      const std::vector<ShadingMode> m = parse_shading_list(val_modes, "--mode");
       if (m.size() != 1) throw InputError("--mode: with --image, name one mode (none, flat, gouraud or phong)");
       val_cmd.mode = m[0];
     }
@@ -255,7 +192,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     val_cmd.modes = {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
   } else {
     val_cmd.fixed_function = false;
-    for (const std::string& item : split(val_modes)) {
+    for (const std::string& item : split_list(val_modes)) {
       if (item == "fixed") val_cmd.fixed_function = true;
       else if (auto m = parse_shading_mode(item)) val_cmd.modes.push_back(*m);
       else

@@ -9,23 +9,14 @@
 #include <variant>
 #include <vector>
 
+#include "shadecast/scene/render_options.h"
 #include "shadecast/scene/render_settings.h"
 #include "shadecast/validate/sheet.h"
 
 namespace shadecast::cli {
 
-// What the command line changes in the scene's own render settings.
-struct SettingsOverrides {
-  std::optional<ShadingMode> shading;
-  std::optional<SpecularModel> specular_model;
-  std::optional<int> width, height;  // one alone keeps the camera's aspect ratio
-  std::optional<int> supersample;
-  int threads = 0;
-
-  // The scene's settings with these applied (camera: also each frame of a sequence).
-  RenderSettings applied_to(RenderSettings s) const;
-  CameraDesc applied_to(CameraDesc c) const;
-};
+// What the command line changes in the scene's own render settings (scene/render_options.h).
+using shadecast::SettingsOverrides;
 
 enum class BvhChoice { automatic, fast, quality };
 

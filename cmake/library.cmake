@@ -1,0 +1,78 @@
+# libshadecast.so (shadecast.h, docs/api.md), its headers and CMake package, the Python
+# module (docs/python.md) and the Debian package. Included by the top CMakeLists.txt.
+#
+# The library is shared, with the core and the image writers linked into it and hidden
+# behind a version script: a program that links shadecast::shadecast needs none of
+# Embree's, OpenImageIO's, oneTBB's or fmt's development files (the package's config
+# finds no dependency), only their runtime libraries, and the one exported surface is
+# the API (src/api/libshadecast.map). The command line keeps the static core and its
+# lazily loaded image plugin (start-up time, docs/architecture.md).
+include(CMakePackageConfigHelpers)
+
+add_library(shadecast_library SHARED src/api/shadecast.cpp)
+target_link_libraries(shadecast_library PRIVATE shadecast_images)
+target_include_directories(shadecast_library PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(shadecast_library PUBLIC cxx_std_20)
+target_compile_definitions(shadecast_library PRIVATE SHADECAST_VERSION="${PROJECT_VERSION}")
+target_link_options(shadecast_library PRIVATE
+  "-Wl,--version-script=${PROJECT_SOURCE_DIR}/src/api/libshadecast.map" -Wl,--no-undefined)
+set_target_properties(shadecast_library PROPERTIES
+  OUTPUT_NAME shadecast EXPORT_NAME shadecast
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/libshadecast.map
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_library(shadecast::shadecast ALIAS shadecast_library)
+
+# shadecast.h and every header it includes (the consumer test builds against the
+# installed ones alone, so a header missing here fails it).
+set(SHADECAST_PUBLIC_HEADERS
+  shadecast.h base/error.h base/index.h base/vec3.h scene/render_settings.h scene/material.h
+  scene/scene_desc.h scene/lights.h shade/layers.h shade/lighting.h shade/numerics.h trace/framebuffer.h)
+foreach(_h IN LISTS SHADECAST_PUBLIC_HEADERS)
+  get_filename_component(_dir "${_h}" DIRECTORY)
+  install(FILES include/shadecast/${_h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shadecast/${_dir} COMPONENT dev)
+endforeach()
+
+install(TARGETS shadecast_library EXPORT shadecastTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(SHADECAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/shadecast)
+install(EXPORT shadecastTargets NAMESPACE shadecast:: DESTINATION ${SHADECAST_CMAKE_DIR})
+configure_package_config_file(cmake/shadecastConfig.cmake.in ${CMAKE_BINARY_DIR}/shadecastConfig.cmake
+  INSTALL_DESTINATION ${SHADECAST_CMAKE_DIR})
+# 0.x: a minor version may change the API.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/shadecastConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/shadecastConfig.cmake ${CMAKE_BINARY_DIR}/shadecastConfigVersion.cmake
+  DESTINATION ${SHADECAST_CMAKE_DIR})
+
+# The Python module: python/shadecast/__init__.py over the binding _shadecast
+# (src/python/module.cpp), laid out as a package in build/python (PYTHONPATH for the
+# tests) and installed into the prefix's lib/python3/dist-packages (Debian's python3
+# reads /usr/lib/python3/dist-packages; another prefix is put on PYTHONPATH).
+# Debian's python3: python3-numpy, -openimageio and -jsonschema are installed for it (a
+# pyenv or venv python3 ahead on PATH has none of them).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG QUIET)
+set(SHADECAST_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the Python module")
+if(pybind11_FOUND AND Python3_FOUND)
+  # NO_EXTRAS: no link-time optimisation (its serial-LTRANS notes would break the warning-free build).
+  pybind11_add_module(shadecast_python MODULE NO_EXTRAS src/python/module.cpp)
+  target_link_libraries(shadecast_python PRIVATE shadecast_library)
+  set(SHADECAST_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python/shadecast)
+  file(RELATIVE_PATH _py_to_lib "${CMAKE_INSTALL_PREFIX}/${SHADECAST_PYTHON_INSTALL_DIR}/shadecast"
+       "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set_target_properties(shadecast_python PROPERTIES OUTPUT_NAME _shadecast
+    LIBRARY_OUTPUT_DIRECTORY ${SHADECAST_PYTHON_BUILD_DIR} INSTALL_RPATH "$ORIGIN/${_py_to_lib}")
+  configure_file(python/shadecast/__init__.py ${SHADECAST_PYTHON_BUILD_DIR}/__init__.py COPYONLY)
+  install(TARGETS shadecast_python LIBRARY DESTINATION ${SHADECAST_PYTHON_INSTALL_DIR}/shadecast)
+  install(FILES python/shadecast/__init__.py DESTINATION ${SHADECAST_PYTHON_INSTALL_DIR}/shadecast)
+  set(SHADECAST_HAVE_PYTHON ON)
+else()
+  message(STATUS "pybind11 or Python 3 not found: the Python module is skipped "
+                 "(scripts/install-deps.sh installs pybind11-dev, python3-dev and python3-numpy)")
+  set(SHADECAST_HAVE_PYTHON OFF)
+endif()

@@ -1,0 +1,99 @@
+// shadecast's library: the stable face of the renderer for other programs (docs/api.md).
+// Load a scene (a file, or JSON text), render it with RenderSettings (its own, or
+// changed by the command line's render options by name) into a Framebuffer with its
+// AOVs and layers, write it as the command line does (EXR, PNG, JPEG), and judge an
+// image of it against the ray caster. Link it with CMake:
+//   find_package(shadecast) / target_link_libraries(app PRIVATE shadecast::shadecast)
+// Everything here is plain C++ (std and the plain structs it includes): a program that
+// uses it needs none of the renderer's own dependencies' headers. Errors throw
+// shadecast::InputError (bad input: its message names the file and the field or line,
+// as the command line prints it) or std::runtime_error (a file that cannot be written).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shadecast/base/error.h"
+#include "shadecast/scene/render_settings.h"
+#include "shadecast/trace/framebuffer.h"
+
+#define SHADECAST_API __attribute__((visibility("default")))
+
+namespace shadecast::api {
+
+// The library's version, "MAJOR.MINOR.PATCH" (the command line's --version).
+SHADECAST_API const char* version();
+
+// A scene loaded, checked and prepared, with its BVH built on first render. It is
+// const: copies share it, and it may be rendered from several threads at once.
+class SHADECAST_API Scene {
+ public:
+  // The render settings the scene file asks for (camera, shading, ...): what render()
+  // is given when nothing is changed.
+  const RenderSettings& settings() const;
+  const std::string& path() const;            // the file (or the name given to parse_scene)
+  std::vector<std::string> light_names() const;  // the per-light layers' names, in order
+  std::string describe() const;               // `shadecast info`: counts, feature set, kernel
+
+  // The library's side (load_scene and parse_scene make one).
+  struct Impl;
+  explicit Scene(std::shared_ptr<const Impl> impl);
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+// A scene file (docs/scene-format.md); mesh paths are resolved against its folder.
+SHADECAST_API Scene load_scene(const std::string& path);
+// A scene given as JSON text; `path` names it in messages and its folder resolves mesh
+// paths ("" or a bare name: the current folder).
+SHADECAST_API Scene parse_scene(const std::string& json, const std::string& path = "scene.json");
+
+// `settings` changed by the command line's render options, by their long names without
+// "--" and as text: {"shading", "gouraud"}, {"width", "320"}, {"aov", "z,n,lights"},
+// {"specular", "blinn"}, {"supersample", "4"}, {"threads", "2"}, {"kernel", "generic"}.
+// Checked as the command line checks them (width alone keeps the aspect ratio, ...);
+// InputError with the command line's message otherwise.
+SHADECAST_API RenderSettings with_options(RenderSettings settings,
+                                          const std::vector<std::pair<std::string, std::string>>& options);
+// The names with_options knows.
+SHADECAST_API std::vector<std::string> option_names();
+
+// What a render did, as `render --stats` says it.
+struct RenderStats {
+  std::string kernel;         // the kernel that shaded the frame
+  std::string features;       // the feature set and kernel, as lines of "key   value"
+  double prepass_s = 0, trace_shade_s = 0;
+  size_t nonfinite_pixels = 0;  // values computed as NaN or infinity, stored as 0
+};
+
+// Renders the scene as `settings` say: the same pixels, bit for bit, as `shadecast
+// render` with the same settings, for any thread count.
+SHADECAST_API Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats = nullptr);
+inline Framebuffer render(const Scene& scene, RenderStats* stats = nullptr) {
+  return render(scene, scene.settings(), stats);
+}
+
+// Writes the framebuffer as `shadecast render -o path` does: `.exr` linear float RGBA
+// with its AOV channels and layers (docs/output.md), `.png`/`.jpg` an sRGB preview;
+// written whole or not at all. `compression`: none, rle, zips, zip or piz (EXR).
+SHADECAST_API void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression = "none");
+
+// `shadecast validate SCENE --image FILE`: an image of the scene (another renderer's,
+// or a framebuffer) judged against the ray caster's render in `settings.shading`
+// (docs/validation.md, "Validating your own renderer").
+struct Validation {
+  bool held = false;   // every judged pixel within its bound (exit 0; exceeded: exit 3)
+  std::string text;    // the report as the command line prints it
+  std::string json;    // the whole report as `--json` writes it
+};
+SHADECAST_API Validation validate_image(const Scene& scene, const RenderSettings& settings, const std::string& image_path,
+                                        double max_error = 1e-4);
+// The same for pixels in memory (their RGBA; the framebuffer's AOVs are not read).
+SHADECAST_API Validation validate_image(const Scene& scene, const RenderSettings& settings, const Framebuffer& image,
+                                        double max_error = 1e-4);
+
+}  // namespace shadecast::api

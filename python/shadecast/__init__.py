@@ -1,0 +1,90 @@
+"""shadecast: the ray-cast shader of the classic illumination model, from Python.
+
+    import shadecast
+    f = shadecast.render("scenes/showcase.json", shading="gouraud", width=320, aov="z,n,lights")
+    f["rgba"]     # (H, W, 4) float32, the bits `shadecast render -o x.exr` writes
+
+See docs/python.md. The keyword arguments of render() and validate() are the command
+line's render options (`shadecast render --help`), with its names, checks and messages.
+"""
+
+import json as _json
+import os as _os
+
+from . import _shadecast
+from ._shadecast import Error, Scene
+
+__version__ = _shadecast.__version__
+__all__ = ["Error", "Scene", "load", "render", "render_with_stats", "validate", "option_names", "__version__"]
+
+
+def option_names():
+    """The render options render() and validate() take as keyword arguments."""
+    return _shadecast.option_names()
+
+
+def load(scene, path=None):
+    """A Scene from a scene file's path, a dict in the scene format, or a Scene.
+
+    A dict's mesh paths are resolved against the folder of `path` (default: the current
+    folder); `path` also names it in error messages.
+    """
+    if isinstance(scene, Scene):
+        return scene
+    if isinstance(scene, dict):
+        return _shadecast.parse_scene(_json.dumps(scene), path or "<dict>")
+    if isinstance(scene, (str, _os.PathLike)):
+        return _shadecast.load_scene(_os.fspath(scene))
+    raise TypeError(f"scene: expected a path, a dict or a shadecast.Scene, not {type(scene).__name__}")
+
+
+def _option_text(value):
+    # The command line's text for a value: lists are comma-separated (aov=["z", "n"]).
+    if isinstance(value, (list, tuple, set, frozenset)):
+        return ",".join(str(v) for v in value)
+    if isinstance(value, bool):
+        raise TypeError("render options take names and numbers, not booleans")
+    return str(value)
+
+
+def _options(overrides):
+    return [(name, _option_text(value)) for name, value in overrides.items()]
+
+
+def render_with_stats(scene, **overrides):
+    """render(), and what `render --stats` says about it (kernel, feature set, times)."""
+    frame, stats = _shadecast.render(load(scene), _options(overrides))
+    return frame, stats
+
+
+def render(scene, **overrides):
+    """Renders `scene` (a path, a dict or a Scene) and returns a dict of numpy arrays.
+
+    "rgba" (H, W, 4) float32 always; with aov=...: "Z" (H, W), "N" and "P" (H, W, 3),
+    "id" (H, W) uint32, "ambient", "diffuse", "specular" and "light.<name>" (H, W, 3).
+    The arrays are views of the renderer's own buffers (no copy). "window" is
+    (x0, y0, full_width, full_height). Raises shadecast.Error with the command line's
+    message on bad input.
+    """
+    return render_with_stats(scene, **overrides)[0]
+
+
+def validate(scene, image, max_error=1e-4, mode=None, **overrides):
+    """`shadecast validate SCENE --image IMAGE --json`: the report as a dict.
+
+    `image`: a file (EXR, PNG, JPEG, TIFF), a dict from render(), or an (H, W, 4) array.
+    `mode`: the shading mode judged (default the scene's). report["held"] says whether
+    the bound held (the command line's exit 0; exceeded: exit 3).
+    """
+    scene = load(scene)
+    if mode is not None:
+        overrides["shading"] = mode
+    options = _options(overrides)
+    if isinstance(image, (str, _os.PathLike)):
+        held, text = _shadecast.validate_file(scene, options, _os.fspath(image), float(max_error))
+    else:
+        rgba = image["rgba"] if isinstance(image, dict) else image
+        held, text = _shadecast.validate_pixels(scene, options, rgba, float(max_error))
+    report = _json.loads(text)
+    report["held"] = held
+    return report

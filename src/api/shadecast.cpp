@@ -1,0 +1,114 @@
+// The library's face (shadecast.h) over the pipeline: the same calls, in the same
+// order, as `shadecast render` and `shadecast validate --image` make, so a library
+// render is the command line's render bit for bit.
+#include "shadecast/shadecast.h"
+
+#include <mutex>
+
+#include "shadecast/io/image_io.h"
+#include "shadecast/scene/render_options.h"
+#include "shadecast/scene/scene.h"
+#include "shadecast/scene/scene_info.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/validate/image_check.h"
+
+namespace shadecast::api {
+
+struct Scene::Impl {
+  shadecast::Scene scene;
+  // Built on the first render, once: renders in several threads share it.
+  mutable std::once_flag accel_once;
+  mutable std::unique_ptr<Accel> accel;
+
+  explicit Impl(SceneDesc desc) : scene(prepare_scene(std::move(desc))) {}
+  const Accel& bvh() const {
+    // Embree's fast build, as the command line's single frame (render --bvh auto).
+    std::call_once(accel_once, [&] { accel = std::make_unique<Accel>(scene, BuildQuality::fast); });
+    return *accel;
+  }
+};
+
+const char* version() { return SHADECAST_VERSION; }
+
+Scene::Scene(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+const RenderSettings& Scene::settings() const { return impl_->scene.settings; }
+const std::string& Scene::path() const { return impl_->scene.path; }
+std::vector<std::string> Scene::light_names() const {
+  std::vector<std::string> out;
+  for (const Light& l : impl_->scene.lights) out.push_back(l.name);
+  return out;
+}
+std::string Scene::describe() const {
+  const shadecast::Scene& s = impl_->scene;
+  const FeatureSet features = derive_features(s, s.settings);
+  return describe_scene(s) + describe_features(features, choose_kernel(features, s.settings.kernel));
+}
+
+Scene load_scene(const std::string& path) { return Scene(std::make_shared<Scene::Impl>(shadecast::load_scene(path))); }
+Scene parse_scene(const std::string& json, const std::string& path) {
+  return Scene(std::make_shared<Scene::Impl>(shadecast::parse_scene(json, path)));
+}
+
+RenderSettings with_options(RenderSettings settings, const std::vector<std::pair<std::string, std::string>>& options) {
+  SettingsOverrides o;
+  o.threads = settings.threads;
+  for (const auto& [name, value] : options) set_render_option(o, name, value);
+  return o.applied_to(std::move(settings));
+}
+
+std::vector<std::string> option_names() { return render_option_names(); }
+
+Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats) {
+  RenderReport report;
+  Framebuffer fb = shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report);
+  if (stats) {
+    stats->kernel = report.kernel.name();
+    stats->features = describe_features(report.features, report.kernel);
+    stats->prepass_s = report.prepass_s;
+    stats->trace_shade_s = report.trace_shade_s;
+    stats->nonfinite_pixels = report.nonfinite_pixels;
+  }
+  return fb;
+}
+
+void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
+  shadecast::write_image(path, fb, compression);
+}
+
+namespace {
+
+Validation judged(const Scene& scene, const RenderSettings& settings, const ImageFile& image, const std::string& name,
+                  double max_error) {
+  ImageCheckOptions o;
+  o.max_error = max_error;
+  o.threads = settings.threads;
+  const ImageCheck check = check_image(scene.impl().scene, settings, image, name, o);
+  return {check.held, format_image_check(check), image_check_json(check)};
+}
+
+}  // namespace
+
+Validation validate_image(const Scene& scene, const RenderSettings& settings, const std::string& image_path,
+                          double max_error) {
+  return judged(scene, settings, read_image(image_path), image_path, max_error);
+}
+
+Validation validate_image(const Scene& scene, const RenderSettings& settings, const Framebuffer& image,
+                          double max_error) {
+  if (image.width != image.full_width || image.height != image.full_height)
+    throw InputError("validate_image: the framebuffer is a crop (a whole frame is judged)");
+  ImageFile f;
+  f.width = image.width;
+  f.height = image.height;
+  f.channels = 4;
+  f.has_alpha = true;
+  f.rgba = image.rgba;
+  f.format = "framebuffer";
+  f.bits = 32;
+  f.is_float = true;
+  return judged(scene, settings, f, "framebuffer", max_error);
+}
+
+}  // namespace shadecast::api

@@ -1,0 +1,140 @@
+// The binding under the Python package `shadecast` (python/shadecast/__init__.py, which
+// turns its arguments into these calls; docs/python.md). Only the library's API
+// (shadecast.h) is used. A render's pixels are handed to numpy without a copy: the
+// Framebuffer is moved into a capsule that every array of the result keeps alive, and
+// each AOV and layer is a view (layers are interleaved per pixel: strided views).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "shadecast/shadecast.h"
+
+namespace py = pybind11;
+namespace api = shadecast::api;
+using shadecast::Framebuffer;
+
+namespace {
+
+using Options = std::vector<std::pair<std::string, std::string>>;
+
+// The framebuffer's arrays as numpy views of `owner`'s memory (H, W[, channels]).
+template <class T>
+py::array view(const py::capsule& owner, const T* data, const Framebuffer& fb, ssize_t channels, ssize_t pixel_stride) {
+  const ssize_t item = sizeof(T), h = fb.height, w = fb.width;
+  std::vector<ssize_t> shape{h, w}, strides{w * pixel_stride * item, pixel_stride * item};
+  if (channels > 0) {
+    shape.push_back(channels);
+    strides.push_back(item);
+  }
+  return py::array(py::dtype::of<T>(), shape, strides, data, owner);
+}
+
+py::dict frame_dict(Framebuffer&& frame) {
+  auto* fb = new Framebuffer(std::move(frame));
+  const py::capsule owner(fb, [](void* p) { delete static_cast<Framebuffer*>(p); });
+  py::dict out;
+  out["rgba"] = view(owner, fb->rgba.data(), *fb, 4, 4);
+  if (fb->aovs.z) out["Z"] = view(owner, fb->z.data(), *fb, 0, 1);
+  static_assert(sizeof(shadecast::Vec3) == 3 * sizeof(float) && sizeof(shadecast::Rgb) == 3 * sizeof(float));
+  if (fb->aovs.n) out["N"] = view(owner, &fb->normal.data()->x, *fb, 3, 3);
+  if (fb->aovs.p) out["P"] = view(owner, &fb->position.data()->x, *fb, 3, 3);
+  if (fb->aovs.id) out["id"] = view(owner, fb->id.data(), *fb, 0, 1);
+  const ssize_t layers = ssize_t(fb->layer_set.count());
+  const float* first = fb->layers.empty() ? nullptr : &fb->layers.data()->r;
+  if (fb->layer_set.terms) {
+    const char* names[] = {"ambient", "diffuse", "specular"};
+    const bool asked[] = {fb->aovs.ambient, fb->aovs.diffuse, fb->aovs.specular};
+    for (int k = 0; k < 3; ++k)
+      if (asked[k]) out[names[k]] = view(owner, first + 3 * k, *fb, 3, 3 * layers);
+  }
+  for (size_t l = 0; l < fb->layer_set.lights; ++l)
+    out[py::str("light." + fb->light_names[l])] =
+        view(owner, first + 3 * (fb->layer_set.light_offset() + l), *fb, 3, 3 * layers);
+  // Where the pixels sit in the whole image (a crop's data window).
+  out["window"] = py::make_tuple(fb->x0, fb->y0, fb->full_width, fb->full_height);
+  return out;
+}
+
+py::dict stats_dict(const api::RenderStats& s) {
+  py::dict d;
+  d["kernel"] = s.kernel;
+  d["features"] = s.features;
+  d["prepass_s"] = s.prepass_s;
+  d["trace_shade_s"] = s.trace_shade_s;
+  d["nonfinite_pixels"] = s.nonfinite_pixels;
+  return d;
+}
+
+// An (H, W, 4) float32 array as a framebuffer's RGBA (what validate_image reads).
+Framebuffer framebuffer_of(const py::array_t<float, py::array::c_style | py::array::forcecast>& rgba) {
+  if (rgba.ndim() != 3 || rgba.shape(2) != 4)
+    throw shadecast::InputError("validate: image: expected an (H, W, 4) RGBA array");
+  Framebuffer fb(int(rgba.shape(1)), int(rgba.shape(0)), shadecast::AovSet{});
+  std::copy(rgba.data(), rgba.data() + rgba.size(), fb.rgba.begin());
+  return fb;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_shadecast, m) {
+  m.doc() = "shadecast's binding (use the package: import shadecast)";
+  m.attr("__version__") = api::version();
+
+  // One exception type for what the command line reports as "shadecast: error: ...",
+  // with the same message.
+  static py::exception<shadecast::InputError> error(m, "Error", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const py::builtin_exception&) {
+      throw;
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // InputError, and files that cannot be read or written
+      PyErr_SetString(error.ptr(), e.what());
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(error.ptr(), e.what());
+    }
+  });
+
+  py::class_<api::Scene>(m, "Scene", "A loaded, prepared scene: render it many ways")
+      .def_property_readonly("path", &api::Scene::path)
+      .def_property_readonly("light_names", &api::Scene::light_names)
+      .def("describe", &api::Scene::describe, "What `shadecast info` prints");
+
+  m.def("load_scene", &api::load_scene, py::arg("path"), py::call_guard<py::gil_scoped_release>());
+  m.def("parse_scene", &api::parse_scene, py::arg("json"), py::arg("path"), py::call_guard<py::gil_scoped_release>());
+  m.def("option_names", &api::option_names);
+
+  m.def(
+      "render",
+      [](const api::Scene& scene, const Options& options) {
+        api::RenderStats stats;
+        Framebuffer fb = [&] {
+          py::gil_scoped_release unlocked;  // the render runs on TBB's threads, not Python's
+          return api::render(scene, api::with_options(scene.settings(), options), &stats);
+        }();
+        py::dict out = frame_dict(std::move(fb));
+        return py::make_tuple(out, stats_dict(stats));
+      },
+      py::arg("scene"), py::arg("options"));
+
+  m.def(
+      "validate_file",
+      [](const api::Scene& scene, const Options& options, const std::string& image, double max_error) {
+        py::gil_scoped_release unlocked;
+        const api::Validation v = api::validate_image(scene, api::with_options(scene.settings(), options), image, max_error);
+        return std::make_pair(v.held, v.json);
+      },
+      py::arg("scene"), py::arg("options"), py::arg("image"), py::arg("max_error"));
+  m.def(
+      "validate_pixels",
+      [](const api::Scene& scene, const Options& options,
+         const py::array_t<float, py::array::c_style | py::array::forcecast>& rgba, double max_error) {
+        const Framebuffer fb = framebuffer_of(rgba);
+        py::gil_scoped_release unlocked;
+        const api::Validation v = api::validate_image(scene, api::with_options(scene.settings(), options), fb, max_error);
+        return std::make_pair(v.held, v.json);
+      },
+      py::arg("scene"), py::arg("options"), py::arg("rgba"), py::arg("max_error"));
+}

@@ -1,0 +1,133 @@
+#include "shadecast/scene/render_options.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "shadecast/base/error.h"
+
+namespace shadecast {
+namespace {
+
+// An integer option's text, checked against the range the command line gives CLI11.
+int int_option(const std::string& text, const char* option, int lo, int hi) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+    throw InputError(fmt::format("{}: Value {} could not be converted", option, text));
+  if (v < lo || v > hi) throw InputError(fmt::format("{}: Value {} not in range {} to {}", option, text, lo, hi));
+  return v;
+}
+
+struct OptionSetter {
+  const char* name;
+  void (*set)(SettingsOverrides& o, const std::string& value);
+};
+
+// One line per option: its command-line name and what it sets.
+const OptionSetter option_setters[] = {
+    {"shading", [](SettingsOverrides& o, const std::string& v) { o.shading = parse_shading_option(v, "--shading"); }},
+    {"specular",
+     [](SettingsOverrides& o, const std::string& v) { o.specular_model = parse_specular_option(v); }},
+    {"width", [](SettingsOverrides& o, const std::string& v) { o.width = int_option(v, "--width", 1, max_image_side); }},
+    {"height",
+     [](SettingsOverrides& o, const std::string& v) { o.height = int_option(v, "--height", 1, max_image_side); }},
+    {"supersample",
+     [](SettingsOverrides& o, const std::string& v) {
+       o.supersample = int_option(v, "--supersample", 1, max_supersample);
+     }},
+    {"threads",
+     [](SettingsOverrides& o, const std::string& v) { o.threads = int_option(v, "--threads", 0, max_threads); }},
+    {"aov", [](SettingsOverrides& o, const std::string& v) { o.aovs = parse_aov_option(v); }},
+    {"kernel",
+     [](SettingsOverrides& o, const std::string& v) {
+       if (v != "auto" && v != "generic")
+         throw InputError(fmt::format("--kernel: {} not in {{auto,generic}}", v));
+       o.kernel = v == "generic" ? KernelRequest::generic : KernelRequest::automatic;
+     }},
+};
+
+}  // namespace
+
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+ShadingMode parse_shading_option(const std::string& name, const char* option) {
+  if (auto m = parse_shading_mode(name)) return *m;
+  throw InputError(fmt::format("{}: unknown mode \"{}\" (expected none, flat, gouraud or phong)", option, name));
+}
+
+SpecularModel parse_specular_option(const std::string& name) {
+  if (auto m = parse_specular_model(name)) return *m;
+  throw InputError(fmt::format("--specular: unknown model \"{}\" (expected phong or blinn)", name));
+}
+
+std::vector<ShadingMode> parse_shading_list(const std::string& list, const char* option) {
+  std::vector<ShadingMode> out;
+  for (const std::string& item : split_list(list)) out.push_back(parse_shading_option(item, option));
+  if (out.empty()) throw InputError(fmt::format("{}: names no mode", option));
+  return out;
+}
+
+AovSet parse_aov_option(const std::string& list) {
+  AovSet a;
+  for (const std::string& item : split_list(list)) {
+    if (item == "z") a.z = true;
+    else if (item == "n") a.n = true;
+    else if (item == "p") a.p = true;
+    else if (item == "id") a.id = true;
+    else if (item == "ambient") a.ambient = true;
+    else if (item == "diffuse") a.diffuse = true;
+    else if (item == "specular") a.specular = true;
+    else if (item == "terms") a.ambient = a.diffuse = a.specular = true;
+    else if (item == "lights") a.lights = true;
+    else
+      throw InputError(fmt::format(
+          "--aov: unknown channel \"{}\" (expected z, n, p, id, ambient, diffuse, specular, terms, lights)", item));
+  }
+  return a;
+}
+
+void set_render_option(SettingsOverrides& o, const std::string& name, const std::string& value) {
+  for (const OptionSetter& s : option_setters)
+    if (name == s.name) return s.set(o, value);
+  throw InputError(fmt::format("--{}: unknown render option (expected one of {})", name,
+                               fmt::join(render_option_names(), ", ")));
+}
+
+std::vector<std::string> render_option_names() {
+  std::vector<std::string> out;
+  for (const OptionSetter& s : option_setters) out.push_back(s.name);
+  return out;
+}
+
+CameraDesc SettingsOverrides::applied_to(CameraDesc c) const {
+  const double aspect = double(c.width) / c.height;
+  if (width) c.width = *width;
+  if (height) c.height = *height;
+  if (width && !height) c.height = std::max(1, int(std::lround(*width / aspect)));
+  if (height && !width) c.width = std::max(1, int(std::lround(*height * aspect)));
+  return c;
+}
+
+RenderSettings SettingsOverrides::applied_to(RenderSettings s) const {
+  if (shading) s.shading = *shading;
+  if (specular_model) s.specular_model = *specular_model;
+  if (supersample) s.supersample = *supersample;
+  if (aovs) s.aovs = *aovs;
+  if (kernel) s.kernel = *kernel;
+  s.camera = applied_to(s.camera);
+  s.threads = threads;
+  return s;
+}
+
+}  // namespace shadecast
