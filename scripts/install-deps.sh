@@ -19,6 +19,9 @@ packages=(
   gnuplot-nox
   # OBJ files nobody here wrote (good, odd and malformed), for tests/test_foreign_inputs.cpp
   assimp-testmodels
+  # the Python module (pybind11, numpy) and its tests (OpenImageIO's Python module reads
+  # the EXRs; jsonschema checks the scenes against docs/scene.schema.json)
+  pybind11-dev python3-dev python3-numpy python3-openimageio python3-jsonschema
 )
 
 sudo=""

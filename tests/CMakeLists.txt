@@ -50,3 +50,14 @@ catch_discover_tests(shadecast_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "${_test
 # asserted by test_numerics.cpp).
 add_executable(stability_report stability_report.cpp stability_cases.cpp reference.cpp)
 target_link_libraries(stability_report PRIVATE shadecast_core)
+
+# The library, its installed package and the Python module (issue 15; docs/api.md,
+# docs/python.md): Python drivers, run with Debian's python3 (cmake/library.cmake).
+if(SHADECAST_HAVE_PYTHON)
+  add_test(NAME install_consumer
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "CMAKE_COMMAND=${CMAKE_COMMAND}")
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()

@@ -1,0 +1,218 @@
+"""ctest python_module: the Python module from the build tree (PYTHONPATH=build/python)
+against the command line: the same bits as its EXR, every override doing what the
+option does, errors carrying its message, the GIL released while rendering.
+
+usage: test_python.py SHADECAST_BIN SOURCE_DIR"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+import exr  # noqa: E402
+import shadecast  # noqa: E402
+
+CLI, SOURCE = (os.path.abspath(p) for p in sys.argv[1:3])
+SHOWCASE = os.path.join(SOURCE, "scenes/showcase.json")
+
+
+def cli(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True)
+
+
+# A head-on exact sphere of known material lit from the eye, as a dict.
+KD = [0.5, 0.25, 0.125]
+SPHERE = {
+    "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 30, "width": 33, "height": 33},
+    "ambient": [0.2, 0.2, 0.2],
+    "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1},
+                 "material": {"ka": [1, 0.5, 0.25], "kd": KD, "ks": [0.25, 0.25, 0.25], "ns": 10}}],
+    "lights": [{"type": "directional", "name": "sun", "direction": [0, 0, -1], "color": [1, 1, 1]}],
+}
+
+
+class SameBitsAsTheCli(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="shadecast-python-")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def check(self, scene, py_kw, cli_args):
+        f = shadecast.render(scene, **py_kw)
+        path = os.path.join(self.tmp.name, "cli.exr")
+        r = cli("render", scene, "-o", path, "--quiet", *cli_args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        ch = exr.read_channels(path)
+        self.assertTrue(exr.same_bits(f["rgba"], np.stack([ch[c] for c in "RGBA"], axis=-1)))
+        if "Z" in f:
+            self.assertTrue(exr.same_bits(f["Z"], ch["Z"]))
+        for key, prefix in (("N", "N."), ("P", "P.")):
+            if key in f:
+                self.assertTrue(exr.same_bits(f[key], np.stack([ch[prefix + c] for c in "XYZ"], axis=-1)), key)
+        if "id" in f:
+            self.assertTrue(np.array_equal(f["id"], ch["id"]))
+        layers = [k for k in f if k in ("ambient", "diffuse", "specular") or k.startswith("light.")]
+        for k in layers:
+            self.assertTrue(exr.same_bits(f[k], np.stack([ch[f"{k}.{c}"] for c in "RGB"], axis=-1)), k)
+        # Every channel of the EXR is in the dict.
+        self.assertEqual(len(ch), 4 + ("Z" in f) + 3 * ("N" in f) + 3 * ("P" in f) + ("id" in f) + 3 * len(layers))
+        return f
+
+    def test_showcase_with_every_aov(self):
+        f = self.check(SHOWCASE, dict(width=160, aov=["z", "n", "p", "id", "terms", "lights"]),
+                       ["--width", "160", "--aov", "z,n,p,id,terms,lights"])
+        self.assertEqual(sorted(k for k in f if k.startswith("light.")), ["light.fill", "light.key", "light.spot"])
+
+    def test_flat_gouraud_blinn_generic(self):
+        for kw, args in ((dict(shading="flat", width=120), ["--shading", "flat", "--width", "120"]),
+                         (dict(shading="gouraud", specular="blinn", height=90),
+                          ["--shading", "gouraud", "--specular", "blinn", "--height", "90"]),
+                         (dict(kernel="generic", supersample=1, width=100),
+                          ["--kernel", "generic", "--supersample", "1", "--width", "100"])):
+            with self.subTest(kw=kw):
+                self.check(SHOWCASE, kw, args)
+
+
+class Overrides(unittest.TestCase):
+    def test_no_copy(self):
+        f = shadecast.render(SPHERE, aov="z,lights")
+        for k in ("rgba", "Z", "light.sun"):
+            self.assertFalse(f[k].flags["OWNDATA"], k)  # a view of the renderer's buffer
+        self.assertEqual(f["rgba"].dtype, np.float32)
+        self.assertEqual(f["rgba"].shape, (33, 33, 4))
+
+    def test_width_alone_keeps_the_aspect_ratio(self):
+        with open(SHOWCASE) as f:
+            cam = json.load(f)["camera"]
+        f = shadecast.render(SHOWCASE, width=101, supersample=1)
+        self.assertEqual(f["rgba"].shape, (round(101 * cam["height"] / cam["width"]), 101, 4))
+
+    def test_none_is_kd(self):
+        path = os.path.join(SOURCE, "scenes/shading-phong.json")
+        with open(path) as f:
+            kd = json.load(f)["objects"][0]["material"]["kd"]
+        unlit = shadecast.render(path, shading="none")["rgba"]
+        covered = unlit[..., 3] == 1
+        self.assertGreater(covered.sum(), 1000)
+        self.assertTrue(np.all(unlit[covered][:, :3] == np.float32(kd)))
+
+    def test_the_equation_at_the_centre(self):
+        lit = shadecast.render(SPHERE, aov="z")
+        # N = L = V at the centre: ka Ia + kd + ks.
+        np.testing.assert_allclose(lit["rgba"][16, 16, :3], [0.95, 0.6, 0.425], atol=1e-5)
+        self.assertAlmostEqual(float(lit["Z"][16, 16]), 4.0, delta=1e-5)
+        self.assertNotIn("N", lit)
+
+    def test_threads_do_not_change_the_bits(self):
+        a = shadecast.render(SHOWCASE, width=96, threads=1)["rgba"]
+        b = shadecast.render(SHOWCASE, width=96, threads=3)["rgba"]
+        self.assertTrue(exr.same_bits(a, b))
+
+    def test_a_loaded_scene_is_rendered_many_ways(self):
+        s = shadecast.load(SHOWCASE)
+        self.assertEqual(s.light_names, ["key", "fill", "spot"])
+        g = shadecast.render(s, shading="gouraud", width=80)["rgba"]
+        p = shadecast.render(s, shading="phong", width=80)["rgba"]
+        self.assertEqual(g.shape, p.shape)
+        self.assertGreater(float(np.abs(g - p).max()), 1e-3)  # Gouraud's highlights differ
+
+
+class Errors(unittest.TestCase):
+    def same_message(self, py_call, cli_args):
+        r = cli(*cli_args)
+        self.assertNotEqual(r.returncode, 0)
+        with self.assertRaises(shadecast.Error) as e:
+            py_call()
+        self.assertEqual("shadecast: error: " + str(e.exception), r.stderr.strip().splitlines()[-1])
+
+    def test_bad_option_values(self):
+        self.same_message(lambda: shadecast.render(SHOWCASE, aov="z,zz"),
+                          ["render", SHOWCASE, "-o", "x.exr", "--aov", "z,zz"])
+        self.same_message(lambda: shadecast.render(SHOWCASE, shading="gourad"),
+                          ["render", SHOWCASE, "-o", "x.exr", "--shading", "gourad"])
+        with self.assertRaises(shadecast.Error) as e:
+            shadecast.render(SHOWCASE, width=0)
+        self.assertIn("--width", str(e.exception))
+        with self.assertRaises(shadecast.Error) as e:
+            shadecast.render(SHOWCASE, colour="red")
+        self.assertIn("unknown render option", str(e.exception))
+
+    def test_bad_scenes(self):
+        self.same_message(lambda: shadecast.render("no/such.json"), ["render", "no/such.json", "-o", "x.exr"])
+        with tempfile.TemporaryDirectory() as tmp:
+            bad = os.path.join(tmp, "bad.json")
+            scene = json.loads(json.dumps(SPHERE))
+            scene["lights"][0]["colour"] = [1, 1, 1]
+            with open(bad, "w") as f:
+                json.dump(scene, f)
+            self.same_message(lambda: shadecast.render(bad), ["render", bad, "-o", os.path.join(tmp, "x.exr")])
+            self.assertFalse(os.path.exists(os.path.join(tmp, "x.exr")))
+        with self.assertRaises(shadecast.Error) as e:
+            shadecast.load(scene, path="mine.json")
+        self.assertTrue(str(e.exception).startswith("mine.json: lights[0]"), str(e.exception))
+        with self.assertRaises(TypeError):
+            shadecast.render(42)
+
+
+class Validate(unittest.TestCase):
+    def test_own_pixels_hold_and_another_mode_does_not(self):
+        scene = os.path.join(SOURCE, "scenes/shading-phong.json")
+        f = shadecast.render(scene)
+        report = shadecast.validate(scene, f)
+        self.assertTrue(report["held"])
+        self.assertGreater(report["judged"], 1000)
+        self.assertEqual(report["max_abs"], 0)
+        wrong = shadecast.validate(scene, f, mode="gouraud")
+        self.assertFalse(wrong["held"])
+        self.assertTrue(wrong["mode"].startswith("gouraud"), wrong["mode"])
+
+    def test_a_file_as_the_cli_reports_it(self):
+        scene = os.path.join(SOURCE, "scenes/shading-phong.json")
+        with tempfile.TemporaryDirectory() as tmp:
+            img, js = os.path.join(tmp, "g.exr"), os.path.join(tmp, "r.json")
+            self.assertEqual(cli("render", scene, "--shading", "gouraud", "-o", img, "--quiet").returncode, 0)
+            r = cli("validate", scene, "--image", img, "--json", js)
+            self.assertEqual(r.returncode, 3)
+            report = shadecast.validate(scene, img)
+            self.assertFalse(report.pop("held"))
+            self.assertEqual(report, json.load(open(js)))
+
+
+class Gil(unittest.TestCase):
+    def test_released_while_rendering(self):
+        # The main thread runs Python code inside the render's span only if the render
+        # released the GIL (it holds it otherwise from call to return).
+        scene = shadecast.load(SHOWCASE)
+        shadecast.render(scene, width=32)  # BVH built
+        span, ticks = [], []
+
+        def work():
+            t0 = time.perf_counter()
+            shadecast.render(scene, width=640, supersample=3)
+            span.extend([t0, time.perf_counter()])
+
+        t = threading.Thread(target=work)
+        t.start()
+        while t.is_alive():
+            ticks.append(time.perf_counter())
+        t.join()
+        t0, t1 = span
+        inside = [x for x in ticks if t0 + 0.25 * (t1 - t0) < x < t1 - 0.25 * (t1 - t0)]
+        self.assertGreater(len(inside), 10)
+
+
+class Version(unittest.TestCase):
+    def test_version(self):
+        self.assertEqual("shadecast " + shadecast.__version__, cli("--version").stdout.strip())
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
