@@ -148,6 +148,9 @@ endif()
 
 add_executable(shadecast src/cli/main.cpp src/cli/options.cpp src/cli/commands.cpp src/cli/progress.cpp)
 target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11)
+# info --json, render --stats-json (issue 15).
+target_sources(shadecast PRIVATE src/cli/machine_output.cpp)
+target_link_libraries(shadecast PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadecast PRIVATE SHADECAST_VERSION="${PROJECT_VERSION}")
 add_dependencies(shadecast shadecast_image_plugin)
 if(SHADECAST_HAVE_GL)

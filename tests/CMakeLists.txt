@@ -61,3 +61,8 @@ if(SHADECAST_HAVE_PYTHON)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli_machine_output
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_json.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_machine_output PROPERTIES TIMEOUT 300)
+endif()

@@ -6,9 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/base/atomic_file.h"
 #include "shadecast/base/error.h"
 #include "shadecast/base/memory_stats.h"
+#include "shadecast/cli/exit_codes.h"
+#include "shadecast/cli/machine_output.h"
 #include "shadecast/cli/progress.h"
 #include "shadecast/io/image_formats.h"
 #include "shadecast/scene/mesh_generator.h"
@@ -90,6 +91,8 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   const double bvh_s = since(t0);
   const double bvh_peak_mb = double(peak_resident_bytes()) / 1e6;
 
+  std::vector<FrameStats> frame_stats;
+  RenderReport last_report;
   for (int f = first; f <= last; ++f) {
     if (!cameras.empty()) settings.camera = c.overrides.applied_to(cameras[size_t(f)]);
     if (c.tile) settings.crop = tile_of(settings.camera.width, settings.camera.height, c.tile->first, c.tile->second);
@@ -113,6 +116,18 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     const double write_s = since(t0);
     const double write_peak_mb = double(peak_resident_bytes()) / 1e6;
     report_nonfinite(report, output);
+    if (!c.stats_json.empty()) {
+      const double rays = double(fb.pixels()) * settings.supersample * settings.supersample;
+      frame_stats.push_back({output, settings.camera.width, settings.camera.height, settings.supersample,
+                             fast_bvh ? "fast" : "quality",
+                             {{"load", load_s, load_peak_mb},
+                              {"bvh build", bvh_s, bvh_peak_mb},
+                              {"pre-pass", report.prepass_s, 0},
+                              {"trace + shade", report.trace_shade_s, render_peak_mb},
+                              {"write", write_s, write_peak_mb}},
+                             rays / report.trace_shade_s * 1e-6, report.nonfinite_pixels});
+      last_report = report;
+    }
     if (c.stats) {
       const double rays = double(fb.pixels()) * settings.supersample * settings.supersample;
       fmt::print(stderr, "{}", describe_features(report.features, report.kernel));
@@ -134,14 +149,18 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     }
     if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", output, preview.empty() ? "" : " and " + preview);
   }
-  return 0;
+  if (!c.stats_json.empty())
+    write_text_file(c.stats_json, stats_json(c.scene, last_report.features, last_report.kernel, frame_stats));
+  return exit_ok;
 }
 
 int run_info(const InfoCommand& c) {
   const Scene scene = prepare_scene(load_scene(c.scene));
   const FeatureSet features = derive_features(scene, scene.settings);
-  fmt::print("{}{}", describe_scene(scene), describe_features(features, choose_kernel(features, scene.settings.kernel)));
-  return 0;
+  const KernelChoice kernel = choose_kernel(features, scene.settings.kernel);
+  if (c.json) fmt::print("{}", info_json(scene, features, kernel));
+  else fmt::print("{}{}", describe_scene(scene), describe_features(features, kernel));
+  return exit_ok;
 }
 
 int run_sheet(const SheetCommand& c, ImagePlugin& images) {
@@ -180,17 +199,8 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
     make_parent(c.diff);
     io.write_heat_map(c.diff, check.width, check.height, check.error);
   }
-  if (!c.json.empty()) {
-    make_parent(c.json);
-    const std::string text = image_check_json(check);
-    write_atomically(c.json, [&](const std::string& tmp) {
-      std::FILE* f = std::fopen(tmp.c_str(), "wb");
-      if (!f) throw std::runtime_error(fmt::format("{}: cannot write the report", c.json));
-      const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-      if ((std::fclose(f) != 0) || !ok) throw std::runtime_error(fmt::format("{}: cannot write the report", c.json));
-    });
-  }
-  return check.held ? 0 : 3;
+  if (!c.json.empty()) write_text_file(c.json, image_check_json(check));
+  return check.held ? exit_ok : exit_bound_exceeded;
 }
 
 }  // namespace
@@ -226,7 +236,7 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   }
   fmt::print("bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", c.max_error,
              held ? "held" : "EXCEEDED");
-  return held ? 0 : 3;
+  return held ? exit_ok : exit_bound_exceeded;
 #else
   (void)c, (void)images;
   throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");

@@ -9,6 +9,7 @@
 
 #include "shadecast/base/allocator.h"
 #include "shadecast/cli/commands.h"
+#include "shadecast/cli/exit_codes.h"
 
 namespace sc = shadecast;
 
@@ -35,6 +36,6 @@ int main(int argc, char** argv) {
         command);
   } catch (const std::exception& e) {
     fmt::print(stderr, "shadecast: error: {}\n", e.what());
-    return 1;
+    return sc::cli::exit_bad_input;
   }
 }

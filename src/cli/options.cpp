@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
+#include "shadecast/cli/exit_codes.h"
 #include "shadecast/io/image_formats.h"
 
 namespace shadecast::cli {
@@ -40,6 +41,7 @@ struct RenderArgs {
   std::optional<int> frame, width, height, supersample;
   int threads = 0;
   bool quiet = false, stats = false;
+  std::string stats_json;
 };
 
 RenderCommand render_command(const RenderArgs& a) {
@@ -69,6 +71,7 @@ RenderCommand render_command(const RenderArgs& a) {
   c.bvh = a.bvh == "fast" ? BvhChoice::fast : a.bvh == "quality" ? BvhChoice::quality : BvhChoice::automatic;
   c.quiet = a.quiet;
   c.stats = a.stats;
+  c.stats_json = a.stats_json;
   return c;
 }
 
@@ -99,6 +102,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
+  render->add_option("--stats-json", r.stats_json, "Write the feature set, the kernel and each stage's time and peak memory as JSON");
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
   render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
   render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(CLI::NonNegativeNumber);
@@ -112,6 +116,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   InfoCommand info_cmd;
   auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
   info->add_option("scene", info_cmd.scene, "Scene file (JSON)")->required();
+  info->add_flag("--json", info_cmd.json, "Print it as JSON");
 
   MeshCommand mesh_cmd;
   bool no_normals = false;
@@ -155,7 +160,9 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11's own codes (105 for a value out of range, 106 for a missing argument, ...)
+    // are all one usage error to a script; --help and --version stay 0.
+    return app.exit(e) == exit_ok ? exit_ok : exit_usage;
   }
 
   if (*render) return render_command(r);

@@ -4,19 +4,29 @@
 
 namespace shadecast {
 
+SceneCounts count_scene(const Scene& scene) {
+  SceneCounts c;
+  c.objects = scene.object_count;
+  c.meshes = scene.meshes.size();
+  c.spheres = scene.spheres.size();
+  c.triangles = scene.triangle_count();
+  c.materials = scene.spheres.size();
+  for (const Mesh& m : scene.meshes) {
+    c.materials += m.materials.size();
+    c.vertices += m.positions.size();
+  }
+  c.lights = scene.lights.size();
+  for (const Light& l : scene.lights) {
+    c.point += l.type == LightType::point;
+    c.directional += l.type == LightType::directional;
+    c.spot += l.type == LightType::spot;
+  }
+  return c;
+}
+
 std::string describe_scene(const Scene& scene) {
   const RenderSettings& d = scene.settings;
-  size_t materials = scene.spheres.size(), vertices = 0;
-  for (const Mesh& m : scene.meshes) {
-    materials += m.materials.size();
-    vertices += m.positions.size();
-  }
-  size_t point = 0, directional = 0, spot = 0;
-  for (const Light& l : scene.lights) {
-    point += l.type == LightType::point;
-    directional += l.type == LightType::directional;
-    spot += l.type == LightType::spot;
-  }
+  const SceneCounts c = count_scene(scene);
   std::string out;
   auto line = [&](std::string_view key, const std::string& value) {
     out += fmt::format("{:<16}{}\n", key, value);
@@ -24,13 +34,11 @@ std::string describe_scene(const Scene& scene) {
   line("scene", scene.path);
   line("image", fmt::format("{} x {}, supersample {} ({} samples per pixel)", d.camera.width,
                             d.camera.height, d.supersample, d.supersample * d.supersample));
-  line("objects", fmt::format("{} ({} meshes, {} exact spheres)", scene.object_count, scene.meshes.size(),
-                              scene.spheres.size()));
-  line("triangles", fmt::format("{}", scene.triangle_count()));
-  line("vertices", fmt::format("{}", vertices));
-  line("materials", fmt::format("{} defined", materials));
-  line("lights", fmt::format("{} ({} point, {} directional, {} spot)", scene.lights.size(), point,
-                             directional, spot));
+  line("objects", fmt::format("{} ({} meshes, {} exact spheres)", c.objects, c.meshes, c.spheres));
+  line("triangles", fmt::format("{}", c.triangles));
+  line("vertices", fmt::format("{}", c.vertices));
+  line("materials", fmt::format("{} defined", c.materials));
+  line("lights", fmt::format("{} ({} point, {} directional, {} spot)", c.lights, c.point, c.directional, c.spot));
   return out;
 }
 

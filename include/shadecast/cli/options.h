@@ -31,10 +31,12 @@ struct RenderCommand {
   std::string compression;
   BvhChoice bvh = BvhChoice::automatic;
   bool quiet = false, stats = false;
+  std::string stats_json;  // --stats-json FILE: the stats as JSON (machine_output.h)
 };
 
 struct InfoCommand {
   std::string scene;
+  bool json = false;  // --json
 };
 
 struct SheetCommand {

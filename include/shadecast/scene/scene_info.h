@@ -8,6 +8,13 @@
 
 namespace shadecast {
 
+// The counts `info` prints (and `info --json` writes).
+struct SceneCounts {
+  size_t objects = 0, meshes = 0, spheres = 0, triangles = 0, vertices = 0, materials = 0;
+  size_t lights = 0, point = 0, directional = 0, spot = 0;
+};
+SceneCounts count_scene(const Scene& scene);
+
 std::string describe_scene(const Scene& scene);
 
 }  // namespace shadecast

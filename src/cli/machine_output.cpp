@@ -1,0 +1,111 @@
+#include "shadecast/cli/machine_output.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "shadecast/base/atomic_file.h"
+#include "shadecast/scene/scene_info.h"
+
+namespace shadecast::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json aov_list(const AovSet& a) {
+  ordered_json out = ordered_json::array();
+  for (auto [on, name] : {std::pair{a.z, "z"}, {a.n, "n"}, {a.p, "p"}, {a.id, "id"}, {a.ambient, "ambient"},
+                          {a.diffuse, "diffuse"}, {a.specular, "specular"}, {a.lights, "lights"}})
+    if (on) out.push_back(name);
+  return out;
+}
+
+// The feature set's fields by name (features.h), and the kernel.
+ordered_json features_json(const FeatureSet& f) {
+  ordered_json light_types = ordered_json::array();
+  for (auto [on, name] : {std::pair{f.directional, "directional"}, {f.point, "point"}, {f.spot, "spot"}})
+    if (on) light_types.push_back(name);
+  return {{"lights", f.lights},
+          {"light_types", light_types},
+          {"radial", f.radial},
+          {"cone", f.cone},
+          {"compensated_sums", f.compensated},
+          {"specular", f.specular},
+          {"specular_model", to_string(f.specular_model)},
+          {"materials", f.materials},
+          {"shading", to_string(f.shading)},
+          {"interpolation", to_string(f.interpolation)},
+          {"two_sided", f.two_sided},
+          {"spheres", f.spheres},
+          {"supersample", f.supersample},
+          {"aovs", aov_list(f.aovs)}};
+}
+
+ordered_json kernel_json(const KernelChoice& k) {
+  return {{"name", k.name()}, {"generic", k.generic}, {"why", k.why}};
+}
+
+}  // namespace
+
+std::string info_json(const Scene& scene, const FeatureSet& features, const KernelChoice& kernel) {
+  const SceneCounts c = count_scene(scene);
+  const CameraDesc& cam = scene.settings.camera;
+  ordered_json j;
+  j["scene"] = scene.path;
+  j["image"] = {{"width", cam.width}, {"height", cam.height}, {"supersample", scene.settings.supersample}};
+  j["objects"] = {{"total", c.objects}, {"meshes", c.meshes}, {"spheres", c.spheres}};
+  j["triangles"] = c.triangles;
+  j["vertices"] = c.vertices;
+  j["materials"] = c.materials;
+  j["lights"] = {{"total", c.lights}, {"point", c.point}, {"directional", c.directional}, {"spot", c.spot}};
+  j["features"] = features_json(features);
+  j["kernel"] = kernel_json(kernel);
+  return j.dump(2) + "\n";
+}
+
+std::string stats_json(const std::string& scene, const FeatureSet& features, const KernelChoice& kernel,
+                       const std::vector<FrameStats>& frames) {
+  ordered_json j;
+  j["scene"] = scene;
+  j["features"] = features_json(features);
+  j["kernel"] = kernel_json(kernel);
+  ordered_json list = ordered_json::array();
+  for (const FrameStats& f : frames) {
+    ordered_json stages = ordered_json::array();
+    for (const StageStats& s : f.stages) {
+      ordered_json st{{"name", s.name}, {"seconds", s.seconds}};
+      if (s.peak_mb > 0) st["peak_mb"] = s.peak_mb;
+      stages.push_back(st);
+    }
+    list.push_back({{"output", f.output},
+                    {"width", f.width},
+                    {"height", f.height},
+                    {"supersample", f.supersample},
+                    {"bvh", f.bvh},
+                    {"stages", stages},
+                    {"mrays_per_s", f.mrays_per_s},
+                    {"nonfinite_pixels", f.nonfinite_pixels}});
+  }
+  j["frames"] = list;
+  double peak = 0;
+  for (const FrameStats& f : frames)
+    for (const StageStats& s : f.stages) peak = std::max(peak, s.peak_mb);
+  j["peak_mb"] = peak;
+  return j.dump(2) + "\n";
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  write_atomically(path, [&](const std::string& tmp) {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw std::runtime_error(fmt::format("{}: cannot write", path));
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    if ((std::fclose(f) != 0) || !ok) throw std::runtime_error(fmt::format("{}: cannot write", path));
+  });
+}
+
+}  // namespace shadecast::cli
