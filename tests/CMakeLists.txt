@@ -65,4 +65,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli_machine_output
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_json.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_machine_output PROPERTIES TIMEOUT 300)
+  add_test(NAME scene_schema
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scene_schema PROPERTIES TIMEOUT 300)
 endif()
