@@ -76,3 +76,19 @@ else()
                  "(scripts/install-deps.sh installs pybind11-dev, python3-dev and python3-numpy)")
   set(SHADECAST_HAVE_PYTHON OFF)
 endif()
+
+# `cpack -G DEB` in the build folder: one package with the command line, its plugin,
+# the library, headers, CMake package and Python module, installed under /usr
+# (docs/api.md, "The Debian package"). Its dependencies are Debian 12's runtime
+# packages of every library the binaries need (tests/test_deb.py checks each), EGL and
+# Mesa for `validate`, the font of the sheets, and python3 with numpy for the module.
+set(CPACK_PACKAGE_NAME shadecast)
+set(CPACK_PACKAGE_VENDOR "shadecast")
+set(CPACK_PACKAGE_CONTACT "shadecast developers <shadecast@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Ray-cast shader of the classic illumination model (library, CLI, Python module)")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+  "libc6, libstdc++6, libgcc-s1, libembree3-3 (>= 3.13), libopenimageio2.4, libtbb12, libfmt9, libepoxy0, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+include(CPack)

@@ -60,6 +60,12 @@ if(SHADECAST_HAVE_PYTHON)
   add_test(NAME python_module
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  find_program(DPKG_DEB dpkg-deb)
+  if(DPKG_DEB)
+    add_test(NAME debian_package
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(debian_package PROPERTIES TIMEOUT 300 ENVIRONMENT "CPACK_COMMAND=${CMAKE_CPACK_COMMAND}")
+  endif()
 endif()
 if(Python3_Interpreter_FOUND)
   add_test(NAME cli_machine_output

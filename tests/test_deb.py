@@ -1,0 +1,90 @@
+"""ctest debian_package: `cpack -G DEB` makes a package whose declared dependencies
+cover every shared library its binaries need, and whose files, unpacked into a folder
+(dpkg-deb -x, nothing installed on this machine), render: the command line finding its
+plugin beside it, the Python module its library. Installing it with dpkg -i on a clean
+Debian 12 is the manual check of docs/api.md, "The Debian package".
+
+usage: test_deb.py BUILD_DIR SOURCE_DIR"""
+
+import glob
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BUILD, SOURCE = (os.path.abspath(p) for p in sys.argv[1:3])
+CPACK = os.environ.get("CPACK_COMMAND", "cpack")
+
+
+def run(*cmd, **kw):
+    p = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if p.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)}: exit {p.returncode}\n{p.stdout}\n{p.stderr}")
+    return p.stdout
+
+
+def owner_of(path):
+    """The package that holds `path` (Debian 12 is /usr-merged: dpkg may know it as /lib/...)."""
+    for candidate in (path, re.sub(r"^/usr/", "/", path)):
+        p = subprocess.run(["dpkg", "-S", candidate], capture_output=True, text=True)
+        if p.returncode == 0:
+            return p.stdout.split(":")[0]
+    raise AssertionError(f"{path}: no package holds it")
+
+
+class DebianPackage(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory(prefix="shadecast-deb-")
+        run(CPACK, "-G", "DEB", "--config", os.path.join(BUILD, "CPackConfig.cmake"), "-B", cls.tmp.name)
+        (cls.deb,) = glob.glob(os.path.join(cls.tmp.name, "*.deb"))
+        cls.root = os.path.join(cls.tmp.name, "root")
+        run("dpkg-deb", "-x", cls.deb, cls.root)
+        cls.env = {k: v for k, v in os.environ.items() if k not in ("SHADECAST_IMAGE_PLUGIN", "PYTHONPATH")}
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def elf_files(self):
+        for dirpath, _, files in os.walk(self.root):
+            for f in files:
+                path = os.path.join(dirpath, f)
+                if not os.path.islink(path):
+                    with open(path, "rb") as fh:
+                        if fh.read(4) == b"\x7fELF":
+                            yield path
+
+    def test_depends_cover_every_needed_library(self):
+        depends = {re.split(r"[ (]", d.strip())[0] for d in run("dpkg-deb", "-f", self.deb, "Depends").split(",")}
+        elves = list(self.elf_files())
+        self.assertEqual(len(elves), 4)  # shadecast, its plugin, libshadecast.so, the Python module
+        for elf in elves:
+            needed = re.findall(r"\(NEEDED\)\s+Shared library: \[([^]]+)\]", run("readelf", "-d", elf))
+            resolved = dict(re.findall(r"^\s*(\S+) => (\S+)", run("ldd", elf, env=self.env), re.M))
+            for lib in needed:
+                if lib.startswith("ld-linux"):
+                    continue  # the program interpreter (libc6, listed)
+                with self.subTest(elf=os.path.basename(elf), needs=lib):
+                    path = os.path.realpath(resolved[lib])
+                    if path.startswith(self.root):
+                        continue  # the package's own library
+                    self.assertIn(owner_of(path), depends)
+
+    def test_unpacked_files_render(self):
+        exr = os.path.join(self.tmp.name, "a.exr")
+        run(os.path.join(self.root, "usr/bin/shadecast"), "render", os.path.join(SOURCE, "scenes/showcase.json"),
+            "--width", "64", "-o", exr, "--quiet", env=self.env)
+        self.assertGreater(os.path.getsize(exr), 64 * 40 * 16)
+        env = dict(self.env, PYTHONPATH=os.path.join(self.root, "usr/lib/python3/dist-packages"))
+        out = run(sys.executable, "-c", "import shadecast; f = shadecast.render(%r, width=64); "
+                  "print(shadecast.__file__, f['rgba'].shape)" % os.path.join(SOURCE, "scenes/showcase.json"),
+                  env=env, cwd=self.tmp.name)
+        self.assertTrue(out.startswith(self.root), out)
+        self.assertIn("(40, 64, 4)", out)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
