@@ -60,6 +60,8 @@ if(SHADECAST_HAVE_PYTHON)
   add_test(NAME python_module
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  add_test(NAME python_docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_docs.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_docs PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg")
   find_program(DPKG_DEB dpkg-deb)
   if(DPKG_DEB)
     add_test(NAME debian_package

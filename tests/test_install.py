@@ -51,6 +51,13 @@ class InstalledPrefix(unittest.TestCase):
     def out(self, name):
         return os.path.join(self.tmp.name, name)
 
+    def test_docs_show_the_example_as_it_is(self):
+        with open(os.path.join(SOURCE, "docs/api.md")) as f:
+            doc = f.read()
+        for name, fence in (("render_sphere.cpp", "cpp"), ("CMakeLists.txt", "cmake")):
+            with open(os.path.join(SOURCE, "docs/examples/consumer", name)) as f:
+                self.assertIn(f"```{fence}\n{f.read()}```", doc, name)
+
     def test_layout(self):
         for f in ("bin/shadecast", "include/shadecast/shadecast.h", "lib/cmake/shadecast/shadecastConfig.cmake",
                   "lib/python3/dist-packages/shadecast/__init__.py"):
