@@ -48,8 +48,9 @@ install(FILES ${CMAKE_BINARY_DIR}/shadecastConfig.cmake ${CMAKE_BINARY_DIR}/shad
 
 # The Python module: python/shadecast/__init__.py over the binding _shadecast
 # (src/python/module.cpp), laid out as a package in build/python (PYTHONPATH for the
-# tests) and installed into the prefix's lib/python3/dist-packages (Debian's python3
-# reads /usr/lib/python3/dist-packages; another prefix is put on PYTHONPATH).
+# tests) and installed into the prefix's lib/python3.X/dist-packages: Debian's python3
+# reads it under /usr/local (cmake --install's default prefix) and /usr (the .deb);
+# another prefix is put on PYTHONPATH.
 # Debian's python3: python3-numpy, -openimageio and -jsonschema are installed for it (a
 # pyenv or venv python3 ahead on PATH has none of them).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -57,8 +58,9 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG QUIET)
-set(SHADECAST_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the Python module")
 if(pybind11_FOUND AND Python3_FOUND)
+  set(SHADECAST_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
+      CACHE STRING "Where cmake --install puts the Python module, relative to the prefix")
   # NO_EXTRAS: no link-time optimisation (its serial-LTRANS notes would break the warning-free build).
   pybind11_add_module(shadecast_python MODULE NO_EXTRAS src/python/module.cpp)
   target_link_libraries(shadecast_python PRIVATE shadecast_library)

@@ -16,6 +16,8 @@ import unittest
 
 BUILD, SOURCE = (os.path.abspath(p) for p in sys.argv[1:3])
 CPACK = os.environ.get("CPACK_COMMAND", "cpack")
+# Where the module is installed under the prefix (cmake/library.cmake): this python3's.
+PYTHON_DIR = "lib/python%d.%d/dist-packages" % sys.version_info[:2]
 
 
 def run(*cmd, **kw):
@@ -78,7 +80,7 @@ class DebianPackage(unittest.TestCase):
         run(os.path.join(self.root, "usr/bin/shadecast"), "render", os.path.join(SOURCE, "scenes/showcase.json"),
             "--width", "64", "-o", exr, "--quiet", env=self.env)
         self.assertGreater(os.path.getsize(exr), 64 * 40 * 16)
-        env = dict(self.env, PYTHONPATH=os.path.join(self.root, "usr/lib/python3/dist-packages"))
+        env = dict(self.env, PYTHONPATH=os.path.join(self.root, "usr", PYTHON_DIR))
         out = run(sys.executable, "-c", "import shadecast; f = shadecast.render(%r, width=64); "
                   "print(shadecast.__file__, f['rgba'].shape)" % os.path.join(SOURCE, "scenes/showcase.json"),
                   env=env, cwd=self.tmp.name)

@@ -21,6 +21,8 @@ import exr  # noqa: E402
 
 BUILD, SOURCE = (os.path.abspath(p) for p in sys.argv[1:3])
 CMAKE = os.environ.get("CMAKE_COMMAND", "cmake")
+# Where the module is installed under the prefix (cmake/library.cmake): this python3's.
+PYTHON_DIR = "lib/python%d.%d/dist-packages" % sys.version_info[:2]
 
 
 def run(*cmd, env=None, cwd=None):
@@ -60,7 +62,7 @@ class InstalledPrefix(unittest.TestCase):
 
     def test_layout(self):
         for f in ("bin/shadecast", "include/shadecast/shadecast.h", "lib/cmake/shadecast/shadecastConfig.cmake",
-                  "lib/python3/dist-packages/shadecast/__init__.py"):
+                  PYTHON_DIR + "/shadecast/__init__.py"):
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, f)), f)
 
     def test_example_centre_pixel_is_the_equation(self):
@@ -102,7 +104,7 @@ class InstalledPrefix(unittest.TestCase):
         self.assertFalse(os.path.exists(self.out("x.exr")))
 
     def test_installed_python_module(self):
-        env = dict(self.env, PYTHONPATH=os.path.join(self.prefix, "lib/python3/dist-packages"))
+        env = dict(self.env, PYTHONPATH=os.path.join(self.prefix, PYTHON_DIR))
         code = ("import json, shadecast; f = shadecast.render(%r, width=64); "
                 "print(json.dumps([shadecast.__file__, list(f['rgba'].shape), shadecast.__version__]))"
                 % os.path.join(SOURCE, "scenes/showcase.json"))
