@@ -23,6 +23,12 @@ set_target_properties(shadecast_library PROPERTIES
   LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/libshadecast.map
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_library(shadecast::shadecast ALIAS shadecast_library)
+target_link_libraries(shadecast_library PRIVATE nlohmann_json::nlohmann_json)
+if(SHADECAST_HAVE_GL)  # validate_raster
+  set_target_properties(shadecast_raster PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into a shared library
+  target_link_libraries(shadecast_library PRIVATE shadecast_raster)
+  target_compile_definitions(shadecast_library PRIVATE SHADECAST_HAVE_GL=1)
+endif()
 
 # shadecast.h and every header it includes (the consumer test builds against the
 # installed ones alone, so a header missing here fails it).

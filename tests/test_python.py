@@ -186,6 +186,21 @@ class Validate(unittest.TestCase):
             self.assertEqual(report, json.load(open(js)))
 
 
+    def test_against_opengl_as_the_cli_says(self):
+        scene = os.path.join(SOURCE, "scenes/shading-gouraud.json")
+        report = shadecast.validate(scene, mode=["gouraud", "phong"])
+        r = cli("validate", scene, "--mode", "gouraud,phong")
+        self.assertEqual(report["held"], r.returncode == 0)
+        self.assertEqual([m["mode"] for m in report["modes"]], ["gouraud", "phong"])
+        # The command line's table: mode, compared, max abs, ...
+        rows = {line.split()[0]: line.split() for line in r.stdout.splitlines()}
+        for m in report["modes"]:
+            self.assertEqual(int(rows[m["mode"]][1]), m["compared"])
+            self.assertGreater(m["compared"], 1000)
+        self.same_message = Errors.same_message.__get__(self)
+        self.same_message(lambda: shadecast.validate(scene, mode="gourad"), ["validate", scene, "--mode", "gourad"])
+
+
 class Gil(unittest.TestCase):
     def test_released_while_rendering(self):
         # The main thread runs Python code inside the render's span only if the render

@@ -96,4 +96,12 @@ SHADECAST_API Validation validate_image(const Scene& scene, const RenderSettings
 SHADECAST_API Validation validate_image(const Scene& scene, const RenderSettings& settings, const Framebuffer& image,
                                         double max_error = 1e-4);
 
+// `shadecast validate SCENE --mode ...`: the ray caster against a real rasterizer
+// (OpenGL 4.5 over EGL: headless Mesa, or a GPU's driver), pixel by pixel, per mode
+// (docs/validation.md). `modes`: none, flat, gouraud, phong and fixed (Mesa's fixed
+// function), as --mode names them; empty: all. `json` holds one report per mode.
+// Throws std::runtime_error where the build has no OpenGL or no EGL display opens.
+SHADECAST_API Validation validate_raster(const Scene& scene, const RenderSettings& settings,
+                                         const std::vector<std::string>& modes = {}, double max_error = 1e-4);
+
 }  // namespace shadecast::api

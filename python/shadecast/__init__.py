@@ -69,22 +69,29 @@ def render(scene, **overrides):
     return render_with_stats(scene, **overrides)[0]
 
 
-def validate(scene, image, max_error=1e-4, mode=None, **overrides):
-    """`shadecast validate SCENE --image IMAGE --json`: the report as a dict.
+def validate(scene, image=None, max_error=1e-4, mode=None, **overrides):
+    """`shadecast validate`: the report as a dict, with report["held"] (the command
+    line's exit 0; exceeded: exit 3).
 
-    `image`: a file (EXR, PNG, JPEG, TIFF), a dict from render(), or an (H, W, 4) array.
-    `mode`: the shading mode judged (default the scene's). report["held"] says whether
-    the bound held (the command line's exit 0; exceeded: exit 3).
+    With `image` (a file: EXR, PNG, JPEG, TIFF; a dict from render(); an (H, W, 4)
+    array): `validate SCENE --image IMAGE --json`, the image judged against the ray
+    caster in `mode` (default the scene's). Without: the ray caster against OpenGL,
+    per mode; `mode` is a name or a list of them (none, flat, gouraud, phong, fixed),
+    default all, and report["modes"] has one entry per mode.
     """
     scene = load(scene)
-    if mode is not None:
-        overrides["shading"] = mode
-    options = _options(overrides)
-    if isinstance(image, (str, _os.PathLike)):
-        held, text = _shadecast.validate_file(scene, options, _os.fspath(image), float(max_error))
+    if image is None:
+        modes = [] if mode is None else [mode] if isinstance(mode, str) else list(mode)
+        held, text = _shadecast.validate_raster(scene, _options(overrides), modes, float(max_error))
     else:
-        rgba = image["rgba"] if isinstance(image, dict) else image
-        held, text = _shadecast.validate_pixels(scene, options, rgba, float(max_error))
+        if mode is not None:
+            overrides["shading"] = mode
+        options = _options(overrides)
+        if isinstance(image, (str, _os.PathLike)):
+            held, text = _shadecast.validate_file(scene, options, _os.fspath(image), float(max_error))
+        else:
+            rgba = image["rgba"] if isinstance(image, dict) else image
+            held, text = _shadecast.validate_pixels(scene, options, rgba, float(max_error))
     report = _json.loads(text)
     report["held"] = held
     return report

@@ -5,6 +5,8 @@
 
 #include <mutex>
 
+#include <nlohmann/json.hpp>
+
 #include "shadecast/io/image_io.h"
 #include "shadecast/scene/render_options.h"
 #include "shadecast/scene/scene.h"
@@ -13,6 +15,9 @@
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/render.h"
 #include "shadecast/validate/image_check.h"
+#ifdef SHADECAST_HAVE_GL
+#include "shadecast/validate/validate.h"
+#endif
 
 namespace shadecast::api {
 
@@ -109,6 +114,49 @@ Validation validate_image(const Scene& scene, const RenderSettings& settings, co
   f.bits = 32;
   f.is_float = true;
   return judged(scene, settings, f, "framebuffer", max_error);
+}
+
+Validation validate_raster(const Scene& scene, const RenderSettings& settings, const std::vector<std::string>& modes,
+                           double max_error) {
+#ifdef SHADECAST_HAVE_GL
+  std::string names;
+  for (const std::string& m : modes) names += (names.empty() ? "" : ",") + m;
+  const ValidateModes parsed = parse_validate_modes(names);
+  ValidateOptions o;
+  o.threads = settings.threads;
+  o.modes = parsed.modes;
+  o.fixed_function = parsed.fixed_function;
+  Rasterizer raster;
+  std::string skipped;
+  const std::vector<ModeReport> reports = validate(scene.impl().scene, raster, settings, o, &skipped);
+  bool held = true;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ModeReport& r : reports) {
+    held = held && r.holds(max_error);
+    list.push_back({{"mode", r.label},
+                    {"held", r.holds(max_error)},
+                    {"compared", r.compared},
+                    {"max_abs", r.max_abs},
+                    {"rmse", r.rmse},
+                    {"p999", r.p999},
+                    {"share_over_1e-3", r.fraction_above_1e3},
+                    {"ray_only", {{"at_edge", r.only_ray_at_edge}, {"isolated", r.only_ray_isolated}}},
+                    {"raster_only", {{"at_edge", r.only_raster_at_edge}, {"isolated", r.only_raster_isolated}}},
+                    {"coverage_disagreement", r.disagreement()},
+                    {"edge_pixels", r.edge_pixels},
+                    {"triangle_mismatch", r.triangle_mismatch},
+                    {"spheres", r.sphere_pixels},
+                    {"ray_ms", r.ray_ms},
+                    {"raster_ms", r.raster_ms}});
+  }
+  const nlohmann::ordered_json j{{"scene", scene.path()},          {"rasterizer", raster.renderer()},
+                                 {"max_error", max_error},          {"held", held},
+                                 {"skipped", skipped},              {"modes", list}};
+  return {held, format_reports(reports) + (skipped.empty() ? "" : skipped + "\n"), j.dump(2)};
+#else
+  (void)scene, (void)settings, (void)modes, (void)max_error;
+  throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");
+#endif
 }
 
 }  // namespace shadecast::api

@@ -195,19 +195,9 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     return val_cmd;
   }
   if (!val_cmd.json.empty()) throw InputError("--json: needs --image (the report of another renderer's image)");
-  if (val_modes.empty() || val_modes == "all") {
-    val_cmd.modes = {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
-  } else {
-    val_cmd.fixed_function = false;
-    for (const std::string& item : split_list(val_modes)) {
-      if (item == "fixed") val_cmd.fixed_function = true;
-      else if (auto m = parse_shading_mode(item)) val_cmd.modes.push_back(*m);
-      else
-        throw InputError(fmt::format(
-            "--mode: unknown mode \"{}\" (expected none, flat, gouraud, phong, fixed or all)", item));
-    }
-    if (val_cmd.modes.empty() && !val_cmd.fixed_function) throw InputError("--mode: names no mode");
-  }
+  const ValidateModes modes = parse_validate_modes(val_modes);
+  val_cmd.modes = modes.modes;
+  val_cmd.fixed_function = modes.fixed_function;
   return val_cmd;
 }
 

@@ -137,4 +137,12 @@ PYBIND11_MODULE(_shadecast, m) {
         return std::make_pair(v.held, v.json);
       },
       py::arg("scene"), py::arg("options"), py::arg("rgba"), py::arg("max_error"));
+  m.def(
+      "validate_raster",
+      [](const api::Scene& scene, const Options& options, const std::vector<std::string>& modes, double max_error) {
+        py::gil_scoped_release unlocked;
+        const api::Validation v = api::validate_raster(scene, api::with_options(scene.settings(), options), modes, max_error);
+        return std::make_pair(v.held, v.json);
+      },
+      py::arg("scene"), py::arg("options"), py::arg("modes"), py::arg("max_error"));
 }

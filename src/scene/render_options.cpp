@@ -97,6 +97,23 @@ AovSet parse_aov_option(const std::string& list) {
   return a;
 }
 
+ValidateModes parse_validate_modes(const std::string& list) {
+  ValidateModes v;
+  if (list.empty() || list == "all") {
+    v.modes = {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
+    return v;
+  }
+  v.fixed_function = false;
+  for (const std::string& item : split_list(list)) {
+    if (item == "fixed") v.fixed_function = true;
+    else if (auto m = parse_shading_mode(item)) v.modes.push_back(*m);
+    else
+      throw InputError(fmt::format("--mode: unknown mode \"{}\" (expected none, flat, gouraud, phong, fixed or all)", item));
+  }
+  if (v.modes.empty() && !v.fixed_function) throw InputError("--mode: names no mode");
+  return v;
+}
+
 void set_render_option(SettingsOverrides& o, const std::string& name, const std::string& value) {
   for (const OptionSetter& s : option_setters)
     if (name == s.name) return s.set(o, value);

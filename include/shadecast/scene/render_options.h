@@ -45,6 +45,14 @@ std::vector<ShadingMode> parse_shading_list(const std::string& list, const char*
 // --aov's comma-separated list (z, n, p, id, ambient, diffuse, specular, terms, lights).
 AovSet parse_aov_option(const std::string& list);
 
+// validate --mode's list: shading modes and "fixed" (Mesa's fixed-function lighting);
+// empty or "all": every mode and fixed.
+struct ValidateModes {
+  std::vector<ShadingMode> modes;
+  bool fixed_function = true;
+};
+ValidateModes parse_validate_modes(const std::string& list);
+
 // Sets the option `name` (the command line's long name without "--") from its text as
 // the command line would; InputError with the command line's message otherwise.
 void set_render_option(SettingsOverrides& o, const std::string& name, const std::string& value);
