@@ -1,16 +1,18 @@
 # libshadecast.so (shadecast.h, docs/api.md), its headers and CMake package, the Python
 # module (docs/python.md) and the Debian package. Included by the top CMakeLists.txt.
 #
-# The library is shared, with the core and the image writers linked into it and hidden
-# behind a version script: a program that links shadecast::shadecast needs none of
-# Embree's, OpenImageIO's, oneTBB's or fmt's development files (the package's config
-# finds no dependency), only their runtime libraries, and the one exported surface is
-# the API (src/api/libshadecast.map). The command line keeps the static core and its
-# lazily loaded image plugin (start-up time, docs/architecture.md).
+# The library is shared, with the core linked into it and hidden behind a version
+# script: a program that links shadecast::shadecast needs none of Embree's, oneTBB's
+# or fmt's development files (the package's config finds no dependency), only their
+# runtime libraries, and the one exported surface is the API
+# (src/api/libshadecast.map). Like the command line, it writes and reads images
+# through the image plugin, loaded (from beside it, or its shadecast/ folder) on the
+# first call that needs it, so rendering alone never loads OpenImageIO.
 include(CMakePackageConfigHelpers)
 
 add_library(shadecast_library SHARED src/api/shadecast.cpp)
-target_link_libraries(shadecast_library PRIVATE shadecast_images)
+target_link_libraries(shadecast_library PRIVATE shadecast_core)
+add_dependencies(shadecast_library shadecast_image_plugin)
 target_include_directories(shadecast_library PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(shadecast_library PUBLIC cxx_std_20)

@@ -66,6 +66,16 @@ class SameBitsAsTheCli(unittest.TestCase):
         self.assertEqual(len(ch), 4 + ("Z" in f) + 3 * ("N" in f) + 3 * ("P" in f) + ("id" in f) + 3 * len(layers))
         return f
 
+    def test_written_by_python(self):
+        path = os.path.join(self.tmp.name, "sub", "py.exr")
+        f = shadecast.render(SHOWCASE, output=path, width=90, aov="z,id", exr_compression="zip")
+        ch = exr.read_channels(path)
+        self.assertTrue(exr.same_bits(f["rgba"], np.stack([ch[c] for c in "RGBA"], axis=-1)))
+        self.assertTrue(exr.same_bits(f["Z"], ch["Z"]))
+        self.assertTrue(np.array_equal(f["id"], ch["id"]))
+        with self.assertRaises(shadecast.Error):
+            shadecast.render(SHOWCASE, output=os.path.join(self.tmp.name, "x.bmp"), width=8)
+
     def test_showcase_with_every_aov(self):
         f = self.check(SHOWCASE, dict(width=160, aov=["z", "n", "p", "id", "terms", "lights"]),
                        ["--width", "160", "--aov", "z,n,p,id,terms,lights"])

@@ -51,14 +51,21 @@ def _options(overrides):
     return [(name, _option_text(value)) for name, value in overrides.items()]
 
 
-def render_with_stats(scene, **overrides):
+def render_with_stats(scene, output=None, preview=None, exr_compression="none", **overrides):
     """render(), and what `render --stats` says about it (kernel, feature set, times)."""
-    frame, stats = _shadecast.render(load(scene), _options(overrides))
-    return frame, stats
+    outputs = [_os.fspath(p) for p in (output, preview) if p is not None]
+    for path in outputs:
+        parent = _os.path.dirname(path)
+        if parent:
+            _os.makedirs(parent, exist_ok=True)
+    return _shadecast.render(load(scene), _options(overrides), outputs, exr_compression)
 
 
-def render(scene, **overrides):
+def render(scene, output=None, preview=None, exr_compression="none", **overrides):
     """Renders `scene` (a path, a dict or a Scene) and returns a dict of numpy arrays.
+
+    `output`, `preview` and `exr_compression` write the frame too, as `shadecast render
+    -o OUTPUT --preview PREVIEW --exr-compression C` does (.exr, .png, .jpg).
 
     "rgba" (H, W, 4) float32 always; with aov=...: "Z" (H, W), "N" and "P" (H, W, 3),
     "id" (H, W) uint32, "ambient", "diffuse", "specular" and "light.<name>" (H, W, 3).
@@ -66,7 +73,7 @@ def render(scene, **overrides):
     (x0, y0, full_width, full_height). Raises shadecast.Error with the command line's
     message on bad input.
     """
-    return render_with_stats(scene, **overrides)[0]
+    return render_with_stats(scene, output, preview, exr_compression, **overrides)[0]
 
 
 def validate(scene, image=None, max_error=1e-4, mode=None, **overrides):

@@ -1,13 +1,18 @@
 // The library's face (shadecast.h) over the pipeline: the same calls, in the same
 // order, as `shadecast render` and `shadecast validate --image` make, so a library
-// render is the command line's render bit for bit.
+// render is the command line's render bit for bit. Images are written and read by the
+// command line's plugin, loaded on the first call that needs it, so that a program
+// (or `import shadecast`) that only renders never loads OpenImageIO's ~260 libraries.
 #include "shadecast/shadecast.h"
 
+#include <dlfcn.h>
+
+#include <filesystem>
 #include <mutex>
 
 #include <nlohmann/json.hpp>
 
-#include "shadecast/io/image_io.h"
+#include "shadecast/io/image_plugin.h"
 #include "shadecast/scene/render_options.h"
 #include "shadecast/scene/scene.h"
 #include "shadecast/scene/scene_info.h"
@@ -34,6 +39,24 @@ struct Scene::Impl {
     return *accel;
   }
 };
+
+namespace {
+
+// The folder of libshadecast.so itself, where its plugin is (image_plugin.h).
+std::string library_dir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&version), &info) == 0 || !info.dli_fname) return {};
+  std::error_code ec;
+  const auto path = std::filesystem::canonical(info.dli_fname, ec);
+  return ec ? std::string() : path.parent_path().string();
+}
+
+const ImageFunctions& images() {
+  static ImagePlugin plugin(library_dir());
+  return plugin.get();
+}
+
+}  // namespace
 
 const char* version() { return SHADECAST_VERSION; }
 
@@ -79,7 +102,7 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
 }
 
 void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
-  shadecast::write_image(path, fb, compression);
+  images().write_image(path, fb, compression);
 }
 
 namespace {
@@ -97,7 +120,7 @@ Validation judged(const Scene& scene, const RenderSettings& settings, const Imag
 
 Validation validate_image(const Scene& scene, const RenderSettings& settings, const std::string& image_path,
                           double max_error) {
-  return judged(scene, settings, read_image(image_path), image_path, max_error);
+  return judged(scene, settings, images().read_image(image_path), image_path, max_error);
 }
 
 Validation validate_image(const Scene& scene, const RenderSettings& settings, const Framebuffer& image,

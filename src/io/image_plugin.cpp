@@ -16,9 +16,14 @@ namespace {
 constexpr const char* plugin_name = "libshadecast-images.so";
 
 // Where the plugin may be, in the order tried.
-std::vector<std::string> candidates() {
+std::vector<std::string> candidates(const std::string& library_dir) {
   std::vector<std::string> out;
   if (const char* env = std::getenv("SHADECAST_IMAGE_PLUGIN"); env && *env) out.push_back(env);
+  if (!library_dir.empty()) {
+    // The build folder holds both; a prefix has lib/libshadecast.so and lib/shadecast/ (CMakeLists.txt).
+    out.push_back((std::filesystem::path(library_dir) / plugin_name).string());
+    out.push_back((std::filesystem::path(library_dir) / "shadecast" / plugin_name).string());
+  }
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
@@ -30,9 +35,9 @@ std::vector<std::string> candidates() {
   return out;
 }
 
-const ImageFunctions* load() {
+const ImageFunctions* load(const std::string& library_dir) {
   std::string tried;
-  for (const std::string& path : candidates()) {
+  for (const std::string& path : candidates(library_dir)) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
       tried += fmt::format("\n  {}: not found", path);
@@ -62,7 +67,7 @@ const ImageFunctions* load() {
 const char* image_plugin_abi() { return SHADECAST_IMAGE_PLUGIN_ABI; }
 
 void ImagePlugin::start() {
-  if (!loaded_.valid()) loaded_ = std::async(std::launch::async, load).share();
+  if (!loaded_.valid()) loaded_ = std::async(std::launch::async, load, library_dir_).share();
 }
 
 const ImageFunctions& ImagePlugin::get() {

@@ -108,16 +108,19 @@ PYBIND11_MODULE(_shadecast, m) {
 
   m.def(
       "render",
-      [](const api::Scene& scene, const Options& options) {
+      [](const api::Scene& scene, const Options& options, const std::vector<std::string>& outputs,
+         const std::string& compression) {
         api::RenderStats stats;
         Framebuffer fb = [&] {
           py::gil_scoped_release unlocked;  // the render runs on TBB's threads, not Python's
-          return api::render(scene, api::with_options(scene.settings(), options), &stats);
+          Framebuffer f = api::render(scene, api::with_options(scene.settings(), options), &stats);
+          for (const std::string& path : outputs) api::write_image(path, f, compression);
+          return f;
         }();
         py::dict out = frame_dict(std::move(fb));
         return py::make_tuple(out, stats_dict(stats));
       },
-      py::arg("scene"), py::arg("options"));
+      py::arg("scene"), py::arg("options"), py::arg("outputs"), py::arg("compression"));
 
   m.def(
       "validate_file",

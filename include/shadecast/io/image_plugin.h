@@ -32,8 +32,15 @@ const char* image_plugin_abi();
 
 class ImagePlugin {
  public:
+  ImagePlugin() = default;
+  // For a shared library that holds the core (libshadecast.so: programs and the Python
+  // module that link it): its own folder, where the plugin is looked for first.
+  explicit ImagePlugin(std::string library_dir) : library_dir_(std::move(library_dir)) {}
+
   // Starts loading the plugin on a thread. It is looked for, in order: at
-  // $SHADECAST_IMAGE_PLUGIN (a file), beside the executable (the build folder), in
+  // $SHADECAST_IMAGE_PLUGIN (a file); beside the library and in its shadecast/
+  // folder, when one was named (the build folder; an installed prefix's lib/ and
+  // lib/shadecast/); beside the executable (the build folder), in
   // ../lib/<arch>/shadecast/ from the executable (an installed prefix, wherever it
   // is), then in the library folder the build was configured to install into.
   void start();
@@ -41,6 +48,7 @@ class ImagePlugin {
   const ImageFunctions& get();
 
  private:
+  std::string library_dir_;
   std::shared_future<const ImageFunctions*> loaded_;
 };
 
