@@ -52,7 +52,9 @@ add_executable(stability_report stability_report.cpp stability_cases.cpp referen
 target_link_libraries(stability_report PRIVATE shadecast_core)
 
 # The library, its installed package and the Python module (issue 15; docs/api.md,
-# docs/python.md): Python drivers, run with Debian's python3 (cmake/library.cmake).
+# docs/python.md): the render options by name, then Python drivers, run with Debian's
+# python3 (cmake/library.cmake).
+target_sources(shadecast_tests PRIVATE test_render_options.cpp)
 if(SHADECAST_HAVE_PYTHON)
   add_test(NAME install_consumer
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

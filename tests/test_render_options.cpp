@@ -1,0 +1,75 @@
+// The command line's render options by name (scene/render_options.h), as the library's
+// with_options and the Python module's keyword arguments give them: each sets what its
+// option sets, with the command line's checks; the sizes against hand-computed ones.
+#include <catch2/catch.hpp>
+
+#include "shadecast/base/error.h"
+#include "shadecast/scene/render_options.h"
+
+using namespace shadecast;
+
+namespace {
+
+RenderSettings with(const std::vector<std::pair<std::string, std::string>>& options) {
+  RenderSettings s;
+  s.camera.width = 800;
+  s.camera.height = 500;
+  SettingsOverrides o;
+  for (const auto& [name, value] : options) set_render_option(o, name, value);
+  return o.applied_to(s);
+}
+
+}  // namespace
+
+TEST_CASE("render options by name: one size alone keeps the aspect ratio", "[render_options]") {
+  const RenderSettings w = with({{"width", "101"}});
+  CHECK(w.camera.width == 101);
+  CHECK(w.camera.height == 63);  // 101 * 500 / 800 = 63.125
+  const RenderSettings h = with({{"height", "75"}});
+  CHECK(h.camera.width == 120);  // 75 * 1.6
+  CHECK(h.camera.height == 75);
+  const RenderSettings both = with({{"height", "10"}, {"width", "7"}});  // order does not matter
+  CHECK(both.camera.width == 7);
+  CHECK(both.camera.height == 10);
+}
+
+TEST_CASE("render options by name: each sets its setting", "[render_options]") {
+  const RenderSettings s = with({{"shading", "gouraud"}, {"specular", "blinn"}, {"supersample", "3"},
+                                 {"threads", "2"}, {"aov", "z,terms,lights"}, {"kernel", "generic"}});
+  CHECK(s.shading == ShadingMode::gouraud);
+  CHECK(s.specular_model == SpecularModel::blinn);
+  CHECK(s.supersample == 3);
+  CHECK(s.threads == 2);
+  CHECK((s.aovs.z && s.aovs.ambient && s.aovs.diffuse && s.aovs.specular && s.aovs.lights));
+  CHECK_FALSE((s.aovs.n || s.aovs.p || s.aovs.id));
+  CHECK(s.kernel == KernelRequest::generic);
+  // Nothing given: the scene's own settings.
+  const RenderSettings none = with({});
+  CHECK(none.shading == ShadingMode::phong);
+  CHECK(none.camera.width == 800);
+  CHECK(none.kernel == KernelRequest::automatic);
+  CHECK(render_option_names() ==
+        std::vector<std::string>{"shading", "specular", "width", "height", "supersample", "threads", "aov", "kernel"});
+}
+
+TEST_CASE("render options by name: the command line's checks and messages", "[render_options]") {
+  CHECK_THROWS_WITH(with({{"width", "0"}}), "--width: Value 0 not in range 1 to 65536");
+  CHECK_THROWS_WITH(with({{"supersample", "65"}}), "--supersample: Value 65 not in range 1 to 64");
+  CHECK_THROWS_WITH(with({{"threads", "2x"}}), "--threads: Value 2x could not be converted");
+  CHECK_THROWS_WITH(with({{"shading", "gourad"}}),
+                    "--shading: unknown mode \"gourad\" (expected none, flat, gouraud or phong)");
+  CHECK_THROWS_WITH(with({{"aov", "z,q"}}), Catch::StartsWith("--aov: unknown channel \"q\""));
+  CHECK_THROWS_WITH(with({{"colour", "red"}}), Catch::Contains("unknown render option"));
+  CHECK_THROWS_AS(with({{"kernel", "fast"}}), InputError);
+}
+
+TEST_CASE("validate's mode list", "[render_options]") {
+  const ValidateModes all = parse_validate_modes("");
+  CHECK(all.modes.size() == 4);
+  CHECK(all.fixed_function);
+  const ValidateModes some = parse_validate_modes("phong,fixed");
+  CHECK(some.modes == std::vector<ShadingMode>{ShadingMode::phong});
+  CHECK(some.fixed_function);
+  CHECK_FALSE(parse_validate_modes("flat").fixed_function);
+  CHECK_THROWS_AS(parse_validate_modes("phongg"), InputError);
+}
