@@ -7,7 +7,8 @@
 // Everything here is plain C++ (std and the plain structs it includes): a program that
 // uses it needs none of the renderer's own dependencies' headers. Errors throw
 // shadecast::InputError (bad input: its message names the file and the field or line,
-// as the command line prints it) or std::runtime_error (a file that cannot be written).
+// as the command line prints it) or std::runtime_error (a file that cannot be written,
+// the image plugin libshadecast-images.so not found beside the library).
 #pragma once
 
 #include <memory>
@@ -79,7 +80,8 @@ inline Framebuffer render(const Scene& scene, RenderStats* stats = nullptr) {
 
 // Writes the framebuffer as `shadecast render -o path` does: `.exr` linear float RGBA
 // with its AOV channels and layers (docs/output.md), `.png`/`.jpg` an sRGB preview;
-// written whole or not at all. `compression`: none, rle, zips, zip or piz (EXR).
+// written whole or not at all. `compression`: none, rle, zips, zip or piz (EXR). The
+// first call loads the image plugin (OpenImageIO), as validate_image(path) does.
 SHADECAST_API void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression = "none");
 
 // `shadecast validate SCENE --image FILE`: an image of the scene (another renderer's,
