@@ -69,6 +69,7 @@ add_library(shadecast_core STATIC
   src/scene/obj_reader.cpp
   src/scene/normals.cpp
   src/scene/polygons.cpp
+  src/scene/render_options.cpp
   src/scene/render_settings.cpp
   src/scene/scene.cpp
   src/scene/scene_info.cpp
@@ -156,6 +157,9 @@ endif()
 
 add_executable(shadecast src/cli/main.cpp src/cli/options.cpp src/cli/commands.cpp src/cli/progress.cpp)
 target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11)
+# info --json, render --stats-json (issue 15).
+target_sources(shadecast PRIVATE src/cli/machine_output.cpp)
+target_link_libraries(shadecast PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(shadecast PRIVATE SHADECAST_VERSION="${PROJECT_VERSION}")
 add_dependencies(shadecast shadecast_image_plugin)
 if(SHADECAST_HAVE_GL)
@@ -164,10 +168,13 @@ if(SHADECAST_HAVE_GL)
 endif()
 set_target_properties(shadecast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# The executable and its plugin (io/image_plugin.h finds it there from bin/). The
-# library, headers and CMake package are issue 15's.
+# The executable and its plugin (io/image_plugin.h finds it there from bin/).
 install(TARGETS shadecast RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS shadecast_image_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/shadecast)
+
+# The library, its headers, the CMake package, the Python module and the .deb
+# (cmake/library.cmake; docs/api.md, docs/python.md).
+include(cmake/library.cmake)
 
 if(SHADECAST_BUILD_TESTS)
   enable_testing()

@@ -24,6 +24,9 @@ packages=(
   # the render farms tests/farm/ drives: a one-node Slurm cluster, GNU parallel;
   # exrheader, to read the provenance attributes
   slurm-wlm munge parallel openexr
+  # the Python module (pybind11, numpy) and its tests (OpenImageIO's Python module reads
+  # the EXRs; jsonschema checks the scenes against docs/scene.schema.json)
+  pybind11-dev python3-dev python3-numpy python3-openimageio python3-jsonschema
 )
 
 sudo=""

@@ -63,3 +63,31 @@ foreach(_engine slurm parallel)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/${_engine}.sh $<TARGET_FILE:shadecast> $<TARGET_FILE:exr_same_bits>)
   set_tests_properties(farm_${_engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK farm)
 endforeach()
+# The library, its installed package and the Python module (issue 15; docs/api.md,
+# docs/python.md): the render options by name, then Python drivers, run with Debian's
+# python3 (cmake/library.cmake).
+target_sources(shadecast_tests PRIVATE test_render_options.cpp)
+if(SHADECAST_HAVE_PYTHON)
+  add_test(NAME install_consumer
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "CMAKE_COMMAND=${CMAKE_COMMAND}")
+  add_test(NAME python_module
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  add_test(NAME python_docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_docs.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_docs PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg")
+  find_program(DPKG_DEB dpkg-deb)
+  if(DPKG_DEB)
+    add_test(NAME debian_package
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(debian_package PROPERTIES TIMEOUT 300 ENVIRONMENT "CPACK_COMMAND=${CMAKE_CPACK_COMMAND}")
+  endif()
+endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli_machine_output
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_json.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_machine_output PROPERTIES TIMEOUT 300)
+  add_test(NAME scene_schema
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scene_schema PROPERTIES TIMEOUT 300)
+endif()

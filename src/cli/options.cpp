@@ -4,64 +4,16 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
+#include "shadecast/cli/exit_codes.h"
 #include "shadecast/io/image_formats.h"
 
 namespace shadecast::cli {
 namespace {
-
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-// The setting `name` names, through one of render_settings.h's parse_* functions, or an
-// error naming the option and what it accepts.
-template <class Parse>
-auto named_setting(const std::string& name, Parse parse, const char* option, const char* noun, const char* expected) {
-  if (auto m = parse(name)) return *m;
-  throw InputError(fmt::format("{}: unknown {} \"{}\" (expected {})", option, noun, name, expected));
-}
-
-ShadingMode shading_mode(const std::string& name, const char* option) {
-  return named_setting(name, parse_shading_mode, option, "mode", "none, flat, gouraud or phong");
-}
-
-std::vector<ShadingMode> shading_modes(const std::string& list, const char* option) {
-  std::vector<ShadingMode> out;
-  for (const std::string& item : split(list)) out.push_back(shading_mode(item, option));
-  if (out.empty()) throw InputError(fmt::format("{}: names no mode", option));
-  return out;
-}
-
-AovSet parse_aovs(const std::string& list) {
-  AovSet a;
-  for (const std::string& item : split(list)) {
-    if (item == "z") a.z = true;
-    else if (item == "n") a.n = true;
-    else if (item == "p") a.p = true;
-    else if (item == "id") a.id = true;
-    else if (item == "face") a.face = true;
-    else if (item == "ambient") a.ambient = true;
-    else if (item == "diffuse") a.diffuse = true;
-    else if (item == "specular") a.specular = true;
-    else if (item == "terms") a.ambient = a.diffuse = a.specular = true;
-    else if (item == "lights") a.lights = true;
-    else
-      throw InputError(fmt::format(
-          "--aov: unknown channel \"{}\" (expected z, n, p, id, face, ambient, diffuse, specular, terms, lights)", item));
-  }
-  return a;
-}
 
 void check_image_path(const std::string& path, const char* option) {
   if (!is_supported_image_path(path))
@@ -116,6 +68,7 @@ struct RenderArgs {
   std::optional<int> frame, width, height, supersample;
   int threads = 0;
   bool quiet = false, stats = false, skip_existing = false;
+  std::string stats_json;
 };
 
 RenderCommand render_command(const RenderArgs& a) {
@@ -125,19 +78,15 @@ RenderCommand render_command(const RenderArgs& a) {
   c.preview = a.preview;
   check_image_path(c.output, "-o");
   if (!c.preview.empty()) check_image_path(c.preview, "--preview");
-  if (!a.shading.empty()) c.overrides.shading = shading_mode(a.shading, "--shading");
-  if (!a.specular.empty())
-    c.overrides.specular_model = named_setting(a.specular, parse_specular_model, "--specular", "model", "phong or blinn");
-  if (!a.polygons.empty())
-    c.overrides.polygons = named_setting(a.polygons, parse_polygon_mode, "--polygons", "mode", "lecture or triangles");
-  if (!a.flat_point.empty())
-    c.overrides.flat_point =
-        named_setting(a.flat_point, parse_flat_point, "--flat-point", "point", "centroid or first_vertex");
+  if (!a.shading.empty()) c.overrides.shading = parse_shading_option(a.shading, "--shading");
+  if (!a.specular.empty()) c.overrides.specular_model = parse_specular_option(a.specular);
+  if (!a.polygons.empty()) c.overrides.polygons = parse_polygons_option(a.polygons);
+  if (!a.flat_point.empty()) c.overrides.flat_point = parse_flat_point_option(a.flat_point);
   c.overrides.width = a.width;
   c.overrides.height = a.height;
   c.overrides.supersample = a.supersample;
   c.overrides.threads = a.threads;
-  c.aovs = parse_aovs(a.aov);
+  c.aovs = parse_aov_option(a.aov);
   c.kernel = a.kernel == "generic" ? KernelRequest::generic : KernelRequest::automatic;
   if (!a.tile.empty()) c.tile = parse_tile(a.tile);
   c.cameras = a.cameras;
@@ -159,30 +108,11 @@ RenderCommand render_command(const RenderArgs& a) {
   c.bvh = a.bvh == "fast" ? BvhChoice::fast : a.bvh == "quality" ? BvhChoice::quality : BvhChoice::automatic;
   c.quiet = a.quiet;
   c.stats = a.stats;
+  c.stats_json = a.stats_json;
   return c;
 }
 
 }  // namespace
-
-CameraDesc SettingsOverrides::applied_to(CameraDesc c) const {
-  const double aspect = double(c.width) / c.height;
-  if (width) c.width = *width;
-  if (height) c.height = *height;
-  if (width && !height) c.height = std::max(1, int(std::lround(*width / aspect)));
-  if (height && !width) c.width = std::max(1, int(std::lround(*height * aspect)));
-  return c;
-}
-
-RenderSettings SettingsOverrides::applied_to(RenderSettings s) const {
-  if (shading) s.shading = *shading;
-  if (specular_model) s.specular_model = *specular_model;
-  if (polygons) s.polygons = *polygons;
-  if (flat_point) s.flat_point = *flat_point;
-  if (supersample) s.supersample = *supersample;
-  s.camera = applied_to(s.camera);
-  s.threads = threads;
-  return s;
-}
 
 std::string frame_path(const std::string& pattern, int frame) {
   const size_t a = pattern.find('#'), b = pattern.find_first_not_of('#', a);
@@ -205,13 +135,14 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_option("--polygons", r.polygons,
                      "Override what one surface is: lecture (an OBJ face), triangles (each triangle)");
   render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex");
-  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
-  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
-  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, 64));
-  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
+  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(CLI::Range(1, max_image_side));
+  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, max_image_side));
+  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, max_supersample));
+  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, max_threads));
   render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
+  render->add_option("--stats-json", r.stats_json, "Write the feature set, the kernel and each stage's time and peak memory as JSON");
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
   render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
   auto* frame_option =
@@ -230,6 +161,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   InfoCommand info_cmd;
   auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
   info->add_option("scene", info_cmd.scene, "Scene file (JSON)")->required();
+  info->add_flag("--json", info_cmd.json, "Print it as JSON");
 
   MeshCommand mesh_cmd;
   bool no_normals = false;
@@ -286,7 +218,9 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11's own codes (105 for a value out of range, 106 for a missing argument, ...)
+    // are all one usage error to a script; --help and --version stay 0.
+    return app.exit(e) == exit_ok ? exit_ok : exit_usage;
   }
 
   if (*render) return render_command(r);
@@ -312,7 +246,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
                               : SheetKind::modes;
     if (sheet_error) o.modes = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
     if (sheet_polygons) o.modes = {ShadingMode::flat, ShadingMode::gouraud};
-    if (!sheet_modes.empty()) o.modes = shading_modes(sheet_modes, "--modes");
+    if (!sheet_modes.empty()) o.modes = parse_shading_list(sheet_modes, "--modes");
     return sheet_cmd;
   }
   // validate
@@ -322,26 +256,16 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     if (!is_readable_image_path(val_cmd.image))
       throw InputError(fmt::format("{}: --image: unknown image format (use .exr, .png, .jpg or .tif)", val_cmd.image));
     if (!val_modes.empty()) {
-      const std::vector<ShadingMode> m = shading_modes(val_modes, "--mode");
+      const std::vector<ShadingMode> m = parse_shading_list(val_modes, "--mode");
       if (m.size() != 1) throw InputError("--mode: with --image, name one mode (none, flat, gouraud or phong)");
       val_cmd.mode = m[0];
     }
     return val_cmd;
   }
   if (!val_cmd.json.empty()) throw InputError("--json: needs --image (the report of another renderer's image)");
-  if (val_modes.empty() || val_modes == "all") {
-    val_cmd.modes = {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
-  } else {
-    val_cmd.fixed_function = false;
-    for (const std::string& item : split(val_modes)) {
-      if (item == "fixed") val_cmd.fixed_function = true;
-      else if (auto m = parse_shading_mode(item)) val_cmd.modes.push_back(*m);
-      else
-        throw InputError(fmt::format(
-            "--mode: unknown mode \"{}\" (expected none, flat, gouraud, phong, fixed or all)", item));
-    }
-    if (val_cmd.modes.empty() && !val_cmd.fixed_function) throw InputError("--mode: names no mode");
-  }
+  const ValidateModes modes = parse_validate_modes(val_modes);
+  val_cmd.modes = modes.modes;
+  val_cmd.fixed_function = modes.fixed_function;
   return val_cmd;
 }
 

@@ -1,0 +1,187 @@
+// The library's face (shadecast.h) over the pipeline: the same calls, in the same
+// order, as `shadecast render` and `shadecast validate --image` make, so a library
+// render is the command line's render bit for bit. Images are written and read by the
+// command line's plugin, loaded on the first call that needs it, so that a program
+// (or `import shadecast`) that only renders never loads OpenImageIO's ~260 libraries.
+#include "shadecast/shadecast.h"
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <mutex>
+
+#include <nlohmann/json.hpp>
+
+#include "shadecast/io/image_plugin.h"
+#include "shadecast/scene/render_options.h"
+#include "shadecast/scene/scene.h"
+#include "shadecast/scene/scene_info.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+#include "shadecast/validate/image_check.h"
+#ifdef SHADECAST_HAVE_GL
+#include "shadecast/validate/validate.h"
+#endif
+
+namespace shadecast::api {
+
+struct Scene::Impl {
+  shadecast::Scene scene;
+  // Built on the first render, once: renders in several threads share it.
+  mutable std::once_flag accel_once;
+  mutable std::unique_ptr<Accel> accel;
+
+  explicit Impl(SceneDesc desc) : scene(prepare_scene(std::move(desc))) {}
+  const Accel& bvh() const {
+    // Embree's fast build, as the command line's single frame (render --bvh auto).
+    std::call_once(accel_once, [&] { accel = std::make_unique<Accel>(scene, BuildQuality::fast); });
+    return *accel;
+  }
+};
+
+namespace {
+
+// The folder of libshadecast.so itself, where its plugin is (image_plugin.h).
+std::string library_dir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&version), &info) == 0 || !info.dli_fname) return {};
+  std::error_code ec;
+  const auto path = std::filesystem::canonical(info.dli_fname, ec);
+  return ec ? std::string() : path.parent_path().string();
+}
+
+const ImageFunctions& images() {
+  static ImagePlugin plugin(library_dir());
+  return plugin.get();
+}
+
+}  // namespace
+
+const char* version() { return SHADECAST_VERSION; }
+
+Scene::Scene(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+const RenderSettings& Scene::settings() const { return impl_->scene.settings; }
+const std::string& Scene::path() const { return impl_->scene.path; }
+std::vector<std::string> Scene::light_names() const {
+  std::vector<std::string> out;
+  for (const Light& l : impl_->scene.lights) out.push_back(l.name);
+  return out;
+}
+std::string Scene::describe() const {
+  const shadecast::Scene& s = impl_->scene;
+  const FeatureSet features = derive_features(s, s.settings);
+  return describe_scene(s) + describe_features(features, choose_kernel(features, s.settings.kernel));
+}
+
+Scene load_scene(const std::string& path) { return Scene(std::make_shared<Scene::Impl>(shadecast::load_scene(path))); }
+Scene parse_scene(const std::string& json, const std::string& path) {
+  return Scene(std::make_shared<Scene::Impl>(shadecast::parse_scene(json, path)));
+}
+
+RenderSettings with_options(RenderSettings settings, const std::vector<std::pair<std::string, std::string>>& options) {
+  SettingsOverrides o;
+  o.threads = settings.threads;
+  for (const auto& [name, value] : options) set_render_option(o, name, value);
+  return o.applied_to(std::move(settings));
+}
+
+std::vector<std::string> option_names() { return render_option_names(); }
+
+Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats) {
+  RenderReport report;
+  Framebuffer fb = shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report);
+  if (stats) {
+    stats->kernel = report.kernel.name();
+    stats->features = describe_features(report.features, report.kernel);
+    stats->prepass_s = report.prepass_s;
+    stats->trace_shade_s = report.trace_shade_s;
+    stats->nonfinite_pixels = report.nonfinite_pixels;
+  }
+  return fb;
+}
+
+void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
+  // No provenance: a bare framebuffer does not say which scene and settings made it
+  // (docs/api.md); `shadecast render` records it.
+  images().write_image(path, fb, compression, {});
+}
+
+namespace {
+
+Validation judged(const Scene& scene, const RenderSettings& settings, const ImageFile& image, const std::string& name,
+                  double max_error) {
+  ImageCheckOptions o;
+  o.max_error = max_error;
+  o.threads = settings.threads;
+  const ImageCheck check = check_image(scene.impl().scene, settings, image, name, o);
+  return {check.held, format_image_check(check), image_check_json(check)};
+}
+
+}  // namespace
+
+Validation validate_image(const Scene& scene, const RenderSettings& settings, const std::string& image_path,
+                          double max_error) {
+  return judged(scene, settings, images().read_image(image_path), image_path, max_error);
+}
+
+Validation validate_image(const Scene& scene, const RenderSettings& settings, const Framebuffer& image,
+                          double max_error) {
+  if (image.width != image.full_width || image.height != image.full_height)
+    throw InputError("validate_image: the framebuffer is a crop (a whole frame is judged)");
+  ImageFile f;
+  f.width = image.width;
+  f.height = image.height;
+  f.channels = 4;
+  f.has_alpha = true;
+  f.rgba = image.rgba;
+  f.format = "framebuffer";
+  f.bits = 32;
+  f.is_float = true;
+  return judged(scene, settings, f, "framebuffer", max_error);
+}
+
+Validation validate_raster(const Scene& scene, const RenderSettings& settings, const std::vector<std::string>& modes,
+                           double max_error) {
+#ifdef SHADECAST_HAVE_GL
+  std::string names;
+  for (const std::string& m : modes) names += (names.empty() ? "" : ",") + m;
+  const ValidateModes parsed = parse_validate_modes(names);
+  ValidateOptions o;
+  o.threads = settings.threads;
+  o.modes = parsed.modes;
+  o.fixed_function = parsed.fixed_function;
+  Rasterizer raster;
+  std::string skipped;
+  const std::vector<ModeReport> reports = validate(scene.impl().scene, raster, settings, o, &skipped);
+  bool held = true;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ModeReport& r : reports) {
+    held = held && r.holds(max_error);
+    list.push_back({{"mode", r.label},
+                    {"held", r.holds(max_error)},
+                    {"compared", r.compared},
+                    {"max_abs", r.max_abs},
+                    {"rmse", r.rmse},
+                    {"p999", r.p999},
+                    {"share_over_1e-3", r.fraction_above_1e3},
+                    {"ray_only", {{"at_edge", r.only_ray_at_edge}, {"isolated", r.only_ray_isolated}}},
+                    {"raster_only", {{"at_edge", r.only_raster_at_edge}, {"isolated", r.only_raster_isolated}}},
+                    {"coverage_disagreement", r.disagreement()},
+                    {"edge_pixels", r.edge_pixels},
+                    {"triangle_mismatch", r.triangle_mismatch},
+                    {"spheres", r.sphere_pixels},
+                    {"ray_ms", r.ray_ms},
+                    {"raster_ms", r.raster_ms}});
+  }
+  const nlohmann::ordered_json j{{"scene", scene.path()},          {"rasterizer", raster.renderer()},
+                                 {"max_error", max_error},          {"held", held},
+                                 {"skipped", skipped},              {"modes", list}};
+  return {held, format_reports(reports) + (skipped.empty() ? "" : skipped + "\n"), j.dump(2)};
+#else
+  (void)scene, (void)settings, (void)modes, (void)max_error;
+  throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");
+#endif
+}
+
+}  // namespace shadecast::api
