@@ -119,7 +119,8 @@ set_target_properties(shadecast_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # OpenImageIO's side (image_plugin.h): linked directly by the tests and benchmarks, and
 # built into libshadecast-images.so, which the executable loads on a second thread.
-add_library(shadecast_images STATIC src/io/image_io.cpp src/io/image_reader.cpp src/io/sheet_image.cpp src/io/heat_map.cpp)
+add_library(shadecast_images STATIC src/io/image_io.cpp src/io/image_reader.cpp src/io/sheet_image.cpp src/io/heat_map.cpp
+  src/io/image_writer.cpp)
 target_link_libraries(shadecast_images PUBLIC shadecast_core OpenImageIO::OpenImageIO)
 set_target_properties(shadecast_images PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(shadecast_image_plugin MODULE src/io/image_plugin_entry.cpp)

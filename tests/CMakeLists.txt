@@ -6,6 +6,7 @@ add_executable(shadecast_tests
   obj_oracle.cpp
   reference.cpp
   stability_cases.cpp
+  test_atomic_file.cpp
   test_camera.cpp
   test_foreign_inputs.cpp
   test_cli.cpp

@@ -3,11 +3,13 @@
 // turn any error into one message and a non-zero exit. The subcommands are in
 // commands.cpp; no part of the equation is here.
 #include <cstdio>
+#include <new>
 #include <variant>
 
 #include <fmt/format.h>
 
 #include "shadecast/base/allocator.h"
+#include "shadecast/base/atomic_file.h"
 #include "shadecast/cli/commands.h"
 
 namespace sc = shadecast;
@@ -16,6 +18,7 @@ int main(int argc, char** argv) {
   // Huge arrays stay on the heap once faulted in (allocator.h): measured on a
   // 1M-triangle OBJ, the parse 12% faster (bench/RESULTS.md, time to image).
   sc::keep_freed_memory();
+  sc::remove_temporary_files_on_signals();
   try {
     const auto parsed = sc::cli::parse_command_line(argc, argv);
     if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
@@ -33,6 +36,11 @@ int main(int argc, char** argv) {
           else return sc::cli::run_mesh(c);
         },
         command);
+  } catch (const std::bad_alloc&) {
+    // What the up-front estimate (commands.cpp) did not foresee: a limit below what
+    // the machine reports, or another process taking the memory meanwhile.
+    fmt::print(stderr, "shadecast: error: out of memory (the input needs more memory than this process may use)\n");
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "shadecast: error: {}\n", e.what());
     return 1;

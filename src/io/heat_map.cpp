@@ -7,7 +7,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
-#include "shadecast/base/atomic_file.h"
+#include "shadecast/io/image_writer.h"
 
 namespace shadecast {
 
@@ -25,11 +25,7 @@ void write_heat_map(const std::string& path, int width, int height, const std::v
   map.get_pixels(map.roi(), OIIO::TypeDesc::FLOAT, px.data());
   for (size_t i = 0; i < error.size(); ++i)
     if (error[i] < 0) px[3 * i] = px[3 * i + 1] = px[3 * i + 2] = 0.18f;
-  map.set_pixels(map.roi(), OIIO::TypeDesc::FLOAT, px.data());
-  write_atomically(path, [&](const std::string& tmp) {
-    if (!map.write(tmp, OIIO::TypeDesc::UINT8))
-      throw std::runtime_error(fmt::format("{}: cannot write heat map: {}", path, map.geterror()));
-  });
+  write_image_file(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), OIIO::TypeDesc::FLOAT, px.data());
 }
 
 }  // namespace shadecast

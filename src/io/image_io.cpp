@@ -1,6 +1,6 @@
 #include "shadecast/io/image_io.h"
 
-#include "shadecast/base/atomic_file.h"
+#include "shadecast/io/image_writer.h"
 
 #include <algorithm>
 #include <cstring>
@@ -109,13 +109,7 @@ void write_image(const std::string& path, const Framebuffer& fb, const std::stri
     format = OIIO::TypeDesc::FLOAT;  // OIIO quantizes to the file's UINT8
   }
 
-  write_atomically(path, [&](const std::string& tmp) {
-    auto out = OIIO::ImageOutput::create(tmp);
-    if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
-    bool ok = out->open(tmp, spec) && out->write_image(format, data);
-    ok = out->close() && ok;
-    if (!ok) throw std::runtime_error(fmt::format("{}: cannot write image: {}", path, out->geterror()));
-  });
+  write_image_file(path, spec, format, data);
 }
 
 }  // namespace shadecast

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
-#include "shadecast/base/atomic_file.h"
+#include "shadecast/io/image_writer.h"
 
 namespace shadecast {
 namespace {
@@ -51,10 +52,11 @@ void write_sheet(const std::string& path, const SheetImage& s) {
     OIIO::ImageBufAlgo::paste(sheet, x, top, 0, 0, panel_buffer(s.panels[k], w, h));
     text(x + 4, top + h + label_height - 6, s.panels[k].label, w - 8);
   }
-  write_atomically(path, [&](const std::string& tmp) {
-    if (!sheet.write(tmp, OIIO::TypeDesc::UINT8))
-      throw std::runtime_error(fmt::format("{}: cannot write sheet: {}", path, sheet.geterror()));
-  });
+  OIIO::ImageSpec file = sheet.spec();
+  file.set_format(OIIO::TypeDesc::UINT8);
+  std::vector<float> px(size_t(file.width) * size_t(file.height) * size_t(file.nchannels));
+  sheet.get_pixels(sheet.roi(), OIIO::TypeDesc::FLOAT, px.data());
+  write_image_file(path, file, OIIO::TypeDesc::FLOAT, px.data());
 }
 
 }  // namespace shadecast
