@@ -58,6 +58,7 @@ find_package(FastFloat REQUIRED)
 add_library(shadecast_core STATIC
   src/base/allocator.cpp
   src/base/atomic_file.cpp
+  src/base/input_file.cpp
   src/base/memory_stats.cpp
   src/scene/lights.cpp
   src/scene/mesh_generator.cpp

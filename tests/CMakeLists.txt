@@ -9,6 +9,7 @@ add_executable(shadecast_tests
   test_atomic_file.cpp
   test_camera.cpp
   test_foreign_inputs.cpp
+  test_hostile_input.cpp
   test_cli.cpp
   test_interpolation.cpp
   test_kernels.cpp

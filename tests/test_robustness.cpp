@@ -19,13 +19,14 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-Scene sphere_scene(const testing::TempDir& dir, const std::string& attenuation = "[1, 0.1, 0]") {
+Scene sphere_scene(const testing::TempDir& dir, const std::string& color = "[1, 1, 1]",
+                   const std::string& kd = "[0.6, 0.5, 0.4]") {
   write_obj(make_uv_sphere(300, 1.0f), dir.file("s.obj"), true);
   return prepare_scene(parse_scene(R"({
     "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 40, "height": 30},
     "ambient": [0.1, 0.1, 0.1],
-    "objects": [{"mesh": "s.obj", "material": {"kd": [0.6, 0.5, 0.4], "ks": [0.3, 0.3, 0.3], "ns": 20}}],
-    "lights": [{"type": "point", "position": [0, 0, 3], "color": [1, 1, 1], "attenuation": )" + attenuation + "}]}",
+    "objects": [{"mesh": "s.obj", "material": {"kd": )" + kd + R"(, "ks": [0.3, 0.3, 0.3], "ns": 20}}],
+    "lights": [{"type": "point", "position": [0, 0, 3], "attenuation": [1, 0.1, 0], "color": )" + color + "}]}",
                                    dir.file("s.json")));
 }
 
@@ -73,9 +74,10 @@ TEST_CASE("an Accel that throws halfway releases every Embree handle", "[robustn
 
 TEST_CASE("a value that overflows to infinity or NaN is stored as 0 and counted, never as white", "[robustness]") {
   testing::TempDir dir;
-  // a0 = 1e-45 (a denormal, accepted as positive): 1 / a0 overflows float, so every lit
-  // sample's diffuse term is infinite (NaN where N.L = 0 exactly).
-  const Scene scene = sphere_scene(dir, "[1e-45, 0, 0]");
+  // A light colour near FLT_MAX times kd = 3 overflows float, so every lit sample's
+  // diffuse term is infinite (NaN where N.L = 0 exactly). (An overflowing attenuation
+  // is refused when the scene is prepared: test_hostile_input.cpp.)
+  const Scene scene = sphere_scene(dir, "[3e38, 3e38, 3e38]", "[3, 3, 3]");
   const Accel accel(scene);
   for (KernelRequest k : {KernelRequest::automatic, KernelRequest::generic})
     for (ShadingMode m : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
@@ -100,8 +102,8 @@ TEST_CASE("a value that overflows to infinity or NaN is stored as 0 and counted,
   // The command line says so on stderr, even with --quiet, and in --stats.
   std::ofstream(dir.file("s.json"))
       << R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 40, "height": 30},
-            "objects": [{"mesh": "s.obj"}],
-            "lights": [{"type": "point", "position": [0, 0, 3], "color": [1, 1, 1], "attenuation": [1e-45, 0, 0]}]})";
+            "objects": [{"mesh": "s.obj", "material": {"kd": [3, 3, 3]}}],
+            "lights": [{"type": "point", "position": [0, 0, 3], "color": [3e38, 3e38, 3e38]}]})";
   const auto r = testing::run_shadecast("render " + dir.file("s.json") + " -o " + dir.file("o.exr") + " --quiet --stats", dir);
   INFO(r.output);
   CHECK(r.exit_code == 0);

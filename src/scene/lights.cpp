@@ -16,7 +16,7 @@ std::vector<Light> prepare_lights(const std::vector<LightDesc>& descs, float sce
     l.color = d.color;
     l.position = to_float(d.position);
     if (d.type == LightType::directional) {
-      l.to_light = -normalize(d.direction);
+      l.to_light = -unit_vector(d.direction);
     } else {
       l.a0 = d.attenuation[0];
       l.a1 = d.attenuation[1];
@@ -24,7 +24,7 @@ std::vector<Light> prepare_lights(const std::vector<LightDesc>& descs, float sce
       l.min_distance = min_distance_fraction * scene_size;
     }
     if (d.type == LightType::spot) {
-      l.axis = normalize(d.direction);
+      l.axis = unit_vector(d.direction);
       l.exponent = d.exponent;
       // cutoff 180 means "no cone" (OpenGL's GL_SPOT_CUTOFF): f_ang = 1, a point light.
       l.has_cone = d.cutoff_deg != 180;

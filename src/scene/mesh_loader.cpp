@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
+#include "shadecast/base/input_file.h"
 #include "shadecast/scene/obj_reader.h"
 
 namespace shadecast {
@@ -24,28 +25,16 @@ namespace {
 // reads such pages again from the file.
 class MappedFile {
  public:
-  explicit MappedFile(const std::string& path) {
-    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd_ < 0) throw InputError(fmt::format("{}: cannot open mesh file ({})", path, std::strerror(errno)));
-    struct stat st {};
-    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
-      ::close(fd_);
-      throw InputError(fmt::format("{}: cannot open mesh file (not a regular file)", path));
-    }
-    size_ = size_t(st.st_size);
+  explicit MappedFile(const std::string& path) : file_(path, "mesh file", max_obj_file_bytes), size_(file_.size()) {
     if (size_ > 0) {
-      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
-      if (p == MAP_FAILED) {
-        ::close(fd_);
-        throw InputError(fmt::format("{}: cannot map mesh file ({})", path, std::strerror(errno)));
-      }
+      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, file_.fd(), 0);
+      if (p == MAP_FAILED) throw InputError(fmt::format("{}: cannot map mesh file ({})", path, std::strerror(errno)));
       data_ = static_cast<const char*>(p);
       ::madvise(p, size_, MADV_SEQUENTIAL);
     }
   }
   ~MappedFile() {
     if (data_) ::munmap(const_cast<char*>(data_), size_);
-    ::close(fd_);
   }
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
@@ -59,7 +48,7 @@ class MappedFile {
   }
 
  private:
-  int fd_ = -1;
+  InputFile file_;
   const char* data_ = nullptr;
   size_t size_ = 0;
 };
@@ -67,18 +56,16 @@ class MappedFile {
 }  // namespace
 
 Mesh load_obj(const std::string& path, const ObjOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(fmt::format("{}: cannot open mesh file", path));
   const MappedFile file(path);
   // MTL files are looked up beside the OBJ (a relative name) or where an absolute name says.
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   const MtlLookup lookup = [&](const std::string& name) -> std::optional<MtlText> {
     const std::filesystem::path p = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dir / name;
+    // A missing MTL is a warning (obj_reader); anything else that is not a readable
+    // regular file of bounded size (a FIFO, /dev/zero, a folder) is refused.
     std::error_code e;
-    if (!std::filesystem::is_regular_file(p, e)) return std::nullopt;
-    std::ifstream in(p, std::ios::binary);
-    if (!in) return std::nullopt;
-    return MtlText{p.string(), std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())};
+    if (!std::filesystem::exists(std::filesystem::symlink_status(p, e))) return std::nullopt;
+    return MtlText{p.string(), read_input_file(p.string(), "material file", max_mtl_file_bytes)};
   };
   return read_obj(file.text(), path, lookup, options,
                   [&](const char* b, const char* e) { file.release(b, e); });

@@ -31,6 +31,28 @@ float Scene::size() const {
   return d > 0 && std::isfinite(d) ? d : 1.0f;
 }
 
+namespace {
+
+// 1 / (a0 + a1 d + a2 d^2) is largest at the clamped distance d = min_distance. With
+// coefficients so small that this peak nears float's range, the shader's factor is inf, and inf * 0 (an unlit side, outside a spot's cone) NaN:
+// a wrong image. Refused here, once, in double, where the scene's size (and so
+// min_distance) is known; the per-pixel formula stays as it is.
+void check_attenuation_range(const std::vector<Light>& lights, const std::string& path) {
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const Light& l = lights[i];
+    if (l.type == LightType::directional) continue;
+    const double d = l.min_distance;
+    const double peak = 1.0 / (double(l.a0) + d * (double(l.a1) + d * double(l.a2)));
+    if (!(peak <= max_attenuation))
+      throw InputError(fmt::format(
+          "{}: lights[{}].attenuation: 1/(a0 + a1 d + a2 d^2) reaches {:.3g} at the nearest distance d = {:.3g} "
+          "(1e-6 of the scene's size), beyond the {:.0e} that float shading can carry; give larger coefficients",
+          path, i, peak, d, max_attenuation));
+  }
+}
+
+}  // namespace
+
 Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals) {
   return prepare_scene(std::move(desc), [](const ObjectDesc& o) { return load_obj(o.mesh_path); }, vertex_normals);
 }
@@ -69,6 +91,7 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
   std::vector<LightDesc> lights = desc.lights;
   for (LightDesc& l : lights) l.position = l.position - scene.origin;
   scene.lights = prepare_lights(lights, scene.size());
+  check_attenuation_range(scene.lights, desc.path);
   return scene;
 }
 

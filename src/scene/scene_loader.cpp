@@ -5,15 +5,15 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
+#include <set>
 #include <unordered_map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "shadecast/base/error.h"
+#include "shadecast/base/input_file.h"
 
 namespace shadecast {
 
@@ -166,10 +166,11 @@ CameraDesc read_camera(const Reader& r, const json& j, const std::string& f) {
   c.width = r.positive_int(r.required(j, f, "width"), f + ".width", 1 << 16);
   c.height = r.positive_int(r.required(j, f, "height"), f + ".height", 1 << 16);
 
-  const Vec3 fwd = to_float(c.look_at - c.position);
-  if (!(dot(fwd, fwd) > 0)) r.fail(f + ".look_at", "must differ from " + f + ".position");
-  // right = normalize(cross(fwd, up)) in the spec's camera: it must exist.
-  const Vec3 right = cross(normalize(fwd), normalize(c.up));
+  const DVec3 fwd = c.look_at - c.position;
+  if (!(fwd.x != 0 || fwd.y != 0 || fwd.z != 0)) r.fail(f + ".look_at", "must differ from " + f + ".position");
+  // right = normalize(cross(fwd, up)) in the spec's camera: it must exist. In double
+  // (unit_vector), so that huge or tiny coordinates are not taken for parallel vectors.
+  const Vec3 right = cross(unit_vector(fwd), unit_vector(c.up));
   if (!(dot(right, right) > 1e-12f))
     r.fail(f + ".up", "is parallel to the view direction (look_at - position)");
   return c;
@@ -288,10 +289,63 @@ std::pair<size_t, size_t> line_and_column(const std::string& text, size_t byte) 
   return {line, col};
 }
 
+// Where each object's keys are while the JSON is parsed: a key seen twice in one
+// object is refused (nlohmann keeps the last one silently), named with its path.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(const std::string& path) : path_(path) {}
+
+  bool operator()(int, json::parse_event_t event, const json& parsed) {
+    using E = json::parse_event_t;
+    if (event == E::object_start || event == E::array_start) {
+      frames_.push_back({event == E::array_start, 0, {}, {}});
+    } else if (event == E::object_end || event == E::array_end) {
+      frames_.pop_back();
+      element_done();
+    } else if (event == E::key) {
+      Frame& f = frames_.back();
+      f.key = parsed.get<std::string>();
+      if (!f.keys.insert(f.key).second)
+        throw InputError(fmt::format("{}: {}: duplicate key (each key may appear once in an object)", path_,
+                                     field()));
+    } else if (event == E::value) {
+      element_done();
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    size_t index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  void element_done() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  // "lights[1].color": the keys and indices from the top down to the current key.
+  std::string field() const {
+    std::string out;
+    for (const Frame& f : frames_)
+      out += f.array ? fmt::format("[{}]", f.index) : (out.empty() ? "" : ".") + f.key;
+    return out;
+  }
+  const std::string& path_;
+  std::vector<Frame> frames_;
+};
+
 json parse_json(const std::string& text, const std::string& path) {
+  // nlohmann stops at a NUL byte as at the end of the text and accepts what came
+  // before; JSON text holds none (a string must escape it), so it is refused.
+  if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+    auto [line, col] = line_and_column(text, nul + 1);
+    throw InputError(fmt::format("{}:{}:{}: a NUL byte: JSON text holds none (a binary or truncated file?)", path,
+                                 line, col));
+  }
   json root;
   try {
-    root = json::parse(text);
+    root = json::parse(text, DuplicateKeyCheck(path));
   } catch (const json::parse_error& e) {
     auto [line, col] = line_and_column(text, e.byte);
     std::string what = e.what();
@@ -312,15 +366,7 @@ json parse_json(const std::string& text, const std::string& path) {
 }
 
 std::string read_text(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fmt::format("{}: cannot open {} (no such file)", path, what));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open {}", path, what));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(fmt::format("{}: cannot read {}", path, what));
-  return text.str();
+  return read_input_file(path, what, max_scene_file_bytes);
 }
 
 }  // namespace
@@ -378,6 +424,11 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
     if (lights[i].contains("name")) {
       if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
         r.fail(f + ".name", fmt::format("\"{}\" may only hold letters, digits, '_' and '-'", name));
+      // OpenEXR truncates a channel name to 255 bytes, which would merge two lights'
+      // layers: refused rather than shortened, so the layer is the name the user gave.
+      if (name.size() > max_light_name_length)
+        r.fail(f + ".name", fmt::format("is {} characters long; at most {} fit an EXR channel name (light.<name>.R, "
+                                        "255 bytes)", name.size(), max_light_name_length));
     }
   }
   std::unordered_map<std::string, size_t> named;

@@ -62,6 +62,19 @@ constexpr DVec3 operator+(DVec3 a, DVec3 b) { return {a.x + b.x, a.y + b.y, a.z 
 constexpr DVec3 operator-(DVec3 a, DVec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 constexpr Vec3 to_float(DVec3 a) { return {float(a.x), float(a.y), float(a.z)}; }
 constexpr bool operator==(DVec3 a, DVec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+constexpr DVec3 cross(DVec3 a, DVec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Unit vector along `a`, computed in double with a range-safe length (std::hypot):
+// right for any finite non-zero input, where float's |a|^2 underflows below |a| ~ 1e-19
+// ([1e-30, 0, 0] would give 1/0) and overflows above 1e19. For directions taken from
+// a scene once, when it is prepared (lights, the camera), never per pixel.
+inline Vec3 unit_vector(DVec3 a) {
+  const double len = std::hypot(a.x, a.y, a.z);
+  return to_float({a.x / len, a.y / len, a.z / len});
+}
+inline Vec3 unit_vector(Vec3 a) { return unit_vector(to_double(a)); }
 
 struct Rgb {
   float r = 0, g = 0, b = 0;

@@ -13,6 +13,10 @@
 
 namespace shadecast {
 
+// A light's name is its EXR layer, light.<name>.R: OpenEXR's 255-byte channel names
+// leave this much for it.
+inline constexpr size_t max_light_name_length = 255 - (sizeof("light.") - 1) - (sizeof(".R") - 1);
+
 SceneDesc load_scene(const std::string& path);
 
 // The same, from text already in memory; `path` is used for messages and to resolve

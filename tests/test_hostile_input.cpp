@@ -1,0 +1,157 @@
+// Input a hostile user would try (issue 17): each family is refused with a message
+// naming the file and the field or option, or rendered right; none is accepted and
+// rendered wrong.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <sys/stat.h>
+
+#include "helpers.h"
+#include "shadecast/base/error.h"
+#include "shadecast/base/input_file.h"
+#include "shadecast/scene/lights.h"
+#include "shadecast/scene/mesh_loader.h"
+#include "shadecast/scene/scene.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/camera.h"
+#include "shadecast/trace/render.h"
+
+using namespace shadecast;
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::string camera =
+    R"("camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 48, "height": 36})";
+
+std::string scene_with_light(const std::string& light) {
+  return "{" + camera + R"(, "ambient": [0.1, 0.1, 0.1],
+    "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1},
+                 "material": {"kd": [0.6, 0.5, 0.4], "ks": [0.3, 0.3, 0.3], "ns": 20}}],
+    "lights": [)" + light + "]}";
+}
+
+Framebuffer render_text(const std::string& text) {
+  const Scene scene = prepare_scene(parse_scene(text, "/scenes/s.json"));
+  const Accel accel(scene);
+  RenderReport report;
+  Framebuffer fb = render(scene, accel, scene.settings, &report);
+  REQUIRE(report.nonfinite_pixels == 0);
+  return fb;
+}
+
+}  // namespace
+
+TEST_CASE("tiny and huge directions are normalised right", "[hostile]") {
+  // By hand: [1e-30, 0, 0] is +x, [3e-30, 4e-30, 0] is (0.6, 0.8, 0); float's |v|^2
+  // underflows to 0 for both. [3e30, 4e30, 0] overflows it.
+  std::vector<LightDesc> d(3);
+  d[0].type = LightType::directional;
+  d[0].direction = {1e-30f, 0, 0};
+  d[1].type = LightType::spot;
+  d[1].direction = {3e-30f, 4e-30f, 0};
+  d[1].cutoff_deg = 30;
+  d[2].type = LightType::directional;
+  d[2].direction = {3e30f, 4e30f, 0};
+  const std::vector<Light> l = prepare_lights(d);
+  CHECK(l[0].to_light == Vec3{-1, 0, 0});
+  CHECK(l[1].axis.x == Approx(0.6f).epsilon(1e-7));
+  CHECK(l[1].axis.y == Approx(0.8f).epsilon(1e-7));
+  CHECK(l[1].axis.z == 0);
+  CHECK(l[2].to_light.x == Approx(-0.6f).epsilon(1e-7));
+  CHECK(l[2].to_light.y == Approx(-0.8f).epsilon(1e-7));
+
+  // A light along a tiny direction lights the scene exactly as along the unit one.
+  for (const char* type : {R"("type": "directional")", R"("type": "spot", "position": [0, 0, 6], "cutoff_deg": 30)"}) {
+    INFO(type);
+    const auto light = [&](const char* dir) {
+      return fmt::format(R"({{{}, "direction": {}, "color": [1, 1, 1]}})", type, dir);
+    };
+    const Framebuffer tiny = render_text(scene_with_light(light("[0, 0, -1e-30]")));
+    const Framebuffer unit = render_text(scene_with_light(light("[0, 0, -1]")));
+    CHECK(std::memcmp(tiny.rgba.data(), unit.rgba.data(), unit.rgba.size() * sizeof(float)) == 0);
+    CHECK(unit.rgba[4 * unit.index(24, 18)] > 0.5f);  // lit: ka*Ia + kd*Il at least
+  }
+
+  // A camera 3e38 from what it looks at: the view direction is -z, not "parallel to up".
+  const std::string far = R"({"camera": {"position": [0, 0, 3e38], "look_at": [0, 0, 0], "up": [0, 1, 0],
+    "fov_y": 40, "width": 8, "height": 8}, "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}], "lights": []})";
+  const SceneDesc s = parse_scene(far, "/scenes/far.json");
+  const Camera c = Camera::from(s.settings.camera, s.settings.camera.position);
+  CHECK(c.fwd == Vec3{0, 0, -1});
+  CHECK(c.right == Vec3{1, 0, 0});
+}
+
+TEST_CASE("attenuation that would overflow float is refused with the reason", "[hostile]") {
+  // 1 / 1e-45 = 7e44 is beyond float: the lit side was inf, the unlit inf * 0 = NaN.
+  const std::string bad = scene_with_light(
+      R"({"type": "point", "position": [0, 0, 3], "color": [1, 1, 1], "attenuation": [1e-45, 0, 0]})");
+  CHECK_THROWS_WITH(prepare_scene(parse_scene(bad, "/scenes/s.json")),
+                    Contains("/scenes/s.json") && Contains("lights[0].attenuation") && Contains("1e+30"));
+  // a0 = 0 with a tiny a2: the peak at the clamped distance (1e-6 of the scene's size
+  // 2 sqrt(3)) is 1 / (1e-20 (3.46e-6)^2) = 8.3e30: refused; a2 = 1e-17 (8.3e27) is not.
+  CHECK_THROWS(prepare_scene(parse_scene(scene_with_light(
+      R"({"type": "spot", "position": [0, 0, 3], "direction": [0, 0, -1], "cutoff_deg": 40, "color": [1, 1, 1],
+          "attenuation": [0, 0, 1e-20]})"), "/scenes/s.json")));
+  const Framebuffer ok = render_text(scene_with_light(
+      R"({"type": "spot", "position": [0, 0, 3], "direction": [0, 0, -1], "cutoff_deg": 40, "color": [1, 1, 1],
+          "attenuation": [0, 0, 1e-17]})"));
+  for (float v : ok.rgba) REQUIRE(std::isfinite(v));
+}
+
+TEST_CASE("duplicated keys, a NUL byte and over-long light names are refused", "[hostile]") {
+  const std::string dup = scene_with_light(R"({"type": "point", "position": [0, 0, 3], "color": [1, 1, 1], "color": [0, 0, 0]})");
+  CHECK_THROWS_WITH(parse_scene(dup, "/scenes/s.json"),
+                    Contains("/scenes/s.json") && Contains("lights[0].color") && Contains("duplicate key"));
+  const std::string top = "{" + camera + ", " + camera.substr(0, camera.size() - 1) + R"(, "objects": [], "lights": []})";
+  CHECK_THROWS_WITH(parse_scene(top, "/scenes/s.json"), Contains("camera: duplicate key"));
+  // Two objects with the same keys are not duplicates.
+  CHECK_NOTHROW(parse_scene(scene_with_light(R"({"type": "point", "position": [0, 0, 3], "color": [1, 1, 1]},
+                                                {"type": "point", "position": [0, 0, 3], "color": [1, 1, 1]})"),
+                            "/scenes/s.json"));
+
+  const std::string with_nul = scene_with_light("") + std::string("\n\0{\"x\": 1}", 10);
+  CHECK_THROWS_WITH(parse_scene(with_nul, "/scenes/s.json"), Contains("/scenes/s.json:5:1:") && Contains("NUL byte"));
+
+  auto named = [](size_t n) {
+    return scene_with_light(R"({"type": "point", "name": ")" + std::string(n, 'a') +
+                            R"(", "position": [0, 0, 3], "color": [1, 1, 1]})");
+  };
+  // light.<name>.R is OpenEXR's 255-byte limit at 247 characters.
+  CHECK(max_light_name_length == 247);
+  CHECK_NOTHROW(parse_scene(named(247), "/scenes/s.json"));
+  CHECK_THROWS_WITH(parse_scene(named(248), "/scenes/s.json"), Contains("lights[0].name") && Contains("at most 247"));
+}
+
+TEST_CASE("every input file is a regular file of bounded size, or refused saying what it is", "[hostile]") {
+  testing::TempDir dir;
+  const std::string fifo = dir.file("pipe");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  std::filesystem::create_symlink(dir.file("loop-b"), dir.file("loop-a"));
+  std::filesystem::create_symlink(dir.file("loop-a"), dir.file("loop-b"));
+  CHECK_THROWS_WITH(load_scene(fifo), Contains("pipe: cannot open scene file: is a FIFO"));  // did not block
+  CHECK_THROWS_WITH(load_scene(dir.path().string()), Contains("is a directory"));
+  CHECK_THROWS_WITH(load_obj(dir.file("loop-a")), Contains("cannot open mesh file: too many levels of symbolic links"));
+  CHECK_THROWS_WITH(load_obj("/dev/zero"), Contains("/dev/zero: cannot open mesh file: is a device"));
+  CHECK_THROWS_WITH(load_obj(dir.path().string()), Contains("cannot open mesh file: is a directory"));
+
+  // mtllib naming a FIFO or /dev/zero: refused (it used to hang or fill the memory).
+  for (const std::string& mtl : {fifo, std::string("/dev/zero")}) {
+    const std::string obj = dir.write("m.obj", "mtllib " + mtl + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    CHECK_THROWS_WITH(load_obj(obj), Contains(mtl) && Contains("cannot open material file"));
+  }
+  // A missing MTL is still only a warning.
+  const Mesh m = load_obj(dir.write("n.obj", "mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  CHECK(m.triangles.size() == 1);
+
+  // Over the scene file's bound (a sparse file: no disk used).
+  const std::string big = dir.file("big.json");
+  std::filesystem::resize_file(dir.write("big.json", "{"), max_scene_file_bytes + 1);
+  CHECK_THROWS_WITH(load_scene(big), Contains("big.json: cannot open scene file: is 16.0 MiB") &&
+                                         Contains("at most 16.0 MiB"));
+}
