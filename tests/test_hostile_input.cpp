@@ -30,7 +30,7 @@ const std::string camera =
     R"("camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 48, "height": 36})";
 
 std::string scene_with_light(const std::string& light) {
-  return "{" + camera + R"(, "ambient": [0.1, 0.1, 0.1],
+  return std::string("{") + camera + R"(, "ambient": [0.1, 0.1, 0.1],
     "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1},
                  "material": {"kd": [0.6, 0.5, 0.4], "ks": [0.3, 0.3, 0.3], "ns": 20}}],
     "lights": [)" + light + "]}";
@@ -108,7 +108,7 @@ TEST_CASE("duplicated keys, a NUL byte and over-long light names are refused", "
   const std::string dup = scene_with_light(R"({"type": "point", "position": [0, 0, 3], "color": [1, 1, 1], "color": [0, 0, 0]})");
   CHECK_THROWS_WITH(parse_scene(dup, "/scenes/s.json"),
                     Contains("/scenes/s.json") && Contains("lights[0].color") && Contains("duplicate key"));
-  const std::string top = "{" + camera + ", " + camera.substr(0, camera.size() - 1) + R"(, "objects": [], "lights": []})";
+  const std::string top = std::string("{") + camera + ", " + camera.substr(0, camera.size() - 1) + R"(, "objects": [], "lights": []})";
   CHECK_THROWS_WITH(parse_scene(top, "/scenes/s.json"), Contains("camera: duplicate key"));
   // Two objects with the same keys are not duplicates.
   CHECK_NOTHROW(parse_scene(scene_with_light(R"({"type": "point", "position": [0, 0, 3], "color": [1, 1, 1]},
@@ -154,4 +154,79 @@ TEST_CASE("every input file is a regular file of bounded size, or refused saying
   std::filesystem::resize_file(dir.write("big.json", "{"), max_scene_file_bytes + 1);
   CHECK_THROWS_WITH(load_scene(big), Contains("big.json: cannot open scene file: is 16.0 MiB") &&
                                          Contains("at most 16.0 MiB"));
+}
+
+TEST_CASE("the command line's numbers are parsed strictly and derived sizes checked", "[hostile][cli]") {
+  testing::TempDir dir;
+  const std::string tall = dir.write("tall.json", std::string("{") + (R"("camera": {"position": [0, 0, 5], "look_at": [0, 0, 0],
+    "up": [0, 1, 0], "fov_y": 40, "width": 1, "height": 65536}, "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}],
+    "lights": []})"));
+  const std::string out = dir.file("o.exr");
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      // 65536 x 65536 / 1 wrapped around int; now said with the aspect ratio.
+      {"render " + tall + " -o " + out + " --width 65536", "makes the height 4294967296, over 65536"},
+      {"render " + tall + " -o " + out + " --tile 4294967296/4294967297", "n = 4294967297: must be an integer in [1, 65536]"},
+      {"render " + tall + " -o " + out + " --tile 1/2x", "not an integer"},
+      {"render " + tall + " -o " + out + " --supersample 0x10", "0x10: not an integer"},
+      {"render " + tall + " -o " + out + " --width 99999999999999999999", "must be an integer in [1, 65536]"},
+      {"mesh sphere --radius nan -o " + dir.file("m.obj"), "nan: must be a finite number > 0"},
+      {"validate " + tall + " --max-error nan", "nan: must be a finite number >= 0"},
+      {"validate " + tall + " --mode \"\"", "names no mode"},
+      {"validate " + tall + " --mode ,", "names no mode"},
+  };
+  for (const Case& c : cases) {
+    const auto r = testing::run_shadecast(c.args, dir);
+    INFO(c.args << "\n" << r.output);
+    CHECK(r.exit_code != 0);
+    CHECK_THAT(r.output, Contains(c.expect));
+    CHECK_FALSE(std::filesystem::exists(out));
+    CHECK_FALSE(std::filesystem::exists(dir.file("m.obj")));
+  }
+}
+
+TEST_CASE("outputs, sequences and memory are checked before any work; unused input is warned about", "[hostile][cli]") {
+  testing::TempDir dir;
+  const std::string body = std::string("{") + camera + R"(, "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})";
+  const std::string scene = dir.write("s.json", body);
+  const std::string scene_exr = dir.write("scene.exr", body);  // a scene named like an image
+  const std::string cams = dir.write("cams.json", R"([
+    {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 32, "height": 24},
+    {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 32, "height": 2}])");
+  std::filesystem::create_directories(dir.file("folder.exr"));
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"render " + scene_exr + " -o " + scene_exr, "is the input file"},
+      {"render " + scene + " -o " + dir.file("folder.exr"), "is a directory"},
+      {"render " + scene + " -o " + dir.file(std::string(245, 'x') + ".exr"), "name is too long"},
+      {"render " + scene + " -o " + dir.file("s.json/x.exr"), "is not a folder"},
+      // Frame 1 cannot be cut in 3 bands: said before frame 0 is written.
+      {"render " + scene + " --cameras " + cams + " -o " + dir.file("f_#.exr") + " --tile 1/3",
+       "needs n <= the image height (2) (frame 1 of"},
+      // 65536^2 pixels with AOVs: over 500 GiB, refused up front with the figure.
+      {"render " + scene + " -o " + dir.file("big.exr") + " --width 65536 --height 65536 --aov z,n,p",
+       "needs about 528.00 GiB, more than the"},
+  };
+  for (const Case& c : cases) {
+    const auto r = testing::run_shadecast(c.args, dir);
+    INFO(c.args << "\n" << r.output);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Contains(c.expect));
+    CHECK_THAT(r.output, !Contains("wrote"));
+  }
+  CHECK(testing::run_shadecast("info " + scene_exr, dir).exit_code == 0);  // the scene is intact
+  CHECK_FALSE(std::filesystem::exists(dir.file("f_0.exr")));
+  CHECK_FALSE(std::filesystem::exists(dir.file("big.exr")));
+
+  // Accepted and not used: a warning naming the option.
+  const auto png = testing::run_shadecast("render " + scene + " -o " + dir.file("p.png") + " --aov z --tile 0/2", dir);
+  INFO(png.output);
+  CHECK(png.exit_code == 0);
+  CHECK_THAT(png.output, Contains("warning: --aov z:") && Contains("AOVs go only into an EXR"));
+  CHECK_THAT(png.output, Contains("warning: --tile 0/2:") && Contains("without a data window"));
 }

@@ -8,6 +8,7 @@
 
 #include "shadecast/base/atomic_file.h"
 #include "shadecast/base/error.h"
+#include "shadecast/base/input_file.h"
 #include "shadecast/base/memory_stats.h"
 #include "shadecast/cli/progress.h"
 #include "shadecast/io/image_formats.h"
@@ -49,6 +50,31 @@ void report_nonfinite(const RenderReport& r, const std::string& output) {
                output, r.nonfinite_pixels);
 }
 
+// What one frame holds at once: its framebuffer, and while it is written the EXR's
+// packed channels (as many bytes as the framebuffer's values) and the encoded file (at
+// most as large again, uncompressed), or a preview's float RGB and its encoding.
+// Supersampling adds nothing: samples are box-filtered per 4x4 packet, never stored.
+size_t frame_memory_bytes(const RenderSettings& s, size_t lights, bool exr, bool preview) {
+  const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
+  const int w = c.x1 - c.x0, h = c.y1 - c.y0;
+  const size_t fb = Framebuffer::bytes_for(w, h, s.aovs, lights);
+  const size_t preview_bytes = size_t(w) * size_t(h) * (3 * sizeof(float) + 3);
+  return fb + (exr ? 2 * fb : preview_bytes) + (preview ? preview_bytes : 0);
+}
+
+// Refuses, before anything is allocated, a frame that cannot fit in what the process
+// may still allocate (a bad_alloc after seconds of rendering otherwise).
+void check_frame_memory(const RenderSettings& s, size_t lights, bool exr, bool preview, const std::string& scene) {
+  const size_t need = frame_memory_bytes(s, lights, exr, preview);
+  const size_t have = available_memory_bytes();
+  if (need > have)
+    throw InputError(fmt::format(
+        "{}: a {} x {} frame{} needs about {:.2f} GiB, more than the {:.2f} GiB this process can allocate now "
+        "(the least of MemAvailable, the cgroup's memory.max and ulimit -v); render it in parts with --tile i/n",
+        scene, s.camera.width, s.camera.height, s.aovs.any_sampled() || s.aovs.any_term() || s.aovs.lights ? " with AOVs" : "",
+        double(need) / double(1ull << 30), double(have) / double(1ull << 30)));
+}
+
 }  // namespace
 
 int run_render(const RenderCommand& c, ImagePlugin& images) {
@@ -56,7 +82,15 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   // camera (its position is the origin every frame is traced relative to, so one BVH
   // serves them all).
   auto t0 = Clock::now();
+  // Where the images go is checked before any work (and again against the meshes).
+  const auto first_path = [&](const std::string& p) { return c.cameras.empty() ? p : frame_path(p, c.frame.value_or(0)); };
+  std::vector<std::string> inputs = {c.scene, c.cameras};
+  check_output_path(first_path(c.output), "-o", inputs);
+  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", inputs);
   SceneDesc desc = load_scene(c.scene);
+  for (const ObjectDesc& o : desc.objects) inputs.push_back(o.mesh_path);
+  check_output_path(first_path(c.output), "-o", inputs);
+  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", inputs);
   std::vector<CameraDesc> cameras;
   if (!c.cameras.empty()) {
     cameras = load_cameras(c.cameras);
@@ -75,15 +109,24 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   RenderSettings settings = c.overrides.applied_to(scene.settings);
   settings.aovs = c.aovs;
   settings.kernel = c.kernel;
-  if (c.tile && c.tile->second > settings.camera.height)
-    throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({})", c.tile->first, c.tile->second,
-                                 settings.camera.height));
+  const int first = c.frame.value_or(0);
+  const int last = cameras.empty() ? 0 : c.frame ? *c.frame : int(cameras.size()) - 1;
+  // Every frame of a sequence is checked before frame 0 is rendered: its size (as the
+  // overrides make it), the tile it is cut into, and the memory it needs.
+  for (int f = first; f <= last; ++f) {
+    RenderSettings frame = settings;
+    if (!cameras.empty()) frame.camera = c.overrides.applied_to(cameras[size_t(f)]);
+    const std::string where = cameras.empty() ? "" : fmt::format(" (frame {} of {})", f, c.cameras);
+    if (c.tile && c.tile->second > frame.camera.height)
+      throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({}){}", c.tile->first, c.tile->second,
+                                   frame.camera.height, where));
+    if (c.tile) frame.crop = tile_of(frame.camera.width, frame.camera.height, c.tile->first, c.tile->second);
+    check_frame_memory(frame, scene.lights.size(), ends_with_exr(c.output), !c.preview.empty(), c.scene + where);
+  }
   const ImageFunctions& write = images.get();  // a missing plugin is said before any rendering
 
   // One frame: Embree's fast (Morton) build, 4 to 5 times quicker on a 1M-triangle mesh
   // for a floor about 8% slower; several frames amortise the SAH build (bench/RESULTS.md).
-  const int first = c.frame.value_or(0);
-  const int last = cameras.empty() ? 0 : c.frame ? *c.frame : int(cameras.size()) - 1;
   const bool fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && first == last);
   t0 = Clock::now();
   const Accel accel(scene, fast_bvh ? BuildQuality::fast : BuildQuality::quality);
@@ -145,13 +188,14 @@ int run_info(const InfoCommand& c) {
 }
 
 int run_sheet(const SheetCommand& c, ImagePlugin& images) {
+  check_output_path(c.output, "-o", {c.scene});
   const Scene scene = prepare_scene(load_scene(c.scene));
   RenderSettings settings = scene.settings;
   settings.threads = c.threads;
   if (c.width) {
-    settings.camera.height =
-        std::max(1, int(std::lround(double(*c.width) * settings.camera.height / settings.camera.width)));
-    settings.camera.width = *c.width;
+    SettingsOverrides panel;
+    panel.width = c.width;
+    settings.camera = panel.applied_to(settings.camera);
   }
   const ImageFunctions& write = images.get();
   const Sheet sheet = make_sheet(scene, settings, c.options);
@@ -166,6 +210,9 @@ namespace {
 // validate --image: another renderer's image against the ray caster (image_check.h);
 // no OpenGL needed.
 int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
+  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene, c.image});
+  if (!c.json.empty()) check_output_path(c.json, "--json", {c.scene, c.image});
+  check_input_file(c.image, "image", max_image_file_bytes);
   const Scene scene = prepare_scene(load_scene(c.scene));
   RenderSettings settings = scene.settings;
   if (c.mode) settings.shading = *c.mode;
@@ -198,7 +245,12 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
 int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   if (!c.image.empty()) return run_validate_image(c, images);
 #ifdef SHADECAST_HAVE_GL
+  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene});
   const Scene scene = prepare_scene(load_scene(c.scene));
+  // No triangle, nothing compared: neither "held" nor "EXCEEDED" would be true.
+  if (scene.triangle_count() == 0)
+    throw InputError(fmt::format("{}: no triangles to compare (validate rasterizes meshes; spheres are ray-traced "
+                                 "only)", c.scene));
   const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
   ValidateOptions o;
   o.modes = c.modes;
@@ -234,6 +286,7 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
 }
 
 int run_mesh(const MeshCommand& c) {
+  check_output_path(c.output, "-o");
   const Mesh m = c.shape == "sphere" ? make_uv_sphere(c.triangles, c.radius)
                  : c.shape == "torus" ? make_torus(c.triangles, c.radius, c.minor_radius)
                                       : make_plane(c.triangles, c.radius);

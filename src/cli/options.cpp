@@ -1,8 +1,11 @@
 #include "shadecast/cli/options.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include <sched.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -53,6 +56,64 @@ AovSet parse_aovs(const std::string& list) {
   return a;
 }
 
+// The one integer parser of the command line: decimal digits only (no sign but '-',
+// no "0x10", "1e3" or "12abc", no wrap-around beyond 32 or 64 bits) and a range, both
+// said with the option when violated.
+long long parse_integer(const std::string& text, const std::string& option, long long lo, long long hi) {
+  long long v = 0;
+  const char* const end = text.data() + text.size();
+  const auto [at, ec] = std::from_chars(text.data(), end, v);
+  if (ec == std::errc::result_out_of_range || (ec == std::errc() && at == end && (v < lo || v > hi)))
+    throw InputError(fmt::format("{} {}: must be an integer in [{}, {}]", option, text, lo, hi));
+  if (ec != std::errc() || at != end || text.empty())
+    throw InputError(fmt::format("{} {}: not an integer (decimal digits expected)", option, text));
+  return v;
+}
+
+// parse_integer as a CLI11 check: runs on the text before CLI11 converts it.
+CLI::Validator integer_in(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](const std::string& text) -> std::string {
+        try {
+          parse_integer(text, "", lo, hi);
+          return {};
+        } catch (const InputError& e) {
+          return std::string(e.what()).substr(1);  // without the empty option's space
+        }
+      },
+      fmt::format("INT in [{} - {}]", lo, hi));
+}
+
+// A finite number, for options CLI11 would otherwise let NaN through (NaN > 0 is false,
+// but so is NaN <= 0, which is what CLI11's PositiveNumber tests).
+CLI::Validator finite_number(bool positive) {
+  return CLI::Validator(
+      [positive](const std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0)))
+          return fmt::format("{}: must be a finite number {} 0", text, positive ? ">" : ">=");
+        return {};
+      },
+      positive ? "POSITIVE" : "NONNEGATIVE");
+}
+
+// TBB runs at most one thread per CPU this process may use (its affinity mask) and
+// prints its own warning beyond; asking for more is capped here, with a warning.
+int capped_threads(int threads, bool quiet) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const int cpus = ::sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
+  if (cpus <= 0 || threads <= cpus) return threads;
+  if (!quiet)
+    std::fprintf(stderr, "shadecast: warning: --threads %d: this process may use %d CPUs; using %d threads\n", threads,
+                 cpus, cpus);
+  return cpus;
+}
+
+void warn(bool quiet, const std::string& what) {
+  if (!quiet) std::fprintf(stderr, "shadecast: warning: %s\n", what.c_str());
+}
+
 void check_image_path(const std::string& path, const char* option) {
   if (!is_supported_image_path(path))
     throw InputError(fmt::format("{}: {}: unknown image format (use .exr, .png or .jpg)", path, option));
@@ -61,12 +122,12 @@ void check_image_path(const std::string& path, const char* option) {
 // "--tile i/n": part i (0-based) of n bands of rows. That n is at most the image
 // height is checked once the scene is loaded.
 std::pair<int, int> parse_tile(const std::string& text) {
-  int i = -1, n = 0;
-  char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d %c %d %c", &i, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || i < 0 ||
-      i >= n)
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos)
     throw InputError(fmt::format("--tile {}: expected i/n, part i of n bands (0 <= i < n)", text));
-  return {i, n};
+  const long long n = parse_integer(text.substr(slash + 1), fmt::format("--tile {}: n =", text), 1, max_image_side);
+  const long long i = parse_integer(text.substr(0, slash), fmt::format("--tile {}: i =", text), 0, n - 1);
+  return {int(i), int(n)};
 }
 
 void check_frame_pattern(const std::string& path, const char* option) {
@@ -99,7 +160,7 @@ RenderCommand render_command(const RenderArgs& a) {
   c.overrides.width = a.width;
   c.overrides.height = a.height;
   c.overrides.supersample = a.supersample;
-  c.overrides.threads = a.threads;
+  c.overrides.threads = capped_threads(a.threads, a.quiet);
   c.aovs = parse_aovs(a.aov);
   c.kernel = a.kernel == "generic" ? KernelRequest::generic : KernelRequest::automatic;
   if (!a.tile.empty()) c.tile = parse_tile(a.tile);
@@ -109,6 +170,15 @@ RenderCommand render_command(const RenderArgs& a) {
   if (!c.cameras.empty()) {
     check_frame_pattern(c.output, "-o");
     if (!c.preview.empty()) check_frame_pattern(c.preview, "--preview");
+  }
+  // Accepted, and not used: said, naming the option.
+  if (!ends_with_exr(c.output)) {
+    if (!a.aov.empty())
+      warn(c.quiet, fmt::format("--aov {}: {} is an RGB preview; the AOVs go only into an EXR (give -o x.exr)", a.aov,
+                                c.output));
+    if (c.tile)
+      warn(c.quiet, fmt::format("--tile {}: {} is a preview without a data window: it holds the band's rows, but "
+                                "not where they go (give -o x.exr to assemble the parts)", a.tile, c.output));
   }
   c.compression = a.compression;
   c.bvh = a.bvh == "fast" ? BvhChoice::fast : a.bvh == "quality" ? BvhChoice::quality : BvhChoice::automatic;
@@ -120,11 +190,21 @@ RenderCommand render_command(const RenderArgs& a) {
 }  // namespace
 
 CameraDesc SettingsOverrides::applied_to(CameraDesc c) const {
+  const CameraDesc scene = c;
   const double aspect = double(c.width) / c.height;
+  // A side derived from the aspect ratio has the same bound as one given (in double,
+  // so a tall camera's derived height cannot wrap around int).
+  auto derived = [&](double side, const char* option, int given, const char* which) {
+    const double v = std::max(1.0, std::round(side));
+    if (v > max_image_side)
+      throw InputError(fmt::format("{} {}: the camera's aspect ratio ({} x {}) makes the {} {:.0f}, over {}", option,
+                                   given, scene.width, scene.height, which, v, max_image_side));
+    return int(v);
+  };
   if (width) c.width = *width;
   if (height) c.height = *height;
-  if (width && !height) c.height = std::max(1, int(std::lround(*width / aspect)));
-  if (height && !width) c.width = std::max(1, int(std::lround(*height * aspect)));
+  if (width && !height) c.height = derived(*width / aspect, "--width", *width, "height");
+  if (height && !width) c.width = derived(*height * aspect, "--height", *height, "width");
   return c;
 }
 
@@ -155,16 +235,16 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
   render->add_option("--shading", r.shading, "Override the shading mode: none, flat, gouraud, phong");
   render->add_option("--specular", r.specular, "Override the specular model: phong, blinn");
-  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
-  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(CLI::Range(1, 1 << 16));
-  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(CLI::Range(1, 64));
-  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
+  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
+  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
+  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(integer_in(1, 64));
+  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(integer_in(0, 4096));
   render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
   render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
-  render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(CLI::NonNegativeNumber);
+  render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(integer_in(0, 1 << 30));
   render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (default, fastest), rle, zips, zip, piz")
       ->check(CLI::IsMember(exr_compressions()));
   render->add_option("--bvh", r.bvh, "BVH build: auto (fast for one frame, quality for --cameras), fast, quality")
@@ -181,9 +261,9 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   auto* mesh = app.add_subcommand("mesh", "Generate a test mesh as OBJ");
   mesh->add_option("shape", mesh_cmd.shape, "sphere, torus or plane")->required()->check(CLI::IsMember({"sphere", "torus", "plane"}));
   mesh->add_option("-n,--triangles", mesh_cmd.triangles, "At least this many triangles")
-      ->check(CLI::Range(size_t(1), size_t(1) << 28));
-  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")->check(CLI::PositiveNumber);
-  mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius")->check(CLI::PositiveNumber);
+      ->check(integer_in(1, 1 << 28));
+  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")->check(finite_number(true));
+  mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius")->check(finite_number(true));
   mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
   mesh->add_option("-o,--output", mesh_cmd.output, "Output .obj")->required();
 
@@ -196,8 +276,8 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   sheet->add_option("--modes", sheet_modes, "Comma-separated shading modes (default none,flat,gouraud,phong; flat,gouraud,phong with --error)");
   auto* terms_flag = sheet->add_flag("--terms", sheet_terms, "Panels ambient | diffuse | specular | final for the scene's mode");
   sheet->add_flag("--error", sheet_error, "Per mode, the difference against Phong at 4x4 supersampling, false-coloured")->excludes(terms_flag);
-  sheet->add_option("--width", sheet_cmd.width, "Panel width (keeps the aspect ratio)")->check(CLI::Range(16, 8192));
-  sheet->add_option("--threads", sheet_cmd.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
+  sheet->add_option("--width", sheet_cmd.width, "Panel width (keeps the aspect ratio)")->check(integer_in(16, 8192));
+  sheet->add_option("--threads", sheet_cmd.threads, "Worker threads (0 = all cores)")->check(integer_in(0, 4096));
 
   ValidateCommand val_cmd;
   std::string val_modes;
@@ -207,13 +287,13 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   validate->add_option("--image", val_cmd.image,
                        "Judge this image of the scene (linear EXR, or 8/16-bit sRGB PNG, JPEG or TIFF) instead of OpenGL's");
   validate->add_option("--json", val_cmd.json, "With --image: write the whole report, with the tolerances, as JSON");
-  validate->add_option("--mode", val_modes,
+  auto* mode_option = validate->add_option("--mode", val_modes,
                        "Comma-separated: none, flat, gouraud, phong, fixed (Mesa's fixed function), or all (default); "
                        "with --image one mode, default the scene's");
   validate->add_option("--diff", val_cmd.diff, "Write a false-colour heat map of |ray - raster| (PNG; one per mode, suffixed)");
   validate->add_option("--max-error", val_cmd.max_error, "Bound on the max abs error over compared pixels (exit 3 above it)")
-      ->check(CLI::NonNegativeNumber);
-  validate->add_option("--threads", val_cmd.threads, "Ray-caster threads (0 = all cores)")->check(CLI::Range(0, 4096));
+      ->check(finite_number(false));
+  validate->add_option("--threads", val_cmd.threads, "Ray-caster threads (0 = all cores)")->check(integer_in(0, 4096));
 
   try {
     app.parse(argc, argv);
@@ -222,6 +302,8 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   }
 
   if (*render) return render_command(r);
+  sheet_cmd.threads = capped_threads(sheet_cmd.threads, false);
+  val_cmd.threads = capped_threads(val_cmd.threads, false);
   if (*info) return info_cmd;
   if (*mesh) {
     mesh_cmd.normals = !no_normals;
@@ -243,7 +325,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   if (!val_cmd.image.empty()) {
     if (!is_readable_image_path(val_cmd.image))
       throw InputError(fmt::format("{}: --image: unknown image format (use .exr, .png, .jpg or .tif)", val_cmd.image));
-    if (!val_modes.empty()) {
+    if (mode_option->count() > 0) {
       const std::vector<ShadingMode> m = shading_modes(val_modes, "--mode");
       if (m.size() != 1) throw InputError("--mode: with --image, name one mode (none, flat, gouraud or phong)");
       val_cmd.mode = m[0];
@@ -251,6 +333,8 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     return val_cmd;
   }
   if (!val_cmd.json.empty()) throw InputError("--json: needs --image (the report of another renderer's image)");
+  if (mode_option->count() > 0 && split(val_modes).empty())
+    throw InputError(fmt::format("--mode \"{}\": names no mode (none, flat, gouraud, phong, fixed or all)", val_modes));
   if (val_modes.empty() || val_modes == "all") {
     val_cmd.modes = {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
   } else {

@@ -163,8 +163,8 @@ CameraDesc read_camera(const Reader& r, const json& j, const std::string& f) {
   c.fov_y = r.number(r.required(j, f, "fov_y"), f + ".fov_y");
   if (!(c.fov_y > 0 && c.fov_y < 180))
     r.fail(f + ".fov_y", fmt::format("must be in (0, 180) degrees (got {})", c.fov_y));
-  c.width = r.positive_int(r.required(j, f, "width"), f + ".width", 1 << 16);
-  c.height = r.positive_int(r.required(j, f, "height"), f + ".height", 1 << 16);
+  c.width = r.positive_int(r.required(j, f, "width"), f + ".width", max_image_side);
+  c.height = r.positive_int(r.required(j, f, "height"), f + ".height", max_image_side);
 
   const DVec3 fwd = c.look_at - c.position;
   if (!(fwd.x != 0 || fwd.y != 0 || fwd.z != 0)) r.fail(f + ".look_at", "must differ from " + f + ".position");

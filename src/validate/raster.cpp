@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <dlfcn.h>
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -341,6 +342,17 @@ struct Rasterizer::Impl {
 
 Rasterizer::Rasterizer() : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
+  // libepoxy aborts the process (SIGABRT) when a function has no provider: without
+  // libEGL, or with glvnd's libEGL and no vendor library (then its client extensions
+  // lack EGL_EXT_platform_base). So both are asked for first, and missing, said.
+  void* egl = ::dlopen("libEGL.so.1", RTLD_LAZY | RTLD_LOCAL);
+  if (!egl) throw std::runtime_error("EGL: libEGL.so.1 cannot be loaded (install libegl1 and libegl-mesa0)");
+  ::dlclose(egl);
+  for (const char* ext : {"EGL_EXT_platform_base", "EGL_MESA_platform_surfaceless"})
+    if (!epoxy_has_egl_extension(EGL_NO_DISPLAY, ext))
+      throw std::runtime_error(fmt::format(
+          "EGL: no {} (no EGL vendor library was found: install libegl-mesa0, or check "
+          "__EGL_VENDOR_LIBRARY_DIRS / __EGL_VENDOR_LIBRARY_FILENAMES)", ext));
   d.display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   EGLint major = 0, minor = 0;
   if (d.display == EGL_NO_DISPLAY || !eglInitialize(d.display, &major, &minor))

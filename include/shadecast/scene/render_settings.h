@@ -23,6 +23,10 @@ const char* to_string(Interpolation m);
 std::optional<ShadingMode> parse_shading_mode(const std::string& s);
 std::optional<SpecularModel> parse_specular_model(const std::string& s);
 
+// The largest image side, from the scene file or the command line (given or derived
+// from the aspect ratio).
+inline constexpr int max_image_side = 1 << 16;
+
 struct CameraDesc {
   // Points are kept in double from the file on, so a scene far from the origin keeps
   // its digits until prepare_scene makes it relative to the camera (docs/numerics.md).

@@ -36,6 +36,15 @@ struct Framebuffer {
   static constexpr float miss_depth = 3.40282347e38f;  // FLT_MAX
   static constexpr uint32_t miss_id = no_index;
 
+  // The bytes a w x h framebuffer with `a` allocates in a scene of `light_count` lights
+  // (the memory estimate of render, before anything is allocated).
+  static size_t bytes_for(int w, int h, AovSet a, size_t light_count) {
+    const size_t per_pixel = 4 * sizeof(float) + (a.z ? sizeof(float) : 0) + (a.n ? sizeof(Vec3) : 0) +
+                             (a.p ? sizeof(Vec3) : 0) + (a.id ? sizeof(uint32_t) : 0) +
+                             shadecast::layer_set(a, light_count).count() * sizeof(Rgb);
+    return size_t(w) * size_t(h) * per_pixel;
+  }
+
   // `light_names`: the scene's light names (per-light layers are named after them).
   Framebuffer(int w, int h, AovSet a, const std::vector<std::string>& light_names = {});
   size_t pixels() const { return size_t(width) * size_t(height); }
