@@ -37,9 +37,10 @@ struct RunResult {
   std::string output;  // stdout and stderr together
 };
 
-inline RunResult run_shadecast(const std::string& args, const TempDir& dir) {
+// `env`: variable assignments put before the command ("NAME=value ...").
+inline RunResult run_shadecast(const std::string& args, const TempDir& dir, const std::string& env = "") {
   const std::string log = dir.file("run.log");
-  const std::string cmd = std::string(SHADECAST_BIN) + " " + args + " > " + log + " 2>&1";
+  const std::string cmd = env + " " + std::string(SHADECAST_BIN) + " " + args + " > " + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
   std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

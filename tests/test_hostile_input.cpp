@@ -102,6 +102,28 @@ TEST_CASE("attenuation that would overflow float is refused with the reason", "[
       R"({"type": "spot", "position": [0, 0, 3], "direction": [0, 0, -1], "cutoff_deg": 40, "color": [1, 1, 1],
           "attenuation": [0, 0, 1e-17]})"));
   for (float v : ok.rgba) REQUIRE(std::isfinite(v));
+  // A colour whose product with the material leaves float: ka Ia + I_l (kd + ks) =
+  // 0.1 * 0.2 + 1e31 * 0.9 = 9e30, over 1e30; 1e29 gives 9e28 and renders finite.
+  const auto colour = [](const char* c) {
+    return scene_with_light(std::string(R"({"type": "directional", "direction": [0, 0, -1], "color": )") + c + "}");
+  };
+  CHECK_THROWS_WITH(prepare_scene(parse_scene(colour("[1e31, 1, 1]"), "/scenes/s.json")),
+                    Contains("/scenes/s.json: lights: the brightest value") && Contains("9e+30"));
+  // The equation is linear in I_l: red is 1e29 times the light's share of a unit light's.
+  const Framebuffer bright = render_text(colour("[1e29, 1, 1]")), unit = render_text(colour("[1, 1, 1]"));
+  const size_t centre = 4 * unit.index(24, 18);
+  CHECK(bright.rgba[centre] == Approx(1e29 * (double(unit.rgba[centre]) - 0.1 * 0.2)).epsilon(1e-5));
+}
+
+TEST_CASE("a number float cannot hold is refused with its own value, not as 0", "[hostile]") {
+  const std::string tiny = std::string("{") + camera + R"(, "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1e-50}}],
+    "lights": []})";
+  CHECK_THROWS_WITH(parse_scene(tiny, "/scenes/s.json"),
+                    Contains("objects[0].sphere.radius: 1e-50 is below float's smallest value"));
+  const std::string huge = std::string("{") + camera + R"(, "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1.7976931348623157e308}}],
+    "lights": []})";
+  // %g-style, not DBL_MAX's 309 digits.
+  CHECK_THROWS_WITH(parse_scene(huge, "/scenes/s.json"), Contains("(got 1.79769e+308)"));
 }
 
 TEST_CASE("duplicated keys, a NUL byte and over-long light names are refused", "[hostile]") {
@@ -229,4 +251,15 @@ TEST_CASE("outputs, sequences and memory are checked before any work; unused inp
   CHECK(png.exit_code == 0);
   CHECK_THAT(png.output, Contains("warning: --aov z:") && Contains("AOVs go only into an EXR"));
   CHECK_THAT(png.output, Contains("warning: --tile 0/2:") && Contains("without a data window"));
+}
+
+TEST_CASE("a full stdout is an error, not exit 0", "[hostile][cli]") {
+  testing::TempDir dir;
+  const std::string scene = dir.write("s.json", scene_with_light(R"({"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]})"));
+  const int status = std::system((std::string(SHADECAST_BIN) + " info " + scene + " > /dev/full 2> " + dir.file("err")).c_str());
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  std::ifstream in(dir.file("err"));
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(err, Contains("cannot write to standard output"));
 }

@@ -2,6 +2,8 @@
 // the long-double reference, plus the specific guards one by one.
 #include <catch2/catch.hpp>
 
+#include <regex>
+
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -110,10 +112,21 @@ TEST_CASE("overflowing products never reach a pixel as inf or NaN", "[numerics]"
     "lights": [{"type": "point", "position": [0, 0, 1e-30], "color": [3e38, 3e38, 0], "attenuation": [0, 0, 1]},
                {"type": "point", "position": [0.3, 0.3, 0.70000001], "color": [1e38, 1e38, 1e38], "attenuation": [0, 1e-30, 0]}]
   })";
+  // A scene file with these values is refused when it is prepared (test_hostile_input.cpp);
+  // the guard is for what no check foresaw, so the same values are set on a scene
+  // prepared from sane ones.
+  CHECK_THROWS_WITH(prepare_scene(parse_scene(json, dir.file("s.json"))), Catch::Contains("lights[1].attenuation"));
+  const std::string sane = std::regex_replace(json, std::regex("1e38|3e38|1e-30"), "1");
   for (const char* mode : {"flat", "gouraud", "phong"}) {
-    SceneDesc desc = parse_scene(json, dir.file("s.json"));
+    SceneDesc desc = parse_scene(sane, dir.file("s.json"));
     desc.settings.shading = *parse_shading_mode(mode);
-    const Scene scene = prepare_scene(desc);
+    Scene scene = prepare_scene(desc);
+    scene.ambient = Rgb{1e38f, 1e38f, 1e38f};
+    for (Material& m : scene.meshes[0].materials) m.kd = Rgb{0, 1, 1e38f};
+    scene.lights[0].position = Vec3{0, 0, 1e-30f} - to_float(scene.origin);
+    scene.lights[0].color = Rgb{3e38f, 3e38f, 0};
+    scene.lights[1].color = Rgb{1e38f, 1e38f, 1e38f};
+    scene.lights[1].a1 = 1e-30f;
     const Accel accel(scene);
     AovSet aovs;
     aovs.ambient = aovs.diffuse = aovs.specular = aovs.lights = true;

@@ -19,14 +19,13 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-Scene sphere_scene(const testing::TempDir& dir, const std::string& color = "[1, 1, 1]",
-                   const std::string& kd = "[0.6, 0.5, 0.4]") {
+Scene sphere_scene(const testing::TempDir& dir) {
   write_obj(make_uv_sphere(300, 1.0f), dir.file("s.obj"), true);
   return prepare_scene(parse_scene(R"({
     "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 40, "height": 30},
     "ambient": [0.1, 0.1, 0.1],
-    "objects": [{"mesh": "s.obj", "material": {"kd": )" + kd + R"(, "ks": [0.3, 0.3, 0.3], "ns": 20}}],
-    "lights": [{"type": "point", "position": [0, 0, 3], "attenuation": [1, 0.1, 0], "color": )" + color + "}]}",
+    "objects": [{"mesh": "s.obj", "material": {"kd": [0.6, 0.5, 0.4], "ks": [0.3, 0.3, 0.3], "ns": 20}}],
+    "lights": [{"type": "point", "position": [0, 0, 3], "attenuation": [1, 0.1, 0], "color": [1, 1, 1]}]})",
                                    dir.file("s.json")));
 }
 
@@ -75,9 +74,13 @@ TEST_CASE("an Accel that throws halfway releases every Embree handle", "[robustn
 TEST_CASE("a value that overflows to infinity or NaN is stored as 0 and counted, never as white", "[robustness]") {
   testing::TempDir dir;
   // A light colour near FLT_MAX times kd = 3 overflows float, so every lit sample's
-  // diffuse term is infinite (NaN where N.L = 0 exactly). (An overflowing attenuation
-  // is refused when the scene is prepared: test_hostile_input.cpp.)
-  const Scene scene = sphere_scene(dir, "[3e38, 3e38, 3e38]", "[3, 3, 3]");
+  // diffuse term is infinite (NaN where N.L = 0 exactly). prepare_scene refuses such a
+  // scene (test_hostile_input.cpp), so the values are set on the prepared scene: the
+  // guard is for what no check foresaw.
+  Scene scene = sphere_scene(dir);
+  scene.lights[0].color = Rgb{3e38f, 3e38f, 3e38f};
+  for (Mesh& m : scene.meshes)
+    for (Material& mat : m.materials) mat.kd = Rgb{3, 3, 3};
   const Accel accel(scene);
   for (KernelRequest k : {KernelRequest::automatic, KernelRequest::generic})
     for (ShadingMode m : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
@@ -99,16 +102,16 @@ TEST_CASE("a value that overflows to infinity or NaN is stored as 0 and counted,
       // The centre, lit head-on, is 0 rather than FLT_MAX.
       CHECK(fb.rgba[4 * fb.index(20, 15)] == 0.0f);
     }
-  // The command line says so on stderr, even with --quiet, and in --stats.
+  // The command line refuses the same scene before rendering (it would be a wrong image).
   std::ofstream(dir.file("s.json"))
       << R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, "width": 40, "height": 30},
             "objects": [{"mesh": "s.obj", "material": {"kd": [3, 3, 3]}}],
             "lights": [{"type": "point", "position": [0, 0, 3], "color": [3e38, 3e38, 3e38]}]})";
-  const auto r = testing::run_shadecast("render " + dir.file("s.json") + " -o " + dir.file("o.exr") + " --quiet --stats", dir);
+  const auto r = testing::run_shadecast("render " + dir.file("s.json") + " -o " + dir.file("o.exr") + " --quiet", dir);
   INFO(r.output);
-  CHECK(r.exit_code == 0);
-  CHECK_THAT(r.output, Contains("computed as NaN or infinity") && Contains("were written as 0"));
-  CHECK_THAT(r.output, Contains("non-finite"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Contains("lights: the brightest value the equation can reach"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("o.exr")));
 }
 
 TEST_CASE("the image plugin is found beside the binary, through the environment, or its absence said first",

@@ -124,3 +124,23 @@ TEST_CASE("negative controls: deliberate errors fail the validation", "[validate
     CHECK_FALSE(r.holds(bound));
   }
 }
+
+TEST_CASE("validate says why it cannot run: no EGL vendor, no triangles", "[validate][cli]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string camera =
+      R"("camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12})";
+  const std::string mesh = dir.write("m.json", std::string("{") + camera + R"(, "objects": [{"mesh": "tri.obj"}], "lights": []})");
+  const std::string spheres =
+      dir.write("s.json", std::string("{") + camera + R"(, "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}], "lights": []})");
+  // glvnd without a vendor library: libepoxy used to abort (SIGABRT).
+  const auto no_vendor = testing::run_shadecast("validate " + mesh + " --mode flat", dir, "__EGL_VENDOR_LIBRARY_DIRS=/nonexistent");
+  INFO(no_vendor.output);
+  CHECK(no_vendor.exit_code == 1);
+  CHECK_THAT(no_vendor.output, Catch::Contains("no EGL vendor library was found"));
+  // Nothing to compare is neither "held" nor "EXCEEDED".
+  const auto none = testing::run_shadecast("validate " + spheres, dir);
+  INFO(none.output);
+  CHECK(none.exit_code == 1);
+  CHECK_THAT(none.output, Catch::Contains("no triangles to compare") && !Catch::Contains("EXCEEDED"));
+}

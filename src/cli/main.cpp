@@ -2,7 +2,9 @@
 // image plugin (it overlaps the scene's parse), run the one subcommand asked for, and
 // turn any error into one message and a non-zero exit. The subcommands are in
 // commands.cpp; no part of the equation is here.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <new>
 #include <variant>
 
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
     sc::ImagePlugin images;
     if (!std::holds_alternative<sc::cli::InfoCommand>(command) && !std::holds_alternative<sc::cli::MeshCommand>(command))
       images.start();  // hidden behind the scene's parse
-    return std::visit(
+    const int code = std::visit(
         [&](const auto& c) -> int {
           using C = std::decay_t<decltype(c)>;
           if constexpr (std::is_same_v<C, sc::cli::RenderCommand>) return sc::cli::run_render(c, images);
@@ -36,6 +38,13 @@ int main(int argc, char** argv) {
           else return sc::cli::run_mesh(c);
         },
         command);
+    // What a command printed (info's description, validate's table) must have reached
+    // stdout: a full disk or a closed pipe is an error, not exit 0.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      fmt::print(stderr, "shadecast: error: cannot write to standard output ({})\n", std::strerror(errno));
+      return 1;
+    }
+    return code;
   } catch (const std::bad_alloc&) {
     // What the up-front estimate (commands.cpp) did not foresee: a limit below what
     // the machine reports, or another process taking the memory meanwhile.

@@ -37,18 +37,42 @@ namespace {
 // coefficients so small that this peak nears float's range, the shader's factor is inf, and inf * 0 (an unlit side, outside a spot's cone) NaN:
 // a wrong image. Refused here, once, in double, where the scene's size (and so
 // min_distance) is known; the per-pixel formula stays as it is.
-void check_attenuation_range(const std::vector<Light>& lights, const std::string& path) {
+double max_channel(Rgb c) { return std::max({double(c.r), double(c.g), double(c.b)}); }
+
+void check_shading_range(const Scene& scene, const std::string& path) {
+  const std::vector<Light>& lights = scene.lights;
+  // The brightest value the equation can reach (N.L, the specular and spot powers are
+  // at most 1): ambient ka Ia plus each light's peak I_l f_att (kd + ks), with the
+  // largest coefficients any material has. Beyond max_shading_value a product
+  // overflows float (or nearly: the box filter sums up to 64 x 64 samples), and an
+  // inf times a 0 elsewhere is NaN; both refused here rather than stored as 0.
+  double ka = 0, kds = 0;
+  auto grow = [&](const Material& m) {
+    ka = std::max(ka, max_channel(m.ka));
+    kds = std::max(kds, max_channel(m.kd) + max_channel(m.ks));
+  };
+  for (const Mesh& m : scene.meshes)
+    for (const Material& mat : m.materials) grow(mat);
+  for (const Sphere& s : scene.spheres) grow(s.material);
+  double brightest = ka * max_channel(scene.ambient);
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
-    if (l.type == LightType::directional) continue;
     const double d = l.min_distance;
-    const double peak = 1.0 / (double(l.a0) + d * (double(l.a1) + d * double(l.a2)));
-    if (!(peak <= max_attenuation))
+    const double peak =
+        l.type == LightType::directional ? 1.0 : 1.0 / (double(l.a0) + d * (double(l.a1) + d * double(l.a2)));
+    brightest += peak * max_channel(l.color) * kds;
+    if (l.type == LightType::directional) continue;
+    if (!(peak <= max_shading_value))
       throw InputError(fmt::format(
           "{}: lights[{}].attenuation: 1/(a0 + a1 d + a2 d^2) reaches {:.3g} at the nearest distance d = {:.3g} "
           "(1e-6 of the scene's size), beyond the {:.0e} that float shading can carry; give larger coefficients",
-          path, i, peak, d, max_attenuation));
+          path, i, peak, d, max_shading_value));
   }
+  if (!(brightest <= max_shading_value))
+    throw InputError(fmt::format(
+        "{}: lights: the brightest value the equation can reach, ka Ia + sum of I_l f_att (kd + ks), is {:.3g}, "
+        "beyond the {:.0e} that float shading can carry (light colours or material coefficients too large)",
+        path, brightest, max_shading_value));
 }
 
 }  // namespace
@@ -91,7 +115,7 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
   std::vector<LightDesc> lights = desc.lights;
   for (LightDesc& l : lights) l.position = l.position - scene.origin;
   scene.lights = prepare_lights(lights, scene.size());
-  check_attenuation_range(scene.lights, desc.path);
+  check_shading_range(scene, desc.path);
   return scene;
 }
 

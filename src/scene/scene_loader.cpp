@@ -77,7 +77,10 @@ class Reader {
     const double d = j.get<double>();
     const float f = static_cast<float>(d);
     if (!std::isfinite(d) || !std::isfinite(f))
-      fail(field, fmt::format("must be a finite number (got {})", d));
+      fail(field, fmt::format("must be a finite number within float's range, +-3.4e38 (got {:g})", d));
+    // A non-zero value float rounds to 0 would be reported and used as 0.
+    if (f == 0 && d != 0)
+      fail(field, fmt::format("{:g} is below float's smallest value (1.4e-45) and would be read as 0", d));
     return f;
   }
 

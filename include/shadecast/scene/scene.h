@@ -43,15 +43,17 @@ struct Scene {
   float size() const;  // diagonal of the geometry's bounding box (1 if it has none)
 };
 
-// The largest radial attenuation factor a light may reach (at its min_distance):
-// prepare_scene refuses coefficients beyond it with the light's field. 1e30 leaves
-// float 8 orders of magnitude for the colour and material it multiplies.
-inline constexpr double max_attenuation = 1e30;
+// The largest radial attenuation factor a light may reach (at its min_distance), and
+// the largest value the equation may reach in the scene (ka Ia + the sum of I_l f_att
+// (kd + ks)): prepare_scene refuses a scene beyond either, naming the field, so that no
+// accepted scene overflows float (an inf, and inf * 0 = NaN). 1e30 leaves float 8
+// orders of magnitude: the box filter's sums of up to 64 x 64 samples fit.
+inline constexpr double max_shading_value = 1e30;
 
 // Loads every mesh (OBJ + MTL), applies material overrides and transforms, computes
 // normals, and prepares lights. Throws InputError for bad meshes or a sphere under a
-// non-uniform scale (which would no longer be a sphere), and attenuation beyond
-// max_attenuation.
+// non-uniform scale (which would no longer be a sphere), and light or material
+// values beyond max_shading_value.
 // `vertex_normals`: always (the default: the scene may then be rendered in any shading
 // mode, as sheets, validation and the benchmarks do), or none, for renders in flat or
 // none mode only, which read no vertex normals: none are averaged or kept (render()
