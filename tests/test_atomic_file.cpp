@@ -83,6 +83,7 @@ TEST_CASE("SIGTERM while a temporary file is live removes it and still ends the 
   const pid_t child = ::fork();
   REQUIRE(child >= 0);
   if (child == 0) {
+    std::signal(SIGTERM, SIG_DFL);  // as in the program: not Catch's handler, which ours would chain to
     sc::remove_temporary_files_on_signals();
     sc::write_atomically(target, [](const std::string& tmp) {
       std::ofstream(tmp) << "half an image";

@@ -230,9 +230,10 @@ TEST_CASE("outputs, sequences and memory are checked before any work; unused inp
       // Frame 1 cannot be cut in 3 bands: said before frame 0 is written.
       {"render " + scene + " --cameras " + cams + " -o " + dir.file("f_#.exr") + " --tile 1/3",
        "needs n <= the image height (2) (frame 1 of"},
-      // 65536^2 pixels with AOVs: over 500 GiB, refused up front with the figure.
+      // 2^32 pixels x 44 bytes (RGBA 16, Z 4, N 12, P 12), framebuffer and packed EXR:
+      // 2^32 x 88 = 352 GiB, refused up front with the figure.
       {"render " + scene + " -o " + dir.file("big.exr") + " --width 65536 --height 65536 --aov z,n,p",
-       "needs about 528.00 GiB, more than the"},
+       "needs about 352.00 GiB, more than the"},
   };
   for (const Case& c : cases) {
     const auto r = testing::run_shadecast(c.args, dir);

@@ -2,11 +2,10 @@
 // the long-double reference, plus the specific guards one by one.
 #include <catch2/catch.hpp>
 
-#include <regex>
-
 #include <bit>
 #include <cfloat>
 #include <cmath>
+#include <regex>
 
 #include "helpers.h"
 #include "reference.h"

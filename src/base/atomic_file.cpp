@@ -53,15 +53,21 @@ class TemporaryFile {
   Slot* slot_ = nullptr;
 };
 
+// The handlers found when ours was installed. The image plugin links its own copy of
+// this file (its own table), and installs its handler after the executable's: each
+// empties its table and then calls the one before it, the first re-raises.
+struct sigaction previous_int {}, previous_term {};
+
 extern "C" void unlink_temporary_files(int sig) {
   for (Slot& s : live_files)
     if (s.state.load() == live_slot) ::unlink(s.path);
+  const struct sigaction& before = sig == SIGINT ? previous_int : previous_term;
+  if (!(before.sa_flags & SA_SIGINFO) && before.sa_handler != SIG_DFL && before.sa_handler != SIG_IGN) {
+    before.sa_handler(sig);
+    return;
+  }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
-}
-
-[[noreturn]] void fail_write(const std::string& path, const char* step, int err) {
-  throw std::runtime_error(fmt::format("{}: cannot write the file: {} failed ({})", path, step, std::strerror(err)));
 }
 
 }  // namespace
@@ -90,25 +96,52 @@ void write_atomically(const std::string& path, const std::function<void(const st
   }
 }
 
+CheckedFile::CheckedFile(const std::string& tmp, const std::string& path) : path_(path) {
+  fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    failed_step_ = "open";
+    error_ = errno;
+    close_or_throw();
+  }
+}
+
+CheckedFile::~CheckedFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void CheckedFile::write_at(const void* data, size_t size, size_t offset) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0 && !failed()) {
+    const ssize_t n = ::pwrite(fd_, p, size, off_t(offset));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      failed_step_ = "write";
+      error_ = n < 0 ? errno : ENOSPC;  // a 0-byte write makes no progress: the disk is full
+      return;
+    }
+    p += n;
+    size -= size_t(n);
+    offset += size_t(n);
+  }
+}
+
+void CheckedFile::close_or_throw() {
+  // close reports what a network or quota-limited file system found only now.
+  if (fd_ >= 0 && ::close(fd_) != 0 && !failed()) {
+    failed_step_ = "close";
+    error_ = errno;
+  }
+  fd_ = -1;
+  if (failed())
+    throw std::runtime_error(
+        fmt::format("{}: cannot write the file: {} failed ({})", path_, failed_step_, std::strerror(error_)));
+}
+
 void write_bytes_atomically(const std::string& path, const void* data, size_t size) {
   write_atomically(path, [&](const std::string& tmp) {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd < 0) fail_write(path, "open", errno);
-    const char* p = static_cast<const char*>(data);
-    size_t left = size;
-    while (left > 0) {
-      const ssize_t n = ::write(fd, p, left);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        const int err = n < 0 ? errno : ENOSPC;  // a 0-byte write makes no progress: the disk is full
-        ::close(fd);
-        fail_write(path, "write", err);
-      }
-      p += n;
-      left -= size_t(n);
-    }
-    // close reports what a network or quota-limited file system found only now.
-    if (::close(fd) != 0) fail_write(path, "close", errno);
+    CheckedFile file(tmp, path);
+    file.write_at(data, size, 0);
+    file.close_or_throw();
   });
 }
 
@@ -139,8 +172,8 @@ void remove_temporary_files_on_signals() {
   sa.sa_handler = unlink_temporary_files;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, &previous_int);
+  sigaction(SIGTERM, &sa, &previous_term);
 }
 
 }  // namespace shadecast

@@ -51,15 +51,15 @@ void report_nonfinite(const RenderReport& r, const std::string& output) {
 }
 
 // What one frame holds at once: its framebuffer, and while it is written the EXR's
-// packed channels (as many bytes as the framebuffer's values) and the encoded file (at
-// most as large again, uncompressed), or a preview's float RGB and its encoding.
-// Supersampling adds nothing: samples are box-filtered per 4x4 packet, never stored.
+// packed channels (as many bytes as the framebuffer's values; the encoding streams to
+// the file) or a preview's float RGB. Supersampling adds nothing: samples are
+// box-filtered per 4x4 packet, never stored.
 size_t frame_memory_bytes(const RenderSettings& s, size_t lights, bool exr, bool preview) {
   const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
   const int w = c.x1 - c.x0, h = c.y1 - c.y0;
   const size_t fb = Framebuffer::bytes_for(w, h, s.aovs, lights);
-  const size_t preview_bytes = size_t(w) * size_t(h) * (3 * sizeof(float) + 3);
-  return fb + (exr ? 2 * fb : preview_bytes) + (preview ? preview_bytes : 0);
+  const size_t preview_bytes = size_t(w) * size_t(h) * 3 * sizeof(float);
+  return fb + (exr ? fb : preview_bytes) + (preview ? preview_bytes : 0);
 }
 
 // Refuses, before anything is allocated, a frame that cannot fit in what the process

@@ -18,9 +18,33 @@ namespace shadecast {
 // error (std::runtime_error naming `path`) propagates.
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
-// Writes `size` bytes to `path` the same way, checking every write(2) and the close(2)
-// (a full disk, a quota, an I/O error), so a short file never replaces a good one.
-// The error names `path` and the system's reason.
+// A file being written with every write(2) and the close(2) checked (a full disk, a
+// quota, an I/O error). The first failure is kept, later writes do nothing, and
+// close_or_throw() throws it (std::runtime_error naming `path` and the system's
+// reason). A writer handed a CheckedFile never sees the failure itself: libjpeg's
+// default error_exit ends the process on a failed write, and OpenImageIO's PNG writer
+// ignores one.
+class CheckedFile {
+ public:
+  // Opens `tmp` (write_atomically's temporary path) for writing; `path` is for messages.
+  CheckedFile(const std::string& tmp, const std::string& path);
+  ~CheckedFile();
+  CheckedFile(const CheckedFile&) = delete;
+  CheckedFile& operator=(const CheckedFile&) = delete;
+
+  void write_at(const void* data, size_t size, size_t offset);
+  bool failed() const { return failed_step_ != nullptr; }
+  void close_or_throw();
+
+ private:
+  int fd_ = -1;
+  std::string path_;
+  const char* failed_step_ = nullptr;
+  int error_ = 0;
+};
+
+// Writes `size` bytes to `path` the same way, through a CheckedFile, so a short file
+// never replaces a good one.
 void write_bytes_atomically(const std::string& path, const void* data, size_t size);
 
 // The temporary name write_atomically uses for `path` (hidden, beside it).

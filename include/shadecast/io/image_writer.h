@@ -1,12 +1,11 @@
 // The one way an image file is written (EXR, PNG, JPEG: render outputs, previews,
-// sheets, heat maps). OpenImageIO encodes into memory (its IOVecOutput proxy), and
-// base/atomic_file writes the bytes with every write and the close checked, then
-// renames them into place. Encoding to memory is what makes every format safe on a
-// full disk: OpenImageIO 2.4's PNG and JPEG writers do not report a failed fwrite or
-// fclose, and libjpeg's default error_exit calls exit() from inside the library (it
-// would leave the temporary file); a write to memory cannot fail that way. The cost
-// is the encoded file held in memory once (render's memory estimate counts it).
-// Used inside the image plugin only (it names OpenImageIO types).
+// sheets, heat maps). OpenImageIO encodes through an IOProxy of ours that writes to
+// base/atomic_file's CheckedFile: every write and the close checked, the temporary file
+// renamed into place only when complete. The proxy reports every write as done, even
+// a failed one, and the failure is thrown once OpenImageIO has finished: OpenImageIO
+// 2.4's PNG writer ignores a failed write, and its JPEG writer would pass it to
+// libjpeg's default error_exit, which calls exit() from inside the library (leaving the
+// temporary file). Used inside the image plugin only (it names OpenImageIO types).
 #pragma once
 
 #include <string>
