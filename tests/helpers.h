@@ -37,7 +37,8 @@ struct RunResult {
   std::string output;  // stdout and stderr together
 };
 
-// `env`: variable assignments put before the command ("NAME=value ...").
+// `env`: put before the command: variable assignments ("NAME=value ...") or a shell
+// command ending in ";" ("ulimit -v N;").
 inline RunResult run_shadecast(const std::string& args, const TempDir& dir, const std::string& env = "") {
   const std::string log = dir.file("run.log");
   const std::string cmd = env + " " + std::string(SHADECAST_BIN) + " " + args + " > " + log + " 2>&1";

@@ -277,3 +277,18 @@ TEST_CASE("MTL colours: one value is grey, a malformed number is refused, unused
   CHECK_THROWS_WITH(parse_obj(obj, "newmtl a\nKd 0.5x 1 1\n", "m.obj"),
                     Contains("m.mtl:2:4") && Contains("\"0.5x\" is not a number"));
 }
+
+TEST_CASE("running out of memory is one message and exit 1, with no file left", "[hostile][cli]") {
+#if defined(__SANITIZE_ADDRESS__)
+  WARN("skipped: AddressSanitizer's shadow memory does not start under ulimit -v");
+#else
+  testing::TempDir dir;
+  // 2^28 triangles need several GB; the address space is limited to 1 GB.
+  const auto r = testing::run_shadecast("mesh sphere -n 268435456 -o " + dir.file("big.obj"), dir, "ulimit -v 1000000;");
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Contains("shadecast: error: out of memory"));
+  CHECK_THAT(r.output, !Contains("std::bad_alloc"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("big.obj")));
+#endif
+}
