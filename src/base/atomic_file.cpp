@@ -58,11 +58,12 @@ class TemporaryFile {
 // empties its table and then calls the one before it, the first re-raises.
 struct sigaction previous_int {}, previous_term {};
 
-extern "C" void unlink_temporary_files(int sig) {
+void unlink_temporary_files(int sig) {
   for (Slot& s : live_files)
     if (s.state.load() == live_slot) ::unlink(s.path);
   const struct sigaction& before = sig == SIGINT ? previous_int : previous_term;
-  if (!(before.sa_flags & SA_SIGINFO) && before.sa_handler != SIG_DFL && before.sa_handler != SIG_IGN) {
+  if (!(before.sa_flags & SA_SIGINFO) && before.sa_handler != SIG_DFL && before.sa_handler != SIG_IGN &&
+      before.sa_handler != unlink_temporary_files) {
     before.sa_handler(sig);
     return;
   }
@@ -168,6 +169,8 @@ void check_output_path(const std::string& path, const char* option, const std::v
 }
 
 void remove_temporary_files_on_signals() {
+  static std::atomic<bool> installed{false};
+  if (installed.exchange(true)) return;  // once per copy: a second would chain to itself
   struct sigaction sa {};
   sa.sa_handler = unlink_temporary_files;
   sigemptyset(&sa.sa_mask);
