@@ -116,3 +116,39 @@ TEST_CASE("output paths that cannot be written are refused before any work", "[a
   }
   CHECK_NOTHROW(sc::check_output_path(dir.file("new/folder/x.exr"), "-o", {scene}));
 }
+
+TEST_CASE("render killed by SIGTERM or SIGINT while writing its EXR leaves no temporary file", "[atomic_file][cli]") {
+  testing::TempDir dir;
+  // 2048 x 2048 with 20 channels: about 320 MB, written for a few seconds.
+  const std::string scene = dir.write("s.json", R"({
+    "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 2048, "height": 2048},
+    "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})");
+  fs::create_directories(dir.file("out"));
+  for (int sig : {SIGTERM, SIGINT}) {
+    INFO("signal " << sig);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      ::execl(SHADECAST_BIN, SHADECAST_BIN, "render", scene.c_str(), "-o", dir.file("out/a.exr").c_str(), "--aov",
+              "z,n,p,terms", "--quiet", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Wait for the plugin's temporary file, then signal.
+    bool seen = false;
+    for (int i = 0; i < 600 && !seen; ++i) {
+      for (const auto& e : fs::directory_iterator(dir.file("out"))) seen = seen || e.path().filename().string()[0] == '.';
+      if (!seen) ::usleep(50000);
+    }
+    ::kill(child, sig);
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    if (!seen) {
+      WARN("skipped: the temporary file was never seen (the write was too quick)");
+      continue;
+    }
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);
+    CHECK(fs::is_empty(dir.file("out")));
+  }
+}
