@@ -225,6 +225,7 @@ TEST_CASE("outputs, sequences and memory are checked before any work; unused inp
   const Case cases[] = {
       {"render " + scene_exr + " -o " + scene_exr, "is the input file"},
       {"render " + scene + " -o " + dir.file("folder.exr"), "is a directory"},
+      {"render " + scene + " -o " + dir.file("p.png") + " --preview " + dir.file("./p.png"), "is the -o image itself"},
       {"render " + scene + " -o " + dir.file(std::string(245, 'x') + ".exr"), "name is too long"},
       {"render " + scene + " -o " + dir.file("s.json/x.exr"), "is not a folder"},
       // Frame 1 cannot be cut in 3 bands: said before frame 0 is written.

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include <sched.h>
@@ -151,6 +152,10 @@ RenderCommand render_command(const RenderArgs& a) {
   c.preview = a.preview;
   check_image_path(c.output, "-o");
   if (!c.preview.empty()) check_image_path(c.preview, "--preview");
+  // Two images written to one file: the second would replace the first.
+  if (!c.preview.empty() && std::filesystem::absolute(c.preview).lexically_normal() ==
+                                std::filesystem::absolute(c.output).lexically_normal())
+    throw InputError(fmt::format("{}: --preview: is the -o image itself", c.preview));
   if (!a.shading.empty()) c.overrides.shading = shading_mode(a.shading, "--shading");
   if (!a.specular.empty()) {
     c.overrides.specular_model = parse_specular_model(a.specular);
