@@ -6,8 +6,10 @@ add_executable(shadecast_tests
   obj_oracle.cpp
   reference.cpp
   stability_cases.cpp
+  test_atomic_file.cpp
   test_camera.cpp
   test_foreign_inputs.cpp
+  test_hostile_input.cpp
   test_cli.cpp
   test_farm.cpp
   test_interpolation.cpp

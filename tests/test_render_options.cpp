@@ -59,9 +59,12 @@ TEST_CASE("render options by name: each sets its setting", "[render_options]") {
 }
 
 TEST_CASE("render options by name: the command line's checks and messages", "[render_options]") {
-  CHECK_THROWS_WITH(with({{"width", "0"}}), "--width: Value 0 not in range 1 to 65536");
-  CHECK_THROWS_WITH(with({{"supersample", "65"}}), "--supersample: Value 65 not in range 1 to 64");
-  CHECK_THROWS_WITH(with({{"threads", "2x"}}), "--threads: Value 2x could not be converted");
+  // The one integer parser the command line's checks use too (render_options.h).
+  CHECK_THROWS_WITH(with({{"width", "0"}}), "--width 0: must be an integer in [1, 65536]");
+  CHECK_THROWS_WITH(with({{"supersample", "65"}}), "--supersample 65: must be an integer in [1, 64]");
+  CHECK_THROWS_WITH(with({{"threads", "2x"}}), "--threads 2x: not an integer (decimal digits expected)");
+  CHECK_THROWS_WITH(with({{"width", "0x10"}}), "--width 0x10: not an integer (decimal digits expected)");
+  CHECK_THROWS_WITH(with({{"polygons", "quads"}}), "--polygons: unknown mode \"quads\" (expected lecture or triangles)");
   CHECK_THROWS_WITH(with({{"shading", "gourad"}}),
                     "--shading: unknown mode \"gourad\" (expected none, flat, gouraud or phong)");
   CHECK_THROWS_WITH(with({{"aov", "z,q"}}), Catch::StartsWith("--aov: unknown channel \"q\""));

@@ -6,7 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "shadecast/base/atomic_file.h"
 #include "shadecast/base/error.h"
+#include "shadecast/base/input_file.h"
 #include "shadecast/base/memory_stats.h"
 #include "shadecast/cli/exit_codes.h"
 #include "shadecast/cli/machine_output.h"
@@ -103,6 +105,31 @@ bool already_made(const FrameJob& job, const ImageFunctions& io, bool quiet) {
   return why.empty();
 }
 
+// What one frame holds at once: its framebuffer, and while it is written the EXR's
+// packed channels (as many bytes as the framebuffer's values; the encoding streams to
+// the file) or a preview's float RGB. Supersampling adds nothing: samples are
+// box-filtered per 4x4 packet, never stored.
+size_t frame_memory_bytes(const RenderSettings& s, size_t lights, bool exr, bool preview) {
+  const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
+  const int w = c.x1 - c.x0, h = c.y1 - c.y0;
+  const size_t fb = Framebuffer::bytes_for(w, h, s.aovs, lights);
+  const size_t preview_bytes = size_t(w) * size_t(h) * 3 * sizeof(float);
+  return fb + (exr ? fb : preview_bytes) + (preview ? preview_bytes : 0);
+}
+
+// Refuses, before anything is allocated, a frame that cannot fit in what the process
+// may still allocate (a bad_alloc after seconds of rendering otherwise).
+void check_frame_memory(const RenderSettings& s, size_t lights, bool exr, bool preview, const std::string& scene) {
+  const size_t need = frame_memory_bytes(s, lights, exr, preview);
+  const size_t have = available_memory_bytes();
+  if (need > have)
+    throw InputError(fmt::format(
+        "{}: a {} x {} frame{} needs about {:.2f} GiB, more than the {:.2f} GiB this process can allocate now "
+        "(the least of MemAvailable, the cgroup's memory.max and ulimit -v); render it in parts with --tile i/n",
+        scene, s.camera.width, s.camera.height, s.aovs.any_sampled() || s.aovs.any_term() || s.aovs.lights ? " with AOVs" : "",
+        double(need) / double(1ull << 30), double(have) / double(1ull << 30)));
+}
+
 }  // namespace
 
 int run_render(const RenderCommand& c, ImagePlugin& images) {
@@ -110,7 +137,16 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   // camera (its position is the origin every frame is traced relative to, so one BVH
   // serves them all).
   auto t0 = Clock::now();
+  // Where the images go is checked before any work (and again against the meshes).
+  const int first_frame = c.frame ? *c.frame : c.frames ? c.frames->first : 0;
+  const auto first_path = [&](const std::string& p) { return c.cameras.empty() ? p : frame_path(p, first_frame); };
+  std::vector<std::string> input_paths = {c.scene, c.cameras};
+  check_output_path(first_path(c.output), "-o", input_paths);
+  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
   SceneDesc desc = load_scene(c.scene);
+  for (const ObjectDesc& o : desc.objects) input_paths.push_back(o.mesh_path);
+  check_output_path(first_path(c.output), "-o", input_paths);
+  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
   std::vector<CameraDesc> cameras;
   if (!c.cameras.empty()) {
     cameras = load_cameras(c.cameras);
@@ -128,9 +164,18 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   RenderSettings settings = c.overrides.applied_to(scene.settings);
   settings.aovs = c.aovs;
   settings.kernel = c.kernel;
-  if (c.tile && c.tile->second > settings.camera.height)
-    throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({})", c.tile->first, c.tile->second,
-                                 settings.camera.height));
+  // Every frame this process renders is checked before the first is: its size (as the
+  // overrides make it), the tile it is cut into, and the memory it needs.
+  for (const int f : frames) {
+    RenderSettings frame = settings;
+    if (!cameras.empty()) frame.camera = c.overrides.applied_to(cameras[size_t(f)]);
+    const std::string where = cameras.empty() ? "" : fmt::format(" (frame {} of {})", f, c.cameras);
+    if (c.tile && c.tile->second > frame.camera.height)
+      throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({}){}", c.tile->first, c.tile->second,
+                                   frame.camera.height, where));
+    if (c.tile) frame.crop = tile_of(frame.camera.width, frame.camera.height, c.tile->first, c.tile->second);
+    check_frame_memory(frame, scene.lights.size(), ends_with_exr(c.output), !c.preview.empty(), c.scene + where);
+  }
   const ImageFunctions& write = images.get();  // a missing plugin is said before any rendering
 
   std::vector<FrameJob> jobs;
@@ -247,13 +292,14 @@ int run_info(const InfoCommand& c) {
 }
 
 int run_sheet(const SheetCommand& c, ImagePlugin& images) {
+  check_output_path(c.output, "-o", {c.scene});
   const Scene scene = prepare_scene(load_scene(c.scene));
   RenderSettings settings = scene.settings;
   settings.threads = c.threads;
   if (c.width) {
-    settings.camera.height =
-        std::max(1, int(std::lround(double(*c.width) * settings.camera.height / settings.camera.width)));
-    settings.camera.width = *c.width;
+    SettingsOverrides panel;
+    panel.width = c.width;
+    settings.camera = panel.applied_to(settings.camera);
   }
   const ImageFunctions& write = images.get();
   const Sheet sheet = make_sheet(scene, settings, c.options);
@@ -277,6 +323,9 @@ void say_polygons_as_triangles(const Scene& scene) {
 }
 
 int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
+  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene, c.image});
+  if (!c.json.empty()) check_output_path(c.json, "--json", {c.scene, c.image});
+  check_input_file(c.image, "image", max_image_file_bytes);
   const Scene scene = prepare_scene(load_scene(c.scene));
   say_polygons_as_triangles(scene);
   RenderSettings settings = scene.settings;
@@ -301,7 +350,12 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
 int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   if (!c.image.empty()) return run_validate_image(c, images);
 #ifdef SHADECAST_HAVE_GL
+  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene});
   const Scene scene = prepare_scene(load_scene(c.scene));
+  // No triangle, nothing compared: neither "held" nor "EXCEEDED" would be true.
+  if (scene.triangle_count() == 0)
+    throw InputError(fmt::format("{}: no triangles to compare (validate rasterizes meshes; spheres are ray-traced "
+                                 "only)", c.scene));
   const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
   ValidateOptions o;
   o.modes = c.modes;
@@ -338,6 +392,7 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
 }
 
 int run_mesh(const MeshCommand& c) {
+  check_output_path(c.output, "-o");
   const Mesh m = c.shape == "sphere" ? make_uv_sphere(c.triangles, c.radius)
                  : c.shape == "torus" ? make_torus(c.triangles, c.radius, c.minor_radius)
                                       : make_plane(c.triangles, c.radius);

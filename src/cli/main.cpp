@@ -2,12 +2,16 @@
 // image plugin (it overlaps the scene's parse), run the one subcommand asked for, and
 // turn any error into one message and a non-zero exit. The subcommands are in
 // commands.cpp; no part of the equation is here.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <new>
 #include <variant>
 
 #include <fmt/format.h>
 
 #include "shadecast/base/allocator.h"
+#include "shadecast/base/atomic_file.h"
 #include "shadecast/cli/commands.h"
 #include "shadecast/cli/exit_codes.h"
 
@@ -17,6 +21,7 @@ int main(int argc, char** argv) {
   // Huge arrays stay on the heap once faulted in (allocator.h): measured on a
   // 1M-triangle OBJ, the parse 12% faster (bench/RESULTS.md, time to image).
   sc::keep_freed_memory();
+  sc::remove_temporary_files_on_signals();
   try {
     const auto parsed = sc::cli::parse_command_line(argc, argv);
     if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
@@ -24,7 +29,7 @@ int main(int argc, char** argv) {
     sc::ImagePlugin images;
     if (!std::holds_alternative<sc::cli::InfoCommand>(command) && !std::holds_alternative<sc::cli::MeshCommand>(command))
       images.start();  // hidden behind the scene's parse
-    return std::visit(
+    const int code = std::visit(
         [&](const auto& c) -> int {
           using C = std::decay_t<decltype(c)>;
           if constexpr (std::is_same_v<C, sc::cli::RenderCommand>) return sc::cli::run_render(c, images);
@@ -35,6 +40,18 @@ int main(int argc, char** argv) {
           else return sc::cli::run_mesh(c);
         },
         command);
+    // What a command printed (info's description, validate's table) must have reached
+    // stdout: a full disk or a closed pipe is an error, not exit 0.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      fmt::print(stderr, "shadecast: error: cannot write to standard output ({})\n", std::strerror(errno));
+      return 1;
+    }
+    return code;
+  } catch (const std::bad_alloc&) {
+    // What the up-front estimate (commands.cpp) did not foresee: a limit below what
+    // the machine reports, or another process taking the memory meanwhile.
+    fmt::print(stderr, "shadecast: error: out of memory (the input needs more memory than this process may use)\n");
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "shadecast: error: {}\n", e.what());
     return sc::cli::exit_bad_input;

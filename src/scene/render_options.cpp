@@ -12,14 +12,8 @@
 namespace shadecast {
 namespace {
 
-// An integer option's text, checked against the range the command line gives CLI11.
 int int_option(const std::string& text, const char* option, int lo, int hi) {
-  int v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-    throw InputError(fmt::format("{}: Value {} could not be converted", option, text));
-  if (v < lo || v > hi) throw InputError(fmt::format("{}: Value {} not in range {} to {}", option, text, lo, hi));
-  return v;
+  return int(parse_integer_option(text, option, lo, hi));
 }
 
 struct OptionSetter {
@@ -53,6 +47,17 @@ const OptionSetter option_setters[] = {
 };
 
 }  // namespace
+
+long long parse_integer_option(const std::string& text, const std::string& option, long long lo, long long hi) {
+  long long v = 0;
+  const char* const end = text.data() + text.size();
+  const auto [at, ec] = std::from_chars(text.data(), end, v);
+  if (ec == std::errc::result_out_of_range || (ec == std::errc() && at == end && (v < lo || v > hi)))
+    throw InputError(fmt::format("{} {}: must be an integer in [{}, {}]", option, text, lo, hi));
+  if (ec != std::errc() || at != end || text.empty())
+    throw InputError(fmt::format("{} {}: not an integer (decimal digits expected)", option, text));
+  return v;
+}
 
 std::vector<std::string> split_list(const std::string& list) {
   std::vector<std::string> out;
@@ -144,11 +149,21 @@ std::vector<std::string> render_option_names() {
 }
 
 CameraDesc SettingsOverrides::applied_to(CameraDesc c) const {
+  const CameraDesc scene = c;
   const double aspect = double(c.width) / c.height;
+  // A side derived from the aspect ratio has the same bound as one given (in double,
+  // so a tall camera's derived height cannot wrap around int).
+  auto derived = [&](double side, const char* option, int given, const char* which) {
+    const double v = std::max(1.0, std::round(side));
+    if (v > max_image_side)
+      throw InputError(fmt::format("{} {}: the camera's aspect ratio ({} x {}) makes the {} {:.0f}, over {}", option,
+                                   given, scene.width, scene.height, which, v, max_image_side));
+    return int(v);
+  };
   if (width) c.width = *width;
   if (height) c.height = *height;
-  if (width && !height) c.height = std::max(1, int(std::lround(*width / aspect)));
-  if (height && !width) c.width = std::max(1, int(std::lround(*height * aspect)));
+  if (width && !height) c.height = derived(*width / aspect, "--width", *width, "height");
+  if (height && !width) c.width = derived(*height * aspect, "--height", *height, "width");
   return c;
 }
 

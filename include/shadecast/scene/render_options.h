@@ -15,7 +15,6 @@
 namespace shadecast {
 
 // The bounds the command line checks, by name or not.
-inline constexpr int max_image_side = 1 << 16;
 inline constexpr int max_supersample = 64;
 inline constexpr int max_threads = 4096;
 
@@ -36,6 +35,11 @@ struct SettingsOverrides {
   RenderSettings applied_to(RenderSettings s) const;
   CameraDesc applied_to(CameraDesc c) const;
 };
+
+// The one integer parser of the options: decimal digits only (no sign but '-', no
+// "0x10", "1e3" or "12abc", no wrap-around beyond 32 or 64 bits) and a range, both said
+// with the option when violated ("--width 0: must be an integer in [1, 65536]").
+long long parse_integer_option(const std::string& text, const std::string& option, long long lo, long long hi);
 
 // A comma-separated list ("z,n,id"), empty items dropped.
 std::vector<std::string> split_list(const std::string& list);
