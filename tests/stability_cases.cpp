@@ -79,7 +79,7 @@ double spot_case() {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
   double worst = 0;
-  for (double cutoff : {0.01, 0.1, 1.0, 10.0, 45.0, 90.0}) {
+  for (double cutoff : {0.01, 0.1, 1.0, 10.0, 45.0, 60.0, 90.0, 120.0, 170.0}) {
     for (double exponent : {0.0, 1.0, 1e3, 1e6}) {
       LightDesc d;
       d.type = LightType::spot;
@@ -267,7 +267,7 @@ const std::vector<Case>& cases() {
        "max error (relative above 1e-3)", 5e-3, [] { return specular_case(false); }},
       {"Blinn specular near N = H", "ns 1 .. 1e7, ns (1 - N.H) in [0, 10]", "max error (relative above 1e-3)", 5e-3,
        [] { return specular_case(true); }},
-      {"spot cone and exponent", "cutoff 0.01 .. 90 deg, a_l 0 .. 1e6, phi 0 .. 2 cutoff",
+      {"spot cone and exponent", "cutoff 0.01 .. 170 deg, a_l 0 .. 1e6, phi 0 .. 2 cutoff",
        "max error (relative above 1e-3)", 5e-3, [] { return spot_case(); }},
       {"grazing light, N.L within 1e-7 of 0", "both sides, Phong and Blinn", "max abs error of max(N.L, 0)",
        2e-7, [] { return grazing_case(); }},

@@ -1,7 +1,7 @@
 // Reads a scene file (JSON, the format of docs/scene-format.md) into a SceneDesc.
 // Every key is checked: unknown keys (typos), wrong types, negative or non-finite
 // coefficients, zero-length directions, an up vector parallel to the view, all-zero
-// attenuation and spot cutoffs outside (0, 90] other than 180 are refused with an
+// attenuation and spot cutoffs outside (0, 180] are refused with an
 // InputError naming the file and the field ("scene.json: lights[1].cutoff_deg: ...").
 // Malformed JSON is reported with its line and column.
 #pragma once
