@@ -57,6 +57,25 @@ TEST_CASE("render writes an EXR with RGBA and the requested AOVs", "[cli]") {
   for (auto& e : std::filesystem::directory_iterator(dir.file("out"))) CHECK(e.path().filename() == "o.exr");
 }
 
+TEST_CASE("render -o into folders that do not exist yet, given relative to the working folder", "[cli][errors]") {
+  // The README's first command writes out/showcase.exr on a fresh clone, where out/ is
+  // not there: the early output check must accept a folder it will create.
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  dir.write("s.json", good_scene);
+  const auto r = testing::run_shadecast("render s.json -o new/sub/o.exr --preview new/o.png --quiet", dir,
+                                        "cd '" + dir.file("") + "' &&");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(std::filesystem::exists(dir.file("new/sub/o.exr")));
+  CHECK(std::filesystem::exists(dir.file("new/o.png")));
+  // A path through a file is still refused, before any work.
+  dir.write("plain", "x");
+  const auto bad = testing::run_shadecast("render s.json -o plain/o.exr", dir, "cd '" + dir.file("") + "' &&");
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.output, Contains("plain is not a folder"));
+}
+
 TEST_CASE("command-line overrides apply", "[cli]") {
   testing::TempDir dir;
   dir.write("tri.obj", tri_obj);

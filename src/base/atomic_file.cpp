@@ -160,9 +160,13 @@ void check_output_path(const std::string& path, const char* option, const std::v
   if (name_max > 0 && tmp_name.string().size() > size_t(name_max))
     refuse(fmt::format("the name is too long: its temporary file {} would be over the file system's {} bytes",
                        tmp_name.string(), name_max));
-  // The nearest folder that exists: the rest is created before writing.
-  while (!fs::exists(folder, ec) && folder.has_parent_path() && folder.parent_path() != folder)
-    folder = folder.parent_path();
+  // The nearest folder that exists: the rest is created before writing. A relative
+  // path's last resort is the working folder ("out/x.exr" with no out/ yet).
+  while (!fs::exists(folder, ec)) {
+    const fs::path up = folder.parent_path();
+    if (up == folder) break;
+    folder = up.empty() ? fs::path(".") : up;
+  }
   if (!fs::is_directory(folder, ec)) refuse(fmt::format("{} is not a folder", folder.string()));
   if (::access(folder.c_str(), W_OK | X_OK) != 0)
     refuse(fmt::format("cannot write in the folder {} ({})", folder.string(), std::strerror(errno)));
