@@ -69,7 +69,11 @@ endforeach()
 # docs/python.md): the render options by name, then Python drivers, run with Debian's
 # python3 (cmake/library.cmake).
 target_sources(shadecast_tests PRIVATE test_render_options.cpp)
-if(SHADECAST_HAVE_PYTHON)
+if(SHADECAST_HAVE_PYTHON AND SHADECAST_SANITIZE)
+  # python3, the installed consumer and the .deb would each need the ASan runtime
+  # preloaded (and the .deb would depend on libasan): they run in the plain build.
+  message(STATUS "install_consumer, python_module, python_docs, debian_package: not under SHADECAST_SANITIZE")
+elseif(SHADECAST_HAVE_PYTHON)
   add_test(NAME install_consumer
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "CMAKE_COMMAND=${CMAKE_COMMAND}")
