@@ -52,6 +52,39 @@ struct Surface {
 // does). Out of line: only the triangles of polygons under `polygons: "lecture"` come here.
 size_t polygon_weights(const SurfaceContext& c, const Mesh& mesh, uint32_t polygon, Vec3 dir, CornerWeight* out);
 
+// A hit on polygon `polygon` under `polygons: "lecture"` (Gouraud, Phong): its corners
+// weighted by the scanline rule; `ng` and `flip` as surface_at found them for the
+// polygon's plane. False, leaving `s` to surface_at's triangle path, where the
+// polygon has no projection (polygon_weights returned 0).
+template <ShadingMode M>
+[[gnu::noinline]] bool polygon_surface(const SurfaceContext& c, const Mesh& mesh, uint32_t polygon, const Hit& h,
+                                       Vec3 dir, Vec3 ng, bool flip, const MeshPrepass& pre, bool want_normal,
+                                       size_t stride, Rgb* scratch, Surface& s) {
+  CornerWeight weights[4];
+  const size_t n = polygon_weights(c, mesh, polygon, dir, weights);
+  if (n == 0) return false;
+  const uint32_t* corners = mesh.polygons.corners_of(polygon);
+  if (M == ShadingMode::phong || want_normal) {
+    const std::vector<Vec3>& normals = vertex_normals(mesh, c.polygons);
+    Vec3 sum{0, 0, 0};
+    for (size_t i = 0; i < n; ++i) sum = sum + float(weights[i].weight) * normals[corners[weights[i].corner]];
+    const Vec3 nv = normalize_or(sum, ng, cancelled_length2);  // as phong_normal
+    s.normal = flip ? -nv : nv;
+  }
+  if constexpr (M == ShadingMode::gouraud) {
+    const size_t k = stride;
+    const Rgb* side = (flip ? pre.vertex_back : pre.vertex_front).data();
+    for (size_t j = 0; j < k; ++j) scratch[j] = Rgb{0, 0, 0};
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = 0; j < k; ++j)
+        scratch[j] = scratch[j] + float(weights[i].weight) * side[corners[weights[i].corner] * k + j];
+    s.values = scratch;
+  } else {
+    s.material = &mesh.materials[mesh.material_ids[h.prim]];
+  }
+  return true;
+}
+
 // `stride` is the pre-pass's (1 + the layers carried; a compile-time 1 for the
 // specialised kernels, so their indexing folds away); `scratch` holds that many values
 // (Gouraud interpolates into it).
@@ -81,10 +114,10 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
   const MeshPrepass& pre = c.prepass.meshes[h.geom];
   // The polygon the hit triangle is shaded as part of (no_index: the triangle itself,
   // always so in a mesh of triangles).
-  const uint32_t polygon = shading_polygon(mesh, h.prim, c.polygons);
+  auto polygon_of_hit = [&] { return shading_polygon(mesh, h.prim, c.polygons); };
   // The two-sided test reads the triangle's (or polygon's) corner and face normal: two
   // cache misses a hit, paid by none and flat only when the N AOV is wanted.
-  auto seen_face_normal = [&](bool& flip) {
+  auto seen_face_normal = [&](uint32_t polygon, bool& flip) {
     const FacePlane plane = shading_plane(mesh, h.prim, polygon);
     flip = c.two_sided && faces_away(plane.normal, plane.corner, eye);
     return plane.normal;
@@ -92,7 +125,7 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
   if constexpr (M == ShadingMode::none || M == ShadingMode::flat) {
     if (want_normal) {
       bool flip;
-      const Vec3 ng = seen_face_normal(flip);
+      const Vec3 ng = seen_face_normal(polygon_of_hit(), flip);
       s.normal = flip ? -ng : ng;
     }
     // flat: the pre-pass gave every triangle of a polygon the polygon's value.
@@ -101,34 +134,15 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
     else s.values = &pre.unlit[mesh.material_ids[h.prim] * stride];
     return s;
   } else {
-    const Triangle& tri = mesh.triangles[h.prim];
+    const uint32_t polygon = polygon_of_hit();
     bool flip;
-    const Vec3 ng = seen_face_normal(flip);
-    const std::vector<Vec3>& normals = vertex_normals(mesh, c.polygons);
-    const Rgb* side = M == ShadingMode::gouraud ? (flip ? pre.vertex_back : pre.vertex_front).data() : nullptr;
-    CornerWeight weights[4];
-    const size_t n = polygon == no_index ? 0 : polygon_weights(c, mesh, polygon, dir, weights);
-    if (n > 0) {
-      // The lecture's polygon: its corners weighted by the scanline rule.
-      const uint32_t* corners = mesh.polygons.corners_of(polygon);
-      if (M == ShadingMode::phong || want_normal) {
-        Vec3 sum{0, 0, 0};
-        for (size_t i = 0; i < n; ++i) sum = sum + float(weights[i].weight) * normals[corners[weights[i].corner]];
-        const Vec3 nv = normalize_or(sum, ng, cancelled_length2);  // as phong_normal
-        s.normal = flip ? -nv : nv;
-      }
-      if constexpr (M == ShadingMode::gouraud) {
-        const size_t k = stride;
-        for (size_t j = 0; j < k; ++j) scratch[j] = Rgb{0, 0, 0};
-        for (size_t i = 0; i < n; ++i)
-          for (size_t j = 0; j < k; ++j)
-            scratch[j] = scratch[j] + float(weights[i].weight) * side[corners[weights[i].corner] * k + j];
-        s.values = scratch;
-      } else {
-        s.material = &mesh.materials[mesh.material_ids[h.prim]];
-      }
+    const Vec3 ng = seen_face_normal(polygon, flip);
+    // The lecture's polygon, out of line: a triangle's hit keeps its short path.
+    if (polygon != no_index &&
+        polygon_surface<M>(c, mesh, polygon, h, dir, ng, flip, pre, want_normal, stride, scratch, s))
       return s;
-    }
+    const Triangle& tri = mesh.triangles[h.prim];
+    const std::vector<Vec3>& normals = vertex_normals(mesh, c.polygons);
     const Vec3 p0 = mesh.positions[tri.v[0]];
     Barycentrics b = from_hit_uv(h.u, h.v);
     if (c.screen_space)
@@ -140,6 +154,7 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
     }
     if constexpr (M == ShadingMode::gouraud) {
       const size_t k = stride;
+      const Rgb* side = (flip ? pre.vertex_back : pre.vertex_front).data();
       const Rgb *c0 = side + tri.v[0] * k, *c1 = side + tri.v[1] * k, *c2 = side + tri.v[2] * k;
       for (size_t j = 0; j < k; ++j) scratch[j] = interpolate(c0[j], c1[j], c2[j], b);
       s.values = scratch;
