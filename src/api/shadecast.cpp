@@ -147,6 +147,7 @@ Validation validate_raster(const Scene& scene, const RenderSettings& settings, c
   std::string names;
   for (const std::string& m : modes) names += (names.empty() ? "" : ",") + m;
   const ValidateModes parsed = parse_validate_modes(names);
+  require_triangles(scene.impl().scene);
   ValidateOptions o;
   o.threads = settings.threads;
   o.modes = parsed.modes;

@@ -352,10 +352,7 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
 #ifdef SHADECAST_HAVE_GL
   if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene});
   const Scene scene = prepare_scene(load_scene(c.scene));
-  // No triangle, nothing compared: neither "held" nor "EXCEEDED" would be true.
-  if (scene.triangle_count() == 0)
-    throw InputError(fmt::format("{}: no triangles to compare (validate rasterizes meshes; spheres are ray-traced "
-                                 "only)", c.scene));
+  require_triangles(scene);
   const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
   ValidateOptions o;
   o.modes = c.modes;

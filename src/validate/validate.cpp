@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "shadecast/base/error.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/render.h"
 
@@ -117,6 +118,13 @@ ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame
     r.fraction_above_1e3 = double(above) / double(errors.size());
   }
   return r;
+}
+
+void require_triangles(const Scene& scene) {
+  if (scene.triangle_count() == 0)
+    throw InputError(fmt::format("{}: no triangles to compare (validate rasterizes meshes; spheres are ray-traced "
+                                 "only)",
+                                 scene.path));
 }
 
 std::vector<ModeReport> validate(const Scene& scene, Rasterizer& raster, const RenderSettings& base,

@@ -50,6 +50,11 @@ struct ValidateOptions {
   int threads = 0;
 };
 
+// Refuses (InputError naming the scene file) a scene with no triangle: validate
+// rasterizes meshes, so nothing would be compared and neither "held" nor "EXCEEDED"
+// would be true. Every front end calls it before it starts OpenGL.
+void require_triangles(const Scene& scene);
+
 // Compares every requested mode, rendering `settings` (the scene's own, or the command
 // line's) with the mode changed and one sample per pixel. A fixed-function row is added
 // when the scene is within OpenGL's limits; `skipped` gets the reason where it is not.
