@@ -32,9 +32,9 @@ void light_items(const LightingSetup& setup, size_t count, std::vector<Rgb>& out
   });
 }
 
-// The two-sided rule's side for triangle t, decided on its polygon's plane (polygons.h).
-bool faces_away(const PrepassView& view, const Mesh& mesh, size_t t, uint32_t polygon) {
-  const FacePlane plane = shading_plane(mesh, t, polygon);
+// The two-sided rule's side, decided on the plane of the triangle or its polygon
+// (polygons.h, shading_plane).
+bool faces_away(const PrepassView& view, const FacePlane& plane) {
   return view.two_sided && faces_away(plane.normal, plane.corner, view.eye);
 }
 
@@ -58,8 +58,8 @@ void flat_pass(const PrepassView& view, const LightingSetup& setup, const Mesh& 
                              : centroid(mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]);
     else
       s.position = at_vertex ? mesh.positions[mesh.polygons.corners_of(polygon)[0]] : polygon_mean(mesh, polygon);
-    const Vec3 n = shading_plane(mesh, t, polygon).normal;
-    s.normal = faces_away(view, mesh, t, polygon) ? -n : n;
+    const FacePlane plane = shading_plane(mesh, t, polygon);
+    s.normal = faces_away(view, plane) ? -plane.normal : plane.normal;
     s.to_eye = normalize_or(view.eye - s.position, s.normal);
     m = &mesh.materials[mesh.material_ids[t]];
     return true;
@@ -85,7 +85,7 @@ void gouraud_pass(const PrepassView& view, const LightingSetup& setup, const Mes
   tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangles.size()), [&](const tbb::blocked_range<size_t>& r) {
     bool away_here = false;
     for (size_t t = r.begin(); t < r.end(); ++t) {
-      const bool away = faces_away(view, mesh, t, shading_polygon(mesh, t, view.polygons));
+      const bool away = faces_away(view, shading_plane(mesh, t, shading_polygon(mesh, t, view.polygons)));
       away_here = away_here || away;
       const uint8_t bit = away ? 2 : 1;
       for (uint32_t v : mesh.triangles[t].v) {
