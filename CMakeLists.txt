@@ -56,6 +56,10 @@ find_package(fmt REQUIRED)
 find_package(FastFloat REQUIRED)
 # SHA-256 of the inputs an image records (base/content_hash.h).
 find_package(OpenSSL REQUIRED)
+# The core writes EXR (OpenEXR's own library) and the PNG preview (libpng) itself;
+# OpenImageIO is only the image plugin's (src/image_plugin/).
+find_package(OpenEXR 3 REQUIRED)
+find_package(PNG REQUIRED)
 
 add_library(shadecast_core STATIC
   src/base/allocator.cpp
@@ -63,6 +67,7 @@ add_library(shadecast_core STATIC
   src/base/content_hash.cpp
   src/base/input_file.cpp
   src/base/memory_stats.cpp
+  src/scene/aovs.cpp
   src/scene/lights.cpp
   src/scene/mesh_generator.cpp
   src/scene/mesh_loader.cpp
@@ -87,8 +92,12 @@ add_library(shadecast_core STATIC
   src/trace/render.cpp
   src/trace/surface.cpp
   src/io/band_assembly.cpp
+  src/io/exr_file.cpp
+  src/io/frame_image.cpp
+  src/io/image_files.cpp
   src/io/image_formats.cpp
   src/io/image_plugin.cpp
+  src/io/png_file.cpp
   src/io/provenance.cpp
   src/validate/image_check.cpp
   src/validate/sheet.cpp
@@ -100,10 +109,8 @@ target_include_directories(shadecast_core PUBLIC include PRIVATE ${CMAKE_CURRENT
 # an executable and a plugin agree exactly when they come from the same sources.
 include(GNUInstallDirs)
 set(_abi_headers
-  include/shadecast/io/image_plugin.h include/shadecast/io/image_reader.h include/shadecast/io/sheet_image.h include/shadecast/io/image_formats.h
-  include/shadecast/io/exr_image.h
-  include/shadecast/trace/framebuffer.h include/shadecast/scene/render_settings.h
-  include/shadecast/shade/layers.h include/shadecast/base/vec3.h include/shadecast/base/index.h)
+  include/shadecast/io/image_plugin.h include/shadecast/io/image.h include/shadecast/io/image_file.h
+  include/shadecast/io/sheet_image.h include/shadecast/scene/aovs.h)
 set(_abi "${PROJECT_VERSION}")
 foreach(_h IN LISTS _abi_headers)
   file(SHA256 "${PROJECT_SOURCE_DIR}/${_h}" _hash)
@@ -124,17 +131,21 @@ file(COPY_FILE "${CMAKE_CURRENT_BINARY_DIR}/generated/image_plugin_abi.h.new"
      "${CMAKE_CURRENT_BINARY_DIR}/generated/image_plugin_abi.h" ONLY_IF_DIFFERENT)
 target_link_libraries(shadecast_core
   PUBLIC TBB::tbb fmt::fmt ${CMAKE_DL_LIBS}
-  PRIVATE embree FastFloat::fast_float nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  PRIVATE embree FastFloat::fast_float nlohmann_json::nlohmann_json OpenSSL::Crypto OpenEXR::OpenEXR PNG::PNG)
 # Position-independent: the image plugin links the core too.
 set_target_properties(shadecast_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# OpenImageIO's side (image_plugin.h): linked directly by the tests and benchmarks, and
-# built into libshadecast-images.so, which the executable loads on a second thread.
-add_library(shadecast_images STATIC src/io/exr_file.cpp src/io/image_io.cpp src/io/image_reader.cpp src/io/sheet_image.cpp
-  src/io/heat_map.cpp src/io/image_writer.cpp)
+# The image plugin (src/image_plugin/, io/image_plugin.h): what only OpenImageIO does
+# here (JPEG, sheets, heat maps, reading PNG/JPEG/TIFF). Linked directly by the tests
+# and benchmarks, and built into libshadecast-images.so, which the core loads only for
+# a command that needs it. Its headers are private to its folder.
+add_library(shadecast_images STATIC src/image_plugin/foreign_reader.cpp src/image_plugin/heat_map.cpp
+  src/image_plugin/image_functions.cpp
+  src/image_plugin/oiio_writer.cpp src/image_plugin/sheet_writer.cpp)
+target_include_directories(shadecast_images PUBLIC src/image_plugin)
 target_link_libraries(shadecast_images PUBLIC shadecast_core OpenImageIO::OpenImageIO)
 set_target_properties(shadecast_images PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(shadecast_image_plugin MODULE src/io/image_plugin_entry.cpp)
+add_library(shadecast_image_plugin MODULE src/image_plugin/entry.cpp)
 target_link_libraries(shadecast_image_plugin PRIVATE shadecast_images)
 # Only the entry point is exported; the plugin's copy of the core stays private to it.
 target_link_options(shadecast_image_plugin PRIVATE -Wl,--exclude-libs,ALL)

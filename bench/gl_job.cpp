@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "obj_oracle.h"
-#include "shadecast/io/image_io.h"
+#include "shadecast/io/image_files.h"
 #include "shadecast/scene/scene_loader.h"
 #include "shadecast/validate/raster.h"
 
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   Rasterizer raster;
   const RasterFrame frame = raster.render(scene, scene.settings, RasterPipeline::shaders);
   const auto t2 = std::chrono::steady_clock::now();
-  write_image(argv[2], frame.image);
+  write_frame(argv[2], frame.image);
   const auto t3 = std::chrono::steady_clock::now();
   const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   std::printf("load_ms %.1f\nraster_ms %.1f\nwrite_ms %.1f\nrenderer %s\n", ms(t0, t1), ms(t1, t2), ms(t2, t3),

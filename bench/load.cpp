@@ -31,7 +31,7 @@
 #include "bench_util.h"
 #include "shadecast/base/allocator.h"
 #include "shadecast/base/memory_stats.h"
-#include "shadecast/io/image_io.h"
+#include "shadecast/io/image_files.h"
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/scene/mesh_loader.h"
 #include "shadecast/scene/normals.h"
@@ -152,7 +152,7 @@ int stages(const std::string& scene_path, const std::string& out, int threads) {
   std::printf("render_ms %.2f\nprepass_ms %.2f\ntrace_shade_ms %.2f\nrender_peak_mb %.1f\n", ms_since(t0),
               times.prepass_s * 1e3, times.trace_shade_s * 1e3, mb());
   t0 = clock_type::now();
-  write_image(out, fb);
+  write_frame(out, fb);
   std::printf("write_ms %.2f\nwrite_peak_mb %.1f\n", ms_since(t0), mb());
   return 0;
 }

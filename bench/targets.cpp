@@ -27,7 +27,8 @@
 #include "bench_util.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/base/allocator.h"
-#include "shadecast/io/image_io.h"
+#include "shadecast/io/image_files.h"
+#include "shadecast/io/image_formats.h"
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/trace/render.h"
 
@@ -298,7 +299,7 @@ int main(int argc, char** argv) {
       std::vector<double> t;
       for (int r = 0; r < 3; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
-        write_image(image, fb, c);
+        write_frame(image, fb, c);
         t.push_back(ms_since(t0));
       }
       emit("| {}{} | {:.0f} | {:.1f} |\n", c, c == default_exr_compression ? " (default)" : "", bench::median(t),

@@ -18,7 +18,8 @@
 #include "bench_util.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/base/allocator.h"
-#include "shadecast/io/image_io.h"
+#include "shadecast/io/image_files.h"
+#include "shadecast/io/image_formats.h"
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/trace/render.h"
 
@@ -187,7 +188,7 @@ int main(int argc, char** argv) {
     const Framebuffer fb = render(s, accel, s.settings, &t);
     const double floor_s = trace_only(s, accel, s.settings);
     const auto t3 = std::chrono::steady_clock::now();
-    write_image((dir / "out.exr").string(), fb);
+    write_frame((dir / "out.exr").string(), fb);
     const auto t4 = std::chrono::steady_clock::now();
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     (void)t3;

@@ -35,8 +35,8 @@ endif()
 # shadecast.h and every header it includes (the consumer test builds against the
 # installed ones alone, so a header missing here fails it).
 set(SHADECAST_PUBLIC_HEADERS
-  shadecast.h base/error.h base/index.h base/vec3.h scene/render_settings.h scene/material.h
-  scene/scene_desc.h scene/lights.h shade/layers.h shade/lighting.h shade/numerics.h trace/framebuffer.h)
+  shadecast.h base/error.h base/index.h base/vec3.h scene/aovs.h scene/render_settings.h io/image.h
+  trace/framebuffer.h)
 foreach(_h IN LISTS SHADECAST_PUBLIC_HEADERS)
   get_filename_component(_dir "${_h}" DIRECTORY)
   install(FILES include/shadecast/${_h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shadecast/${_dir} COMPONENT dev)
@@ -100,5 +100,5 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libc6, libstdc++6, libgcc-s1, libembree3-3 (>= 3.13), libopenimageio2.4, libtbb12, libfmt9, libssl3, libepoxy0, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+  "libc6, libstdc++6, libgcc-s1, libembree3-3 (>= 3.13), libopenimageio2.4, libtbb12, libfmt9, libssl3, libopenexr-3-1-30, libimath-3-1-29, libpng16-16, libepoxy0, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
 include(CPack)

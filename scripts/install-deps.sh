@@ -9,6 +9,8 @@ packages=(
   # libraries, each found by CMake's find_package
   libembree-dev libopenimageio-dev libtinyobjloader-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev catch2 libfast-float-dev
+  # EXR and the PNG preview, written by the core itself (OpenImageIO only in the plugin)
+  libopenexr-dev libpng-dev
   # the rasterizer validation: OpenGL 4.5 through EGL (headless Mesa, llvmpipe)
   libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   # oiiotool / iinfo, to look at and assemble EXR files

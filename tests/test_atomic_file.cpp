@@ -16,7 +16,7 @@
 #include "helpers.h"
 #include "shadecast/base/atomic_file.h"
 #include "shadecast/base/error.h"
-#include "shadecast/io/image_io.h"
+#include "shadecast/io/image_files.h"
 
 namespace sc = shadecast;
 namespace fs = std::filesystem;
@@ -70,7 +70,7 @@ TEST_CASE("a full disk fails every image format and keeps the old file", "[atomi
     INFO(name);
     const std::string path = disk.file(name);
     std::ofstream(path) << "the old image";
-    CHECK_THROWS_WITH(sc::write_image(path, fb), Catch::Contains(path) && Catch::Contains("No space left"));
+    CHECK_THROWS_WITH(sc::write_frame(path, fb), Catch::Contains(path) && Catch::Contains("No space left"));
     CHECK(contents(path) == "the old image");
     CHECK(disk.entries() == 1);  // no temporary file left
     fs::remove(path);

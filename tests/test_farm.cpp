@@ -342,16 +342,15 @@ TEST_CASE("assemble_bands composes rows and keeps 32-bit ids, and write_exr and 
   // and an id past float's exact integers.
   const int w = 3, h = 7, n = 3;
   const auto value = [](int x, int y, int c) { return c == 0 ? uint32_t(x + 10 * y) : uint32_t(16777217 + x + 7 * y); };
-  std::vector<ExrImage> parts;
+  std::vector<Image> parts;
   std::vector<std::string> names;
   for (int i = n - 1; i >= 0; --i) {
-    ExrImage p;
+    Image p;
     p.full_width = p.width = w;
     p.full_height = h;
     p.y0 = int(int64_t(h) * i / n);  // the rows tile_of gives: 0-2, 2-4, 4-7
     p.height = int(int64_t(h) * (i + 1) / n) - p.y0;
-    p.channels = {"R", "id"};
-    p.uint_channel = {false, true};
+    p.channels = {{"R", ChannelType::float32}, {"id", ChannelType::uint32}};
     p.compression = "zip";
     p.attributes = {{"shadecast:scene_sha256", "abc"}, {"shadecast:tile", std::to_string(i) + "/3"}};
     for (int y = p.y0; y < p.y0 + p.height; ++y)
@@ -360,7 +359,7 @@ TEST_CASE("assemble_bands composes rows and keeps 32-bit ids, and write_exr and 
     parts.push_back(p);
     names.push_back("band" + std::to_string(i));
   }
-  const ExrImage whole = assemble_bands(parts, names);
+  const Image whole = assemble_bands(parts, names);
   CHECK(whole.width == w);
   CHECK(whole.height == h);
   CHECK(whole.compression == "zip");
@@ -372,18 +371,18 @@ TEST_CASE("assemble_bands composes rows and keeps 32-bit ids, and write_exr and 
 
   testing::TempDir dir;
   write_exr(dir.file("w.exr"), whole);
-  const ExrImage back = read_exr(dir.file("w.exr"), true);
+  const Image back = read_exr(dir.file("w.exr"), true);
   CHECK(back.words == whole.words);
-  CHECK(back.uint_channel == whole.uint_channel);
+  CHECK(back.channels == whole.channels);
   CHECK(back.compression == "zip");
   CHECK(back.attributes == whole.attributes);
   CHECK(read_exr(dir.file("w.exr"), false).words.empty());
 
   // A band whose data window is not its rows, and one made otherwise.
-  std::vector<ExrImage> shifted = parts;
+  std::vector<Image> shifted = parts;
   shifted[0].y0 -= 1;
   CHECK_THROWS_WITH(assemble_bands(shifted, names), Contains("band2: band 2/3 should hold rows [4, 7) of the frame; it holds [3, 6)"));
-  std::vector<ExrImage> stale = parts;
+  std::vector<Image> stale = parts;
   stale[1].attributes[0].value = "abd";
   CHECK_THROWS_WITH(assemble_bands(stale, names),
                     Contains("band1: made by another render than band2: shadecast:scene_sha256: \"abd\" (expected \"abc\")"));

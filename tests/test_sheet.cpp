@@ -8,7 +8,7 @@
 #include "helpers.h"
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/scene/scene_loader.h"
-#include "shadecast/io/sheet_image.h"
+#include "sheet_writer.h"  // the image plugin's (src/image_plugin/)
 #include "shadecast/validate/sheet.h"
 
 using namespace shadecast;

@@ -10,8 +10,8 @@
 
 #include "helpers.h"
 #include "shadecast/io/image_formats.h"
-#include "shadecast/io/image_io.h"
-#include "shadecast/io/image_reader.h"
+#include "shadecast/io/image_files.h"
+#include "shadecast/io/image_formats.h"
 #include "shadecast/scene/scene_loader.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/render.h"
@@ -56,7 +56,7 @@ Framebuffer gl_image(const Scene& scene, const RenderSettings& settings) {
 }
 
 ImageCheck check_file(const Scene& scene, const RenderSettings& settings, const std::string& path) {
-  const ImageCheck c = check_image(scene, settings, read_image(path), path, {bound});
+  const ImageCheck c = check_image(scene, settings, read_image_file(path), path, {bound});
   UNSCOPED_INFO(format_image_check(c));
   return c;
 }
@@ -77,8 +77,8 @@ TEST_CASE("OpenGL's images pass: EXR, 8-bit PNG, 16-bit TIFF", "[validate][image
   const Scene scene = small("showcase.json", 240);
   const RenderSettings settings = one_sample(scene);
   const Framebuffer img = gl_image(scene, settings);
-  write_image(dir.file("gl.exr"), img);
-  write_image(dir.file("gl.png"), img);
+  write_frame(dir.file("gl.exr"), img);
+  write_frame(dir.file("gl.png"), img);
   write_tiff16(dir.file("gl.tif"), img);
 
   const ImageCheck exr = check_file(scene, settings, dir.file("gl.exr"));
@@ -102,7 +102,7 @@ TEST_CASE("OpenGL's images pass: EXR, 8-bit PNG, 16-bit TIFF", "[validate][image
   CHECK(png.max_abs <= half_code + bound);  // ...within half a code
 
   // JPEG: lossy, judged by the looser rule, and said so.
-  write_image(dir.file("gl.jpg"), img);
+  write_frame(dir.file("gl.jpg"), img);
   const ImageCheck jpg = check_file(scene, settings, dir.file("gl.jpg"));
   CHECK(jpg.file.jpeg);
   CHECK(jpg.held);
@@ -122,7 +122,7 @@ TEST_CASE("swapped attenuation coefficients are named", "[validate][image]") {
   const RenderSettings settings = one_sample(scene);
   Scene wrong = scene;
   for (Light& l : wrong.lights) std::swap(l.a1, l.a2);
-  write_image(dir.file("att.exr"), gl_image(wrong, settings));
+  write_frame(dir.file("att.exr"), gl_image(wrong, settings));
   const ImageCheck c = check_file(scene, settings, dir.file("att.exr"));
   REQUIRE_FALSE(c.held);
   REQUIRE(c.explanation);
@@ -135,7 +135,7 @@ TEST_CASE("flat shading: the facet step at an edge tie-break does not fail a cor
   RenderSettings settings = one_sample(scene);
   settings.shading = ShadingMode::flat;
   const RasterFrame frame = gl().render(scene, settings, RasterPipeline::shaders);
-  write_image(dir.file("flat.exr"), frame.image);
+  write_frame(dir.file("flat.exr"), frame.image);
   const ImageCheck c = check_file(scene, settings, dir.file("flat.exr"));
   CHECK(c.held);
   // The validation's own comparison of the same frame, by triangle ids, finds the pixels
@@ -156,7 +156,7 @@ TEST_CASE("wrong images fail and the diagnosis names the slip", "[validate][imag
   const Scene scene = small("showcase.json", 240);
   const RenderSettings settings = one_sample(scene);
   auto diagnose = [&](const std::string& file, const Framebuffer& fb) {
-    write_image(dir.file(file), fb);
+    write_frame(dir.file(file), fb);
     return check_file(scene, settings, dir.file(file));
   };
   auto named = [](const ImageCheck& c, const std::string& words) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "shadecast/base/error.h"
+#include "shadecast/io/image.h"
 #include "shadecast/scene/render_settings.h"
 #include "shadecast/trace/framebuffer.h"
 
@@ -78,10 +79,16 @@ inline Framebuffer render(const Scene& scene, RenderStats* stats = nullptr) {
   return render(scene, scene.settings(), stats);
 }
 
-// Writes the framebuffer as `shadecast render -o path` does: `.exr` linear float RGBA
-// with its AOV channels and layers (docs/output.md), `.png`/`.jpg` an sRGB preview;
-// written whole or not at all. `compression`: none, rle, zips, zip or piz (EXR). The
-// first call loads the image plugin (OpenImageIO), as validate_image(path) does.
+// The frame as a plain image (io/image.h): R G B A and its AOV channels and layers as
+// `shadecast render` names them (docs/output.md), the framebuffer's bits unchanged.
+// `compression`: none, rle, zips, zip or piz, for when it is written as an EXR.
+SHADECAST_API Image to_image(const Framebuffer& fb, const std::string& compression = "none");
+// Writes an image as `shadecast render -o path` does: `.exr` with its channels,
+// attributes and compression, `.png`/`.jpg` an 8-bit sRGB preview of its R, G, B;
+// written whole or not at all. EXR and PNG are written by the library itself; the first
+// JPEG loads the image plugin (OpenImageIO), as validate_image of a PNG, JPEG or TIFF does.
+SHADECAST_API void write_image(const std::string& path, const Image& image);
+// write_image(path, to_image(fb, compression)).
 SHADECAST_API void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression = "none");
 
 // `shadecast validate SCENE --image FILE`: an image of the scene (another renderer's,

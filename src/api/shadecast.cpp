@@ -1,8 +1,9 @@
 // The library's face (shadecast.h) over the pipeline: the same calls, in the same
 // order, as `shadecast render` and `shadecast validate --image` make, so a library
-// render is the command line's render bit for bit. Images are written and read by the
-// command line's plugin, loaded on the first call that needs it, so that a program
-// (or `import shadecast`) that only renders never loads OpenImageIO's ~260 libraries.
+// render is the command line's render bit for bit. EXR and PNG are written (and EXR
+// read) by the core; only a JPEG, or judging a PNG, JPEG or TIFF, loads the image
+// plugin, on the first call that needs it, so that a program (or `import shadecast`)
+// that renders to EXR never loads OpenImageIO's ~260 libraries.
 #include "shadecast/shadecast.h"
 
 #include <dlfcn.h>
@@ -12,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shadecast/io/frame_image.h"
+#include "shadecast/io/image_files.h"
 #include "shadecast/io/image_plugin.h"
 #include "shadecast/scene/render_options.h"
 #include "shadecast/scene/scene.h"
@@ -51,9 +54,9 @@ std::string library_dir() {
   return ec ? std::string() : path.parent_path().string();
 }
 
-const ImageFunctions& images() {
+ImagePlugin& images() {
   static ImagePlugin plugin(library_dir());
-  return plugin.get();
+  return plugin;
 }
 
 }  // namespace
@@ -101,10 +104,16 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
   return fb;
 }
 
-void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
+Image to_image(const Framebuffer& fb, const std::string& compression) {
   // No provenance: a bare framebuffer does not say which scene and settings made it
   // (docs/api.md); `shadecast render` records it.
-  images().write_image(path, fb, compression, {});
+  return frame_image(fb, {}, compression);
+}
+
+void write_image(const std::string& path, const Image& image) { shadecast::write_image(path, image, images()); }
+
+void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
+  write_image(path, to_image(fb, compression));
 }
 
 namespace {
@@ -122,7 +131,7 @@ Validation judged(const Scene& scene, const RenderSettings& settings, const Imag
 
 Validation validate_image(const Scene& scene, const RenderSettings& settings, const std::string& image_path,
                           double max_error) {
-  return judged(scene, settings, images().read_image(image_path), image_path, max_error);
+  return judged(scene, settings, read_image_file(image_path, images()), image_path, max_error);
 }
 
 Validation validate_image(const Scene& scene, const RenderSettings& settings, const Framebuffer& image,

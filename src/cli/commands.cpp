@@ -14,6 +14,9 @@
 #include "shadecast/cli/machine_output.h"
 #include "shadecast/cli/progress.h"
 #include "shadecast/io/band_assembly.h"
+#include "shadecast/io/exr_file.h"
+#include "shadecast/io/frame_image.h"
+#include "shadecast/io/image_files.h"
 #include "shadecast/io/image_formats.h"
 #include "shadecast/io/provenance.h"
 #include "shadecast/scene/mesh_generator.h"
@@ -80,10 +83,31 @@ std::vector<int> frames_to_render(const RenderCommand& c, size_t camera_count) {
   return frames;
 }
 
-// --skip-existing: true when the frame's files are all there and its EXR records the
-// provenance it would be made with now. Files are only ever renamed into place whole,
-// so one that exists is complete; one made otherwise is made again (and said so).
-bool already_made(const FrameJob& job, const ImageFunctions& io, bool quiet) {
+// Why an existing file is not the frame `job` would make now, or "" when it is: it
+// must decode whole (every chunk present and readable), hold the frame's data window
+// and the channels its settings make, and record the same provenance.
+std::string differs_from_job(const FrameJob& job, const std::vector<std::string>& light_names) {
+  const Image found = read_exr(job.output, true);
+  const RenderSettings& s = job.settings;
+  const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
+  if (found.full_width != s.camera.width || found.full_height != s.camera.height || found.x0 != c.x0 ||
+      found.y0 != c.y0 || found.width != c.x1 - c.x0 || found.height != c.y1 - c.y0)
+    return fmt::format("it holds [{}, {}) x [{}, {}) of {} x {}, not [{}, {}) x [{}, {}) of {} x {}", found.x0,
+                       found.x0 + found.width, found.y0, found.y0 + found.height, found.full_width, found.full_height,
+                       c.x0, c.x1, c.y0, c.y1, s.camera.width, s.camera.height);
+  // The channels this frame's image has: frame_image of an empty framebuffer of its AOVs.
+  auto names = [](std::vector<ImageChannel> channels) {
+    std::sort(channels.begin(), channels.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+    return channels;
+  };
+  if (names(found.channels) != names(frame_image(Framebuffer(0, 0, s.aovs, light_names)).channels))
+    return fmt::format("its channels are not the ones --aov {} makes", to_string(s.aovs));
+  return provenance_difference(job.provenance, found.attributes);
+}
+
+// --skip-existing: true when the frame's files are all there and its EXR is the frame
+// it would make now (differs_from_job); one made otherwise is made again (and said so).
+bool already_made(const FrameJob& job, const std::vector<std::string>& light_names, bool quiet) {
   std::error_code ec;
   if (!std::filesystem::exists(job.output, ec)) return false;
   std::string why;
@@ -91,7 +115,7 @@ bool already_made(const FrameJob& job, const ImageFunctions& io, bool quiet) {
     why = fmt::format("its preview {} is missing", job.preview);
   } else {
     try {
-      why = provenance_difference(job.provenance, io.read_exr(job.output, false).attributes);
+      why = differs_from_job(job, light_names);
     } catch (const std::exception& e) {
       why = fmt::format("it cannot be read ({})", e.what());
     }
@@ -105,22 +129,22 @@ bool already_made(const FrameJob& job, const ImageFunctions& io, bool quiet) {
   return why.empty();
 }
 
-// What one frame holds at once: its framebuffer, and while it is written the EXR's
-// packed channels (as many bytes as the framebuffer's values; the encoding streams to
-// the file) or a preview's float RGB. Supersampling adds nothing: samples are
-// box-filtered per 4x4 packet, never stored.
-size_t frame_memory_bytes(const RenderSettings& s, size_t lights, bool exr, bool preview) {
+// What one frame holds at once: its framebuffer, and while it is written its image
+// (frame_image: as many bytes as the framebuffer's values; the encoding streams to the
+// file) and an 8-bit preview. Supersampling adds nothing: samples are box-filtered per
+// 4x4 packet, never stored.
+size_t frame_memory_bytes(const RenderSettings& s, size_t lights, bool preview) {
   const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
   const int w = c.x1 - c.x0, h = c.y1 - c.y0;
   const size_t fb = Framebuffer::bytes_for(w, h, s.aovs, lights);
-  const size_t preview_bytes = size_t(w) * size_t(h) * 3 * sizeof(float);
-  return fb + (exr ? fb : preview_bytes) + (preview ? preview_bytes : 0);
+  const size_t preview_bytes = size_t(w) * size_t(h) * 3;
+  return 2 * fb + (preview ? preview_bytes : 0);
 }
 
 // Refuses, before anything is allocated, a frame that cannot fit in what the process
 // may still allocate (a bad_alloc after seconds of rendering otherwise).
-void check_frame_memory(const RenderSettings& s, size_t lights, bool exr, bool preview, const std::string& scene) {
-  const size_t need = frame_memory_bytes(s, lights, exr, preview);
+void check_frame_memory(const RenderSettings& s, size_t lights, bool preview, const std::string& scene) {
+  const size_t need = frame_memory_bytes(s, lights, preview);
   const size_t have = available_memory_bytes();
   if (need > have)
     throw InputError(fmt::format(
@@ -158,8 +182,6 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
   if (!c.quiet) print_warnings(scene);
   const InputHashes inputs = hash_inputs(scene, c.cameras);
-  const double load_s = since(t0);
-  const double load_peak_mb = double(peak_resident_bytes()) / 1e6;
 
   RenderSettings settings = c.overrides.applied_to(scene.settings);
   settings.aovs = c.aovs;
@@ -174,9 +196,13 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
       throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({}){}", c.tile->first, c.tile->second,
                                    frame.camera.height, where));
     if (c.tile) frame.crop = tile_of(frame.camera.width, frame.camera.height, c.tile->first, c.tile->second);
-    check_frame_memory(frame, scene.lights.size(), ends_with_exr(c.output), !c.preview.empty(), c.scene + where);
+    check_frame_memory(frame, scene.lights.size(), !c.preview.empty(), c.scene + where);
   }
-  const ImageFunctions& write = images.get();  // a missing plugin is said before any rendering
+  // A JPEG needs the image plugin: a missing one is said before any rendering, and the
+  // wait for it counts in the load stage.
+  if (plugin_writes(c.output) || plugin_writes(c.preview)) images.get();
+  const double load_s = since(t0);
+  const double load_peak_mb = double(peak_resident_bytes()) / 1e6;
 
   std::vector<FrameJob> jobs;
   for (const int f : frames) {
@@ -200,7 +226,9 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   };
   if (c.skip_existing) {
     for (FrameJob& job : jobs) job.provenance = provenance_of(job, false);
-    std::erase_if(jobs, [&](const FrameJob& job) { return already_made(job, write, c.quiet); });
+    std::vector<std::string> light_names;
+    for (const Light& l : scene.lights) light_names.push_back(l.name);
+    std::erase_if(jobs, [&](const FrameJob& job) { return already_made(job, light_names, c.quiet); });
     if (jobs.empty()) return exit_ok;
   }
   const bool fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && jobs.size() == 1);
@@ -222,11 +250,14 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     const double render_peak_mb = double(peak_resident_bytes()) / 1e6;
 
     t0 = Clock::now();
-    make_parent(job.output);
-    write.write_image(job.output, fb, c.compression, job.provenance);
-    if (!job.preview.empty()) {
-      make_parent(job.preview);
-      write.write_image(job.preview, fb, default_exr_compression, job.provenance);
+    {
+      const Image image = frame_image(fb, job.provenance, c.compression);
+      make_parent(job.output);
+      write_image(job.output, image, images);
+      if (!job.preview.empty()) {
+        make_parent(job.preview);
+        write_image(job.preview, image, images);
+      }
     }
     const double write_s = since(t0);
     const double write_peak_mb = double(peak_resident_bytes()) / 1e6;
@@ -253,14 +284,17 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
                  "pre-pass      {:9.3f} ms                  ({})\n"
                  "trace + shade {:9.3f} ms  peak {:7.1f} MB  ({:.2f} Mrays/s)\n"
                  "write         {:9.3f} ms  peak {:7.1f} MB\n"
-                 "non-finite    {:9} pixels\n",
+                 "non-finite    {:9} pixels\n"
+                 "image plugin  {}\n",
                  load_s * 1e3, load_peak_mb, bvh_s * 1e3, bvh_peak_mb, fast_bvh ? "fast" : "quality",
                  report.prepass_s * 1e3,
                  frame_settings.shading == ShadingMode::flat      ? "flat: per face"
                  : frame_settings.shading == ShadingMode::gouraud ? "gouraud: per vertex"
                                                                   : "none needed",
                  report.trace_shade_s * 1e3, render_peak_mb, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
-                 write_peak_mb, report.nonfinite_pixels);
+                 write_peak_mb, report.nonfinite_pixels,
+                 images.started() ? fmt::format("loaded (OpenImageIO; waited {:.1f} ms)", images.waited_s() * 1e3)
+                                  : std::string("not loaded (EXR and PNG are written by the core)"));
     }
     if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", job.output, job.preview.empty() ? "" : " and " + job.preview);
   }
@@ -269,15 +303,18 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   return exit_ok;
 }
 
-int run_assemble(const AssembleCommand& c, ImagePlugin& images) {
-  const ImageFunctions& io = images.get();
-  std::vector<ExrImage> parts;
-  for (const std::string& p : c.parts) parts.push_back(io.read_exr(p, true));
-  ExrImage whole = assemble_bands(parts, c.parts);
+int run_assemble(const AssembleCommand& c) {
+  // Every band's header is checked before any band's pixels are read (a forged
+  // shadecast:tile or window allocates nothing).
+  std::vector<Image> parts;
+  for (const std::string& p : c.parts) parts.push_back(read_exr(p, false));
+  check_bands(parts, c.parts);
+  for (size_t k = 0; k < parts.size(); ++k) parts[k] = read_exr(c.parts[k], true);
+  Image whole = assemble_bands(parts, c.parts);
   parts.clear();
   if (c.compression) whole.compression = *c.compression;
   make_parent(c.output);
-  io.write_exr(c.output, whole);
+  write_exr(c.output, whole);
   if (!c.quiet) fmt::print(stderr, "wrote {} from {} bands\n", c.output, c.parts.size());
   return exit_ok;
 }
@@ -301,7 +338,7 @@ int run_sheet(const SheetCommand& c, ImagePlugin& images) {
     panel.width = c.width;
     settings.camera = panel.applied_to(settings.camera);
   }
-  const ImageFunctions& write = images.get();
+  const ImageFunctions& write = images.get();  // a missing plugin is said before the panels are rendered
   const Sheet sheet = make_sheet(scene, settings, c.options);
   make_parent(c.output);
   write.write_sheet(c.output, sheet.image);
@@ -330,8 +367,7 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
   say_polygons_as_triangles(scene);
   RenderSettings settings = scene.settings;
   if (c.mode) settings.shading = *c.mode;
-  const ImageFunctions& io = images.get();
-  const ImageFile image = io.read_image(c.image);
+  const ImageFile image = read_image_file(c.image, images);
   ImageCheckOptions o;
   o.max_error = c.max_error;
   o.threads = c.threads;
@@ -339,7 +375,7 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
   fmt::print("{}", format_image_check(check));
   if (!c.diff.empty()) {
     make_parent(c.diff);
-    io.write_heat_map(c.diff, check.width, check.height, check.error);
+    images.get().write_heat_map(c.diff, check.width, check.height, check.error);
   }
   if (!c.json.empty()) write_text_file(c.json, image_check_json(check));
   return check.held ? exit_ok : exit_bound_exceeded;
@@ -386,6 +422,14 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   (void)c, (void)images;
   throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");
 #endif
+}
+
+bool needs_image_plugin(const Command& command) {
+  if (const auto* r = std::get_if<RenderCommand>(&command)) return plugin_writes(r->output) || plugin_writes(r->preview);
+  if (std::holds_alternative<SheetCommand>(command)) return true;
+  if (const auto* v = std::get_if<ValidateCommand>(&command))
+    return !v->diff.empty() || (!v->image.empty() && !ends_with_exr(v->image));
+  return false;
 }
 
 int run_mesh(const MeshCommand& c) {

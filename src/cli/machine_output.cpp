@@ -17,9 +17,8 @@ using nlohmann::ordered_json;
 
 ordered_json aov_list(const AovSet& a) {
   ordered_json out = ordered_json::array();
-  for (auto [on, name] : {std::pair{a.z, "z"}, {a.n, "n"}, {a.p, "p"}, {a.id, "id"}, {a.ambient, "ambient"},
-                          {a.diffuse, "diffuse"}, {a.specular, "specular"}, {a.lights, "lights"}})
-    if (on) out.push_back(name);
+  for (const AovInfo& info : aov_table)
+    if (a.*info.flag) out.push_back(info.name);
   return out;
 }
 

@@ -1,5 +1,5 @@
 // shadecast's command line: parse and check the whole command line, start loading the
-// image plugin (it overlaps the scene's parse), run the one subcommand asked for, and
+// image plugin when the command needs it (it overlaps the scene's parse), run the one subcommand asked for, and
 // turn any error into one message and a non-zero exit. The subcommands are in
 // commands.cpp; no part of the equation is here.
 #include <cerrno>
@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
     if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
     const sc::cli::Command& command = std::get<sc::cli::Command>(parsed);
     sc::ImagePlugin images;
-    if (!std::holds_alternative<sc::cli::InfoCommand>(command) && !std::holds_alternative<sc::cli::MeshCommand>(command))
-      images.start();  // hidden behind the scene's parse
+    if (sc::cli::needs_image_plugin(command)) images.start();  // hidden behind the scene's parse
     const int code = std::visit(
         [&](const auto& c) -> int {
           using C = std::decay_t<decltype(c)>;
@@ -36,7 +35,7 @@ int main(int argc, char** argv) {
           else if constexpr (std::is_same_v<C, sc::cli::InfoCommand>) return sc::cli::run_info(c);
           else if constexpr (std::is_same_v<C, sc::cli::SheetCommand>) return sc::cli::run_sheet(c, images);
           else if constexpr (std::is_same_v<C, sc::cli::ValidateCommand>) return sc::cli::run_validate(c, images);
-          else if constexpr (std::is_same_v<C, sc::cli::AssembleCommand>) return sc::cli::run_assemble(c, images);
+          else if constexpr (std::is_same_v<C, sc::cli::AssembleCommand>) return sc::cli::run_assemble(c);
           else return sc::cli::run_mesh(c);
         },
         command);

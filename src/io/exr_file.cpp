@@ -1,82 +1,219 @@
 #include "shadecast/io/exr_file.h"
 
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <fstream>
+#include <map>
 #include <stdexcept>
+#include <thread>
 
-#include <OpenImageIO/imageio.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <fmt/format.h>
 
 #include "shadecast/base/atomic_file.h"
+#include "shadecast/base/error.h"
 #include "shadecast/io/image_formats.h"
+#include "shadecast/scene/render_settings.h"
 
 namespace shadecast {
 namespace {
 
 constexpr std::string_view attribute_prefix = "shadecast:";
 
-}  // namespace
+// OpenEXR's names for the lossless codecs (exr_compressions()).
+constexpr std::array<std::pair<const char*, Imf::Compression>, 5> codecs = {{
+    {"none", Imf::NO_COMPRESSION},
+    {"rle", Imf::RLE_COMPRESSION},
+    {"zips", Imf::ZIPS_COMPRESSION},
+    {"zip", Imf::ZIP_COMPRESSION},
+    {"piz", Imf::PIZ_COMPRESSION},
+}};
 
-ExrImage read_exr(const std::string& path, bool pixels) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, OIIO::geterror()));
-  if (std::string(in->format_name()) != "openexr")
-    throw std::runtime_error(fmt::format("{}: not an OpenEXR image (it is {})", path, in->format_name()));
-  const OIIO::ImageSpec spec = in->spec();
-  if (spec.full_x != 0 || spec.full_y != 0)
-    throw std::runtime_error(fmt::format("{}: its display window does not start at (0, 0)", path));
-  ExrImage image;
-  image.full_width = spec.full_width;
-  image.full_height = spec.full_height;
-  image.x0 = spec.x;
-  image.y0 = spec.y;
-  image.width = spec.width;
-  image.height = spec.height;
-  for (int c = 0; c < spec.nchannels; ++c) {
-    const OIIO::TypeDesc t = spec.channelformat(c);
-    if (t != OIIO::TypeDesc::FLOAT && t != OIIO::TypeDesc::UINT32)
-      throw std::runtime_error(fmt::format("{}: channel {} is {}, not float or uint32 (not a shadecast image)", path,
-                                           spec.channelnames[size_t(c)], t.c_str()));
-    image.channels.push_back(spec.channelnames[size_t(c)]);
-    image.uint_channel.push_back(t == OIIO::TypeDesc::UINT32);
-  }
-  image.compression = spec.get_string_attribute("compression", default_exr_compression);
-  for (const OIIO::ParamValue& p : spec.extra_attribs)
-    if (p.type() == OIIO::TypeDesc::STRING && p.name().string().starts_with(attribute_prefix))
-      image.attributes.push_back({p.name().string(), p.get_string()});
-  if (pixels) {
-    image.words.resize(image.pixels() * image.channels.size());
-    // UNKNOWN: each channel in its own format, so a uint32 id keeps all its bits.
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, image.words.data()))
-      throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, in->geterror()));
-  }
-  return image;
+Imf::Compression codec_of(const std::string& name, const std::string& path) {
+  for (const auto& [n, c] : codecs)
+    if (name == n) return c;
+  throw std::invalid_argument(fmt::format("{}: unknown EXR compression \"{}\"", path, name));
 }
 
-void write_exr(const std::string& path, const ExrImage& image) {
-  if (image.words.size() != image.pixels() * image.channels.size() || image.uint_channel.size() != image.channels.size())
-    throw std::invalid_argument(fmt::format("{}: write_exr: the pixels do not fit the header", path));
-  OIIO::ImageSpec spec(image.width, image.height, int(image.channels.size()), OIIO::TypeDesc::FLOAT);
-  spec.x = image.x0;
-  spec.y = image.y0;
-  spec.full_x = spec.full_y = 0;
-  spec.full_width = image.full_width;
-  spec.full_height = image.full_height;
-  spec.channelnames = image.channels;
-  bool any_uint = false;
-  for (size_t c = 0; c < image.channels.size(); ++c) {
-    spec.channelformats.push_back(image.uint_channel[c] ? OIIO::TypeDesc::UINT32 : OIIO::TypeDesc::FLOAT);
-    any_uint = any_uint || image.uint_channel[c];
-    if (image.channels[c] == "A") spec.alpha_channel = int(c);
-    if (image.channels[c] == "Z") spec.z_channel = int(c);
+std::string name_of(Imf::Compression c) {
+  for (const auto& [n, codec] : codecs)
+    if (c == codec) return n;
+  return "other";  // a lossy codec: another renderer's file
+}
+
+Imf::PixelType pixel_type(ChannelType t) { return t == ChannelType::uint32 ? Imf::UINT : Imf::FLOAT; }
+
+// OpenEXR's output onto a CheckedFile: positions rather than a stream (the writer
+// seeks back to fill in the line offset table). A failed write is kept by the
+// CheckedFile and thrown once OpenEXR has finished.
+class CheckedStream final : public Imf::OStream {
+ public:
+  CheckedStream(CheckedFile& file, const std::string& tmp) : Imf::OStream(tmp.c_str()), file_(file) {}
+  void write(const char c[], int n) override {
+    file_.write_at(c, size_t(n), pos_);
+    pos_ += uint64_t(n);
   }
-  if (!any_uint) spec.channelformats.clear();
-  spec.attribute("compression", image.compression);
-  for (const ImageAttribute& a : image.attributes) spec.attribute(a.name, a.value);
+  uint64_t tellp() override { return pos_; }
+  void seekp(uint64_t pos) override { pos_ = pos; }
+
+ private:
+  CheckedFile& file_;
+  uint64_t pos_ = 0;
+};
+
+// OpenEXR's threads compress the chunks; with no compression there is nothing to share.
+int exr_threads(const std::string& compression) {
+  return compression == "none" ? 0 : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+Imf::FrameBuffer slices(const Image& image, const Imath::Box2i& window, uint32_t* words) {
+  Imf::FrameBuffer fb;
+  const size_t stride = image.channels.size() * sizeof(uint32_t);
+  for (size_t c = 0; c < image.channels.size(); ++c)
+    fb.insert(image.channels[c].name, Imf::Slice::Make(pixel_type(image.channels[c].type), words + c, window, stride,
+                                                        stride * size_t(image.width)));
+  return fb;
+}
+
+// Every check of a header that comes before a pixel is allocated from it.
+void check_header(const Imf::Header& h, const std::string& path) {
+  const Imath::Box2i d = h.displayWindow(), w = h.dataWindow();
+  if (d.min.x != 0 || d.min.y != 0)
+    throw InputError(fmt::format("{}: its display window does not start at (0, 0)", path));
+  const int64_t full_w = int64_t(d.max.x) + 1, full_h = int64_t(d.max.y) + 1;
+  if (full_w < 1 || full_h < 1 || full_w > max_image_side || full_h > max_image_side)
+    throw InputError(fmt::format("{}: a display window of {} x {} (shadecast images are 1 to {} pixels a side)", path,
+                                 full_w, full_h, max_image_side));
+  if (w.min.x < 0 || w.min.y < 0 || w.max.x > d.max.x || w.max.y > d.max.y || w.max.x < w.min.x || w.max.y < w.min.y)
+    throw InputError(fmt::format("{}: its data window [{}, {}] x [{}, {}] is not inside its display window", path,
+                                 w.min.x, w.max.x, w.min.y, w.max.y));
+}
+
+}  // namespace
+
+bool has_exr_magic(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  return in.gcount() == 4 && std::memcmp(magic, "\x76\x2f\x31\x01", 4) == 0;
+}
+
+void write_exr(const std::string& path, const Image& image) {
+  if (image.words.size() != image.pixels() * image.channels.size())
+    throw std::invalid_argument(fmt::format("{}: write_exr: the pixels do not fit the header", path));
+  const Imath::Box2i display({0, 0}, {image.full_width - 1, image.full_height - 1});
+  const Imath::Box2i data({image.x0, image.y0}, {image.x0 + image.width - 1, image.y0 + image.height - 1});
+  Imf::Header header(display, data);
+  header.compression() = codec_of(image.compression, path);
+  for (const ImageChannel& c : image.channels) header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
+  for (const ImageAttribute& a : image.attributes) header.insert(a.name, Imf::StringAttribute(a.value));
+  // OpenEXR only reads the pixels; the cast is its API's (Slice takes a non-const base).
+  const Imf::FrameBuffer fb = slices(image, data, const_cast<uint32_t*>(image.words.data()));
   write_atomically(path, [&](const std::string& tmp) {
-    auto out = OIIO::ImageOutput::create(tmp);
-    if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
-    const bool written = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UNKNOWN, image.words.data());
-    if (!out->close() || !written) throw std::runtime_error(fmt::format("{}: cannot write image: {}", path, out->geterror()));
+    CheckedFile file(tmp, path);
+    try {
+      CheckedStream stream(file, tmp);
+      Imf::OutputFile out(stream, header, exr_threads(image.compression));
+      out.setFrameBuffer(fb);
+      out.writePixels(image.height);
+    } catch (const std::exception& e) {
+      file.close_or_throw();  // the system's reason first: a full disk explains OpenEXR's error too
+      throw std::runtime_error(fmt::format("{}: cannot encode the image: {}", path, e.what()));
+    }
+    file.close_or_throw();
   });
+}
+
+Image read_exr(const std::string& path, bool pixels) {
+  if (!has_exr_magic(path)) throw InputError(fmt::format("{}: not an OpenEXR image (no EXR magic number)", path));
+  try {
+    Imf::InputFile in(path.c_str(), exr_threads("zip"));
+    const Imf::Header& h = in.header();
+    check_header(h, path);
+    Image image;
+    image.full_width = h.displayWindow().max.x + 1;
+    image.full_height = h.displayWindow().max.y + 1;
+    const Imath::Box2i w = h.dataWindow();
+    image.x0 = w.min.x;
+    image.y0 = w.min.y;
+    image.width = w.max.x - w.min.x + 1;
+    image.height = w.max.y - w.min.y + 1;
+    image.compression = name_of(h.compression());
+    for (auto c = h.channels().begin(); c != h.channels().end(); ++c) {
+      const Imf::Channel& ch = c.channel();
+      if ((ch.type != Imf::FLOAT && ch.type != Imf::UINT) || ch.xSampling != 1 || ch.ySampling != 1)
+        throw InputError(fmt::format("{}: channel {} is {}, not float or uint32 (not a shadecast image)", path,
+                                     c.name(), ch.type == Imf::HALF ? "half" : "subsampled"));
+      image.channels.push_back({c.name(), ch.type == Imf::UINT ? ChannelType::uint32 : ChannelType::float32});
+    }
+    for (auto a = h.begin(); a != h.end(); ++a)
+      if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&a.attribute());
+          s && std::string_view(a.name()).starts_with(attribute_prefix))
+        image.attributes.push_back({a.name(), s->value()});
+    if (pixels) {
+      if (!in.isComplete()) throw InputError(fmt::format("{}: incomplete: a chunk of its pixels is missing", path));
+      image.words.resize(image.pixels() * image.channels.size());
+      in.setFrameBuffer(slices(image, w, image.words.data()));
+      in.readPixels(w.min.y, w.max.y);
+    }
+    return image;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: cannot read the EXR: {}", path, e.what()));
+  }
+}
+
+ImageFile read_exr_rgba(const std::string& path) {
+  if (!has_exr_magic(path)) throw InputError(fmt::format("{}: not an OpenEXR image (no EXR magic number)", path));
+  try {
+    Imf::InputFile in(path.c_str(), exr_threads("zip"));
+    const Imf::Header& h = in.header();
+    const Imath::Box2i w = h.dataWindow();
+    const int64_t width = int64_t(w.max.x) - w.min.x + 1, height = int64_t(w.max.y) - w.min.y + 1;
+    if (width < 1 || height < 1 || width > max_image_side || height > max_image_side)
+      throw InputError(fmt::format("{}: a data window of {} x {} (at most {} pixels a side)", path, width, height,
+                                   max_image_side));
+    ImageFile f;
+    f.width = int(width);
+    f.height = int(height);
+    f.format = "openexr";
+    f.is_float = true;
+    std::vector<std::string> names;
+    for (auto c = h.channels().begin(); c != h.channels().end(); ++c) names.push_back(c.name());
+    f.channels = int(names.size());
+    if (f.channels < 3) return f;
+    // R, G, B (and A) by name, else the first three (or four) in the file's order.
+    std::array<std::string, 4> use;
+    const auto named = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+    if (named("R") && named("G") && named("B")) use = {"R", "G", "B", named("A") ? "A" : ""};
+    else use = {names[0], names[1], names[2], names.size() >= 4 ? names[3] : ""};
+    f.has_alpha = !use[3].empty();
+    const Imf::Channel* r = h.channels().findChannel(use[0]);
+    f.bits = r && r->type == Imf::HALF ? 16 : 32;
+    f.rgba.assign(size_t(f.width) * size_t(f.height) * 4, 1.0f);
+    Imf::FrameBuffer fb;
+    for (size_t c = 0; c < 4; ++c)
+      if (!use[c].empty())
+        fb.insert(use[c], Imf::Slice::Make(Imf::FLOAT, f.rgba.data() + c, w, 4 * sizeof(float),
+                                           4 * sizeof(float) * size_t(f.width), 1, 1, c == 3 ? 1.0 : 0.0));
+    in.setFrameBuffer(fb);
+    in.readPixels(w.min.y, w.max.y);
+    return f;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: cannot read the EXR: {}", path, e.what()));
+  }
 }
 
 }  // namespace shadecast

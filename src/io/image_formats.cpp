@@ -11,7 +11,8 @@ ImageKind image_kind(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".exr") return ImageKind::exr;
-  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return ImageKind::preview;
+  if (ext == ".png") return ImageKind::png;
+  if (ext == ".jpg" || ext == ".jpeg") return ImageKind::jpeg;
   return ImageKind::unknown;
 }
 

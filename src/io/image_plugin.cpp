@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -66,13 +67,22 @@ const ImageFunctions* load(const std::string& library_dir) {
 
 const char* image_plugin_abi() { return SHADECAST_IMAGE_PLUGIN_ABI; }
 
+ImagePlugin::ImagePlugin(const ImageFunctions& linked) {
+  std::promise<const ImageFunctions*> ready;
+  ready.set_value(&linked);
+  loaded_ = ready.get_future().share();
+}
+
 void ImagePlugin::start() {
   if (!loaded_.valid()) loaded_ = std::async(std::launch::async, load, library_dir_).share();
 }
 
 const ImageFunctions& ImagePlugin::get() {
+  const auto t0 = std::chrono::steady_clock::now();
   start();
-  return *loaded_.get();
+  const ImageFunctions* table = loaded_.get();
+  waited_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return *table;
 }
 
 }  // namespace shadecast

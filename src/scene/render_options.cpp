@@ -1,5 +1,6 @@
 #include "shadecast/scene/render_options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -101,19 +102,17 @@ std::vector<ShadingMode> parse_shading_list(const std::string& list, const char*
 AovSet parse_aov_option(const std::string& list) {
   AovSet a;
   for (const std::string& item : split_list(list)) {
-    if (item == "z") a.z = true;
-    else if (item == "n") a.n = true;
-    else if (item == "p") a.p = true;
-    else if (item == "id") a.id = true;
-    else if (item == "face") a.face = true;
-    else if (item == "ambient") a.ambient = true;
-    else if (item == "diffuse") a.diffuse = true;
-    else if (item == "specular") a.specular = true;
-    else if (item == "terms") a.ambient = a.diffuse = a.specular = true;
-    else if (item == "lights") a.lights = true;
-    else
-      throw InputError(fmt::format(
-          "--aov: unknown channel \"{}\" (expected z, n, p, id, face, ambient, diffuse, specular, terms, lights)", item));
+    if (item == "terms") {
+      a.ambient = a.diffuse = a.specular = true;
+      continue;
+    }
+    const auto info = std::find_if(aov_table.begin(), aov_table.end(), [&](const AovInfo& i) { return item == i.name; });
+    if (info == aov_table.end()) {
+      std::string names;
+      for (const AovInfo& i : aov_table) names += fmt::format("{}, ", i.name);
+      throw InputError(fmt::format("--aov: unknown channel \"{}\" (expected {}terms)", item, names));
+    }
+    a.*info->flag = true;
   }
   return a;
 }

@@ -47,18 +47,6 @@ std::optional<FlatPoint> parse_flat_point(const std::string& s) {
   return named(s, {FlatPoint::centroid, FlatPoint::first_vertex});
 }
 
-std::string to_string(const AovSet& a) {
-  std::string out;
-  for (auto [on, name] : {std::pair{a.z, "z"}, {a.n, "n"}, {a.p, "p"}, {a.id, "id"}, {a.face, "face"},
-                          {a.ambient, "ambient"}, {a.diffuse, "diffuse"}, {a.specular, "specular"},
-                          {a.lights, "lights"}})
-    if (on) {
-      if (!out.empty()) out += ',';
-      out += name;
-    }
-  return out.empty() ? "none" : out;
-}
-
 Crop tile_of(int width, int height, int i, int n) {
   const auto row = [&](int k) { return int(int64_t(height) * k / n); };
   return {0, row(i), width, row(i + 1)};

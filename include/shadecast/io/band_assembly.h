@@ -9,14 +9,20 @@
 #include <string>
 #include <vector>
 
-#include "shadecast/io/exr_image.h"
+#include "shadecast/io/image.h"
 
 namespace shadecast {
+
+// Every check of the bands, on their headers alone (read before any pixel is
+// allocated): throws InputError naming the part that disagrees, the band given twice,
+// or every band missing. A shadecast:tile of more bands than the frame has rows is
+// refused before its n sizes anything.
+void check_bands(const std::vector<Image>& parts, const std::vector<std::string>& names);
 
 // `parts[k]` was read from `names[k]` (with its pixels). Returns the whole frame, with
 // the bands' attributes less shadecast:tile (what a whole-frame render records) and the
 // first band's compression. Throws InputError naming the part that disagrees, the band
 // given twice, or every band missing.
-ExrImage assemble_bands(const std::vector<ExrImage>& parts, const std::vector<std::string>& names);
+Image assemble_bands(const std::vector<Image>& parts, const std::vector<std::string>& names);
 
 }  // namespace shadecast

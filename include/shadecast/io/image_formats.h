@@ -8,15 +8,15 @@
 
 namespace shadecast {
 
-enum class ImageKind { exr, preview, unknown };
+enum class ImageKind { exr, png, jpeg, unknown };
 
-// By extension, case-insensitive: .exr; .png, .jpg, .jpeg (previews); anything else.
+// By extension, case-insensitive: .exr; .png; .jpg, .jpeg; anything else.
 ImageKind image_kind(const std::string& path);
 
 // True when `path` names a format write_image knows (by extension).
 bool is_supported_image_path(const std::string& path);
 bool ends_with_exr(const std::string& path);
-// What read_image (image_reader.h) takes: those and .tif, .tiff.
+// What validate --image reads (io/image_files.h): those and .tif, .tiff.
 bool is_readable_image_path(const std::string& path);
 
 // EXR compression: one of exr_compressions(). The default, none, is what bench/targets

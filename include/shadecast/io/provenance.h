@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "shadecast/io/exr_image.h"
+#include "shadecast/io/image.h"
 #include "shadecast/scene/render_settings.h"
 #include "shadecast/scene/scene.h"
 

@@ -1,7 +1,7 @@
-// A comparison sheet as an image: equal-sized panels side by side under a title line,
-// each labelled below. The panels are computed by the core (validate/sheet.h); this is
-// only the layout, the labels and the false-colour map, drawn with OpenImageIO's
-// ImageBufAlgo (paste, render_text, color_map) in the image plugin.
+// A comparison sheet as plain values: equal-sized panels side by side under a title
+// line, each labelled below. The panels are computed by the core (validate/sheet.h);
+// the image plugin draws the layout, the labels and the false-colour map with
+// OpenImageIO's ImageBufAlgo (src/image_plugin/sheet_writer.h).
 #pragma once
 
 #include <string>
@@ -25,9 +25,5 @@ struct SheetImage {
   std::vector<SheetPanelImage> panels;
   std::string font = "DejaVuSans";  // fonts-dejavu-core
 };
-
-// Writes the sheet as an 8-bit PNG or JPG (temporary file + rename). Throws
-// std::runtime_error naming the file (a missing font included).
-void write_sheet(const std::string& path, const SheetImage& sheet);
 
 }  // namespace shadecast

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "shadecast/base/vec3.h"
+#include "shadecast/scene/aovs.h"
 
 namespace shadecast {
 
@@ -51,24 +52,6 @@ struct CameraDesc {
   int width = 640;
   int height = 480;
 };
-
-// Which AOV channels a render fills (--aov z,n,p,id,face,ambient,diffuse,specular,lights).
-struct AovSet {
-  bool z = false;    // Z: hit distance
-  bool n = false;    // N.X N.Y N.Z: shading normal after the two-sided flip
-  bool p = false;    // P.X P.Y P.Z: hit position
-  bool id = false;   // id: primitive index (uint32)
-  bool face = false; // face: the OBJ face (polygon) the hit triangle came from, scene-wide (uint32)
-  // The equation's terms, each an RGB layer (ambient.R ambient.G ambient.B, ...).
-  bool ambient = false, diffuse = false, specular = false;
-  bool lights = false;  // one RGB layer per light: light.<name>.R ...
-
-  // The per-sample AOVs, taken from one sample rather than filtered.
-  bool any_sampled() const { return z || n || p || id || face; }
-  bool any_term() const { return ambient || diffuse || specular; }
-};
-// The channels asked for, as --aov names them ("z,n,id"), or "none".
-std::string to_string(const AovSet& a);
 
 // A crop window of the image, [x0, x1) x [y0, y1) in pixels (row 0 at the top).
 struct Crop {

@@ -12,23 +12,11 @@
 
 #include <cstddef>
 
+#include "shadecast/scene/aovs.h"
 #include "shadecast/scene/render_settings.h"
 #include "shadecast/shade/lighting.h"
 
 namespace shadecast {
-
-struct LayerSet {
-  bool terms = false;  // ambient, diffuse, specular
-  size_t lights = 0;   // number of per-light layers (0: none)
-
-  size_t count() const { return (terms ? 3 : 0) + lights; }
-  size_t light_offset() const { return terms ? 3 : 0; }
-};
-
-// The layers a renderer must carry for `aovs` in a scene of `light_count` lights.
-inline LayerSet layer_set(const AovSet& aovs, size_t light_count) {
-  return {aovs.any_term(), aovs.lights ? light_count : 0};
-}
 
 // The equation at `s`; returns the colour and writes its layers to out[0, count()).
 inline Rgb shade_with_layers(const SurfacePoint& s, const Material& m, std::span<const Light> lights,

@@ -1,5 +1,7 @@
 // What a frame produces: linear RGBA (A = coverage) and the optional AOV channels of
-// the spec. Plain arrays, row 0 at the top.
+// the spec (scene/aovs.h). Plain arrays, row 0 at the top. A writer never sees it: the
+// core turns it into an Image (io/frame_image.h), as pbrt-v4's film hands an Image to
+// its writer.
 #pragma once
 
 #include <cstdint>
@@ -7,9 +9,8 @@
 #include <vector>
 
 #include "shadecast/base/index.h"
-#include "shadecast/scene/render_settings.h"
-#include "shadecast/shade/layers.h"
 #include "shadecast/base/vec3.h"
+#include "shadecast/scene/aovs.h"
 
 namespace shadecast {
 
@@ -22,6 +23,7 @@ struct Framebuffer {
   int full_width = 0, full_height = 0;
   std::vector<float> rgba;  // 4 floats per pixel
   AovSet aovs;
+  // The sampled AOVs (aov_table's AovKind::sampled rows; sampled_words finds them by row).
   std::vector<float> z;
   std::vector<Vec3> normal;
   std::vector<Vec3> position;
@@ -38,19 +40,18 @@ struct Framebuffer {
   static constexpr uint32_t miss_id = no_index;
 
   // The bytes a w x h framebuffer with `a` allocates in a scene of `light_count` lights
-  // (the memory estimate of render, before anything is allocated).
-  static size_t bytes_for(int w, int h, AovSet a, size_t light_count) {
-    const size_t per_pixel = 4 * sizeof(float) + (a.z ? sizeof(float) : 0) + (a.n ? sizeof(Vec3) : 0) +
-                             (a.p ? sizeof(Vec3) : 0) + (a.id ? sizeof(uint32_t) : 0) +
-                             shadecast::layer_set(a, light_count).count() * sizeof(Rgb);
-    return size_t(w) * size_t(h) * per_pixel;
-  }
+  // (the memory estimate of render, before anything is allocated), from aov_table.
+  static size_t bytes_for(int w, int h, AovSet a, size_t light_count);
 
   // `light_names`: the scene's light names (per-light layers are named after them).
   Framebuffer(int w, int h, AovSet a, const std::vector<std::string>& light_names = {});
   size_t pixels() const { return size_t(width) * size_t(height); }
   // The index of image pixel (x, y) (absolute coordinates, inside the data window).
   size_t index(int x, int y) const { return size_t(y - y0) * size_t(width) + size_t(x - x0); }
+
+  // A sampled AOV's array as 32-bit words, `info.components` per pixel (null when the
+  // frame does not hold it): how the image and the Python views read every row alike.
+  const void* sampled_words(const AovInfo& info) const;
 };
 
 }  // namespace shadecast

@@ -1,6 +1,6 @@
 // `shadecast validate SCENE --image FILE`: another renderer's image of the scene judged
 // against the ray caster, without OpenGL (docs/validation.md, "Validating your own
-// renderer"). The image comes as plain values (io/image_reader.h, read by the plugin);
+// renderer"). The image comes as plain values (io/image_file.h: read by the core for an EXR, by the plugin otherwise);
 // the reference is shadecast's own render of the same const scene at one sample per
 // pixel, the pixel centres a rasterizer samples.
 //
@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "shadecast/io/image_reader.h"
+#include "shadecast/io/image_file.h"
 #include "shadecast/scene/scene.h"
 
 namespace shadecast {

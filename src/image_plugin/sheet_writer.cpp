@@ -1,4 +1,4 @@
-#include "shadecast/io/sheet_image.h"
+#include "sheet_writer.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -7,7 +7,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
-#include "shadecast/io/image_writer.h"
+#include "oiio_writer.h"
 
 namespace shadecast {
 namespace {

@@ -1,4 +1,4 @@
-#include "shadecast/io/image_writer.h"
+#include "oiio_writer.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -55,6 +55,11 @@ void write_image_file(const std::string& path, const OIIO::ImageSpec& spec, OIIO
     file.close_or_throw();  // the system's reason first: a full disk explains OpenImageIO's error too
     if (!ok) throw std::runtime_error(fmt::format("{}: cannot encode the image: {}", path, out->geterror()));
   });
+}
+
+void write_jpeg(const std::string& path, const PreviewImage& image) {
+  write_image_file(path, OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8), OIIO::TypeDesc::UINT8,
+                   image.rgb.data());
 }
 
 }  // namespace shadecast

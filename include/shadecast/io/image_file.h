@@ -1,6 +1,6 @@
-// Reading an image made elsewhere (`shadecast validate SCENE --image FILE`), as plain
-// values: the plugin (image_plugin.h) decodes it with OpenImageIO, the core compares
-// (validate/image_check.h) without knowing OpenImageIO.
+// An image made elsewhere, as plain linear values (`shadecast validate SCENE --image
+// FILE`, validate/image_check.h): read by the core when it is an EXR (exr_file.h), by
+// the image plugin (OpenImageIO) for PNG, JPEG and TIFF.
 // - Float files (EXR, float TIFF): taken as linear, as they are.
 // - 8- and 16-bit files (PNG, JPEG, TIFF): taken as sRGB-encoded and decoded to linear
 //   with the IEC 61966-2-1 curve (image_formats.h, srgb_decode); alpha stays linear.
@@ -22,12 +22,5 @@ struct ImageFile {
   bool srgb_decoded = false; // integer samples, decoded from sRGB
   bool jpeg = false;         // lossy: judged by the looser rule (docs/validation.md)
 };
-
-// Throws std::runtime_error naming `path` when it cannot be read. Colour is taken from
-// the channels named R, G, B (and A) where the file names them (an EXR with AOVs), else
-// from the first three (or four); others are ignored. A file of 1 or 2 channels is
-// returned as it is (channels says so) with rgba empty, for the caller to refuse with
-// its own message.
-ImageFile read_image(const std::string& path);
 
 }  // namespace shadecast

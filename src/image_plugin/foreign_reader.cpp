@@ -1,6 +1,8 @@
-#include "shadecast/io/image_reader.h"
+#include "foreign_reader.h"
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
@@ -9,10 +11,44 @@
 #include "shadecast/io/image_formats.h"
 
 namespace shadecast {
+namespace {
+
+// The formats read here, by their magic numbers (PNG: ISO 15948 5.2; JPEG: the SOI
+// marker and the next marker's FF; TIFF: its byte-order mark and 42, or 43 for BigTIFF).
+struct Magic {
+  const char* format;  // OpenImageIO's name for its reader
+  std::string_view bytes;
+};
+constexpr Magic magics[] = {
+    {"png", std::string_view("\x89PNG\r\n\x1a\n", 8)},
+    {"jpeg", std::string_view("\xff\xd8\xff", 3)},
+    {"tiff", std::string_view("II*\0", 4)},
+    {"tiff", std::string_view("MM\0*", 4)},
+    {"tiff", std::string_view("II+\0", 4)},
+    {"tiff", std::string_view("MM\0+", 4)},
+};
+
+const char* format_by_magic(const std::string& path) {
+  char head[8] = {};
+  std::ifstream file(path, std::ios::binary);
+  file.read(head, sizeof head);
+  const size_t got = size_t(file.gcount());
+  for (const Magic& m : magics)
+    if (got >= m.bytes.size() && std::memcmp(head, m.bytes.data(), m.bytes.size()) == 0) return m.format;
+  return nullptr;
+}
+
+}  // namespace
 
 ImageFile read_image(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, OIIO::geterror()));
+  const char* format = format_by_magic(path);
+  if (!format)
+    throw std::runtime_error(
+        fmt::format("{}: not an image shadecast reads (no EXR, PNG, JPEG or TIFF magic number at its start)", path));
+  auto in = OIIO::ImageInput::create(format);
+  OIIO::ImageSpec opened;
+  if (!in || !in->open(path, opened))
+    throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, in ? in->geterror() : OIIO::geterror()));
   const OIIO::ImageSpec spec = in->spec();
   ImageFile f;
   f.width = spec.width;

@@ -1,4 +1,4 @@
-#include "shadecast/io/heat_map.h"
+#include "heat_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
-#include "shadecast/io/image_writer.h"
+#include "oiio_writer.h"
 
 namespace shadecast {
 

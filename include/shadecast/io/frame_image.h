@@ -1,0 +1,31 @@
+// The film's side of the image seam: a Framebuffer turned into the plain images the
+// writers take (io/image.h), so that how AOVs become channels is decided here, once,
+// from aov_table (scene/aovs.h), and no writer knows the renderer's types.
+#pragma once
+
+#include <string>
+
+#include "shadecast/io/image.h"
+#include "shadecast/trace/framebuffer.h"
+
+namespace shadecast {
+
+// The EXR image of a frame: R G B A (linear float, A = coverage), then each AOV the
+// frame holds in aov_table's order: Z, N.X N.Y N.Z, P.X P.Y P.Z, id, face, and the
+// layers ambient.R/G/B, diffuse.*, specular.*, light.<name>.* (EXR's layer.channel
+// naming, so viewers list them as layers). A crop keeps its data window in the full
+// display window. The words are the framebuffer's bits, unchanged.
+Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes = {},
+                  const std::string& compression = "none");
+
+// The preview of an image: its R, G and B channels clamped to [0, 1], sRGB-encoded
+// (image_formats.h, srgb_encode) and rounded to 8 bits (srgb8). Throws
+// std::invalid_argument for an image without float R, G and B.
+PreviewImage preview_image(const Image& image);
+
+// One linear value as an 8-bit sRGB code: round(255 * srgb_encode(v)), to nearest with
+// halves away from zero, as OpenImageIO's float-to-uint8 conversion rounds (so the
+// previews keep the bits they had when OpenImageIO quantised them).
+uint8_t srgb8(float linear);
+
+}  // namespace shadecast

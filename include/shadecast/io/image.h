@@ -1,0 +1,54 @@
+// An image as plain values: what crosses from the renderer to every writer and back
+// from every reader of shadecast's own files. Named, typed channels (each 4 bytes:
+// float, or uint32 for `id` and `face`), pixel-interleaved as one array of 32-bit
+// words, and the header's string attributes. The core makes it from a Framebuffer
+// (io/frame_image.h) and writes it (io/exr_file.h); `assemble` composes bands of it;
+// no writer ever sees the renderer's types (pbrt-v4's film hands an Image to a writer
+// the same way).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shadecast/scene/aovs.h"
+
+namespace shadecast {
+
+// A named string attribute of an image's header (provenance: io/provenance.h).
+struct ImageAttribute {
+  std::string name, value;
+  bool operator==(const ImageAttribute&) const = default;
+};
+using ImageMetadata = std::vector<ImageAttribute>;
+
+struct ImageChannel {
+  std::string name;
+  ChannelType type = ChannelType::float32;
+  bool operator==(const ImageChannel&) const = default;
+};
+
+struct Image {
+  int full_width = 0, full_height = 0;      // the display window, from (0, 0)
+  int x0 = 0, y0 = 0, width = 0, height = 0;  // the data window (the pixels held)
+  std::vector<ImageChannel> channels;       // in the order of each pixel's words
+  std::string compression = "none";         // an EXR's codec (exr_compressions())
+  ImageMetadata attributes;                 // the string attributes named "shadecast:..."
+  std::vector<uint32_t> words;              // pixel-interleaved; empty when only the header was read
+
+  size_t pixels() const { return size_t(width) * size_t(height); }
+  // The channel's position in a pixel's words, or -1.
+  int channel_index(const std::string& name) const {
+    for (size_t c = 0; c < channels.size(); ++c)
+      if (channels[c].name == name) return int(c);
+    return -1;
+  }
+};
+
+// An 8-bit sRGB preview (PNG or JPEG): 3 bytes a pixel, row 0 at the top.
+struct PreviewImage {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;
+};
+
+}  // namespace shadecast
