@@ -339,7 +339,7 @@ TEST_CASE("render to EXR and PNG never loads OpenImageIO; a JPEG does", "[image]
   CHECK_THAT(jpeg.output, Contains("image plugin  loaded"));
 }
 
-TEST_CASE("--skip-existing renders again a cut, resized or channel-dropped frame", "[image][farm]") {
+TEST_CASE("render --skip-existing renders again a cut, resized or channel-dropped frame", "[image][farm]") {
   testing::TempDir dir;
   dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
   const std::string scene = dir.write("s.json", R"({

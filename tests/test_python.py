@@ -38,6 +38,28 @@ SPHERE = {
 }
 
 
+class ImagePluginOnlyWhenNeeded(unittest.TestCase):
+    """A fresh interpreter that renders to EXR (or PNG) never maps OpenImageIO (issue 21):
+    what /proc/self/maps lists at its end, with a JPEG as the positive control."""
+
+    def mapped_after_render(self, output):
+        code = ("import sys, shadecast; shadecast.render(sys.argv[1], output=sys.argv[2], width=32); "
+                "print(open('/proc/self/maps').read())")
+        r = subprocess.run([sys.executable, "-c", code, SHOWCASE, output], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.exists(output))
+        return r.stdout
+
+    def test_exr_and_png_map_no_openimageio_and_jpeg_does(self):
+        with tempfile.TemporaryDirectory(prefix="shadecast-python-") as tmp:
+            for name in ("x.exr", "x.png"):
+                maps = self.mapped_after_render(os.path.join(tmp, name))
+                self.assertNotIn("libOpenImageIO", maps, name)
+                self.assertNotIn("libshadecast-images", maps, name)
+            maps = self.mapped_after_render(os.path.join(tmp, "x.jpg"))
+            self.assertIn("libOpenImageIO", maps)
+
+
 class SameBitsAsTheCli(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory(prefix="shadecast-python-")

@@ -126,9 +126,10 @@ TEST_CASE("the image plugin is found beside the binary, through the environment,
   const std::string exe = dir.file("bin/shadecast");
   std::filesystem::copy_file(SHADECAST_BIN, exe);
   const std::string plugin = (std::filesystem::path(SHADECAST_BIN).parent_path() / "libshadecast-images.so").string();
-  auto run = [&](const std::string& env) {
+  // A JPEG needs the plugin (EXR and PNG do not: the last check).
+  auto run = [&](const std::string& env, const std::string& out = "o.jpg") {
     const std::string log = dir.file("log");
-    const int status = std::system((env + " " + exe + " render " + scene + " -o " + dir.file("o.exr") + " --stats > " +
+    const int status = std::system((env + " " + exe + " render " + scene + " -o " + dir.file(out) + " --stats > " +
                                     log + " 2>&1").c_str());
     std::ifstream in(log);
     return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1,
@@ -139,9 +140,16 @@ TEST_CASE("the image plugin is found beside the binary, through the environment,
   CHECK(missing_code == 1);
   CHECK_THAT(missing, Contains("cannot load the image writers") && Contains("tried"));
   CHECK_THAT(missing, !Contains("trace + shade"));  // said before any rendering
-  CHECK_FALSE(std::filesystem::exists(dir.file("o.exr")));
+  CHECK_FALSE(std::filesystem::exists(dir.file("o.jpg")));
   const auto [found_code, found] = run("SHADECAST_IMAGE_PLUGIN=" + plugin);
   INFO(found);
   CHECK(found_code == 0);
+  CHECK(std::filesystem::exists(dir.file("o.jpg")));
+  // Without any plugin to be found, EXR and PNG are still written.
+  const auto [exr_code, exr] = run("SHADECAST_IMAGE_PLUGIN=", "o.exr --preview " + dir.file("o.png"));
+  INFO(exr);
+  CHECK(exr_code == 0);
   CHECK(std::filesystem::exists(dir.file("o.exr")));
+  CHECK(std::filesystem::exists(dir.file("o.png")));
+  CHECK_THAT(exr, Contains("image plugin  not loaded"));
 }

@@ -88,6 +88,7 @@ std::vector<int> frames_to_render(const RenderCommand& c, size_t camera_count) {
 // and the channels its settings make, and record the same provenance.
 std::string differs_from_job(const FrameJob& job, const std::vector<std::string>& light_names) {
   const Image found = read_exr(job.output, true);
+  if (std::string why = provenance_difference(job.provenance, found.attributes); !why.empty()) return why;
   const RenderSettings& s = job.settings;
   const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
   if (found.full_width != s.camera.width || found.full_height != s.camera.height || found.x0 != c.x0 ||
@@ -96,13 +97,13 @@ std::string differs_from_job(const FrameJob& job, const std::vector<std::string>
                        found.x0 + found.width, found.y0, found.y0 + found.height, found.full_width, found.full_height,
                        c.x0, c.x1, c.y0, c.y1, s.camera.width, s.camera.height);
   // The channels this frame's image has: frame_image of an empty framebuffer of its AOVs.
-  auto names = [](std::vector<ImageChannel> channels) {
+  auto sorted = [](std::vector<ImageChannel> channels) {
     std::sort(channels.begin(), channels.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
     return channels;
   };
-  if (names(found.channels) != names(frame_image(Framebuffer(0, 0, s.aovs, light_names)).channels))
+  if (sorted(found.channels) != sorted(frame_image(Framebuffer(0, 0, s.aovs, light_names)).channels))
     return fmt::format("its channels are not the ones --aov {} makes", to_string(s.aovs));
-  return provenance_difference(job.provenance, found.attributes);
+  return "";
 }
 
 // --skip-existing: true when the frame's files are all there and its EXR is the frame

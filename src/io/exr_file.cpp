@@ -1,6 +1,7 @@
 #include "shadecast/io/exr_file.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -107,6 +108,15 @@ bool has_exr_magic(const std::string& path) {
   return in.gcount() == 4 && std::memcmp(magic, "\x76\x2f\x31\x01", 4) == 0;
 }
 
+namespace {
+// Before OpenEXR reads a byte: the file opens, and starts with the magic number.
+void require_exr(const std::string& path) {
+  if (std::ifstream(path, std::ios::binary).fail())
+    throw InputError(fmt::format("{}: cannot read image: {}", path, std::strerror(errno)));
+  if (!has_exr_magic(path)) throw InputError(fmt::format("{}: not an OpenEXR image (no EXR magic number)", path));
+}
+}  // namespace
+
 void write_exr(const std::string& path, const Image& image) {
   if (image.words.size() != image.pixels() * image.channels.size())
     throw std::invalid_argument(fmt::format("{}: write_exr: the pixels do not fit the header", path));
@@ -134,7 +144,7 @@ void write_exr(const std::string& path, const Image& image) {
 }
 
 Image read_exr(const std::string& path, bool pixels) {
-  if (!has_exr_magic(path)) throw InputError(fmt::format("{}: not an OpenEXR image (no EXR magic number)", path));
+  require_exr(path);
   try {
     Imf::InputFile in(path.c_str(), exr_threads("zip"));
     const Imf::Header& h = in.header();
@@ -174,7 +184,7 @@ Image read_exr(const std::string& path, bool pixels) {
 }
 
 ImageFile read_exr_rgba(const std::string& path) {
-  if (!has_exr_magic(path)) throw InputError(fmt::format("{}: not an OpenEXR image (no EXR magic number)", path));
+  require_exr(path);
   try {
     Imf::InputFile in(path.c_str(), exr_threads("zip"));
     const Imf::Header& h = in.header();

@@ -34,23 +34,30 @@ py::dict frame_dict(Framebuffer&& frame) {
   const py::capsule owner(fb, [](void* p) { delete static_cast<Framebuffer*>(p); });
   py::dict out;
   out["rgba"] = view(owner, fb->rgba.data(), *fb, 4, 4);
-  if (fb->aovs.z) out["Z"] = view(owner, fb->z.data(), *fb, 0, 1);
   static_assert(sizeof(shadecast::Vec3) == 3 * sizeof(float) && sizeof(shadecast::Rgb) == 3 * sizeof(float));
-  if (fb->aovs.n) out["N"] = view(owner, &fb->normal.data()->x, *fb, 3, 3);
-  if (fb->aovs.p) out["P"] = view(owner, &fb->position.data()->x, *fb, 3, 3);
-  if (fb->aovs.id) out["id"] = view(owner, fb->id.data(), *fb, 0, 1);
-  if (fb->aovs.face) out["face"] = view(owner, fb->face.data(), *fb, 0, 1);
+  // Every AOV of aov_table the frame holds, under its channel's name ("Z", "N", "id",
+  // "ambient", "light.<name>"): the sampled ones as (H, W[, 3]) arrays of their type, the
+  // layers as strided (H, W, 3) float views of the interleaved layer array.
   const ssize_t layers = ssize_t(fb->layer_set.count());
   const float* first = fb->layers.empty() ? nullptr : &fb->layers.data()->r;
-  if (fb->layer_set.terms) {
-    const char* names[] = {"ambient", "diffuse", "specular"};
-    const bool asked[] = {fb->aovs.ambient, fb->aovs.diffuse, fb->aovs.specular};
-    for (int k = 0; k < 3; ++k)
-      if (asked[k]) out[names[k]] = view(owner, first + 3 * k, *fb, 3, 3 * layers);
+  size_t term = 0;
+  for (const shadecast::AovInfo& info : shadecast::aov_table) {
+    const bool asked = fb->aovs.*info.flag;
+    const ssize_t channels = info.components == 1 ? 0 : info.components;
+    if (info.kind == shadecast::AovKind::sampled && asked) {
+      const void* words = fb->sampled_words(info);
+      out[info.channel] = info.type == shadecast::ChannelType::uint32
+                              ? view(owner, static_cast<const uint32_t*>(words), *fb, channels, info.components)
+                              : view(owner, static_cast<const float*>(words), *fb, channels, info.components);
+    } else if (info.kind == shadecast::AovKind::term && fb->layer_set.terms) {
+      const size_t layer = term++;
+      if (asked) out[info.channel] = view(owner, first + 3 * layer, *fb, 3, 3 * layers);
+    } else if (info.kind == shadecast::AovKind::lights) {
+      for (size_t l = 0; l < fb->layer_set.lights; ++l)
+        out[py::str(std::string(info.channel) + "." + fb->light_names[l])] =
+            view(owner, first + 3 * (fb->layer_set.light_offset() + l), *fb, 3, 3 * layers);
+    }
   }
-  for (size_t l = 0; l < fb->layer_set.lights; ++l)
-    out[py::str("light." + fb->light_names[l])] =
-        view(owner, first + 3 * (fb->layer_set.light_offset() + l), *fb, 3, 3 * layers);
   // Where the pixels sit in the whole image (a crop's data window).
   out["window"] = py::make_tuple(fb->x0, fb->y0, fb->full_width, fb->full_height);
   return out;
