@@ -31,6 +31,7 @@
 #include "bench_util.h"
 #include "shadecast/base/allocator.h"
 #include "shadecast/base/memory_stats.h"
+#include "shadecast/base/atomic_file.h"
 #include "shadecast/io/image_files.h"
 #include "shadecast/scene/mesh_generator.h"
 #include "shadecast/scene/mesh_loader.h"
@@ -154,6 +155,20 @@ int stages(const std::string& scene_path, const std::string& out, int threads) {
   t0 = clock_type::now();
   write_frame(out, fb);
   std::printf("write_ms %.2f\nwrite_peak_mb %.1f\n", ms_since(t0), mb());
+  // The floors beside the first frame's stages: the same frame again, warm (the thread
+  // pool started, the framebuffer's pages and the BVH in memory), and the EXR's bytes in
+  // one checked write through the same atomic path (a copy into the page cache).
+  RenderReport warm;
+  render(scene, accel, o, &warm);
+  std::printf("warm_trace_shade_ms %.2f\n", warm.trace_shade_s * 1e3);
+  const std::vector<char> bytes(std::filesystem::file_size(out));
+  t0 = clock_type::now();
+  write_atomically(out + ".floor", [&](const std::string& tmp) {
+    CheckedFile f(tmp, out);
+    f.write_at(bytes.data(), bytes.size(), 0);
+    f.close_or_throw();
+  });
+  std::printf("write_floor_ms %.2f\n", ms_since(t0));
   return 0;
 }
 
@@ -286,7 +301,7 @@ int main(int argc, char** argv) {
   const double mbps2 = main.mbytes / (p2 / 1e3), mbps1 = main.mbytes / (p1 / 1e3);
 
   // The floor of a render process: the same scene with a 2,000-triangle sphere at 64x36
-  // (process start, the image plugin, Embree, TBB, exit).
+  // (process start, Embree, TBB, exit).
   std::vector<double> floor_ms, floor_mb;
   {
     write_obj(make_uv_sphere(2000, 1.0f), (dir / "tiny.obj").string(), true);
@@ -349,7 +364,7 @@ int main(int argc, char** argv) {
   md += fmt::format("| `parse_only`: tinyobjloader's parse alone (the call: {:.0f} ms) | {:.0f} | {:.0f} |\n",
                     main.tiny_call_ms, main.tiny.ms, main.tiny.peak_mb);
   md += fmt::format(
-      "| `shadecast render` of a 2,000-triangle sphere at 64x36 (the process's floor: start, image plugin, exit) | "
+      "| `shadecast render` of a 2,000-triangle sphere at 64x36 (the process's floor: start, exit) | "
       "{:.0f} | {:.0f} |\n\n",
       bench::median(floor_ms), bench::median(floor_mb));
   md += fmt::format(
@@ -365,10 +380,12 @@ int main(int argc, char** argv) {
         "| parse (chunks, parallel) | {:.0f} | |\n| resolve (prefix counts, ranges, MTL, centring) | {:.0f} | |\n"
         "| dedup + triangulation | {:.0f} | {:.0f} |\n| transform + normals (prepare_scene) | {:.0f} | {:.0f} |\n"
         "| BVH build (fast) | {:.0f} | {:.0f} |\n| vertex pass + trace + shade | {:.0f} | {:.0f} |\n"
-        "| write EXR | {:.0f} | {:.0f} |\n| child process, start to exit | {:.0f} | {:.0f} |\n\n",
+        "| (the same frame again, warm: trace + shade) | {:.0f} | |\n"
+        "| write EXR | {:.0f} | {:.0f} |\n| (its floor: the file's bytes in one checked write) | {:.0f} | |\n"
+        "| child process, start to exit | {:.0f} | {:.0f} |\n\n",
         g("parse_ms"), g("resolve_ms"), g("build_ms"), g("load_peak_mb"), g("transform_normals_ms"),
-        g("prepare_peak_mb"), g("bvh_ms"), g("bvh_peak_mb"), g("render_ms"), g("render_peak_mb"), g("write_ms"),
-        g("write_peak_mb"), m.child.ms, m.child.peak_mb);
+        g("prepare_peak_mb"), g("bvh_ms"), g("bvh_peak_mb"), g("render_ms"), g("render_peak_mb"),
+        g("warm_trace_shade_ms"), g("write_ms"), g("write_peak_mb"), g("write_floor_ms"), m.child.ms, m.child.peak_mb);
     return t;
   };
   md += "### Where the time goes\n\nThe render command's stages in a child process (`load --stages`), the median run:\n\n";

@@ -27,6 +27,8 @@
 #include "bench_util.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/base/allocator.h"
+#include "shadecast/base/atomic_file.h"
+#include "shadecast/io/frame_image.h"
 #include "shadecast/io/image_files.h"
 #include "shadecast/io/image_formats.h"
 #include "shadecast/scene/mesh_generator.h"
@@ -304,6 +306,28 @@ int main(int argc, char** argv) {
       }
       emit("| {}{} | {:.0f} | {:.1f} |\n", c, c == default_exr_compression ? " (default)" : "", bench::median(t),
            double(std::filesystem::file_size(image)) / 1e6);
+    }
+    // What an uncompressed write cannot go below: the frame's bytes through the same
+    // checked, atomic path in one write (the copy into the page cache), and the copy of
+    // the framebuffer into its Image (frame_image), which write_frame includes.
+    {
+      std::vector<double> copy, make;
+      for (int r = 0; r < 3; ++r) {
+        auto t0 = std::chrono::steady_clock::now();
+        const Image img = frame_image(fb);
+        make.push_back(ms_since(t0));
+        const std::string floor_path = (dir / "floor.bin").string();
+        t0 = std::chrono::steady_clock::now();
+        write_atomically(floor_path, [&](const std::string& tmp) {
+          CheckedFile f(tmp, floor_path);
+          f.write_at(img.words.data(), img.words.size() * sizeof(uint32_t), 0);
+          f.close_or_throw();
+        });
+        copy.push_back(ms_since(t0));
+      }
+      emit("| floor: the same bytes in one checked write | {:.0f} | {:.1f} |\n"
+           "| of which write_frame's copy into an Image (frame_image) | {:.0f} | |\n",
+           bench::median(copy), double(fb.pixels() * 16) / 1e6, bench::median(make));
     }
     emit("\n");
     std::filesystem::remove_all(dir);
