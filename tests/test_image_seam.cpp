@@ -125,6 +125,15 @@ float as_float(uint32_t w) {
   return f;
 }
 
+// A one-triangle scene of w x h pixels in `dir`; its path.
+std::string triangle_scene(const testing::TempDir& dir, int w, int h) {
+  dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
+  return dir.write("s.json", fmt::format(R"({{
+    "camera": {{"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": {}, "height": {}}},
+    "objects": [{{"mesh": "tri.obj"}}], "lights": [{{"type": "point", "position": [2, 2, 4], "color": [1, 1, 1]}}]}})",
+                                         w, h));
+}
+
 // What the dynamic loader says a shell command loaded (LD_DEBUG=files), one line each.
 std::string loaded_files(const std::string& command, const testing::TempDir& dir) {
   const std::string log = dir.file("ld.log");
@@ -313,10 +322,7 @@ TEST_CASE("srgb8 rounds as IEC 61966-2-1 says, computed in double", "[image][png
 
 TEST_CASE("render to EXR and PNG never loads OpenImageIO; a JPEG does", "[image][plugin]") {
   testing::TempDir dir;
-  dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
-  const std::string scene = dir.write("s.json", R"({
-    "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 16, "height": 12},
-    "objects": [{"mesh": "tri.obj"}], "lights": [{"type": "point", "position": [2, 2, 4], "color": [1, 1, 1]}]})");
+  const std::string scene = triangle_scene(dir, 16, 12);
   const std::string bin = SHADECAST_BIN;
   const auto plugin_loaded = [](const std::string& log) {
     return log.find("libOpenImageIO") != std::string::npos || log.find("libshadecast-images") != std::string::npos;
@@ -326,7 +332,9 @@ TEST_CASE("render to EXR and PNG never loads OpenImageIO; a JPEG does", "[image]
   for (const std::string& args :
        {"render " + scene + " -o " + dir.file("x.exr") + " --preview " + dir.file("x.png") + " --quiet",
         "render " + scene + " -o " + dir.file("only.png") + " --quiet",
-        "render " + scene + " -o " + dir.file("t.exr") + " --tile 0/2 --quiet",
+        "render " + scene + " -o " + dir.file("t0.exr") + " --tile 0/2 --quiet",
+        "render " + scene + " -o " + dir.file("t1.exr") + " --tile 1/2 --quiet",
+        "assemble " + dir.file("t0.exr") + " " + dir.file("t1.exr") + " -o " + dir.file("whole.exr"),
         "info " + scene,
         "render " + scene + " -o " + dir.file("x.exr") + " --skip-existing --quiet",
         "validate " + scene + " --image " + dir.file("x.exr")}) {
@@ -341,10 +349,7 @@ TEST_CASE("render to EXR and PNG never loads OpenImageIO; a JPEG does", "[image]
 
 TEST_CASE("render --skip-existing renders again a cut, resized or channel-dropped frame", "[image][farm]") {
   testing::TempDir dir;
-  dir.write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
-  const std::string scene = dir.write("s.json", R"({
-    "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 64, "height": 48},
-    "objects": [{"mesh": "tri.obj"}], "lights": [{"type": "point", "position": [2, 2, 4], "color": [1, 1, 1]}]})");
+  const std::string scene = triangle_scene(dir, 64, 48);
   const std::string out = dir.file("f.exr"), cmd = "render " + scene + " -o " + out + " --aov z --skip-existing";
   REQUIRE(testing::run_shadecast(cmd, dir).exit_code == 0);
   const Image good = read_exr(out, true);

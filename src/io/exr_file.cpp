@@ -115,6 +115,20 @@ void require_exr(const std::string& path) {
     throw InputError(fmt::format("{}: cannot read image: {}", path, std::strerror(errno)));
   if (!has_exr_magic(path)) throw InputError(fmt::format("{}: not an OpenEXR image (no EXR magic number)", path));
 }
+
+// Runs `read` on a file that passed require_exr, OpenEXR's exceptions (Iex) turned into
+// one InputError naming the file.
+template <class Read>
+auto read_checked(const std::string& path, Read read) {
+  require_exr(path);
+  try {
+    return read();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: cannot read the EXR: {}", path, e.what()));
+  }
+}
 }  // namespace
 
 void write_exr(const std::string& path, const Image& image) {
@@ -144,8 +158,7 @@ void write_exr(const std::string& path, const Image& image) {
 }
 
 Image read_exr(const std::string& path, bool pixels) {
-  require_exr(path);
-  try {
+  return read_checked(path, [&] {
     Imf::InputFile in(path.c_str(), exr_threads("zip"));
     const Imf::Header& h = in.header();
     check_header(h, path);
@@ -176,16 +189,11 @@ Image read_exr(const std::string& path, bool pixels) {
       in.readPixels(w.min.y, w.max.y);
     }
     return image;
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(fmt::format("{}: cannot read the EXR: {}", path, e.what()));
-  }
+  });
 }
 
 ImageFile read_exr_rgba(const std::string& path) {
-  require_exr(path);
-  try {
+  return read_checked(path, [&] {
     Imf::InputFile in(path.c_str(), exr_threads("zip"));
     const Imf::Header& h = in.header();
     const Imath::Box2i w = h.dataWindow();
@@ -219,11 +227,7 @@ ImageFile read_exr_rgba(const std::string& path) {
     in.setFrameBuffer(fb);
     in.readPixels(w.min.y, w.max.y);
     return f;
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(fmt::format("{}: cannot read the EXR: {}", path, e.what()));
-  }
+  });
 }
 
 }  // namespace shadecast
