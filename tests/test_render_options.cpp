@@ -10,10 +10,22 @@ using namespace shadecast;
 
 namespace {
 
-RenderSettings with(const std::vector<std::pair<std::string, std::string>>& options) {
+// The scene's own settings the options are applied to: none of them the defaults, so an
+// option that resets a setting it was not given shows.
+RenderSettings scene_settings() {
   RenderSettings s;
   s.camera.width = 800;
   s.camera.height = 500;
+  s.shading = ShadingMode::flat;
+  s.kernel = KernelRequest::generic;
+  s.polygons = PolygonMode::triangles;
+  s.specular_model = SpecularModel::blinn;
+  s.supersample = 2;
+  return s;
+}
+
+RenderSettings with(const std::vector<std::pair<std::string, std::string>>& options) {
+  RenderSettings s = scene_settings();
   SettingsOverrides o;
   for (const auto& [name, value] : options) set_render_option(o, name, value);
   return o.applied_to(s);
@@ -28,31 +40,38 @@ TEST_CASE("render options by name: one size alone keeps the aspect ratio", "[ren
   const RenderSettings h = with({{"height", "75"}});
   CHECK(h.camera.width == 120);  // 75 * 1.6
   CHECK(h.camera.height == 75);
-  const RenderSettings both = with({{"height", "10"}, {"width", "7"}});  // order does not matter
-  CHECK(both.camera.width == 7);
-  CHECK(both.camera.height == 10);
+  // Both sizes given, in either order: both are taken as given.
+  for (const auto& both : {with({{"height", "10"}, {"width", "7"}}), with({{"width", "7"}, {"height", "10"}})}) {
+    CHECK(both.camera.width == 7);
+    CHECK(both.camera.height == 10);
+  }
 }
 
 TEST_CASE("render options by name: each sets its setting", "[render_options]") {
-  const RenderSettings s = with({{"shading", "gouraud"}, {"specular", "blinn"}, {"polygons", "triangles"},
+  // Each value other than the scene's own, so an option that did nothing shows.
+  const RenderSettings s = with({{"shading", "gouraud"}, {"specular", "phong"}, {"polygons", "lecture"},
                                  {"flat-point", "first_vertex"}, {"supersample", "3"}, {"threads", "2"},
-                                 {"aov", "z,terms,lights,face"}, {"kernel", "generic"}});
+                                 {"aov", "z,terms,lights,face"}, {"kernel", "auto"}});
   CHECK(s.shading == ShadingMode::gouraud);
-  CHECK(s.specular_model == SpecularModel::blinn);
-  CHECK(s.polygons == PolygonMode::triangles);
+  CHECK(s.specular_model == SpecularModel::phong);
+  CHECK(s.polygons == PolygonMode::lecture);
   CHECK(s.flat_point == FlatPoint::first_vertex);
   CHECK(s.aovs.face);
   CHECK(s.supersample == 3);
   CHECK(s.threads == 2);
   CHECK((s.aovs.z && s.aovs.ambient && s.aovs.diffuse && s.aovs.specular && s.aovs.lights));
   CHECK_FALSE((s.aovs.n || s.aovs.p || s.aovs.id));
-  CHECK(s.kernel == KernelRequest::generic);
-  // Nothing given: the scene's own settings.
+  CHECK(s.kernel == KernelRequest::automatic);
+  // Nothing given: the scene's own settings, none of them the defaults.
   const RenderSettings none = with({});
-  CHECK(none.shading == ShadingMode::phong);
-  CHECK(none.camera.width == 800);
-  CHECK(none.kernel == KernelRequest::automatic);
-  CHECK(none.polygons == PolygonMode::lecture);
+  const RenderSettings own = scene_settings();
+  CHECK(none.shading == own.shading);
+  CHECK(none.camera.width == own.camera.width);
+  CHECK(none.camera.height == own.camera.height);
+  CHECK(none.kernel == own.kernel);
+  CHECK(none.polygons == own.polygons);
+  CHECK(none.specular_model == own.specular_model);
+  CHECK(none.supersample == own.supersample);
   CHECK(render_option_names() ==
         std::vector<std::string>{"shading", "specular", "polygons", "flat-point", "width", "height", "supersample",
                                  "threads", "aov", "kernel"});
@@ -70,6 +89,8 @@ TEST_CASE("render options by name: the command line's checks and messages", "[re
   CHECK_THROWS_WITH(with({{"aov", "z,q"}}), Catch::StartsWith("--aov: unknown channel \"q\""));
   CHECK_THROWS_WITH(with({{"colour", "red"}}), Catch::Contains("unknown render option"));
   CHECK_THROWS_AS(with({{"kernel", "fast"}}), InputError);
+  CHECK_THROWS_WITH(with({{"kernel", "fast"}}), Catch::Contains("--kernel") && Catch::Contains("fast") &&
+                                                    Catch::Contains("auto") && Catch::Contains("generic"));
 }
 
 TEST_CASE("validate's mode list", "[render_options]") {

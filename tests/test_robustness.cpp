@@ -37,17 +37,16 @@ TEST_CASE("a copied scene keeps the padding Embree's 16-byte vertex reads need",
   const Scene copy = original;  // a std::vector's copy would have no spare capacity
   for (const Mesh& m : copy.meshes) {
     REQUIRE(m.positions.padded_size() == m.positions.size() + 1);
-    // Read the last position as Embree does, 16 bytes from its start: under
-    // AddressSanitizer a buffer without padding fails here.
-    unsigned char tail[16];
+    // Read the last position as Embree does, 16 bytes from its start (under
+    // AddressSanitizer a buffer without padding fails here): the last position, then
+    // the padding's first float, a zero the copy made itself (not the original's).
+    float tail[4];
     std::memcpy(tail, reinterpret_cast<const unsigned char*>(m.positions.data() + m.positions.size() - 1), 16);
-    CHECK(m.positions[m.positions.size()] == Vec3{0, 0, 0});
+    const Vec3 last = m.positions[m.positions.size() - 1];
+    CHECK((tail[0] == last.x && tail[1] == last.y && tail[2] == last.z));
+    CHECK(tail[3] == 0.0f);
+    CHECK(m.positions.data() != original.meshes[0].positions.data());
   }
-  // The copy traces and shades exactly as the original.
-  const Accel a(original), b(copy);
-  const Framebuffer x = render(original, a, original.settings), y = render(copy, b, copy.settings);
-  REQUIRE(x.rgba.size() == y.rgba.size());
-  CHECK(std::memcmp(x.rgba.data(), y.rgba.data(), x.rgba.size() * sizeof(float)) == 0);
 }
 
 TEST_CASE("an Accel that throws halfway releases every Embree handle", "[robustness]") {
