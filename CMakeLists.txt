@@ -98,6 +98,12 @@ target_include_directories(shadecast_core PUBLIC include PRIVATE ${CMAKE_CURRENT
 # The image plugin's ABI (io/image_plugin.h): a hash of every header whose types cross
 # the executable-plugin boundary, with the version. CMake re-runs when one changes, so
 # an executable and a plugin agree exactly when they come from the same sources.
+# The libraries go to Debian's multiarch folder (lib/x86_64-linux-gnu) under every
+# prefix: GNUInstallDirs picks it for /usr alone, at configure time, while cpack puts
+# the configure-time layout under /usr (the .deb). "lib", the old default, is replaced.
+if(CMAKE_LIBRARY_ARCHITECTURE AND (NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR} OR "$CACHE{CMAKE_INSTALL_LIBDIR}" STREQUAL "lib"))
+  set(CMAKE_INSTALL_LIBDIR "lib/${CMAKE_LIBRARY_ARCHITECTURE}" CACHE PATH "Object code libraries (lib/<multiarch>)" FORCE)
+endif()
 include(GNUInstallDirs)
 set(_abi_headers
   include/shadecast/io/image_plugin.h include/shadecast/io/image_reader.h include/shadecast/io/sheet_image.h include/shadecast/io/image_formats.h
@@ -149,7 +155,7 @@ if(PkgConfig_FOUND)
 endif()
 if(EPOXY_FOUND)
   add_library(shadecast_raster STATIC src/validate/lighting_glsl.cpp src/validate/raster.cpp src/validate/validate.cpp)
-  target_link_libraries(shadecast_raster PUBLIC shadecast_core PRIVATE PkgConfig::EPOXY)
+  target_link_libraries(shadecast_raster PUBLIC shadecast_core PRIVATE PkgConfig::EPOXY nlohmann_json::nlohmann_json)
   set(SHADECAST_HAVE_GL ON)
 else()
   message(STATUS "libepoxy (OpenGL/EGL) not found: the rasterizer validation is skipped "

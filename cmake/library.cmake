@@ -77,9 +77,13 @@ if(pybind11_FOUND AND Python3_FOUND)
        "${CMAKE_INSTALL_FULL_LIBDIR}")
   set_target_properties(shadecast_python PROPERTIES OUTPUT_NAME _shadecast
     LIBRARY_OUTPUT_DIRECTORY ${SHADECAST_PYTHON_BUILD_DIR} INSTALL_RPATH "$ORIGIN/${_py_to_lib}")
-  configure_file(python/shadecast/__init__.py ${SHADECAST_PYTHON_BUILD_DIR}/__init__.py COPYONLY)
+  # The package's Python side, its type hints and PEP 561's marker that it has them.
+  set(_py_files __init__.py __init__.pyi py.typed)
+  foreach(_f IN LISTS _py_files)
+    configure_file(python/shadecast/${_f} ${SHADECAST_PYTHON_BUILD_DIR}/${_f} COPYONLY)
+    install(FILES python/shadecast/${_f} DESTINATION ${SHADECAST_PYTHON_INSTALL_DIR}/shadecast)
+  endforeach()
   install(TARGETS shadecast_python LIBRARY DESTINATION ${SHADECAST_PYTHON_INSTALL_DIR}/shadecast)
-  install(FILES python/shadecast/__init__.py DESTINATION ${SHADECAST_PYTHON_INSTALL_DIR}/shadecast)
   set(SHADECAST_HAVE_PYTHON ON)
 else()
   message(STATUS "pybind11 or Python 3 not found: the Python module is skipped "
@@ -92,10 +96,36 @@ endif()
 # (docs/api.md, "The Debian package"). Its dependencies are Debian 12's runtime
 # packages of every library the binaries need (tests/test_deb.py checks each), EGL and
 # Mesa for `validate`, the font of the sheets, and python3 with numpy for the module.
+# What Debian's lintian asks of a package (tests/test_deb.py runs it; docs/api.md lists
+# the warnings left): the copyright and changelog in /usr/share/doc/shadecast, a man
+# page made from --help at build time (Debian's help2man), stripped binaries.
+install(FILES packaging/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/changelog.gz
+  COMMAND gzip -9n < ${PROJECT_SOURCE_DIR}/packaging/changelog > ${CMAKE_BINARY_DIR}/changelog.gz
+  DEPENDS packaging/changelog VERBATIM)
+add_custom_target(package_changelog ALL DEPENDS ${CMAKE_BINARY_DIR}/changelog.gz)
+install(FILES ${CMAKE_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR})
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/shadecast.1.gz
+    COMMAND ${PROJECT_SOURCE_DIR}/packaging/make-man.sh $<TARGET_FILE:shadecast> ${CMAKE_BINARY_DIR}/shadecast.1.gz
+    DEPENDS shadecast packaging/make-man.sh VERBATIM)
+  add_custom_target(man_page ALL DEPENDS ${CMAKE_BINARY_DIR}/shadecast.1.gz)
+  install(FILES ${CMAKE_BINARY_DIR}/shadecast.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (scripts/install-deps.sh installs it)")
+endif()
+set(CPACK_STRIP_FILES ON)
+
 set(CPACK_PACKAGE_NAME shadecast)
 set(CPACK_PACKAGE_VENDOR "shadecast")
-set(CPACK_PACKAGE_CONTACT "shadecast developers <shadecast@localhost>")
+set(CPACK_PACKAGE_CONTACT "shadecast maintainers <maintainers@users.noreply.shadecast.example>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Ray-cast shader of the classic illumination model (library, CLI, Python module)")
+set(CPACK_PACKAGE_DESCRIPTION "shadecast renders the classic illumination model (ambient, Lambert diffuse,
+Phong or Blinn specular, point, directional and spot lights with attenuation) under
+none, flat, Gouraud and Phong shading with a ray caster (Embree, oneTBB), writes
+linear OpenEXR with AOVs and per-light layers, and validates against OpenGL.
+It holds the command line, its image plugin, the C++ library and the Python module.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything shadecast builds and tests with, from Debian 12's own packages.
 # Run as root or with sudo available. Safe to run again.
+#   --check: install nothing; exit 1 listing what is missing (the docs test runs the
+#            README's set-up line this way, tests/test_docs.py).
 set -euo pipefail
 
 packages=(
@@ -27,6 +29,10 @@ packages=(
   # the Python module (pybind11, numpy) and its tests (OpenImageIO's Python module reads
   # the EXRs; jsonschema checks the scenes against docs/scene.schema.json)
   pybind11-dev python3-dev python3-numpy python3-openimageio python3-jsonschema
+  # the Python stub's type check (tests/test_python_types.py)
+  mypy
+  # the .deb: its man page made from --help, and Debian's own check of the package
+  help2man lintian
 )
 
 sudo=""
@@ -39,6 +45,10 @@ done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
   exit 0
+fi
+if [ "${1:-}" = "--check" ]; then
+  echo "install-deps: missing ${missing[*]}" >&2
+  exit 1
 fi
 echo "install-deps: installing ${missing[*]}"
 $sudo apt-get update -q

@@ -72,7 +72,7 @@ target_sources(shadecast_tests PRIVATE test_render_options.cpp)
 if(SHADECAST_HAVE_PYTHON AND SHADECAST_SANITIZE)
   # python3, the installed consumer and the .deb would each need the ASan runtime
   # preloaded (and the .deb would depend on libasan): they run in the plain build.
-  message(STATUS "install_consumer, python_module, python_docs, debian_package: not under SHADECAST_SANITIZE")
+  message(STATUS "install_consumer, python_module, python_docs, python_types, docs, debian_package: not under SHADECAST_SANITIZE")
 elseif(SHADECAST_HAVE_PYTHON)
   add_test(NAME install_consumer
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
@@ -80,6 +80,16 @@ elseif(SHADECAST_HAVE_PYTHON)
   add_test(NAME python_module
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  # Every runnable block of README.md and docs/*.md (issue 24), and the same test
+  # shown to fail on a page broken on purpose.
+  add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs PROPERTIES TIMEOUT 900 RESOURCE_LOCK farm)
+  add_test(NAME docs_drift
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs_drift.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_drift PROPERTIES TIMEOUT 300)
+  add_test(NAME python_types
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_types.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_types PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
   add_test(NAME python_docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_docs.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_docs PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MPLBACKEND=Agg")
   find_program(DPKG_DEB dpkg-deb)
@@ -93,6 +103,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli_machine_output
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_json.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli_machine_output PROPERTIES TIMEOUT 300)
+  add_test(NAME cli_habits
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_habits.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_habits PROPERTIES TIMEOUT 300)
   add_test(NAME scene_schema
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scene_schema PROPERTIES TIMEOUT 300)

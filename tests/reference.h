@@ -1,5 +1,5 @@
 // An independent reference for the tests: the spec's equation and camera in double
-// precision, written plainly from shared/spec/illumination.md. It shares no arithmetic
+// precision, written plainly from docs/spec.md. It shares no arithmetic
 // with the renderer (only the plain input structs), so a mistake in src/ cannot hide
 // in both.
 #pragma once

@@ -347,6 +347,5 @@ TEST_CASE("validate --image: exit 0 held, 3 exceeded, 1 bad input; the JSON repo
 
   CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("good.exr") + " --mode flat,phong", dir)
             .exit_code == 1);
-  CHECK(testing::run_shadecast("validate " + scene + " --json " + dir.file("x.json"), dir).exit_code == 1);
   CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("good.bmp"), dir).exit_code == 1);
 }

@@ -9,6 +9,7 @@ usage: test_deb.py BUILD_DIR SOURCE_DIR"""
 import glob
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -74,6 +75,26 @@ class DebianPackage(unittest.TestCase):
                     if path.startswith(self.root):
                         continue  # the package's own library
                     self.assertIn(owner_of(path), depends)
+
+    def test_debian_files_are_there(self):
+        doc = os.path.join(self.root, "usr/share/doc/shadecast")
+        self.assertTrue(os.path.isfile(os.path.join(doc, "copyright")))
+        self.assertTrue(os.path.isfile(os.path.join(doc, "changelog.gz")))
+        # The man page is --help's: every subcommand is in it.
+        man = run("sh", "-c", "gzip -dc " + os.path.join(self.root, "usr/share/man/man1/shadecast.1.gz"))
+        for sub in ("render", "info", "sheet", "validate", "assemble", "mesh"):
+            self.assertIn(f".SS {sub}", man)
+        self.assertIn("--stats-json", man)
+        # Multiarch: the libraries under /usr/lib/<triplet>/, the plugin in its shadecast/.
+        libdir = "usr/lib/" + run("gcc", "-print-multiarch").strip()
+        for f in ("libshadecast.so", "shadecast/libshadecast-images.so"):
+            self.assertTrue(os.path.isfile(os.path.join(self.root, libdir, f)), f)
+
+    @unittest.skipUnless(shutil.which("lintian"), "Debian's lintian is not installed (scripts/install-deps.sh)")
+    def test_lintian_finds_no_error(self):
+        p = subprocess.run(["lintian", "--no-tag-display-limit", self.deb], capture_output=True, text=True)
+        errors = [l for l in p.stdout.splitlines() if l.startswith("E:")]
+        self.assertEqual(errors, [], p.stdout + p.stderr)
 
     def test_unpacked_files_render(self):
         exr = os.path.join(self.tmp.name, "a.exr")

@@ -88,8 +88,8 @@ TEST_CASE("every assimp-testmodels OBJ renders or is refused clearly", "[foreign
     }
   }
   for (const auto& f : invalid) {
-    // The malformed ones are refused, or (malformed2.obj: an empty `f` line and a
-    // material no MTL defines around a sound cube) render with their warnings said.
+    // The malformed ones are refused (malformed2.obj too: its empty `f` line is a face
+    // of 0 corners, docs/obj.md), or would render with their warnings said.
     const std::string result = render_obj(f.string());
     INFO(f.string() << ": " << result);
     CHECK(result != "NON-FINITE PIXEL");

@@ -58,11 +58,15 @@ class InstalledPrefix(unittest.TestCase):
             doc = f.read()
         for name, fence in (("render_sphere.cpp", "cpp"), ("CMakeLists.txt", "cmake")):
             with open(os.path.join(SOURCE, "docs/examples/consumer", name)) as f:
-                self.assertIn(f"```{fence}\n{f.read()}```", doc, name)
+                self.assertIn(f"```{fence} file=docs/examples/consumer/{name}\n{f.read()}```", doc, name)
 
     def test_layout(self):
-        for f in ("bin/shadecast", "include/shadecast/shadecast.h", "lib/cmake/shadecast/shadecastConfig.cmake",
-                  PYTHON_DIR + "/shadecast/__init__.py"):
+        # Debian's multiarch folder for the libraries (lib/x86_64-linux-gnu), under any prefix.
+        libdir = "lib/" + run("gcc", "-print-multiarch").strip()
+        for f in ("bin/shadecast", "include/shadecast/shadecast.h", libdir + "/cmake/shadecast/shadecastConfig.cmake",
+                  libdir + "/libshadecast.so", libdir + "/shadecast/libshadecast-images.so",
+                  PYTHON_DIR + "/shadecast/__init__.py", PYTHON_DIR + "/shadecast/__init__.pyi",
+                  PYTHON_DIR + "/shadecast/py.typed"):
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, f)), f)
 
     def test_example_centre_pixel_is_the_equation(self):

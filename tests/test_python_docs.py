@@ -21,7 +21,7 @@ SOURCE = os.path.abspath(sys.argv[1])
 class NotebookExample(unittest.TestCase):
     def test_runs_and_says_what_it_shows(self):
         with open(os.path.join(SOURCE, "docs/python.md")) as f:
-            blocks = re.findall(r"```python\n(.*?)```", f.read(), re.S)
+            blocks = re.findall(r"```python[^\n]*\n(.*?)```", f.read(), re.S)
         self.assertGreaterEqual(len(blocks), 3)
         cwd = os.getcwd()
         with tempfile.TemporaryDirectory() as tmp:

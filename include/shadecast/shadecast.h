@@ -37,6 +37,10 @@ class SHADECAST_API Scene {
   const std::string& path() const;            // the file (or the name given to parse_scene)
   std::vector<std::string> light_names() const;  // the per-light layers' names, in order
   std::string describe() const;               // `shadecast info`: counts, feature set, kernel
+  // One line: the path, the counts and the settings that shape the image
+  // ("scenes/showcase.json: 4 objects (3 meshes, 1 sphere), 9142 triangles, 3 lights;
+  // phong shading, phong specular, 800 x 500, supersample 2"): Python's repr(Scene).
+  std::string summary() const;
 
   // The library's side (load_scene and parse_scene make one).
   struct Impl;

@@ -5,7 +5,8 @@
     f["rgba"]     # (H, W, 4) float32, the bits `shadecast render -o x.exr` writes
 
 See docs/python.md. The keyword arguments of render() and validate() are the command
-line's render options (`shadecast render --help`), with its names, checks and messages.
+line's render options (`shadecast render --help`), spelled with underscores
+(flat_point= for --flat-point), with its checks and messages; None means the default.
 """
 
 import json as _json
@@ -48,12 +49,15 @@ def _option_text(value):
 
 
 def _options(overrides):
-    return [(name, _option_text(value)) for name, value in overrides.items()]
+    # Python's spelling (flat_point=) of the command line's (--flat-point); None is the
+    # option's default, as leaving it out is.
+    return [(name.replace("_", "-"), _option_text(value)) for name, value in overrides.items() if value is not None]
 
 
 def render_with_stats(scene, output=None, preview=None, exr_compression="none", **overrides):
     """render(), and what `render --stats` says about it (kernel, feature set, times)."""
     outputs = [_os.fspath(p) for p in (output, preview) if p is not None]
+    exr_compression = "none" if exr_compression is None else exr_compression
     for path in outputs:
         parent = _os.path.dirname(path)
         if parent:
@@ -87,6 +91,7 @@ def validate(scene, image=None, max_error=1e-4, mode=None, **overrides):
     default all, and report["modes"] has one entry per mode.
     """
     scene = load(scene)
+    max_error = 1e-4 if max_error is None else max_error
     if image is None:
         modes = [] if mode is None else [mode] if isinstance(mode, str) else list(mode)
         held, text = _shadecast.validate_raster(scene, _options(overrides), modes, float(max_error))

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "shadecast/io/image_plugin.h"
@@ -72,6 +73,17 @@ std::string Scene::describe() const {
   const shadecast::Scene& s = impl_->scene;
   const FeatureSet features = derive_features(s, s.settings);
   return describe_scene(s) + describe_features(features, choose_kernel(features, s.settings.kernel));
+}
+
+std::string Scene::summary() const {
+  const shadecast::Scene& s = impl_->scene;
+  const SceneCounts c = count_scene(s);
+  const RenderSettings& r = s.settings;
+  return fmt::format("{}: {} object{} ({} mesh{}, {} sphere{}), {} triangles, {} light{}; {} shading, {} specular, "
+                     "{} x {}, supersample {}",
+                     s.path, c.objects, c.objects == 1 ? "" : "s", c.meshes, c.meshes == 1 ? "" : "es", c.spheres,
+                     c.spheres == 1 ? "" : "s", c.triangles, c.lights, c.lights == 1 ? "" : "s", to_string(r.shading),
+                     to_string(r.specular_model), r.camera.width, r.camera.height, r.supersample);
 }
 
 Scene load_scene(const std::string& path) { return Scene(std::make_shared<Scene::Impl>(shadecast::load_scene(path))); }
@@ -156,29 +168,9 @@ Validation validate_raster(const Scene& scene, const RenderSettings& settings, c
   std::string skipped;
   const std::vector<ModeReport> reports = validate(scene.impl().scene, raster, settings, o, &skipped);
   bool held = true;
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const ModeReport& r : reports) {
-    held = held && r.holds(max_error);
-    list.push_back({{"mode", r.label},
-                    {"held", r.holds(max_error)},
-                    {"compared", r.compared},
-                    {"max_abs", r.max_abs},
-                    {"rmse", r.rmse},
-                    {"p999", r.p999},
-                    {"share_over_1e-3", r.fraction_above_1e3},
-                    {"ray_only", {{"at_edge", r.only_ray_at_edge}, {"isolated", r.only_ray_isolated}}},
-                    {"raster_only", {{"at_edge", r.only_raster_at_edge}, {"isolated", r.only_raster_isolated}}},
-                    {"coverage_disagreement", r.disagreement()},
-                    {"edge_pixels", r.edge_pixels},
-                    {"triangle_mismatch", r.triangle_mismatch},
-                    {"spheres", r.sphere_pixels},
-                    {"ray_ms", r.ray_ms},
-                    {"raster_ms", r.raster_ms}});
-  }
-  const nlohmann::ordered_json j{{"scene", scene.path()},          {"rasterizer", raster.renderer()},
-                                 {"max_error", max_error},          {"held", held},
-                                 {"skipped", skipped},              {"modes", list}};
-  return {held, format_reports(reports) + (skipped.empty() ? "" : skipped + "\n"), j.dump(2)};
+  for (const ModeReport& r : reports) held = held && r.holds(max_error);
+  const std::string json = reports_json(scene.path(), raster.renderer(), max_error, reports, skipped);
+  return {held, format_reports(reports) + (skipped.empty() ? "" : skipped + "\n"), json};
 #else
   (void)scene, (void)settings, (void)modes, (void)max_error;
   throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");

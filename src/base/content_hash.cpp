@@ -52,4 +52,10 @@ std::string sha256_of_file(const std::string& path) {
   return sha.hex();
 }
 
+std::string sha256_of_text(const std::string& text) {
+  Sha256 sha;
+  sha.add(text.data(), text.size());
+  return sha.hex();
+}
+
 }  // namespace shadecast

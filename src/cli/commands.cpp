@@ -40,9 +40,44 @@ void make_parent(const std::string& path) {
   if (!parent.empty()) std::filesystem::create_directories(parent);
 }
 
+// "-" as a path: the standard stream (the scene from stdin; --stats-json, --json to stdout).
+constexpr const char* stdin_path = "-";
+constexpr const char* stdin_scene_name = "<stdin>";  // what messages call it
+
+// All of standard input, with the bound a scene file has (input_file.h): a pipe or a
+// terminal, which the file checks refuse as a path, is what "-" is for.
+std::string read_standard_input(const char* what, size_t max_bytes) {
+  std::string text;
+  char buf[1 << 16];
+  size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0) {
+    text.append(buf, n);
+    if (text.size() > max_bytes)
+      throw InputError(fmt::format("{}: more than {} MiB; a scene file may be at most that", what, max_bytes >> 20));
+  }
+  if (std::ferror(stdin)) throw InputError(fmt::format("{}: cannot read standard input", what));
+  return text;
+}
+
+// Each warning names its file (and line) itself: the OBJ's, or the MTL's it read.
 void print_warnings(const Scene& scene) {
-  for (const Mesh& m : scene.meshes)
-    for (const std::string& w : m.warnings) fmt::print(stderr, "shadecast: warning: {}: {}\n", m.source, w);
+  for (const std::string& w : loader_warnings(scene)) fmt::print(stderr, "shadecast: warning: {}\n", w);
+}
+
+// The scene argument: a file, or "-" for standard input, whose mesh paths are then
+// relative to the working folder (there is no scene file to be relative to).
+// `stdin_text` keeps what was read, for the provenance's hash.
+SceneDesc load_scene_argument(const std::string& path, std::string* stdin_text = nullptr) {
+  if (path != stdin_path) return load_scene(path);
+  const std::string text = read_standard_input(stdin_scene_name, max_scene_file_bytes);
+  if (stdin_text) *stdin_text = text;
+  return parse_scene(text, stdin_scene_name);
+}
+
+// "-": standard output, else the file, written whole or not at all.
+void write_machine_output(const std::string& path, const std::string& text) {
+  if (path == stdin_path) fmt::print("{}", text);
+  else write_text_file(path, text);
 }
 
 // A frame's pixels that the last guard zeroed are always said, --quiet or not: they are
@@ -143,7 +178,8 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   std::vector<std::string> input_paths = {c.scene, c.cameras};
   check_output_path(first_path(c.output), "-o", input_paths);
   if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
-  SceneDesc desc = load_scene(c.scene);
+  std::string scene_text;
+  SceneDesc desc = load_scene_argument(c.scene, &scene_text);
   for (const ObjectDesc& o : desc.objects) input_paths.push_back(o.mesh_path);
   check_output_path(first_path(c.output), "-o", input_paths);
   if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
@@ -157,7 +193,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
   if (!c.quiet) print_warnings(scene);
-  const InputHashes inputs = hash_inputs(scene, c.cameras);
+  const InputHashes inputs = hash_inputs(scene, c.cameras, c.scene == stdin_path ? &scene_text : nullptr);
   const double load_s = since(t0);
   const double load_peak_mb = double(peak_resident_bytes()) / 1e6;
 
@@ -265,7 +301,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", job.output, job.preview.empty() ? "" : " and " + job.preview);
   }
   if (!c.stats_json.empty())
-    write_text_file(c.stats_json, stats_json(c.scene, last_report.features, last_report.kernel, frame_stats));
+    write_machine_output(c.stats_json, stats_json(scene.path, last_report.features, last_report.kernel, frame_stats));
   return exit_ok;
 }
 
@@ -283,17 +319,24 @@ int run_assemble(const AssembleCommand& c, ImagePlugin& images) {
 }
 
 int run_info(const InfoCommand& c) {
-  const Scene scene = prepare_scene(load_scene(c.scene));
+  const Scene scene = prepare_scene(load_scene_argument(c.scene));
   const FeatureSet features = derive_features(scene, scene.settings);
   const KernelChoice kernel = choose_kernel(features, scene.settings.kernel);
-  if (c.json) fmt::print("{}", info_json(scene, features, kernel));
-  else fmt::print("{}{}", describe_scene(scene), describe_features(features, kernel));
+  // What a render would lose is said before rendering: the loader's warnings (in the
+  // JSON as "warnings"), as render says them.
+  if (c.json) {
+    fmt::print("{}", info_json(scene, features, kernel));
+  } else {
+    print_warnings(scene);
+    fmt::print("{}{}", describe_scene(scene), describe_features(features, kernel));
+  }
   return exit_ok;
 }
 
 int run_sheet(const SheetCommand& c, ImagePlugin& images) {
   check_output_path(c.output, "-o", {c.scene});
-  const Scene scene = prepare_scene(load_scene(c.scene));
+  const Scene scene = prepare_scene(load_scene_argument(c.scene));
+  print_warnings(scene);
   RenderSettings settings = scene.settings;
   settings.threads = c.threads;
   if (c.width) {
@@ -315,19 +358,20 @@ namespace {
 // no OpenGL needed.
 // Validation compares with a rasterizer, which draws each triangle on its own: say so
 // where that differs from the lecture's polygons the scene renders with.
-void say_polygons_as_triangles(const Scene& scene) {
+void say_polygons_as_triangles(const Scene& scene, std::FILE* out) {
   if (const size_t n = polygon_count(scene.meshes); n > 0 && scene.settings.polygons == PolygonMode::lecture)
-    fmt::print("note: {} face{} of more than 3 corners compared as triangles (polygons: triangles), as a "
+    fmt::print(out, "note: {} face{} of more than 3 corners compared as triangles (polygons: triangles), as a "
                "rasterizer draws them\n",
                n, n == 1 ? "" : "s");
 }
 
 int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
   if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene, c.image});
-  if (!c.json.empty()) check_output_path(c.json, "--json", {c.scene, c.image});
+  if (!c.json.empty() && c.json != stdin_path) check_output_path(c.json, "--json", {c.scene, c.image});
   check_input_file(c.image, "image", max_image_file_bytes);
-  const Scene scene = prepare_scene(load_scene(c.scene));
-  say_polygons_as_triangles(scene);
+  const Scene scene = prepare_scene(load_scene_argument(c.scene));
+  std::FILE* text = c.json == stdin_path ? stderr : stdout;  // stdout is the JSON's then
+  say_polygons_as_triangles(scene, text);
   RenderSettings settings = scene.settings;
   if (c.mode) settings.shading = *c.mode;
   const ImageFunctions& io = images.get();
@@ -336,12 +380,12 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
   o.max_error = c.max_error;
   o.threads = c.threads;
   const ImageCheck check = check_image(scene, settings, image, c.image, o);
-  fmt::print("{}", format_image_check(check));
+  fmt::print(text, "{}", format_image_check(check));
   if (!c.diff.empty()) {
     make_parent(c.diff);
     io.write_heat_map(c.diff, check.width, check.height, check.error);
   }
-  if (!c.json.empty()) write_text_file(c.json, image_check_json(check));
+  if (!c.json.empty()) write_machine_output(c.json, image_check_json(check));
   return check.held ? exit_ok : exit_bound_exceeded;
 }
 
@@ -351,8 +395,10 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   if (!c.image.empty()) return run_validate_image(c, images);
 #ifdef SHADECAST_HAVE_GL
   if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene});
-  const Scene scene = prepare_scene(load_scene(c.scene));
+  if (!c.json.empty() && c.json != stdin_path) check_output_path(c.json, "--json", {c.scene});
+  const Scene scene = prepare_scene(load_scene_argument(c.scene));
   require_triangles(scene);
+  std::FILE* text = c.json == stdin_path ? stderr : stdout;  // stdout is the JSON's then
   const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
   ValidateOptions o;
   o.modes = c.modes;
@@ -361,11 +407,11 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   Rasterizer raster;
   std::string skipped;
   const std::vector<ModeReport> reports = validate(scene, raster, scene.settings, o, &skipped);
-  fmt::print("{}: {} x {}, {} triangles; rasterizer: {}\n", c.scene, scene.settings.camera.width,
+  fmt::print(text, "{}: {} x {}, {} triangles; rasterizer: {}\n", scene.path, scene.settings.camera.width,
              scene.settings.camera.height, scene.triangle_count(), raster.renderer());
-  fmt::print("{}", format_reports(reports));
-  say_polygons_as_triangles(scene);
-  if (!skipped.empty()) fmt::print("{}\n", skipped);
+  fmt::print(text, "{}", format_reports(reports));
+  say_polygons_as_triangles(scene, text);
+  if (!skipped.empty()) fmt::print(text, "{}\n", skipped);
   bool held = true;
   for (const ModeReport& r : reports) held = held && r.holds(c.max_error);
   if (write) {
@@ -379,8 +425,10 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
       write->write_heat_map(path, r.width, r.height, r.error);
     }
   }
-  fmt::print("bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", c.max_error,
+  fmt::print(text, "bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", c.max_error,
              held ? "held" : "EXCEEDED");
+  if (!c.json.empty())
+    write_machine_output(c.json, reports_json(scene.path, raster.renderer(), c.max_error, reports, skipped));
   return held ? exit_ok : exit_bound_exceeded;
 #else
   (void)c, (void)images;

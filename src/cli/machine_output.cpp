@@ -17,9 +17,7 @@ using nlohmann::ordered_json;
 
 ordered_json aov_list(const AovSet& a) {
   ordered_json out = ordered_json::array();
-  for (auto [on, name] : {std::pair{a.z, "z"}, {a.n, "n"}, {a.p, "p"}, {a.id, "id"}, {a.ambient, "ambient"},
-                          {a.diffuse, "diffuse"}, {a.specular, "specular"}, {a.lights, "lights"}})
-    if (on) out.push_back(name);
+  for (const std::string& name : aov_names(a)) out.push_back(name);
   return out;
 }
 
@@ -63,6 +61,7 @@ std::string info_json(const Scene& scene, const FeatureSet& features, const Kern
   j["lights"] = {{"total", c.lights}, {"point", c.point}, {"directional", c.directional}, {"spot", c.spot}};
   j["features"] = features_json(features);
   j["kernel"] = kernel_json(kernel);
+  j["warnings"] = loader_warnings(scene);
   return j.dump(2) + "\n";
 }
 

@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include <sched.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "shadecast/base/error.h"
 #include "shadecast/cli/exit_codes.h"
@@ -56,6 +59,20 @@ int capped_threads(int threads, bool quiet) {
     std::fprintf(stderr, "shadecast: warning: --threads %d: this process may use %d CPUs; using %d threads\n", threads,
                  cpus, cpus);
   return cpus;
+}
+
+// Optimal string alignment distance (Damerau-Levenshtein without repeated edits): a
+// typo's swapped pair of letters counts once, as a reader sees it ("--widht").
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
 }
 
 void warn(bool quiet, const std::string& what) {
@@ -174,35 +191,98 @@ RenderCommand render_command(const RenderArgs& a) {
 
 }  // namespace
 
+std::string closest_name(const std::string& typed, const std::vector<std::string>& names) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, typed.size() / 3) + 1;  // beyond that a guess misleads
+  for (const std::string& n : names) {
+    const size_t d = edit_distance(typed, n);
+    if (d < best_distance) best = n, best_distance = d;
+  }
+  return best;
+}
+
 std::string frame_path(const std::string& pattern, int frame) {
   const size_t a = pattern.find('#'), b = pattern.find_first_not_of('#', a);
   const size_t width = (b == std::string::npos ? pattern.size() : b) - a;
   return pattern.substr(0, a) + fmt::format("{:0{}}", frame, width) + (b == std::string::npos ? "" : pattern.substr(b));
 }
 
+namespace {
+
+std::vector<std::string> subcommand_names(const CLI::App& app) {
+  std::vector<std::string> out;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) out.push_back(sub->get_name());
+  return out;
+}
+
+std::vector<std::string> option_names(const CLI::App& sub) {
+  std::vector<std::string> out;
+  for (const CLI::Option* o : sub.get_options()) {
+    for (const std::string& n : o->get_lnames()) out.push_back("--" + n);
+    for (const std::string& n : o->get_snames()) out.push_back("-" + n);
+  }
+  return out;
+}
+
+std::string did_you_mean(const std::string& typed, const std::vector<std::string>& names) {
+  const std::string best = closest_name(typed, names);
+  return best.empty() ? "" : fmt::format(" (did you mean {}?)", best);
+}
+
+// CLI11's error in shadecast's one style, with what the user most likely meant: an
+// unknown command or option is named with its nearest spelling.
+std::string usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  const std::vector<std::string> commands = subcommand_names(app);
+  const std::string listed = fmt::format("the commands are {}", fmt::join(commands, ", "));
+  if (argc < 2) return fmt::format("no command given; {}", listed);
+  const std::string first = argv[1];
+  if (first[0] != '-' && std::find(commands.begin(), commands.end(), first) == commands.end())
+    return fmt::format("unknown command \"{}\"{}; {}", first, did_you_mean(first, commands), listed);
+  if (first[0] == '-') return fmt::format("{}; {}", e.what(), listed);
+  const CLI::App& sub = *app.get_subcommand(first);
+  const std::vector<std::string> known = option_names(sub);
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() < 2 || arg[0] != '-' || (arg[1] != '-' && std::isdigit(static_cast<unsigned char>(arg[1])))) continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    if (name == "-h" || name == "--help" || std::find(known.begin(), known.end(), name) != known.end()) continue;
+    return fmt::format("{}: unknown option {}{}", first, name, did_you_mean(name, known));
+  }
+  return fmt::format("{}: {}", first, e.what());
+}
+
+}  // namespace
+
 std::variant<Command, int> parse_command_line(int argc, char** argv) {
   CLI::App app{"shadecast: a ray-cast shader for the classic illumination model"};
   app.set_version_flag("--version", "shadecast " SHADECAST_VERSION);
   app.require_subcommand(1);
 
+  // Defaults are shown in --help: the value itself, or where it comes from.
+  const char* scene_help = "Scene file (JSON); - reads it from standard input (mesh paths then relative to the working folder)";
+  const std::string from_scene = "the scene's";
   RenderArgs r;
   auto* render = app.add_subcommand("render", "Render a scene file to EXR (or a PNG/JPG preview)");
-  render->add_option("scene", r.scene, "Scene file (JSON)")->required();
+  render->add_option("scene", r.scene, scene_help)->required();
   render->add_option("-o,--output", r.output, "Output image: .exr (linear float) or .png/.jpg (sRGB preview)")->required();
   render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
-  render->add_option("--shading", r.shading, "Override the shading mode: none, flat, gouraud, phong");
-  render->add_option("--specular", r.specular, "Override the specular model: phong, blinn");
+  render->add_option("--shading", r.shading, "Override the shading mode: none, flat, gouraud, phong")->default_str(from_scene);
+  render->add_option("--specular", r.specular, "Override the specular model: phong, blinn")->default_str(from_scene);
   render->add_option("--polygons", r.polygons,
-                     "Override what one surface is: lecture (an OBJ face), triangles (each triangle)");
-  render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex");
-  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
-  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
-  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(integer_in(1, max_supersample));
-  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads));
+                     "Override what one surface is: lecture (an OBJ face), triangles (each triangle)")
+      ->default_str(from_scene);
+  render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex")
+      ->default_str(from_scene);
+  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side))->default_str(from_scene);
+  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side))->default_str(from_scene);
+  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(integer_in(1, max_supersample))->default_str(from_scene);
+  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads))->capture_default_str();
   render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
-  render->add_option("--stats-json", r.stats_json, "Write the feature set, the kernel and each stage's time and peak memory as JSON");
+  render->add_option("--stats-json", r.stats_json,
+                     "Write the feature set, the kernel and each stage's time and peak memory as JSON (- for standard output)");
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
   render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
   auto* frame_option =
@@ -211,16 +291,16 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
       ->excludes(frame_option);
   render->add_flag("--skip-existing", r.skip_existing,
                    "Do not render a frame or band again whose EXR exists and records the same provenance");
-  render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (default, fastest), rle, zips, zip, piz")
-      ->check(CLI::IsMember(exr_compressions()));
+  render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (the fastest), rle, zips, zip, piz")
+      ->check(CLI::IsMember(exr_compressions()))->capture_default_str();
   render->add_option("--bvh", r.bvh, "BVH build: auto (fast when this process renders one frame, else quality), fast, quality")
-      ->check(CLI::IsMember({"auto", "fast", "quality"}));
+      ->check(CLI::IsMember({"auto", "fast", "quality"}))->capture_default_str();
   render->add_option("--kernel", r.kernel, "auto: specialised for the scene's features; generic: the general kernel")
-      ->check(CLI::IsMember({"auto", "generic"}));
+      ->check(CLI::IsMember({"auto", "generic"}))->capture_default_str();
 
   InfoCommand info_cmd;
   auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
-  info->add_option("scene", info_cmd.scene, "Scene file (JSON)")->required();
+  info->add_option("scene", info_cmd.scene, scene_help)->required();
   info->add_flag("--json", info_cmd.json, "Print it as JSON");
 
   MeshCommand mesh_cmd;
@@ -228,9 +308,10 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   auto* mesh = app.add_subcommand("mesh", "Generate a test mesh as OBJ");
   mesh->add_option("shape", mesh_cmd.shape, "sphere, torus or plane")->required()->check(CLI::IsMember({"sphere", "torus", "plane"}));
   mesh->add_option("-n,--triangles", mesh_cmd.triangles, "At least this many triangles")
-      ->check(integer_in(1, 1 << 28));
-  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")->check(finite_number(true));
-  mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius")->check(finite_number(true));
+      ->check(integer_in(1, 1 << 28))->capture_default_str();
+  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")->check(finite_number(true))->capture_default_str();
+  auto* minor_option = mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius (at most --radius)")
+                            ->check(finite_number(true))->capture_default_str();
   mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
   mesh->add_option("-o,--output", mesh_cmd.output, "Output .obj")->required();
 
@@ -238,7 +319,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   std::string sheet_modes;
   bool sheet_terms = false, sheet_error = false, sheet_polygons = false;
   auto* sheet = app.add_subcommand("sheet", "A labelled PNG of the scene per shading mode, per term, or its error");
-  sheet->add_option("scene", sheet_cmd.scene, "Scene file (JSON)")->required();
+  sheet->add_option("scene", sheet_cmd.scene, scene_help)->required();
   sheet->add_option("-o,--output", sheet_cmd.output, "Output .png or .jpg")->required();
   sheet->add_option("--modes", sheet_modes, "Comma-separated shading modes (default none,flat,gouraud,phong; flat,gouraud,phong with --error)");
   auto* terms_flag = sheet->add_flag("--terms", sheet_terms, "Panels ambient | diffuse | specular | final for the scene's mode");
@@ -246,24 +327,29 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   sheet->add_flag("--polygons", sheet_polygons, "Per mode (default flat,gouraud), the lecture's polygons beside their triangles")
       ->excludes(terms_flag)
       ->excludes(error_flag);
-  sheet->add_option("--width", sheet_cmd.width, "Panel width (keeps the aspect ratio)")->check(integer_in(16, 8192));
-  sheet->add_option("--threads", sheet_cmd.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads));
+  sheet->add_option("--width", sheet_cmd.width, "Panel width (keeps the aspect ratio)")->check(integer_in(16, 8192))
+      ->default_str(from_scene);
+  sheet->add_option("--threads", sheet_cmd.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads))
+      ->capture_default_str();
 
   ValidateCommand val_cmd;
   std::string val_modes;
   auto* validate = app.add_subcommand(
       "validate", "Compare the ray caster with an OpenGL rasterizer, or with your renderer's image (--image), pixel by pixel");
-  validate->add_option("scene", val_cmd.scene, "Scene file (JSON)")->required();
+  validate->add_option("scene", val_cmd.scene, scene_help)->required();
   validate->add_option("--image", val_cmd.image,
                        "Judge this image of the scene (linear EXR, or 8/16-bit sRGB PNG, JPEG or TIFF) instead of OpenGL's");
-  validate->add_option("--json", val_cmd.json, "With --image: write the whole report, with the tolerances, as JSON");
+  validate->add_option("--json", val_cmd.json,
+                       "Write the whole report as JSON (- for standard output, the text then going to standard error)");
   auto* mode_option = validate->add_option("--mode", val_modes,
                        "Comma-separated: none, flat, gouraud, phong, fixed (Mesa's fixed function), or all (default); "
-                       "with --image one mode, default the scene's");
+                       "with --image one mode, default the scene's")
+      ->default_str("all");
   validate->add_option("--diff", val_cmd.diff, "Write a false-colour heat map of |ray - raster| (PNG; one per mode, suffixed)");
   validate->add_option("--max-error", val_cmd.max_error, "Bound on the max abs error over compared pixels (exit 3 above it)")
-      ->check(finite_number(false));
-  validate->add_option("--threads", val_cmd.threads, "Ray-caster threads (0 = all cores)")->check(integer_in(0, 4096));
+      ->check(finite_number(false))->capture_default_str();
+  validate->add_option("--threads", val_cmd.threads, "Ray-caster threads (0 = all cores)")->check(integer_in(0, 4096))
+      ->capture_default_str();
 
   AssembleCommand assemble_cmd;
   std::string assemble_compression;
@@ -278,9 +364,14 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == int(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version: 0
     // CLI11's own codes (105 for a value out of range, 106 for a missing argument, ...)
-    // are all one usage error to a script; --help and --version stay 0.
-    return app.exit(e) == exit_ok ? exit_ok : exit_usage;
+    // are all one usage error to a script, said as every other error is.
+    const std::vector<std::string> commands = subcommand_names(app);
+    const bool known = argc > 1 && std::find(commands.begin(), commands.end(), argv[1]) != commands.end();
+    fmt::print(stderr, "shadecast: error: {}\nRun 'shadecast{} --help' for the options.\n",
+               usage_error(app, e, argc, argv), known ? std::string(" ") + argv[1] : "");
+    return exit_usage;
   }
 
   if (*render) return render_command(r);
@@ -295,6 +386,15 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   if (*info) return info_cmd;
   if (*mesh) {
     mesh_cmd.normals = !no_normals;
+    if (minor_option->count() > 0 && mesh_cmd.shape != "torus")
+      warn(false, fmt::format("--minor-radius {}: a {} has no tube; only a torus uses it", mesh_cmd.minor_radius,
+                              mesh_cmd.shape));
+    // Beyond its major radius a torus's tube passes through the axis and the surface
+    // intersects itself (a spindle torus): inside-out triangles, not a torus.
+    if (mesh_cmd.shape == "torus" && mesh_cmd.minor_radius > mesh_cmd.radius)
+      throw InputError(fmt::format("--minor-radius {}: exceeds the torus's major radius (--radius {}); the surface "
+                                   "would pass through itself",
+                                   mesh_cmd.minor_radius, mesh_cmd.radius));
     return mesh_cmd;
   }
   if (*sheet) {
@@ -324,7 +424,6 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     }
     return val_cmd;
   }
-  if (!val_cmd.json.empty()) throw InputError("--json: needs --image (the report of another renderer's image)");
   if (mode_option->count() > 0 && split_list(val_modes).empty())
     throw InputError(fmt::format("--mode \"{}\": names no mode (none, flat, gouraud, phong, fixed or all)", val_modes));
   const ValidateModes modes = parse_validate_modes(val_modes);

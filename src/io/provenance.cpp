@@ -36,9 +36,9 @@ std::string first_difference(const std::string& found, const std::string& expect
 
 }  // namespace
 
-InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path) {
+InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path, const std::string* scene_text) {
   InputHashes h;
-  h.scene = sha256_of_file(scene.path);
+  h.scene = scene_text ? sha256_of_text(*scene_text) : sha256_of_file(scene.path);
   for (const Mesh& m : scene.meshes) {
     h.meshes.push_back(sha256_of_file(m.source));
     for (const std::string& mtl : m.material_files) h.materials.push_back(sha256_of_file(mtl));

@@ -101,7 +101,9 @@ PYBIND11_MODULE(_shadecast, m) {
   py::class_<api::Scene>(m, "Scene", "A loaded, prepared scene: render it many ways")
       .def_property_readonly("path", &api::Scene::path)
       .def_property_readonly("light_names", &api::Scene::light_names)
-      .def("describe", &api::Scene::describe, "What `shadecast info` prints");
+      .def("describe", &api::Scene::describe, "What `shadecast info` prints")
+      .def("summary", &api::Scene::summary, "One line: the path, the counts and the settings")
+      .def("__repr__", [](const api::Scene& s) { return "<shadecast.Scene " + s.summary() + ">"; });
 
   m.def("load_scene", &api::load_scene, py::arg("path"), py::call_guard<py::gil_scoped_release>());
   m.def("parse_scene", &api::parse_scene, py::arg("json"), py::arg("path"), py::call_guard<py::gil_scoped_release>());

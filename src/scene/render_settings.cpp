@@ -47,15 +47,18 @@ std::optional<FlatPoint> parse_flat_point(const std::string& s) {
   return named(s, {FlatPoint::centroid, FlatPoint::first_vertex});
 }
 
-std::string to_string(const AovSet& a) {
-  std::string out;
+std::vector<std::string> aov_names(const AovSet& a) {
+  std::vector<std::string> out;
   for (auto [on, name] : {std::pair{a.z, "z"}, {a.n, "n"}, {a.p, "p"}, {a.id, "id"}, {a.face, "face"},
                           {a.ambient, "ambient"}, {a.diffuse, "diffuse"}, {a.specular, "specular"},
                           {a.lights, "lights"}})
-    if (on) {
-      if (!out.empty()) out += ',';
-      out += name;
-    }
+    if (on) out.push_back(name);
+  return out;
+}
+
+std::string to_string(const AovSet& a) {
+  std::string out;
+  for (const std::string& name : aov_names(a)) out += (out.empty() ? "" : ",") + name;
   return out.empty() ? "none" : out;
 }
 

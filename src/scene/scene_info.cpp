@@ -27,6 +27,12 @@ SceneCounts count_scene(const Scene& scene) {
   return c;
 }
 
+std::vector<std::string> loader_warnings(const Scene& scene) {
+  std::vector<std::string> out;
+  for (const Mesh& m : scene.meshes) out.insert(out.end(), m.warnings.begin(), m.warnings.end());
+  return out;
+}
+
 std::string describe_scene(const Scene& scene) {
   const RenderSettings& d = scene.settings;
   const SceneCounts c = count_scene(scene);

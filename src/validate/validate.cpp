@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "shadecast/base/error.h"
 #include "shadecast/trace/accel.h"
@@ -164,6 +165,33 @@ std::vector<ModeReport> validate(const Scene& scene, Rasterizer& raster, const R
     }
   }
   return out;
+}
+
+std::string reports_json(const std::string& scene, const std::string& rasterizer, double max_error,
+                         const std::vector<ModeReport>& reports, const std::string& skipped) {
+  bool held = true;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ModeReport& r : reports) {
+    held = held && r.holds(max_error);
+    list.push_back({{"mode", r.label},
+                    {"held", r.holds(max_error)},
+                    {"compared", r.compared},
+                    {"max_abs", r.max_abs},
+                    {"rmse", r.rmse},
+                    {"p999", r.p999},
+                    {"share_over_1e-3", r.fraction_above_1e3},
+                    {"ray_only", {{"at_edge", r.only_ray_at_edge}, {"isolated", r.only_ray_isolated}}},
+                    {"raster_only", {{"at_edge", r.only_raster_at_edge}, {"isolated", r.only_raster_isolated}}},
+                    {"coverage_disagreement", r.disagreement()},
+                    {"edge_pixels", r.edge_pixels},
+                    {"triangle_mismatch", r.triangle_mismatch},
+                    {"spheres", r.sphere_pixels},
+                    {"ray_ms", r.ray_ms},
+                    {"raster_ms", r.raster_ms}});
+  }
+  const nlohmann::ordered_json j{{"scene", scene},        {"rasterizer", rasterizer}, {"max_error", max_error},
+                                 {"held", held},          {"skipped", skipped},       {"modes", list}};
+  return j.dump(2) + "\n";
 }
 
 std::string format_reports(const std::vector<ModeReport>& reports) {

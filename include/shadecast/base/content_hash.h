@@ -9,5 +9,7 @@ namespace shadecast {
 
 // Reads the whole file; throws InputError naming `path` when it cannot be read.
 std::string sha256_of_file(const std::string& path);
+// The same digest of text in memory (a scene read from standard input).
+std::string sha256_of_text(const std::string& text);
 
 }  // namespace shadecast

@@ -88,6 +88,10 @@ using Command = std::variant<RenderCommand, InfoCommand, SheetCommand, ValidateC
 // answered (--help, --version) or refused (the message is printed, naming the option).
 std::variant<Command, int> parse_command_line(int argc, char** argv);
 
+// The name in `names` nearest to `typed` (a typo: at most two edits, or a third of its
+// length), or "" when none is near enough to suggest: "rendr" -> "render".
+std::string closest_name(const std::string& typed, const std::vector<std::string>& names);
+
 // "out/frame_####.exr" with frame 7: the run of '#' replaced by the zero-padded number.
 std::string frame_path(const std::string& pattern, int frame);
 

@@ -35,7 +35,8 @@ struct InputHashes {
 
 // Hashes the scene file, every mesh's OBJ and MTL files (Mesh::source, material_files)
 // and the camera sequence, if any. Throws InputError naming a file it cannot read.
-InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path);
+// `scene_text`: the scene's text where it is no file (read from standard input).
+InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path, const std::string* scene_text = nullptr);
 
 // The settings that decide a pixel's bits, as one line of `key=value` pairs: the
 // camera, shading, specular model, interpolation, two-sided rule, supersampling, AOVs,

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "shadecast/base/vec3.h"
 
@@ -68,7 +69,9 @@ struct AovSet {
   bool any_term() const { return ambient || diffuse || specular; }
 };
 // The channels asked for, as --aov names them ("z,n,id"), or "none".
-std::string to_string(const AovSet& a);
+// The AOVs asked for, by their --aov names, in the one order every listing uses.
+std::vector<std::string> aov_names(const AovSet& a);
+std::string to_string(const AovSet& a);  // aov_names joined by ',', or "none"
 
 // A crop window of the image, [x0, x1) x [y0, y1) in pixels (row 0 at the top).
 struct Crop {

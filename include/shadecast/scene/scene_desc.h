@@ -1,5 +1,5 @@
 // SceneDesc: what a scene file says, checked and with defaults filled in, before any
-// mesh is loaded. The keys and defaults are those of shared/spec/illumination.md.
+// mesh is loaded. The keys and defaults are those of docs/spec.md.
 #pragma once
 
 #include <optional>

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "shadecast/scene/scene.h"
 
@@ -17,5 +18,10 @@ struct SceneCounts {
 SceneCounts count_scene(const Scene& scene);
 
 std::string describe_scene(const Scene& scene);
+
+// What the loader accepted but wants said (MTL maps, skipped statements, ...), each
+// naming its file and line, in the scene's mesh order: printed by render, sheet and
+// info, carried by `info --json` as "warnings".
+std::vector<std::string> loader_warnings(const Scene& scene);
 
 }  // namespace shadecast

@@ -1,4 +1,4 @@
-// The illumination equation, written once (shared/spec/illumination.md, from the
+// The illumination equation, written once (docs/spec.md, from the
 // lecture "Modelos de Iluminação"):
 //
 //   I = ka Ia + sum_l f_rad,l f_ang,l I_l ( kd max(N.L, 0) + ks spec )

@@ -67,4 +67,10 @@ ModeReport compare(const Scene& scene, const Framebuffer& ray, const RasterFrame
 
 std::string format_reports(const std::vector<ModeReport>& reports);
 
+// The reports as JSON (`validate --json`, Python's validate()), in the style of
+// `validate --image --json`: the scene, the rasterizer, the bound, the verdict, why the
+// fixed-function row was skipped (if it was) and one entry per mode.
+std::string reports_json(const std::string& scene, const std::string& rasterizer, double max_error,
+                         const std::vector<ModeReport>& reports, const std::string& skipped);
+
 }  // namespace shadecast

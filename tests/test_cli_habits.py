@@ -1,0 +1,244 @@
+"""ctest cli_habits: the command line as users of oiiotool, pbrt or Blender's expect it
+(issue 24): one error style with the likely meaning of a typo, defaults in --help, `-`
+as standard input and output, the loader's warnings in `info`, `validate --json` for
+the OpenGL comparison, a progress bar with an ETA on a terminal only, and warnings for
+input that is accepted but not used.
+
+usage: test_cli_habits.py SHADECAST SOURCE_DIR"""
+
+import hashlib
+import json
+import os
+import pty
+import re
+import select
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BIN, SOURCE = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+SCENES = os.path.join(SOURCE, "scenes")
+
+
+def shadecast(*args, cwd=None, stdin=None):
+    return subprocess.run([BIN, *args], cwd=cwd, input=stdin, capture_output=True, text=True, timeout=300)
+
+
+class ErrorStyle(unittest.TestCase):
+    def assertUsageError(self, p, first_line):
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertEqual(p.stdout, "")
+        self.assertEqual(p.stderr.splitlines()[0], first_line)
+
+    def test_a_mistyped_command_is_named_with_the_nearest(self):
+        self.assertUsageError(shadecast("rendr", "x.json"),
+                              'shadecast: error: unknown command "rendr" (did you mean render?); '
+                              "the commands are render, info, mesh, sheet, validate, assemble")
+        self.assertUsageError(shadecast("valdiate"),
+                              'shadecast: error: unknown command "valdiate" (did you mean validate?); '
+                              "the commands are render, info, mesh, sheet, validate, assemble")
+        # Nothing near enough: no guess.
+        self.assertUsageError(shadecast("xyzzy"), 'shadecast: error: unknown command "xyzzy"; '
+                              "the commands are render, info, mesh, sheet, validate, assemble")
+
+    def test_no_command(self):
+        self.assertUsageError(shadecast(), "shadecast: error: no command given; "
+                              "the commands are render, info, mesh, sheet, validate, assemble")
+
+    def test_a_mistyped_option_is_named_with_the_nearest(self):
+        self.assertUsageError(shadecast("render", "s.json", "-o", "a.exr", "--widht", "3"),
+                              "shadecast: error: render: unknown option --widht (did you mean --width?)")
+        self.assertUsageError(shadecast("render", "s.json", "-o", "a.exr", "--stat"),
+                              "shadecast: error: render: unknown option --stat (did you mean --stats?)")
+        self.assertUsageError(shadecast("info", "s.json", "--jsno"),
+                              "shadecast: error: info: unknown option --jsno (did you mean --json?)")
+
+    def test_cli11s_own_errors_have_the_same_prefix(self):
+        for args in (["render"], ["render", "s.json"], ["render", "s.json", "-o", "a.exr", "--width", "0"],
+                     ["mesh", "cube", "-o", "c.obj"], ["render", "s.json", "-o", "a.exr", "--bvh", "slow"]):
+            with self.subTest(args=args):
+                p = shadecast(*args)
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertTrue(p.stderr.startswith(f"shadecast: error: {args[0]}: "), p.stderr)
+                self.assertIn(f"Run 'shadecast {args[0]} --help' for the options.", p.stderr)
+
+    def test_help_and_version_are_not_errors(self):
+        self.assertEqual(shadecast("--help").returncode, 0)
+        self.assertEqual(shadecast("render", "--help").returncode, 0)
+        self.assertRegex(shadecast("--version").stdout, r"^shadecast \d+\.\d+\.\d+")
+
+
+class HelpDefaults(unittest.TestCase):
+    def option_line(self, sub, option):
+        text = shadecast(sub, "--help").stdout
+        (line,) = [l for l in text.splitlines() if re.match(r"\s+(-\w,)?" + re.escape(option) + r"\b", l)]
+        return line
+
+    def test_defaults_are_shown(self):
+        # Each default as the code has it (options.h / options.cpp), or where it comes from,
+        # after CLI11's '=' (OPTION TYPE=DEFAULT).
+        expected = [("render", "--threads", "=0"), ("render", "--bvh", "=auto"), ("render", "--kernel", "=auto"),
+                    ("render", "--exr-compression", "=none"), ("render", "--shading", "=the scene's"),
+                    ("render", "--supersample", "=the scene's"), ("validate", "--max-error", "=0.0001"),
+                    ("validate", "--mode", "=all"), ("mesh", "--triangles", "=1000"), ("mesh", "--radius", "=1"),
+                    ("mesh", "--minor-radius", "=0.35"), ("sheet", "--threads", "=0")]
+        for sub, option, default in expected:
+            with self.subTest(option=f"{sub} {option}"):
+                self.assertIn(default, self.option_line(sub, option))
+
+
+class StandardStreams(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_scene_from_stdin_resolves_meshes_against_the_working_folder(self):
+        scene = os.path.join(SCENES, "shading-phong.json")
+        with open(scene) as f:
+            text = f.read()
+        a, b = os.path.join(self.dir, "a.exr"), os.path.join(self.dir, "b.exr")
+        self.assertEqual(shadecast("render", scene, "-o", a, "--width", "64", "--quiet").returncode, 0)
+        # From scenes/, the scene's "meshes/..." is where the file says.
+        p = shadecast("render", "-", "-o", b, "--width", "64", "--quiet", cwd=SCENES, stdin=text)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        # The same frame, and the same provenance: the scene's hash is its text's.
+        import OpenImageIO as oiio
+        ia, ib = oiio.ImageInput.open(a), oiio.ImageInput.open(b)
+        self.assertTrue((ia.read_image("float") == ib.read_image("float")).all())
+        provenance = {x.name: x.value for x in ib.spec().extra_attribs if x.name.startswith("shadecast:")}
+        self.assertEqual(provenance, {x.name: x.value for x in ia.spec().extra_attribs if x.name.startswith("shadecast:")})
+        self.assertEqual(provenance["shadecast:scene_sha256"], hashlib.sha256(text.encode()).hexdigest())
+        ia.close(), ib.close()
+        # From elsewhere the mesh is not there, and the message says whose path it was.
+        p = shadecast("render", "-", "-o", b, "--quiet", cwd=self.dir, stdin=text)
+        self.assertEqual(p.returncode, 1)
+        self.assertTrue(p.stderr.startswith("shadecast: error: "), p.stderr)
+        self.assertIn("meshes/sphere_200_averaged.obj", p.stderr)
+
+    def test_info_reads_stdin_and_names_it(self):
+        p = shadecast("info", "-", "--json", stdin='{"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], '
+                      '"up": [0, 1, 0], "fov_y": 40, "width": 8, "height": 6}, '
+                      '"objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}], "lights": []}')
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)
+        self.assertEqual(j["scene"], "<stdin>")
+        self.assertEqual(j["image"]["width"], 8)
+        bad = shadecast("info", "-", stdin='{"camera": 1}')
+        self.assertEqual(bad.returncode, 1)
+        self.assertTrue(bad.stderr.startswith("shadecast: error: <stdin>: "), bad.stderr)
+
+    def test_stats_json_to_stdout(self):
+        scene = os.path.join(SCENES, "shading-phong.json")
+        p = shadecast("render", scene, "-o", os.path.join(self.dir, "a.exr"), "--width", "32", "--aov", "z,face",
+                      "--stats-json", "-", "--quiet")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)  # nothing else on stdout
+        self.assertEqual(j["features"]["aovs"], ["z", "face"])  # --stats lists face; so does the JSON
+        self.assertEqual(j["frames"][0]["width"], 32)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "-")))
+
+    def test_info_shows_the_loaders_warnings_once_each_naming_the_file_once(self):
+        obj = os.path.join(self.dir, "tri.obj")
+        with open(obj, "w") as f:
+            f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nf 1 2 3\n")
+        scene = os.path.join(self.dir, "s.json")
+        with open(scene, "w") as f:
+            json.dump({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40,
+                                  "width": 8, "height": 6}, "objects": [{"mesh": "tri.obj"}], "lights": []}, f)
+        text = shadecast("info", scene)
+        self.assertEqual(text.returncode, 0, text.stderr)
+        (warning,) = [l for l in text.stderr.splitlines() if "`vt`" in l]
+        self.assertTrue(warning.startswith("shadecast: warning: " + obj + ": skipped 2 `vt` statements"), warning)
+        self.assertEqual(warning.count("tri.obj"), 1, warning)
+        j = json.loads(shadecast("info", scene, "--json").stdout)
+        self.assertEqual(j["warnings"], [warning[len("shadecast: warning: "):]])
+
+
+class ValidateJson(unittest.TestCase):
+    def test_the_opengl_comparison_as_json(self):
+        scene = os.path.join(SCENES, "shading-flat.json")
+        p = shadecast("validate", scene, "--mode", "flat,fixed", "--json", "-")
+        if "no OpenGL" in p.stderr or "EGL" in p.stderr:
+            self.skipTest(p.stderr)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)  # the text report went to stderr
+        self.assertIn("bound: max abs <= 0.0001", p.stderr)
+        self.assertEqual([m["mode"] for m in j["modes"]], ["flat", "fixed-function gouraud (blinn)"])
+        self.assertEqual((j["scene"], j["max_error"], j["held"]), (scene, 1e-4, True))
+        for m in j["modes"]:
+            self.assertGreater(m["compared"], 0)
+            self.assertLessEqual(m["max_abs"], 1e-4)
+            self.assertEqual(m["held"], True)
+        # The same report as a file, and exit 3 with held false when the bound is 0.
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "r.json")
+            p = shadecast("validate", scene, "--mode", "gouraud", "--max-error", "0", "--json", out)
+            self.assertEqual(p.returncode, 3, p.stderr)
+            with open(out) as f:
+                j = json.load(f)
+            self.assertEqual((j["held"], j["modes"][0]["held"]), (False, False))
+            self.assertGreater(j["modes"][0]["max_abs"], 0)
+
+
+class Progress(unittest.TestCase):
+    # Long enough to pass the bar's one-second threshold on any machine: one thread,
+    # 36 samples a pixel.
+    ARGS = ["render", os.path.join(SCENES, "showcase.json"), "--threads", "1", "--supersample", "6"]
+
+    def test_on_a_terminal_the_bar_shows_elapsed_time_and_eta(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            master, slave = pty.openpty()
+            p = subprocess.Popen([BIN, *self.ARGS, "-o", os.path.join(tmp, "a.exr")], stderr=slave,
+                                 stdout=subprocess.DEVNULL)
+            os.close(slave)
+            seen = b""
+            while True:
+                ready, _, _ = select.select([master], [], [], 300)
+                if not ready:
+                    break
+                try:
+                    chunk = os.read(master, 4096)
+                except OSError:  # the child closed the terminal
+                    break
+                if not chunk:
+                    break
+                seen += chunk
+            self.assertEqual(p.wait(), 0)
+            os.close(master)
+        text = seen.decode()
+        self.assertRegex(text, r"rendering \[#* *\] +\d+%  \d+s elapsed, ETA \d+s")
+
+    def test_silent_when_not_a_terminal(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            p = shadecast(*self.ARGS, "-o", os.path.join(tmp, "a.exr"))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertNotIn("rendering [", p.stderr)
+        self.assertNotIn("\r", p.stderr)
+
+
+class UnusedInput(unittest.TestCase):
+    def test_minor_radius_of_a_sphere_is_said(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            p = shadecast("mesh", "sphere", "-n", "80", "--minor-radius", "0.5", "-o", os.path.join(tmp, "s.obj"))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("shadecast: warning: --minor-radius 0.5: a sphere has no tube; only a torus uses it", p.stderr)
+
+    def test_a_torus_whose_tube_exceeds_its_radius_is_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "t.obj")
+            p = shadecast("mesh", "torus", "-n", "80", "--radius", "0.3", "--minor-radius", "0.5", "-o", out)
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("shadecast: error: --minor-radius 0.5: exceeds the torus's major radius (--radius 0.3)",
+                          p.stderr)
+            self.assertFalse(os.path.exists(out))
+            # A horn torus (the tube reaching the axis) is still a torus.
+            self.assertEqual(shadecast("mesh", "torus", "-n", "80", "--radius", "0.5", "--minor-radius", "0.5",
+                                       "-o", out).returncode, 0)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
