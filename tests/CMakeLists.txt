@@ -9,6 +9,7 @@ add_executable(shadecast_tests
   test_atomic_file.cpp
   test_camera.cpp
   test_foreign_inputs.cpp
+  test_heat_map.cpp
   test_hostile_input.cpp
   test_cli.cpp
   test_farm.cpp
@@ -83,7 +84,7 @@ elseif(SHADECAST_HAVE_PYTHON)
   # Every runnable block of README.md and docs/*.md (issue 24), and the same test
   # shown to fail on a page broken on purpose.
   add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(docs PROPERTIES TIMEOUT 900 RESOURCE_LOCK farm)
+  set_tests_properties(docs PROPERTIES TIMEOUT 900 RESOURCE_LOCK "farm;cpack")
   add_test(NAME docs_drift
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs_drift.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs_drift PROPERTIES TIMEOUT 300)
@@ -96,7 +97,7 @@ elseif(SHADECAST_HAVE_PYTHON)
   if(DPKG_DEB)
     add_test(NAME debian_package
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-    set_tests_properties(debian_package PROPERTIES TIMEOUT 300 ENVIRONMENT "CPACK_COMMAND=${CMAKE_CPACK_COMMAND}")
+    set_tests_properties(debian_package PROPERTIES TIMEOUT 300 RESOURCE_LOCK cpack ENVIRONMENT "CPACK_COMMAND=${CMAKE_CPACK_COMMAND}")
   endif()
 endif()
 if(Python3_Interpreter_FOUND)

@@ -139,10 +139,9 @@ def table_mismatch(expected, actual):
     want, got = table_rows(expected), table_rows("\n".join(l for l in actual.split("\n") if l.startswith("|")))
     if len(want) != len(got):
         return f"the page's table has {len(want)} rows, the command printed {len(got)}:\n{actual}"
-    for w, g in zip(want, got):
-        if len(w) != len(g) or any(not re.fullmatch(line_pattern(a), normalise(b)) for a, b in zip(w, g)):
-            return f"row differs:\n  page:    | {' | '.join(w)} |\n  printed: | {' | '.join(g)} |"
-    return None
+    differ = [f"  page:    | {' | '.join(w)} |\n  printed: | {' | '.join(g)} |" for w, g in zip(want, got)
+              if len(w) != len(g) or any(not re.fullmatch(line_pattern(a), normalise(b)) for a, b in zip(w, g))]
+    return "rows differ:\n" + "\n".join(differ) if differ else None
 
 
 def copy_tree(dest):
@@ -241,15 +240,14 @@ def help_options(sub):
 def usage_mismatches(block):
     """What a synopsis block says that `--help` does not, or leaves out."""
     problems = []
-    entries, current = [], None
+    entries, current = {}, None  # a command's lines, all of its synopses together
     for line in block.text.split("\n"):
         m = re.match(r"build/shadecast(?: (\w+))?", line)
         if m:
-            current = [m.group(1) or "", ""]
-            entries.append(current)
+            current = m.group(1) or ""
         if current is not None:
-            current[1] += " " + line.split("#")[0]
-    for sub, text in entries:
+            entries[current] = entries.get(current, "") + " " + line.split("#")[0]
+    for sub, text in entries.items():
         shown = {}
         for m in re.finditer(r"(?<![\w-])(--?[a-z][\w-]*)(?: ([\w,|]+\|[\w,|]+))?", text):
             shown[m.group(1)] = set(m.group(2).split("|")) if m.group(2) and "|" in m.group(2) else None

@@ -106,7 +106,7 @@ class Files(unittest.TestCase):
     def test_documented_example_validates(self):
         with open(os.path.join(SOURCE, "docs/scene-format.md")) as f:
             text = f.read()
-        example = re.search(r"```json\n(.*?)```", text, re.S).group(1)
+        example = re.search(r"```json[^\n]*\n(.*?)```", text, re.S).group(1)
         self.assertEqual([e.message for e in VALIDATOR.iter_errors(json.loads(example))], [])
 
     def test_schema_refuses_what_the_loader_refuses(self):
