@@ -121,11 +121,15 @@ set(CPACK_PACKAGE_NAME shadecast)
 set(CPACK_PACKAGE_VENDOR "shadecast")
 set(CPACK_PACKAGE_CONTACT "shadecast maintainers <maintainers@users.noreply.shadecast.example>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Ray-cast shader of the classic illumination model (library, CLI, Python module)")
-set(CPACK_PACKAGE_DESCRIPTION "shadecast renders the classic illumination model (ambient, Lambert diffuse,
-Phong or Blinn specular, point, directional and spot lights with attenuation) under
-none, flat, Gouraud and Phong shading with a ray caster (Embree, oneTBB), writes
-linear OpenEXR with AOVs and per-light layers, and validates against OpenGL.
-It holds the command line, its image plugin, the C++ library and the Python module.")
+set(CPACK_PACKAGE_DESCRIPTION "shadecast renders the classic illumination model (ambient, Lambert
+diffuse, Phong or Blinn specular; point, directional and spot lights with
+attenuation) under none, flat, Gouraud and Phong shading with a ray caster
+(Embree, oneTBB), writes linear OpenEXR with AOVs and per-light layers, and
+validates against OpenGL. It holds the command line, its image plugin, the
+C++ library and the Python module.")
+# The library's shlibs file and ldconfig trigger (lintian's no-shlibs, lacks-ldconfig-trigger).
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/packaging/triggers)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
