@@ -255,7 +255,8 @@ std::string usage_error(const CLI::App& app, const CLI::ParseError& e, int argc,
 }  // namespace
 
 std::variant<Command, int> parse_command_line(int argc, char** argv) {
-  CLI::App app{"shadecast: a ray-cast shader for the classic illumination model"};
+  // Named, so that --help (and the man page made from it) says "shadecast", not argv[0].
+  CLI::App app{"shadecast: a ray-cast shader for the classic illumination model", "shadecast"};
   app.set_version_flag("--version", "shadecast " SHADECAST_VERSION);
   app.require_subcommand(1);
 
