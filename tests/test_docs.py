@@ -15,6 +15,7 @@ language, so the page renders as before):
     ```sh usage            a synopsis: each `build/shadecast SUB` line names exactly the
                            options (and the choices) that `shadecast SUB --help` lists
     ```python run          run it; a page's Python blocks share one interpreter, in order
+                           (before its shell blocks: they use the repository's files only)
     ```json run            a scene: `shadecast info -` reads it from standard input
     ```json run path=P     ... written to P (its mesh paths relative to P), `shadecast info P`
     ```cpp file=PATH       the block is the repository's PATH word for word (another block
