@@ -62,6 +62,7 @@ std::string info_json(const Scene& scene, const FeatureSet& features, const Kern
   j["lights"] = {{"total", c.lights}, {"point", c.point}, {"directional", c.directional}, {"spot", c.spot}};
   j["features"] = features_json(features);
   j["kernel"] = kernel_json(kernel);
+  j["warnings"] = loader_warnings(scene);
   return j.dump(2) + "\n";
 }
 
