@@ -28,10 +28,11 @@ add_executable(shadecast_tests
   test_scene_loader.cpp
   test_scenes.cpp
   test_sheet.cpp
+  test_smoothing.cpp
   test_transform.cpp
 )
 # tinyobjloader is the oracle of the differential test (obj_oracle.cpp), not a dependency of the core.
-target_link_libraries(shadecast_tests PRIVATE shadecast_images Catch2::Catch2 tinyobjloader::tinyobjloader_double)
+target_link_libraries(shadecast_tests PRIVATE shadecast_images shadecast_textures Catch2::Catch2 tinyobjloader::tinyobjloader_double)
 if(SHADECAST_HAVE_GL)
   target_sources(shadecast_tests PRIVATE test_validate.cpp test_validate_image.cpp)
   target_link_libraries(shadecast_tests PRIVATE shadecast_raster)

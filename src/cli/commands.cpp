@@ -153,6 +153,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     desc.settings.camera = cameras[0];
   }
   const std::vector<int> frames = frames_to_render(c, cameras.size());
+  if (c.normals) desc.normals = *c.normals;
   // Prepare, keeping vertex normals only where the frames' shading mode reads them.
   const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));

@@ -110,7 +110,7 @@ void check_frame_pattern(const std::string& path, const char* option) {
 // The values CLI11 collects, before they are checked into a Command.
 struct RenderArgs {
   std::string scene, output, preview, shading, specular, polygons, flat_point, aov, kernel = "auto", tile, cameras,
-      compression = default_exr_compression, bvh = "auto";
+      compression = default_exr_compression, bvh = "auto", normals;
   std::string frames;
   std::optional<int> frame, width, height, supersample;
   int threads = 0;
@@ -133,6 +133,12 @@ RenderCommand render_command(const RenderArgs& a) {
   if (!a.specular.empty()) c.overrides.specular_model = parse_specular_option(a.specular);
   if (!a.polygons.empty()) c.overrides.polygons = parse_polygons_option(a.polygons);
   if (!a.flat_point.empty()) c.overrides.flat_point = parse_flat_point_option(a.flat_point);
+  if (!a.normals.empty()) {
+    c.normals = parse_normals_rule(a.normals);
+    if (!c.normals)
+      throw InputError(fmt::format("--normals {}: expected obj, all, faces or a crease angle in degrees, in (0, 180)",
+                                   a.normals));
+  }
   c.overrides.width = a.width;
   c.overrides.height = a.height;
   c.overrides.supersample = a.supersample;
@@ -195,11 +201,13 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_option("--polygons", r.polygons,
                      "Override what one surface is: lecture (an OBJ face), triangles (each triangle)");
   render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex");
+  render->add_option("--normals", r.normals,
+                     "Override where vertex normals average (no vn): obj (smoothing groups), all, faces, or a crease angle");
   render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
   render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
   render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(integer_in(1, max_supersample));
   render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads));
-  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,ambient,diffuse,specular,terms,lights");
+  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,uv,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
   render->add_option("--stats-json", r.stats_json, "Write the feature set, the kernel and each stage's time and peak memory as JSON");

@@ -22,6 +22,7 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, con
   if (fb.aovs.p) names.insert(names.end(), {"P.X", "P.Y", "P.Z"});
   if (fb.aovs.id) names.push_back("id");
   if (fb.aovs.face) names.push_back("face");
+  if (fb.aovs.uv) names.insert(names.end(), {"uv.U", "uv.V"});  // issue 23: the texture coordinate
   // Layers, in EXR's layer.channel naming so oiiotool and viewers list them as layers.
   std::vector<size_t> layer_slots;  // which of fb.layers each written layer is
   const char* terms[] = {"ambient", "diffuse", "specular"};
@@ -72,6 +73,10 @@ std::vector<uint32_t> pack_exr(const Framebuffer& fb, OIIO::ImageSpec& spec, con
     }
     if (fb.aovs.id) px[c++] = fb.id[i];
     if (fb.aovs.face) px[c++] = fb.face[i];
+    if (fb.aovs.uv) {
+      put(px + c++, fb.uv[2 * i]);
+      put(px + c++, fb.uv[2 * i + 1]);
+    }
     const Rgb* layers = fb.layers.data() + i * fb.layer_set.count();
     for (size_t slot : layer_slots) {
       put(px + c++, layers[slot].r);

@@ -1,6 +1,9 @@
 #include "shadecast/scene/mtl_reader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <utility>
 
 #include <fmt/format.h>
@@ -19,7 +22,6 @@ struct Skipped {
   const char* why;
 };
 constexpr Skipped skipped_kinds[] = {
-    {"map_Ka", "texture map"},    {"map_Kd", "texture map"},     {"map_Ks", "texture map"},
     {"map_Ns", "texture map"},    {"map_d", "texture map"},      {"map_Tr", "texture map"},
     {"map_bump", "texture map"},  {"map_Bump", "texture map"},   {"bump", "texture map"},
     {"disp", "texture map"},      {"decal", "texture map"},      {"refl", "texture map"},
@@ -43,11 +45,106 @@ struct SkipCount {
   size_t count;
 };
 
+// The options of a map statement (the MTL standard) and how many numbers each takes;
+// only -clamp, -o and -s change the lookup.
+struct MapOption {
+  const char* name;
+  size_t least, most;  // numbers (0, 0: one on/off or word argument)
+  bool used;
+};
+constexpr MapOption map_options[] = {
+    {"-clamp", 0, 0, true}, {"-o", 1, 3, true},       {"-s", 1, 3, true},      {"-t", 1, 3, false},
+    {"-blendu", 0, 0, false}, {"-blendv", 0, 0, false}, {"-cc", 0, 0, false},  {"-bm", 1, 1, false},
+    {"-boost", 1, 1, false},  {"-mm", 2, 2, false},     {"-texres", 1, 1, false}, {"-imfchan", 0, 0, false},
+    {"-type", 0, 0, false},
+};
+
+// Reads `map_K? [options] name` from p (after the keyword) to the line end.
+class MapStatement {
+ public:
+  MapStatement(const char* p, const char* end, const std::function<void(const char*, const std::string&)>& fail)
+      : p_(p), end_(line_end(p, end)), fail_(fail) {}
+
+  // The map's options into `map`, its file name returned; unused options named in `unused`.
+  std::string read(std::string_view key, TextureMap& map, std::vector<std::string>& unused) {
+    for (;;) {
+      p_ = skip_blanks(p_, end_);
+      if (p_ >= end_ || *p_ != '-') break;
+      const char* const t = p_;
+      const std::string_view opt(t, size_t(token_end(t, end_) - t));
+      const MapOption* o = nullptr;
+      for (const MapOption& m : map_options)
+        if (opt == m.name) o = &m;
+      if (!o) break;  // a file name that starts with '-'
+      p_ = token_end(t, end_);
+      if (o->most == 0) {
+        const char* a = skip_blanks(p_, end_);
+        const std::string_view arg(a, size_t(token_end(a, end_) - a));
+        if (arg.empty()) fail_(a, fmt::format("`{}` option {} needs a value", key, opt));
+        if (opt == "-clamp") {
+          if (arg != "on" && arg != "off") fail_(a, fmt::format("`{} -clamp` takes on or off, not {}", key, quote(a, a + arg.size())));
+          map.clamp = arg == "on";
+        }
+        p_ = a + arg.size();
+      } else {
+        double v[3] = {0, 0, 0};
+        size_t n = 0;
+        for (; n < o->most; ++n) {
+          const char* const before = p_;
+          const NumberResult r = read_real(p_, end_, v[n]);
+          if (r.status == NumberStatus::missing || (r.status != NumberStatus::ok && n >= o->least)) {
+            p_ = before;
+            break;
+          }
+          if (r.status != NumberStatus::ok) fail_(r.begin, fmt::format("`{} {}` value {} {}", key, opt, n + 1, describe(r)));
+        }
+        if (n < o->least) fail_(p_, fmt::format("`{} {}` needs {} number{}", key, opt, o->least, o->least == 1 ? "" : "s"));
+        for (size_t i = 0; i < n; ++i)
+          if (!std::isfinite(float(v[i]))) fail_(t, fmt::format("`{} {}` value {} is out of float's range", key, opt, i + 1));
+        if (opt == "-o" || opt == "-s") {
+          float* out = opt == "-o" ? map.offset : map.scale;
+          out[0] = float(v[0]);
+          if (n >= 2) out[1] = float(v[1]);
+        }
+      }
+      if (!o->used) unused.emplace_back(opt);
+    }
+    const char* b = skip_blanks(p_, end_);
+    const char* e = end_;
+    while (e > b && is_blank(e[-1])) --e;
+    if (e - b >= 2 && ((*b == '"' && e[-1] == '"') || (*b == '\'' && e[-1] == '\''))) ++b, --e;
+    if (b == e) fail_(b, fmt::format("`{}` names no texture file", key));
+    return std::string(b, e);
+  }
+  const char* end() const { return end_; }
+
+ private:
+  const char* p_;
+  const char* const end_;
+  const std::function<void(const char*, const std::string&)>& fail_;
+};
+
 }  // namespace
+
+std::string texture_path(const std::string& mtl_file, const std::string& name) {
+  std::string portable = name;
+  for (char& c : portable)
+    if (c == '\\') c = '/';
+  const std::filesystem::path p(portable);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(mtl_file).parent_path() / p).lexically_normal().string();
+}
 
 std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& file,
                                      std::vector<std::string>& warnings) {
+  std::vector<TextureFile> textures;
+  return parse_mtl(text, file, warnings, textures);
+}
+
+std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& file,
+                                     std::vector<std::string>& warnings, std::vector<TextureFile>& textures) {
   std::vector<NamedMaterial> out;
+  std::vector<std::string> unused_options;
   std::vector<SkipCount> skips;
   bool has_kd = false;
   const char* p = text.data();
@@ -66,7 +163,7 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
     const char* kw = p;
     p = token_end(p, end);
     const std::string_view key(kw, size_t(p - kw));
-    auto fail = [&](const char* at, const std::string& msg) {
+    const std::function<void(const char*, const std::string&)> fail = [&](const char* at, const std::string& msg) {
       throw InputError(fmt::format("{}:{}:{}: {}", file, line, at - line_start + 1, msg));
     };
     if (key.empty() || key[0] == '#') {
@@ -75,7 +172,7 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
       const char* b = skip_blanks(p, end);
       const char* e = line_end(b, end);
       while (e > b && is_blank(e[-1])) --e;
-      out.push_back({std::string(b, e), Material{}});
+      out.push_back({std::string(b, e), Material{}, MaterialMaps{}});
       Material& m = out.back().material;
       m.ka = m.kd = m.ks = Rgb{0, 0, 0};
       m.ns = 1;
@@ -117,12 +214,22 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
         if (key == "Kd") has_kd = true;
       }
       p = line_end(p, end);
+    } else if (key == "map_Ka" || key == "map_Kd" || key == "map_Ks") {
+      if (out.empty()) fail(kw, fmt::format("`{}` before any `newmtl`", key));
+      // tinyobjloader's default: a diffuse map without a Kd makes Kd 0.6.
+      if (key == "map_Kd" && !has_kd) out.back().material.kd = Rgb{0.6f, 0.6f, 0.6f};
+      MaterialMaps& maps = out.back().maps;
+      TextureMap& map = key == "map_Ka" ? maps.ka : key == "map_Kd" ? maps.kd : maps.ks;
+      map = TextureMap{};
+      MapStatement statement(p, end, fail);
+      const std::string name = statement.read(key, map, unused_options);
+      map.texture = uint32_t(textures.size());
+      textures.push_back({texture_path(file, name), file, line, std::string(key)});
+      p = statement.end();
     } else {
       std::string why = "unknown statement";
       for (const Skipped& s : skipped_kinds)
         if (key == s.kind) why = s.why;
-      // tinyobjloader's default: a diffuse map without a Kd makes Kd 0.6.
-      if (key == "map_Kd" && !out.empty() && !has_kd) out.back().material.kd = Rgb{0.6f, 0.6f, 0.6f};
       const std::string kind = key.size() > 24 ? std::string(key.substr(0, 24)) + "..." : std::string(key);
       bool found = false;
       for (SkipCount& s : skips)
@@ -135,6 +242,11 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
     }
     p = next_line(p, end);
   }
+  for (size_t i = 0; i < unused_options.size(); ++i)
+    if (std::find(unused_options.begin(), unused_options.begin() + std::ptrdiff_t(i), unused_options[i]) ==
+        unused_options.begin() + std::ptrdiff_t(i))
+      warnings.push_back(fmt::format("{}: texture map option {} read and not used (only -clamp, -o and -s change the "
+                                     "lookup)", file, unused_options[i]));
   for (const SkipCount& s : skips)
     warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({}: not used by the renderer)", file, s.count,
                                    unquoted(s.kind),

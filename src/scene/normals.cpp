@@ -1,10 +1,36 @@
 #include "shadecast/scene/normals.h"
 
+#include <charconv>
+#include <span>
+#include <cmath>
+#include <unordered_map>
+
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
 #include "shadecast/scene/polygons.h"
 
 namespace shadecast {
+
+std::optional<NormalsRule> parse_normals_rule(const std::string& s) {
+  using K = NormalsRule::Kind;
+  for (auto [kind, name] : {std::pair{K::obj, "obj"}, {K::all, "all"}, {K::faces, "faces"}})
+    if (s == name) return NormalsRule{kind, 0};
+  float deg = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), deg);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !(deg > 0 && deg < 180)) return std::nullopt;
+  return NormalsRule{K::crease, deg};
+}
+
+std::string to_string(const NormalsRule& r) {
+  switch (r.kind) {
+    case NormalsRule::Kind::obj: return "obj";
+    case NormalsRule::Kind::all: return "all";
+    case NormalsRule::Kind::faces: return "faces";
+    case NormalsRule::Kind::crease: break;
+  }
+  return fmt::format("{:g}", r.crease_deg);
+}
 
 Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2) {
   return normalize_or(cross(p1 - p0, p2 - p0), Vec3{0, 0, 0});
@@ -44,10 +70,206 @@ void average_normals(const Mesh& mesh, std::vector<Vec3>& normals, ForEachFace&&
   }
 }
 
+// The OBJ faces as the per-face rules see them: a face's unit normal (Newell's for a
+// polygon, the triangle's own for a triangle face, as the lecture's average counts
+// them), its smoothing group, its corners and its triangles (consecutive: the reader
+// cuts one face at a time).
+struct Faces {
+  const Mesh& m;
+  bool polygons = !m.polygons.empty();
+  std::vector<uint32_t> first_triangle;  // per face, plus one past the end
+
+  explicit Faces(const Mesh& mesh) : m(mesh) {
+    const size_t nt = m.triangles.size();
+    first_triangle.reserve(obj_face_count(m) + 1);
+    for (size_t t = 0; t < nt; ++t)
+      if (!polygons || t == 0 || m.polygons.face_of[t] != m.polygons.face_of[t - 1])
+        first_triangle.push_back(uint32_t(t));
+    first_triangle.push_back(uint32_t(nt));
+  }
+  size_t count() const { return first_triangle.size() - 1; }
+  uint32_t corner_count(size_t f) const { return polygons ? m.polygons.corner_count(uint32_t(f)) : 3; }
+  const uint32_t* corners(size_t f) const { return polygons ? m.polygons.corners_of(uint32_t(f)) : m.triangles[f].v; }
+  Vec3 normal(size_t f) const {
+    return corner_count(f) > 3 ? m.polygons.normals[f] : m.face_normals[first_triangle[f]];
+  }
+  uint32_t group(size_t f) const { return m.face_groups.empty() ? 1 : m.face_groups[f]; }
+};
+
+// Items (faces or triangles) per OBJ position, in item order: a compressed table.
+struct ByPosition {
+  std::vector<uint32_t> start, items;
+  std::span<const uint32_t> at(uint32_t p) const { return {items.data() + start[p], items.data() + start[p + 1]}; }
+};
+template <class ForEachCorner>
+ByPosition by_position(uint32_t positions, size_t items, ForEachCorner&& corners_of) {
+  ByPosition b;
+  b.start.assign(size_t(positions) + 1, 0);
+  for (size_t i = 0; i < items; ++i) corners_of(i, [&](uint32_t p) { ++b.start[p + 1]; });
+  for (size_t p = 0; p < positions; ++p) b.start[p + 1] += b.start[p];
+  b.items.resize(b.start.back());
+  std::vector<uint32_t> fill(b.start.begin(), b.start.end() - 1);
+  for (size_t i = 0; i < items; ++i) corners_of(i, [&](uint32_t p) { b.items[fill[p]++] = uint32_t(i); });
+  return b;
+}
+
+// Whether face f's corners average face g's normal under `rule` (a face always counts
+// itself).
+bool shares_normal(const Faces& faces, NormalsRule rule, double cos_crease, size_t f, size_t g) {
+  if (f == g) return true;
+  switch (rule.kind) {
+    case NormalsRule::Kind::all: return true;
+    case NormalsRule::Kind::obj: return faces.group(f) != 0 && faces.group(f) == faces.group(g);
+    case NormalsRule::Kind::faces: return false;
+    case NormalsRule::Kind::crease: break;
+  }
+  const Vec3 a = faces.normal(f), b = faces.normal(g);
+  return double(a.x) * b.x + double(a.y) * b.y + double(a.z) * b.z >= cos_crease;
+}
+
+// N_v over the unit normals `normal_of(item)` of the items at the position that
+// `counts(item)` keeps, in item order, with average_normals' fallbacks.
+template <class Counts, class NormalOf>
+Vec3 selected_average(std::span<const uint32_t> items, Counts&& counts, NormalOf&& normal_of) {
+  Vec3 sum{0, 0, 0}, first{0, 0, 0};
+  for (uint32_t i : items) {
+    if (!counts(i)) continue;
+    const Vec3 n = normal_of(i);
+    if (n == Vec3{0, 0, 0}) continue;
+    sum = sum + n;
+    if (first == Vec3{0, 0, 0}) first = n;
+  }
+  return normalize_or(sum, first == Vec3{0, 0, 0} ? Vec3{0, 0, 1} : first, cancelled_length2);
+}
+
+// A vertex as the per-face rules make it: an old vertex with the normals one face gives
+// it (polygons counted, triangles counted).
+struct SplitVertex {
+  uint32_t old;
+  Vec3 normal, triangle_normal;
+};
+
+// The mesh's vertices renumbered so that each is one (old vertex, normals) pair, in the
+// order the faces first use them; triangles and polygon corners follow.
+class VertexSplit {
+ public:
+  explicit VertexSplit(Mesh& m) : m_(m), first_(m.positions.size(), no_index) {}
+
+  uint32_t vertex(const SplitVertex& v) {
+    uint32_t* link = &first_[v.old];
+    for (; *link != no_index; link = &next_[*link])
+      if (made_[*link].normal == v.normal && made_[*link].triangle_normal == v.triangle_normal) return *link;
+    *link = uint32_t(made_.size());
+    made_.push_back(v);
+    next_.push_back(no_index);
+    return *link;
+  }
+
+  // Replaces the mesh's per-vertex arrays with the split ones.
+  void apply(bool keep_triangle_normals) {
+    PaddedVector<Vec3> positions;
+    std::vector<Vec3> normals, triangle_normals;
+    std::vector<uint32_t> position_id;
+    std::vector<TexCoord> uvs;
+    positions.reserve(made_.size());
+    for (const SplitVertex& v : made_) {
+      positions.push_back(m_.positions[v.old]);
+      normals.push_back(v.normal);
+      if (keep_triangle_normals) triangle_normals.push_back(v.triangle_normal);
+      position_id.push_back(m_.position_id[v.old]);
+      if (!m_.uvs.empty()) uvs.push_back(m_.uvs[v.old]);
+    }
+    m_.positions = std::move(positions);
+    m_.normals = std::move(normals);
+    m_.triangle_normals = std::move(triangle_normals);
+    m_.position_id = std::move(position_id);
+    m_.uvs = std::move(uvs);
+  }
+
+ private:
+  Mesh& m_;
+  std::vector<uint32_t> first_, next_;
+  std::vector<SplitVertex> made_;
+};
+
+// The per-face rules (normals.h): each face's corners get the average over the faces
+// they share a normal with, and vertices are split where faces disagree.
+void per_face_normals(Mesh& m, NormalsRule rule) {
+  const Faces faces(m);
+  const double cos_crease = std::cos(double(rule.crease_deg) * 3.14159265358979323846 / 180.0);
+  const ByPosition face_at = by_position(m.position_count, faces.count(), [&](size_t f, auto&& add) {
+    for (uint32_t i = 0; i < faces.corner_count(f); ++i) add(m.position_id[faces.corners(f)[i]]);
+  });
+  ByPosition triangle_at;
+  if (faces.polygons)
+    triangle_at = by_position(m.position_count, m.triangles.size(), [&](size_t t, auto&& add) {
+      for (uint32_t v : m.triangles[t].v) add(m.position_id[v]);
+    });
+  const std::vector<Vec3> given = m.normals;  // a zero entry: no `vn`
+  VertexSplit split(m);
+  std::vector<uint32_t> made, corners;  // per corner of the face at hand
+  std::unordered_map<uint32_t, uint32_t> made_of;  // a large face's corners: old vertex -> new
+  for (size_t f = 0; f < faces.count(); ++f) {
+    const uint32_t n = faces.corner_count(f);
+    const uint32_t* old = faces.corners(f);
+    made.resize(n);
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t v = old[i];
+      SplitVertex sv{v, given[v], given[v]};
+      if (given[v] == Vec3{0, 0, 0}) {
+        const uint32_t p = m.position_id[v];
+        auto counts_face = [&](uint32_t g) { return shares_normal(faces, rule, cos_crease, f, g); };
+        sv.normal = selected_average(face_at.at(p), counts_face, [&](uint32_t g) { return faces.normal(g); });
+        sv.triangle_normal =
+            faces.polygons ? selected_average(
+                                 triangle_at.at(p), [&](uint32_t t) { return counts_face(m.polygons.face_of[t]); },
+                                 [&](uint32_t t) { return m.face_normals[t]; })
+                           : sv.normal;
+      }
+      made[i] = split.vertex(sv);
+    }
+    // The face's triangles use its corners: each triangle vertex is the new vertex of
+    // the face's corner it was (a linear search for a small face, a table for a large one).
+    const bool large = n > 16;
+    if (large) {
+      made_of.clear();
+      for (uint32_t i = 0; i < n; ++i) made_of.emplace(old[i], made[i]);
+    }
+    corners.assign(old, old + n);
+    for (uint32_t t = faces.first_triangle[f]; t < faces.first_triangle[f + 1]; ++t)
+      for (uint32_t& v : m.triangles[t].v) {
+        if (large) {
+          v = made_of.at(v);
+          continue;
+        }
+        uint32_t i = 0;
+        while (corners[i] != v) ++i;
+        v = made[i];
+      }
+    if (faces.polygons) std::copy(made.begin(), made.end(), m.polygons.corners.begin() + m.polygons.corner_start[f]);
+  }
+  split.apply(faces.polygons);
+}
+
+bool rule_reads_faces(const Mesh& m, NormalsRule rule) {
+  return rule.kind == NormalsRule::Kind::faces || rule.kind == NormalsRule::Kind::crease ||
+         (rule.kind == NormalsRule::Kind::obj && !m.face_groups.empty());
+}
+
 }  // namespace
 
-void prepare_mesh(Mesh& mesh, bool vertex_normals) {
-  mesh.vertex_materials = vertex_material_ids(mesh);
+// Face, polygon and vertex normals; the vertex materials follow (prepare_mesh).
+static void prepare_normals(Mesh& mesh, bool vertex_normals, NormalsRule rule);
+
+void prepare_mesh(Mesh& mesh, bool vertex_normals, NormalsRule rule) {
+  prepare_normals(mesh, vertex_normals, rule);
+  mesh.vertex_materials = vertex_material_ids(mesh);  // after any split of the vertices
+  mesh.textured = false;
+  for (size_t i = 0; i < mesh.material_maps.size(); ++i)
+    mesh.textured = mesh.textured || (mesh.material_in_use[i] && mesh.material_maps[i].any());
+}
+
+static void prepare_normals(Mesh& mesh, bool vertex_normals, NormalsRule rule) {
   mesh.material_in_use.assign(mesh.materials.size(), false);
   for (uint32_t id : mesh.material_ids) mesh.material_in_use[id] = true;
   const size_t nt = mesh.triangles.size();
@@ -68,7 +290,9 @@ void prepare_mesh(Mesh& mesh, bool vertex_normals) {
   for (const Vec3& n : mesh.normals) any_missing = any_missing || n == Vec3{0, 0, 0};
   if (!any_missing) return;
 
-  if (!mesh.polygons.empty()) {
+  if (rule_reads_faces(mesh, rule)) {
+    per_face_normals(mesh, rule);
+  } else if (!mesh.polygons.empty()) {
     // The lecture's N_v counts each polygon once at each of its corners; rendering
     // `polygons: "triangles"` counts each triangle instead (mesh.h, triangle_normals).
     mesh.triangle_normals = mesh.normals;

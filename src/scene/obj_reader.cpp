@@ -27,7 +27,10 @@
 #include <utility>
 #include <vector>
 
+#include <filesystem>
+
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -70,6 +73,11 @@ struct Usemtl {
 struct Mtllib {
   std::vector<std::string> names;
   size_t line;
+};
+// An `s` line: the smoothing group of the faces from chunk-local face `face` on.
+struct Smoothing {
+  size_t face;
+  uint32_t group;  // 0: off
 };
 struct SkipCount {
   std::string kind;
@@ -191,8 +199,8 @@ struct Span {
 // Each parse thread's arrays, shared by the chunks it parses.
 struct ThreadStore {
   ThpBuffer<double> v;
-  ThpBuffer<float> vn;
-  ThpBuffer<uint32_t> corner_v, corner_vn, face_size;
+  ThpBuffer<float> vn, vt;
+  ThpBuffer<uint32_t> corner_v, corner_vn, corner_vt, face_size;
 };
 
 // Advises the whole 2 MiB pages inside an array the reader is about to fill (the Mesh's
@@ -210,11 +218,16 @@ struct Chunk {
   Span<double> v;  // x y z per `v`
   Span<float> vn;  // x y z per `vn`, float(double) as the old loader converted
   uint64_t vt = 0;
+  Span<float> uv;  // u v per `vt` (w dropped), float(double)
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // bounding box of this chunk's `v`
   Span<uint32_t> corner_v, corner_vn, face_size;
-  std::vector<Relative> relative_v, relative_vn;
+  // The corners' `vt`, only from the chunk's first corner that names one (earlier
+  // corners read as none): a file without `vt` corners stores nothing.
+  Span<uint32_t> corner_vt;
+  std::vector<Relative> relative_v, relative_vn, relative_vt;
   std::vector<Usemtl> usemtl;
   std::vector<Mtllib> mtllib;
+  std::vector<Smoothing> smoothing;
   SkipCounts skips;
   uint64_t colours = 0;  // `v` lines carrying r g b
   uint64_t max_index[3] = {0, 0, 0};
@@ -237,7 +250,6 @@ struct Skipped {
 };
 constexpr Skipped skipped_kinds[] = {
     {"vt", "texture coordinates: the renderer does not texture; checked, then unused"},
-    {"s", "smoothing groups: normals come from `vn` or are averaged per position"},
     {"l", "lines: only faces are rendered"},
     {"p", "points: only faces are rendered"},
     {"vp", "free-form geometry is not tessellated"}, {"cstype", "free-form geometry is not tessellated"},
@@ -281,12 +293,16 @@ class ChunkParser {
         store->corner_v.use_huge_pages(big);
         store->corner_vn.use_huge_pages(big);
         store->face_size.use_huge_pages(big);
+        store->vt.use_huge_pages(big);
+        store->corner_vt.use_huge_pages(big);
       }
       c.v.open(store->v);
       c.vn.open(store->vn);
       c.corner_v.open(store->corner_v);
       c.corner_vn.open(store->corner_vn);
       c.face_size.open(store->face_size);
+      c.uv.open(store->vt);
+      c.corner_vt.open(store->corner_vt);
     }
   }
 
@@ -312,9 +328,13 @@ class ChunkParser {
         ++count_[kvn];
       } else if (n == 2 && kw[0] == 'v' && kw[1] == 't') {
         double x[3];
-        reals("vt", x, 1, 3, "u [v [w]]");
+        const size_t got = reals("vt", x, 1, 3, "u [v [w]]");
         ++count_[kvt];
-        if (!check_) c_.skips.add("vt");
+        if (!check_) {
+          c_.uv.push_back(float(x[0]));
+          c_.uv.push_back(got >= 2 ? float(x[1]) : 0.0f);
+          c_.skips.add("vt");  // taken back where a material has a map
+        }
       } else if (std::string_view(kw, n) == "usemtl") {
         const char* b = skip_blanks(p_, end_);
         const char* e = line_end(b, end_);
@@ -323,6 +343,8 @@ class ChunkParser {
         p_ = line_end(e, end_);
       } else if (std::string_view(kw, n) == "mtllib") {
         mtllib();
+      } else if (n == 1 && kw[0] == 's') {
+        smoothing_group();
       } else if (n == 1 && (kw[0] == 'o' || kw[0] == 'g')) {
         p_ = line_end(p_, end_);  // object and group names: ignored
       } else {
@@ -362,7 +384,10 @@ class ChunkParser {
           vn = index(corners, kvn);
         } else {
           const int64_t vt = index(corners, kvt);
-          if (!check_) store(vt, kvt, nullptr);
+          if (!check_) {
+            while (c_.corner_vt.size() < c_.corner_v.size()) c_.corner_vt.push_back(none);
+            store(vt, kvt, &c_.corner_vt);
+          }
           if (p_ < end_ && *p_ == '/') {
             ++p_;
             vn = index(corners, kvn);
@@ -442,7 +467,7 @@ class ChunkParser {
                           index, check_->total[kind], kind_lines[kind]));
   }
 
-  // Stores one index of a corner into `out` (none for vt: only the range is kept).
+  // Stores one index of a corner into `out`.
   void store(int64_t index, Kind kind, Span<uint32_t>* out) {
     if (index > 0) {
       c_.max_index[kind] = std::max(c_.max_index[kind], uint64_t(index));
@@ -451,7 +476,7 @@ class ChunkParser {
       const int64_t target = int64_t(count_[kind]) + index;
       c_.min_target[kind] = std::min(c_.min_target[kind], target);
       if (out) {
-        (kind == kv ? c_.relative_v : c_.relative_vn)
+        (kind == kv ? c_.relative_v : kind == kvn ? c_.relative_vn : c_.relative_vt)
             .push_back({uint32_t(out->size()), int32_t(std::max<int64_t>(target, INT32_MIN))});
         out->push_back(0);  // resolved after the prefix counts
       }
@@ -496,6 +521,27 @@ class ChunkParser {
     ++count_[kv];
   }
 
+  // `s N` (N a whole number below 2^32; 0 is off) or `s off`.
+  void smoothing_group() {
+    const char* const b = skip_blanks(p_, end_);
+    const char* const e = token_end(b, end_);
+    const std::string_view token(b, size_t(e - b));
+    uint64_t group = 0;
+    bool ok = !token.empty() && token.size() <= 10;
+    if (token != "off")
+      for (char ch : token) {
+        ok = ok && static_cast<unsigned char>(ch - '0') < 10;
+        group = group * 10 + uint64_t(ch - '0');
+      }
+    if (!ok || group > 0xFFFFFFFFull) bad_smoothing(b, e);
+    if (!check_) c_.smoothing.push_back({c_.face_size.size(), uint32_t(group)});
+    p_ = e;
+  }
+  [[noreturn, gnu::noinline, gnu::cold]] void bad_smoothing(const char* b, const char* e) const {
+    fail(b, fmt::format("`s` takes a smoothing group (a whole number below 2^32, 0 for off) or `off`; got {}",
+                        b == e ? std::string("nothing") : quote(b, e)));
+  }
+
   void mtllib() {
     // File names separated by blanks; `\ ` is a blank inside a name.
     Mtllib lib{{}, line_};
@@ -532,6 +578,29 @@ std::string why_skipped(const std::string& kind) {
   for (const Skipped& s : skipped_kinds)
     if (kind == s.kind) return s.why;
   return "not an OBJ statement the reader knows";
+}
+
+// The index of texture file `t` in mesh.textures (each path once), after checking that
+// it can be opened: a missing or unreadable file is an error naming the MTL and line,
+// or, with MissingTextures::warn, no map (the constant alone) and a note in `missing`.
+uint32_t texture_index(Mesh& mesh, const TextureFile& t, const ObjOptions& options, std::vector<std::string>& missing) {
+  for (size_t i = 0; i < mesh.textures.size(); ++i)
+    if (mesh.textures[i].path == t.path) return uint32_t(i);
+  std::error_code ec;
+  const bool regular = std::filesystem::is_regular_file(t.path, ec);
+  const bool readable = regular && ::access(t.path.c_str(), R_OK) == 0;
+  if (!readable) {
+    const std::string what = fmt::format("{}:{}: `{}`: texture file \"{}\" {}", t.mtl, t.line, t.statement, t.path,
+                                         !std::filesystem::exists(t.path, ec) ? "not found"
+                                         : !regular                        ? "is not a regular file"
+                                                                           : "cannot be read");
+    if (options.missing_textures == MissingTextures::error)
+      throw InputError(what + " (--missing-textures warn renders with the material's constant instead)");
+    missing.push_back(what);
+    return no_index;
+  }
+  mesh.textures.push_back(t);
+  return uint32_t(mesh.textures.size() - 1);
 }
 
 }  // namespace
@@ -609,7 +678,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       total[k] += local[k];
     }
   }
-  for (int k = 0; k < 2; ++k)
+  for (int k = 0; k < 3; ++k)
     if (total[k] > uint64_t(INT32_MAX))
       throw InputError(fmt::format("{}: more than {} {} lines", file, INT32_MAX, kind_lines[k]));
   first_line = 1;
@@ -637,8 +706,10 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       Chunk& c = chunks[i];
       for (const Relative& r : c.relative_v) c.corner_v[r.slot] = uint32_t(int64_t(ranges[i].prefix[kv]) + r.target);
       for (const Relative& r : c.relative_vn) c.corner_vn[r.slot] = uint32_t(int64_t(ranges[i].prefix[kvn]) + r.target);
+      for (const Relative& r : c.relative_vt) c.corner_vt[r.slot] = uint32_t(int64_t(ranges[i].prefix[kvt]) + r.target);
       std::vector<Relative>().swap(c.relative_v);
       std::vector<Relative>().swap(c.relative_vn);
+      std::vector<Relative>().swap(c.relative_vt);
     });
   });
 
@@ -648,6 +719,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   // Materials: every MTL an `mtllib` names (each file once), in file order; then the
   // `usemtl` names against them (the first material of a name wins, as in tinyobjloader).
   std::vector<NamedMaterial> named;
+  std::vector<std::string> missing;  // texture files not found, under MissingTextures::warn
   {
     std::vector<std::string> loaded;
     first_line = 1;
@@ -666,20 +738,35 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
             continue;
           }
           std::vector<NamedMaterial> more;
+          std::vector<TextureFile> files;
           try {
-            more = parse_mtl(m->text, m->file, mesh.warnings);
+            more = parse_mtl(m->text, m->file, mesh.warnings, files);
           } catch (const InputError& e) {
             // The OBJ first (the line that names the MTL), then the MTL's own file:line.
             throw InputError(fmt::format("{}:{}: in the material library it names: {}", file,
                                          first_line + lib.line - 1, e.what()));
           }
-          for (NamedMaterial& nm : more) named.push_back(std::move(nm));
+          for (NamedMaterial& nm : more) {
+            for (TextureMap* map : {&nm.maps.ka, &nm.maps.kd, &nm.maps.ks})
+              if (map->present()) map->texture = texture_index(mesh, files[map->texture], options, missing);
+            named.push_back(std::move(nm));
+          }
         }
       }
       first_line += c.lines;
     }
   }
-  for (const NamedMaterial& nm : named) mesh.materials.push_back(nm.material);
+  if (!missing.empty())
+    mesh.warnings.push_back(fmt::format("{}{}; {} rendered with the material's constant alone (--missing-textures warn)",
+                                        missing[0],
+                                        missing.size() > 1 ? fmt::format(" (and {} more texture files)", missing.size() - 1) : "",
+                                        missing.size() > 1 ? "their maps are" : "its map is"));
+  bool any_maps = false;
+  for (const NamedMaterial& nm : named) any_maps = any_maps || nm.maps.any();
+  for (const NamedMaterial& nm : named) {
+    mesh.materials.push_back(nm.material);
+    if (any_maps) mesh.material_maps.push_back(nm.maps);
+  }
   const uint32_t default_id = uint32_t(mesh.materials.size());
   auto material_id = [&, unknown = std::vector<std::string>()](const std::string& name, size_t line) mutable {
     for (size_t i = 0; i < named.size(); ++i)
@@ -706,7 +793,8 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     uint64_t colours = 0;
     for (Chunk& c : chunks) {
       colours += c.colours;
-      for (const SkipCount& s : c.skips.list) skips.add(s.kind, s.count);
+      for (const SkipCount& s : c.skips.list)
+        if (!(any_maps && s.kind == "vt")) skips.add(s.kind, s.count);
       c.skips = SkipCounts{};
     }
     size_t others = 0, other_kinds = 0;
@@ -731,7 +819,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
 
   // 3. Bounding-box centre (min and max are exact, so the merge order cannot change
   // them), positions relative to it in float, unit normals.
-  const size_t nv = size_t(total[kv]), nn = size_t(total[kvn]);
+  const size_t nv = size_t(total[kv]), nn = size_t(total[kvn]), nt_coords = any_maps ? size_t(total[kvt]) : 0;
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   bool any = false;
   for (const Chunk& c : chunks) {
@@ -746,10 +834,12 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
   mesh.position_count = uint32_t(nv);
   ThpBuffer<Vec3> position, normal;
+  ThpBuffer<TexCoord> coord;  // only where a material has a map
   position.use_huge_pages(size >= (size_t(8) << 20));
   normal.use_huge_pages(size >= (size_t(8) << 20));
   position.resize_for_overwrite(nv);
   normal.resize_for_overwrite(nn);
+  coord.resize_for_overwrite(nt_coords);
   arena.execute([&] {
     tbb::parallel_for(size_t(0), nc, [&](size_t i) {
       Chunk& c = chunks[i];
@@ -760,11 +850,15 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       // A `vn` of zero or non-finite length is "no normal": the averaged one is used.
       for (size_t j = 0; j < c.vn.size() / 3; ++j)
         nrm[j] = normalize_or(Vec3{c.vn[3 * j], c.vn[3 * j + 1], c.vn[3 * j + 2]}, Vec3{0, 0, 0});
+      if (nt_coords == 0) return;
+      TexCoord* uv = coord.data() + ranges[i].prefix[kvt];
+      for (size_t j = 0; j < c.uv.size() / 2; ++j) uv[j] = {c.uv[2 * j], c.uv[2 * j + 1]};
     });
   });
   for (ThreadStore& st : stores) {
     st.v.release();
     st.vn.release();
+    st.vt.release();
   }
 
   if (options.times) options.times->resolve = since(t0);
@@ -775,9 +869,11 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   // intensity depends on the material, so a vertex on a material boundary is two
   // vertices. Found through a chain per OBJ position: first_of[v] is the first vertex
   // made from position v, next_of[i] the next vertex with vertex i's position.
-  ThpBuffer<uint32_t> first_of, next_of, normal_of, material_of;
+  // With texture maps, a vertex of a textured material is a distinct (v, vn, vt,
+  // material): its texture coordinate is the corner's.
+  ThpBuffer<uint32_t> first_of, next_of, normal_of, material_of, coord_of;
   const bool big = size >= (size_t(8) << 20);
-  for (ThpBuffer<uint32_t>* b : {&first_of, &next_of, &normal_of, &material_of}) b->use_huge_pages(big);
+  for (ThpBuffer<uint32_t>* b : {&first_of, &next_of, &normal_of, &material_of, &coord_of}) b->use_huge_pages(big);
   first_of.resize_for_overwrite(nv);
   std::fill(first_of.data(), first_of.data() + nv, none);
   mesh.positions.reserve(nv);
@@ -804,10 +900,11 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   mesh.material_ids.reserve(tri_total);
   advise_huge(mesh.triangles.data(), tri_total * sizeof(Triangle));
   advise_huge(mesh.material_ids.data(), tri_total * sizeof(uint32_t));
-  auto vertex = [&](uint32_t v, uint32_t vn, uint32_t material) -> uint32_t {
+  auto vertex = [&](uint32_t v, uint32_t vn, uint32_t material, uint32_t vt = none) -> uint32_t {
     uint32_t* link = &first_of[v];
     for (; *link != none; link = &next_of[*link])
-      if (normal_of[*link] == vn && material_of[*link] == material) return *link;
+      if (normal_of[*link] == vn && material_of[*link] == material && (nt_coords == 0 || coord_of[*link] == vt))
+        return *link;
     const uint32_t id = uint32_t(mesh.positions.size());
     *link = id;
     next_of.push_back(none);
@@ -816,22 +913,38 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     mesh.positions.push_back(position[v]);
     mesh.normals.push_back(vn != none ? normal[vn] : Vec3{0, 0, 0});
     mesh.position_id.push_back(v);
+    if (nt_coords > 0) {
+      coord_of.push_back(vt);
+      mesh.uvs.push_back(vt != none ? coord[vt] : TexCoord{});
+    }
     return id;
   };
+  // A corner's `vt` where its material has a map (none otherwise: not split by it).
+  const auto textured_material = [&](uint32_t m) { return m < mesh.material_maps.size() && mesh.material_maps[m].any(); };
   uint32_t material = default_id;
   bool uses_default = false;
+  // Smoothing groups, per OBJ face, where some `s` line exists; faces before the first
+  // are off (0), as the OBJ format's default.
+  uint32_t group = 0;
+  bool smoothing = false;
+  for (const Chunk& c : chunks) smoothing = smoothing || !c.smoothing.empty();
+  if (smoothing) mesh.face_groups.reserve(face_total);
   std::vector<uint32_t> poly;
   for (size_t i = 0; i < nc; ++i) {
     Chunk& c = chunks[i];
-    size_t corner = 0, event = 0;
+    size_t corner = 0, event = 0, s_event = 0;
     for (size_t f = 0; f < c.face_size.size(); ++f) {
       while (event < c.usemtl.size() && c.usemtl[event].face <= f) material = event_material[i][event++];
+      while (s_event < c.smoothing.size() && c.smoothing[s_event].face <= f) group = c.smoothing[s_event++].group;
+      if (smoothing) mesh.face_groups.push_back(group);
       uses_default = uses_default || material == default_id;
       const size_t count = c.face_size[f];
+      const bool textured = nt_coords > 0 && textured_material(material);
+      const auto vt_of = [&](size_t k) { return textured && k < c.corner_vt.size() ? c.corner_vt[k] : none; };
       if (count == 3) {  // the common case, as triangulate() does it
-        const uint32_t a = vertex(c.corner_v[corner], c.corner_vn[corner], material);
-        const uint32_t b = vertex(c.corner_v[corner + 1], c.corner_vn[corner + 1], material);
-        const uint32_t d = vertex(c.corner_v[corner + 2], c.corner_vn[corner + 2], material);
+        const uint32_t a = vertex(c.corner_v[corner], c.corner_vn[corner], material, vt_of(corner));
+        const uint32_t b = vertex(c.corner_v[corner + 1], c.corner_vn[corner + 1], material, vt_of(corner + 1));
+        const uint32_t d = vertex(c.corner_v[corner + 2], c.corner_vn[corner + 2], material, vt_of(corner + 2));
         corner += 3;
         mesh.triangles.push_back({{a, b, d}});
         mesh.material_ids.push_back(material);
@@ -843,7 +956,8 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
         continue;
       }
       poly.clear();
-      for (size_t k = 0; k < count; ++k, ++corner) poly.push_back(vertex(c.corner_v[corner], c.corner_vn[corner], material));
+      for (size_t k = 0; k < count; ++k, ++corner)
+        poly.push_back(vertex(c.corner_v[corner], c.corner_vn[corner], material, vt_of(corner)));
       const size_t before = mesh.triangles.size();
       triangulate(poly, mesh.positions, mesh.triangles);
       mesh.material_ids.insert(mesh.material_ids.end(), mesh.triangles.size() - before, material);
@@ -855,12 +969,14 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     }
     // The events after the chunk's last face still set the material of the next chunk.
     while (event < c.usemtl.size()) material = event_material[i][event++];
+    while (s_event < c.smoothing.size()) group = c.smoothing[s_event++].group;
   }
   if (keep_polygons) polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
   stores.clear();
   if (mesh.triangles.empty())
     throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));
   if (uses_default) mesh.materials.push_back(Material{});
+  if (uses_default && !mesh.material_maps.empty()) mesh.material_maps.push_back(MaterialMaps{});
   if (options.times) options.times->build = since(t0);
   return mesh;
 }

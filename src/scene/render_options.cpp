@@ -106,6 +106,7 @@ AovSet parse_aov_option(const std::string& list) {
     else if (item == "p") a.p = true;
     else if (item == "id") a.id = true;
     else if (item == "face") a.face = true;
+    else if (item == "uv") a.uv = true;
     else if (item == "ambient") a.ambient = true;
     else if (item == "diffuse") a.diffuse = true;
     else if (item == "specular") a.specular = true;
@@ -113,7 +114,7 @@ AovSet parse_aov_option(const std::string& list) {
     else if (item == "lights") a.lights = true;
     else
       throw InputError(fmt::format(
-          "--aov: unknown channel \"{}\" (expected z, n, p, id, face, ambient, diffuse, specular, terms, lights)", item));
+          "--aov: unknown channel \"{}\" (expected z, n, p, id, face, uv, ambient, diffuse, specular, terms, lights)", item));
   }
   return a;
 }

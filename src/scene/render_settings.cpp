@@ -49,7 +49,7 @@ std::optional<FlatPoint> parse_flat_point(const std::string& s) {
 
 std::string to_string(const AovSet& a) {
   std::string out;
-  for (auto [on, name] : {std::pair{a.z, "z"}, {a.n, "n"}, {a.p, "p"}, {a.id, "id"}, {a.face, "face"},
+  for (auto [on, name] : {std::pair{a.z, "z"}, {a.n, "n"}, {a.p, "p"}, {a.id, "id"}, {a.face, "face"}, {a.uv, "uv"},
                           {a.ambient, "ambient"}, {a.diffuse, "diffuse"}, {a.specular, "specular"},
                           {a.lights, "lights"}})
     if (on) {

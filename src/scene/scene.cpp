@@ -9,6 +9,7 @@
 #include "shadecast/scene/mesh_loader.h"
 #include "shadecast/scene/normals.h"
 #include "shadecast/scene/transform.h"
+#include "shadecast/textures/texture_plugin.h"
 
 namespace shadecast {
 
@@ -75,10 +76,29 @@ void check_shading_range(const Scene& scene, const std::string& path) {
         path, brightest, max_shading_value));
 }
 
+// Moves mesh.textures into the scene's list (each path once) and points the mesh's
+// maps at the scene's entries.
+void gather_textures(std::vector<TextureFile>& textures, Mesh& mesh) {
+  std::vector<uint32_t> global(mesh.textures.size());
+  for (size_t i = 0; i < mesh.textures.size(); ++i) {
+    size_t g = 0;
+    while (g < textures.size() && textures[g].path != mesh.textures[i].path) ++g;
+    if (g == textures.size()) textures.push_back(mesh.textures[i]);
+    global[i] = uint32_t(g);
+  }
+  for (MaterialMaps& maps : mesh.material_maps)
+    for (TextureMap* map : {&maps.ka, &maps.kd, &maps.ks})
+      if (map->present()) map->texture = global[map->texture];
+  mesh.textures.clear();
+}
+
 }  // namespace
 
 Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals) {
-  return prepare_scene(std::move(desc), [](const ObjectDesc& o) { return load_obj(o.mesh_path); }, vertex_normals);
+  ObjOptions options;
+  options.missing_textures = desc.missing_textures;
+  return prepare_scene(std::move(desc), [options](const ObjectDesc& o) { return load_obj(o.mesh_path, options); },
+                       vertex_normals);
 }
 
 Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals vertex_normals) {
@@ -97,9 +117,13 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
         // An override replaces every material of the mesh.
         mesh.materials.assign(1, *o.material);
         std::fill(mesh.material_ids.begin(), mesh.material_ids.end(), 0u);
+        // ... and its maps: the override's coefficients are constants.
+        mesh.material_maps.clear();
+        mesh.textures.clear();
+        mesh.uvs.clear();
       }
       apply_transform(o.transform, mesh, scene.origin);
-      prepare_mesh(mesh, normals);
+      prepare_mesh(mesh, normals, desc.normals);
       scene.meshes.push_back(std::move(mesh));
     } else {
       const TransformDesc& t = o.transform;
@@ -112,6 +136,13 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
                                o.material.value_or(Material{})});
     }
   }
+  Mesh* first_textured = nullptr;
+  for (Mesh& m : scene.meshes) {
+    if (!m.textures.empty() && !first_textured) first_textured = &m;
+    gather_textures(scene.textures, m);
+  }
+  if (first_textured)
+    scene.texture_sampler = open_textures(scene.textures, desc.missing_textures, first_textured->warnings);
   std::vector<LightDesc> lights = desc.lights;
   for (LightDesc& l : lights) l.position = l.position - scene.origin;
   scene.lights = prepare_lights(lights, scene.size());

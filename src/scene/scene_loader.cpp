@@ -339,6 +339,21 @@ class DuplicateKeyCheck {
   std::vector<Frame> frames_;
 };
 
+// `normals`: "obj", "all", "faces", or a crease angle in degrees (normals_rule.h).
+NormalsRule read_normals_rule(const Reader& r, const json& j) {
+  const char* expected = "\"obj\", \"all\", \"faces\" or a crease angle in degrees, in (0, 180)";
+  if (j.is_number()) {
+    const float deg = r.number(j, "normals");
+    if (!(deg > 0 && deg < 180)) r.fail("normals", fmt::format("a crease angle must be in (0, 180) degrees (got {})", deg));
+    return {NormalsRule::Kind::crease, deg};
+  }
+  if (!j.is_string()) r.fail("normals", fmt::format("must be {}", expected));
+  const std::optional<NormalsRule> rule = parse_normals_rule(j.get<std::string>());
+  if (!rule || rule->kind == NormalsRule::Kind::crease)
+    r.fail("normals", fmt::format("unknown rule \"{}\" (expected {})", j.get<std::string>(), expected));
+  return *rule;
+}
+
 json parse_json(const std::string& text, const std::string& path) {
   // nlohmann stops at a NUL byte as at the end of the text and accepts what came
   // before; JSON text holds none (a string must escape it), so it is refused.
@@ -381,7 +396,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
   r.require_object(root, "(top level)");
   r.only_keys(root, "",
               {"camera", "shading", "specular_model", "interpolation", "polygons", "flat_point", "two_sided",
-               "supersample", "ambient", "background", "objects", "lights"});
+               "supersample", "ambient", "background", "objects", "lights", "normals"});
 
   SceneDesc s;
   s.path = path;
@@ -399,6 +414,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
   choice("interpolation", parse_interpolation, "mode", "perspective or screen", s.settings.interpolation);
   choice("polygons", parse_polygon_mode, "mode", "lecture or triangles", s.settings.polygons);
   choice("flat_point", parse_flat_point, "point", "centroid or first_vertex", s.settings.flat_point);
+  if (root.contains("normals")) s.normals = read_normals_rule(r, root["normals"]);
   if (root.contains("two_sided")) s.settings.two_sided = r.boolean(root["two_sided"], "two_sided");
   if (root.contains("supersample"))
     s.settings.supersample = r.positive_int(root["supersample"], "supersample", 64);

@@ -48,6 +48,7 @@ FeatureSet derive_features(const Scene& scene, const RenderSettings& d) {
       ++f.materials;
       f.specular = f.specular || has_specular(m.materials[i]);
     }
+    f.textured = f.textured || m.textured;
   }
   for (const Sphere& s : scene.spheres) {
     ++f.materials;
@@ -69,6 +70,9 @@ KernelChoice choose_kernel(const FeatureSet& f, KernelRequest request) {
   if (request == KernelRequest::generic) {
     k.generic = true;
     k.why = "--kernel generic";
+  } else if (f.textured) {
+    k.generic = true;
+    k.why = "texture maps: the generic kernel looks up each sample's ka, kd, ks";
   } else if (f.layers()) {
     k.generic = true;
     k.why = "term or light layers asked for (--aov): only the generic kernel reports each share";
@@ -103,6 +107,7 @@ std::string describe_features(const FeatureSet& f, const KernelChoice& k) {
   line("specular", fmt::format("{} (ks != 0), model {}", yes(f.specular), to_string(f.specular_model)));
   line("sums", f.compensated ? "compensated (more than 16 lights)" : "plain");
   line("materials", fmt::format("{} in use", f.materials));
+  if (f.textured) line("textured", "yes (texture maps in use)");
   line("shading", fmt::format("{}, {} interpolation, {}", to_string(f.shading), to_string(f.interpolation),
                               f.two_sided ? "two-sided" : "one-sided"));
   line("supersample", fmt::format("{} x {}", f.supersample, f.supersample));

@@ -126,10 +126,18 @@ Prepass run(const Scene& scene, const PrepassView& view, const LightingSetup& se
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     MeshPrepass& out = pre.meshes[i];
     out.stride = stride;
+    const Mesh& mesh = scene.meshes[i];
+    // A textured mesh keeps the light's sums per term; its samples apply their ka, kd, ks.
+    if (mesh.textured && (view.shading == ShadingMode::flat || view.shading == ShadingMode::gouraud)) {
+      out.stride = TermLighting(setup).stride();
+      if (view.shading == ShadingMode::flat) flat_pass<TermLighting>(view, setup, mesh, out);
+      else gouraud_pass<TermLighting>(view, setup, mesh, out);
+      continue;
+    }
     switch (view.shading) {
-      case ShadingMode::none: unlit_pass(stride > 1 ? setup.layers : LayerSet{}, scene.meshes[i], out); break;
-      case ShadingMode::flat: flat_pass<Lighting>(view, setup, scene.meshes[i], out); break;
-      case ShadingMode::gouraud: gouraud_pass<Lighting>(view, setup, scene.meshes[i], out); break;
+      case ShadingMode::none: unlit_pass(stride > 1 ? setup.layers : LayerSet{}, mesh, out); break;
+      case ShadingMode::flat: flat_pass<Lighting>(view, setup, mesh, out); break;
+      case ShadingMode::gouraud: gouraud_pass<Lighting>(view, setup, mesh, out); break;
       case ShadingMode::phong: break;  // lit per pixel
     }
   }

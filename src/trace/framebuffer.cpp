@@ -15,6 +15,7 @@ Framebuffer::Framebuffer(int w, int h, AovSet a, const std::vector<std::string>&
   if (a.p) position.assign(n, Vec3{0, 0, 0});
   if (a.id) id.assign(n, miss_id);
   if (a.face) face.assign(n, miss_id);
+  if (a.uv) uv.assign(2 * n, 0.0f);
 }
 
 }  // namespace shadecast

@@ -75,8 +75,14 @@ int block_pixels(int bx, int by, int x1, int y1, int* px, int* py) {
   for (int k = 0; k < count; ++k) dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
 }
 
-// The per-sample AOVs of one pixel, from its centre sample.
-void write_aovs(Framebuffer& fb, size_t pixel, const Hit& h, const Surface& s, const Frame& f) {
+// The per-sample AOVs of one pixel, from its centre sample (`tex`: a textured hit's
+// coordinate, or null).
+void write_aovs(Framebuffer& fb, size_t pixel, const Hit& h, const Surface& s, const Frame& f,
+                const TexturedHit* tex = nullptr) {
+  if (fb.aovs.uv && tex && tex->maps) {
+    fb.uv[2 * pixel] = tex->uv.u;
+    fb.uv[2 * pixel + 1] = tex->uv.v;
+  }
   if (fb.aovs.z) fb.z[pixel] = h.t;
   if (fb.aovs.n) fb.normal[pixel] = s.normal;
   if (fb.aovs.p) fb.position[pixel] = to_float(f.origin + to_double(s.position));
@@ -103,14 +109,43 @@ SHADECAST_INLINE bool resolve(Framebuffer& fb, size_t pixel, Rgb sum, int covere
   return nonfinite;
 }
 
+// A textured hit's sample (the equation with textures, lighting.h): its coefficients
+// with the maps applied; Phong lights the point with them (`material` keeps them until
+// the flush), the others compose the pre-pass's term sums (flat, Gouraud) or show kd
+// (none) into `out`. Returns whether the value is in `out` (not handed to `lighting`).
+template <ShadingMode M, class Lighting>
+bool textured_sample(const Frame& f, const Surface& s, const TexturedHit& tex, Lighting& lighting, uint32_t k,
+                     Material& material, Rgb* out) {
+  const TextureSampler& sampler = *f.surfaces.scene.texture_sampler;
+  const TextureFilter filter = f.settings.texture_filter;
+  const MaterialMaps& maps = *tex.maps;
+  material = textured_material(*tex.material, map_value(sampler, maps.ka, tex.uv, tex.footprint, filter),
+                               map_value(sampler, maps.kd, tex.uv, tex.footprint, filter),
+                               map_value(sampler, maps.ks, tex.uv, tex.footprint, filter));
+  const LayerSet& layers = f.lighting.layers;
+  if (s.material) {
+    lighting.add({s.position, s.normal, s.to_eye}, material, k);
+    return false;
+  }
+  if constexpr (M == ShadingMode::none) {
+    out[0] = material.kd;
+    unlit_layers(material.kd, layers, out + 1);
+  } else {
+    compose_textured(material, s.values, layers, out);
+  }
+  return true;
+}
+
 // The one tile loop: every kernel (Lighting = BatchLighting or LayeredLighting) and the
-// trace-only floor (NoLighting) run it; the shading mode is a template parameter.
+// trace-only floor (NoLighting) run it; the shading mode is a template parameter, and
+// so is `Textured` (a scene with maps: textured hits take textured_sample; a scene
+// without runs the loop as it always was).
 // Per block and sample: trace the packet, reconstruct each hit's surface, add known
 // values at once and hand points to light to `lighting`, which lights them together
 // at the end of the sample. Each pixel gets one value per sample, so deferring the
 // lighting does not change the order of any sum. Returns the pixels with a non-finite
 // value.
-template <ShadingMode M, class Lighting>
+template <ShadingMode M, class Lighting, bool Textured>
 size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& fb) {
   const int n = f.settings.supersample;
   const int aov_sample = n / 2;  // the sample nearest the pixel centre feeds the AOVs
@@ -127,8 +162,12 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
   // Per-sample layer sums and the Gouraud interpolation's values: on the stack when no
   // layers are carried (the specialised kernels), so a tile allocates nothing then.
   Rgb small[1];
-  std::vector<Rgb> layer_sum(packet * nl), big(nl > 0 ? stride : 0);
-  Rgb* scratch = nl > 0 ? big.data() : small;
+  // A textured frame's Gouraud interpolates term sums (3 + 2 per light layer).
+  const size_t scratch_size = Textured ? std::max(stride, 3 + 2 * f.lighting.layers.lights) : stride;
+  std::vector<Rgb> layer_sum(packet * nl), big(nl > 0 || Textured ? scratch_size : 0), composed(Textured ? stride : 0);
+  Rgb* scratch = nl > 0 || Textured ? big.data() : small;
+  Material textured_materials[Textured ? packet : 1];
+  TexturedHit tex;
   Lighting lighting(f.lighting);
   size_t nonfinite = 0;
 
@@ -155,10 +194,18 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
                 continue;
               }
               ++covered[k];
-              const Surface s = surface_at<M>(f.surfaces, h, dirs[k], aov && fb.aovs.n, aov && fb.aovs.p, stride, scratch);
-              if (s.material) lighting.add({s.position, s.normal, s.to_eye}, *s.material, uint32_t(k));
-              else add(uint32_t(k), s.values);
-              if (aov) write_aovs(fb, fb.index(px[k], py[k]), h, s, f);
+              const Surface s = surface_at<M, Textured>(f.surfaces, h, dirs[k], aov && fb.aovs.n, aov && fb.aovs.p,
+                                                        stride, scratch, &tex);
+              if (Textured && tex.maps) {
+                if (textured_sample<M>(f, s, tex, lighting, uint32_t(k), textured_materials[Textured ? k : 0],
+                                       composed.data()))
+                  add(uint32_t(k), composed.data());
+              } else if (s.material) {
+                lighting.add({s.position, s.normal, s.to_eye}, *s.material, uint32_t(k));
+              } else {
+                add(uint32_t(k), s.values);
+              }
+              if (aov) write_aovs(fb, fb.index(px[k], py[k]), h, s, f, Textured ? &tex : nullptr);
             }
             lighting.flush(add);
           }
@@ -174,8 +221,8 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
   return nonfinite;
 }
 
-// Runs render_tile<M, Lighting> over the window's tiles in parallel; `on_tile` after each.
-template <ShadingMode M, class Lighting>
+// Runs render_tile<M, Lighting, Textured> over the window's tiles in parallel; `on_tile` after each.
+template <ShadingMode M, class Lighting, bool Textured = false>
 size_t render_tiles(const Frame& f, const Accel& accel, Crop window, Framebuffer& fb, const TileProgress& on_tile) {
   const int tiles_x = (window.x1 - window.x0 + tile_size - 1) / tile_size;
   const int tiles_y = (window.y1 - window.y0 + tile_size - 1) / tile_size;
@@ -187,7 +234,7 @@ size_t render_tiles(const Frame& f, const Accel& accel, Crop window, Framebuffer
         const Crop tile{window.x0 + tx * tile_size, window.y0 + ty * tile_size,
                         std::min(window.x0 + (tx + 1) * tile_size, window.x1),
                         std::min(window.y0 + (ty + 1) * tile_size, window.y1)};
-        nonfinite += render_tile<M, Lighting>(f, accel, tile, fb);
+        nonfinite += render_tile<M, Lighting, Textured>(f, accel, tile, fb);
         if (on_tile) on_tile(++done, total);
       }
   });
@@ -195,16 +242,17 @@ size_t render_tiles(const Frame& f, const Accel& accel, Crop window, Framebuffer
 }
 
 // The tile loop for the frame's shading mode, chosen once per frame.
-template <class Lighting>
+template <class Lighting, bool Textured = false>
 size_t render_mode(ShadingMode mode, const Frame& f, const Accel& accel, Crop window, Framebuffer& fb,
                    const TileProgress& on_tile) {
   switch (mode) {
-    case ShadingMode::none: return render_tiles<ShadingMode::none, Lighting>(f, accel, window, fb, on_tile);
-    case ShadingMode::flat: return render_tiles<ShadingMode::flat, Lighting>(f, accel, window, fb, on_tile);
-    case ShadingMode::gouraud: return render_tiles<ShadingMode::gouraud, Lighting>(f, accel, window, fb, on_tile);
+    case ShadingMode::none: return render_tiles<ShadingMode::none, Lighting, Textured>(f, accel, window, fb, on_tile);
+    case ShadingMode::flat: return render_tiles<ShadingMode::flat, Lighting, Textured>(f, accel, window, fb, on_tile);
+    case ShadingMode::gouraud:
+      return render_tiles<ShadingMode::gouraud, Lighting, Textured>(f, accel, window, fb, on_tile);
     case ShadingMode::phong: break;
   }
-  return render_tiles<ShadingMode::phong, Lighting>(f, accel, window, fb, on_tile);
+  return render_tiles<ShadingMode::phong, Lighting, Textured>(f, accel, window, fb, on_tile);
 }
 
 Crop checked_window(const RenderSettings& s) {
@@ -247,6 +295,8 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
     for (const Mesh& m : scene.meshes)
       if (m.normals.size() != m.positions.size())
         throw std::logic_error("render: " + m.source + " was prepared without vertex normals (VertexNormals::none)");
+  if (features.textured && !scene.texture_sampler)
+    throw std::logic_error("render: a mesh has texture maps but the scene has no texture sampler (prepare_scene)");
   const Crop window = checked_window(settings);
   std::vector<std::string> light_names;
   for (const Light& l : scene.lights) light_names.push_back(l.name);
@@ -274,12 +324,14 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
     const std::vector<uint32_t> first_id = first_primitive_ids(scene), first_face = first_face_ids(scene);
     const SurfaceContext surfaces{scene, pre, camera, settings.two_sided,
                                   settings.interpolation == Interpolation::screen, accel.sphere_geometry(),
-                                  settings.polygons, next_frame_id()};
+                                  settings.polygons, next_frame_id(), 1.0f / float(settings.supersample)};
     const Frame frame{settings,     surfaces,         lighting, first_id, first_face, scene.origin,
                       scene.background, 1 + fb.layer_set.count()};
-    r.nonfinite_pixels = kernel.generic
-                             ? render_mode<LayeredLighting>(settings.shading, frame, accel, window, fb, on_tile)
-                             : render_mode<BatchLighting>(settings.shading, frame, accel, window, fb, on_tile);
+    // A scene with maps: the generic kernel, textured (features.h).
+    r.nonfinite_pixels =
+        features.textured ? render_mode<LayeredLighting, true>(settings.shading, frame, accel, window, fb, on_tile)
+        : kernel.generic  ? render_mode<LayeredLighting>(settings.shading, frame, accel, window, fb, on_tile)
+                          : render_mode<BatchLighting>(settings.shading, frame, accel, window, fb, on_tile);
     r.trace_shade_s = seconds_since(t0);
   });
   if (report) *report = r;

@@ -1,6 +1,8 @@
 #include "shadecast/trace/surface.h"
 
 #include <array>
+#include <cmath>
+#include <utility>
 #include <vector>
 
 
@@ -74,6 +76,74 @@ size_t polygon_weights(const SurfaceContext& c, const Mesh& mesh, uint32_t polyg
                                         p->edges.start.empty() ? nullptr : &p->edges);
   if (!c.screen_space) perspective_weights(p->depth.data(), out, count);
   return count;
+}
+
+}  // namespace shadecast
+
+namespace shadecast {
+namespace {
+
+TexCoord uv_of(const Mesh& mesh, uint32_t v) { return mesh.uvs.empty() ? TexCoord{} : mesh.uvs[v]; }
+
+// How (u, v) changes over the hit triangle's plane when the point moves by dp (in the
+// plane): with e1 = p1 - p0, e2 = p2 - p0, n = e1 x e2, the barycentrics of the move
+// are b1 = ((dp x e2) . n) / |n|^2, b2 = ((e1 x dp) . n) / |n|^2.
+std::pair<float, float> uv_change(Vec3 e1, Vec3 e2, Vec3 n, float inv_n2, TexCoord du1, TexCoord du2, Vec3 dp) {
+  const float b1 = dot(cross(dp, e2), n) * inv_n2, b2 = dot(cross(e1, dp), n) * inv_n2;
+  return {b1 * du1.u + b2 * du2.u, b1 * du1.v + b2 * du2.v};
+}
+
+}  // namespace
+
+void texture_coordinates(const SurfaceContext& c, const Mesh& mesh, const Hit& h, Vec3 dir, TexturedHit& out) {
+  const Triangle& tri = mesh.triangles[h.prim];
+  const TexCoord t0 = uv_of(mesh, tri.v[0]), t1 = uv_of(mesh, tri.v[1]), t2 = uv_of(mesh, tri.v[2]);
+  const uint32_t polygon = shading_polygon(mesh, h.prim, c.polygons);
+  CornerWeight weights[4];
+  const size_t n = polygon != no_index ? polygon_weights(c, mesh, polygon, dir, weights) : 0;
+  if (n > 0) {
+    const uint32_t* corners = mesh.polygons.corners_of(polygon);
+    TexCoord uv{0, 0};
+    for (size_t i = 0; i < n; ++i) {
+      const TexCoord ci = uv_of(mesh, corners[weights[i].corner]);
+      uv.u += float(weights[i].weight) * ci.u;
+      uv.v += float(weights[i].weight) * ci.v;
+    }
+    out.uv = uv;
+  } else {
+    const Vec3 p0 = mesh.positions[tri.v[0]];
+    Barycentrics b = from_hit_uv(h.u, h.v);
+    if (c.screen_space)
+      b = to_screen_space(b, c.camera.view_depth(p0), c.camera.view_depth(mesh.positions[tri.v[1]]),
+                          c.camera.view_depth(mesh.positions[tri.v[2]]));
+    out.uv = {b.b0 * t0.u + b.b1 * t1.u + b.b2 * t2.u, b.b0 * t0.v + b.b1 * t1.v + b.b2 * t2.v};
+  }
+  // The footprint: the neighbouring samples' rays, eye + s (D + step), D = dir / (dir .
+  // fwd) the unnormalised direction, met with the plane through the hit P with normal
+  // ng; their (u, v) minus P's. Grazing rays (the plane nearly along them) give no
+  // footprint rather than an infinite one.
+  const Vec3 p0 = mesh.positions[tri.v[0]];
+  const Vec3 e1 = mesh.positions[tri.v[1]] - p0, e2 = mesh.positions[tri.v[2]] - p0;
+  const Vec3 ng = cross(e1, e2);
+  const float n2 = dot(ng, ng);
+  out.footprint = {};
+  const float along = dot(dir, c.camera.fwd);
+  if (!(n2 > 0) || !(along > 0)) return;
+  const Vec3 eye = c.camera.eye, d = (1.0f / along) * dir;
+  const Vec3 hit = eye + h.t * dir;
+  const float height = dot(hit - eye, ng);
+  const TexCoord du1{t1.u - t0.u, t1.v - t0.v}, du2{t2.u - t0.u, t2.v - t0.v};
+  auto change = [&](Vec3 step, float& ds, float& dt) {
+    const Vec3 next = d + c.sample_spacing * step;
+    const float denom = dot(next, ng);
+    const float s = height / denom;
+    const Vec3 dp = (eye + s * next) - hit;
+    if (!(std::fabs(denom) > 1e-6f * std::sqrt(n2) * length(next)) || !std::isfinite(s)) return;
+    const auto [a, b] = uv_change(e1, e2, ng, 1.0f / n2, du1, du2, dp);
+    if (std::isfinite(a) && std::isfinite(b)) ds = a, dt = b;
+  };
+  change(c.camera.direction_step_x(), out.footprint.dsdx, out.footprint.dtdx);
+  change(c.camera.direction_step_y(), out.footprint.dsdy, out.footprint.dtdy);
 }
 
 }  // namespace shadecast

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "shadecast/scene/normals_rule.h"
 #include "shadecast/scene/render_options.h"
 #include "shadecast/scene/render_settings.h"
 #include "shadecast/validate/sheet.h"
@@ -41,6 +42,7 @@ struct RenderCommand {
   // would be made with now is not rendered again (io/provenance.h).
   bool skip_existing = false;
   std::string stats_json;  // --stats-json FILE: the stats as JSON (machine_output.h)
+  std::optional<NormalsRule> normals;  // --normals: replaces the scene's `normals` rule
 };
 
 // shadecast assemble: the whole frame from its bands (io/band_assembly.h).

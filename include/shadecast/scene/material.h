@@ -3,6 +3,10 @@
 // overrides it.
 #pragma once
 
+#include <cstdint>
+#include <string>
+
+#include "shadecast/base/index.h"
 #include "shadecast/base/vec3.h"
 
 namespace shadecast {
@@ -16,6 +20,39 @@ struct Material {
   Rgb kd{0.8f, 0.8f, 0.8f};
   Rgb ks{0, 0, 0};
   float ns = 0;
+};
+
+// A texture map of an MTL statement (`map_Ka`, `map_Kd`, `map_Ks`): its value at the
+// surface point multiplies the constant (the MTL standard), docs/model.md "Textures".
+// The texture coordinate (u, v) of the point is moved as `-o` and `-s` say,
+//   (u', v') = offset + scale * (u, v),
+// then looked up with wrap `periodic`, or, with `-clamp on`, clamped to [0, 1].
+struct TextureMap {
+  uint32_t texture = no_index;  // into Mesh::textures (Scene::textures once prepared); no_index: no map
+  bool clamp = false;
+  float offset[2] = {0, 0};
+  float scale[2] = {1, 1};
+
+  bool present() const { return texture != no_index; }
+};
+
+struct MaterialMaps {
+  TextureMap ka, kd, ks;
+  bool any() const { return ka.present() || kd.present() || ks.present(); }
+};
+
+// What a texture file that an MTL names and that cannot be opened does: stop the load
+// (the default, naming the MTL file and line), or leave that map out with one warning
+// (`--missing-textures warn`: the material's constant alone, for a quick look).
+enum class MissingTextures { error, warn };
+
+// A texture file an MTL names, and where (for messages: a missing or unreadable file
+// is an error naming the MTL file and line).
+struct TextureFile {
+  std::string path;  // resolved against the MTL's folder, backslashes read as separators
+  std::string mtl;
+  size_t line = 0;
+  std::string statement;  // "map_Kd"
 };
 
 }  // namespace shadecast

@@ -18,6 +18,13 @@ struct Triangle {
   uint32_t v[3];
 };
 
+// A texture coordinate (OBJ `vt` u v), as the file gives it: v = 0 at the image's
+// bottom row (docs/model.md, "Textures").
+struct TexCoord {
+  float u = 0, v = 0;
+  bool operator==(const TexCoord&) const = default;
+};
+
 // The OBJ faces of a mesh with more than three corners, kept as polygons: the lecture
 // shades a polygon as one surface (docs/model.md, "Polygons"), while Embree traces the
 // triangles the reader cut it into. Empty when every face is a triangle, so a triangle
@@ -59,12 +66,25 @@ struct Mesh {
   // one averaged normal even when their `vn` differ.
   std::vector<uint32_t> position_id;
   uint32_t position_count = 0;  // number of OBJ `v` entries
+  // Per vertex, its `vt` (0 0 where a corner names none), only where some material in
+  // use has a texture map (material_maps): a mesh without maps carries none, and then
+  // a vertex is not split by `vt` either.
+  std::vector<TexCoord> uvs;
 
   std::vector<Triangle> triangles;
   std::vector<uint32_t> material_ids;  // per triangle, into `materials`
+  // The OBJ smoothing group of each OBJ face (`s N`; 0 for `s off` / `s 0` and for the
+  // faces before the first `s` line), where the file has `s` lines; empty otherwise,
+  // which is one group (normals.h).
+  std::vector<uint32_t> face_groups;
   // The faces the triangles came from, where some face is not a triangle (above).
   MeshPolygons polygons;
   std::vector<Material> materials;
+  // Per material, its texture maps, where some material of the mesh has one; empty
+  // otherwise (no texture is looked up, no `vt` kept). Their texture indices are into
+  // `textures` (each file once), checked readable by the loader.
+  std::vector<MaterialMaps> material_maps;
+  std::vector<TextureFile> textures;
 
   // Derived by prepare_mesh() (normals.h): unit geometric normal per triangle (from the
   // winding, counter-clockwise = front), zero for a zero-area triangle.
@@ -79,8 +99,16 @@ struct Mesh {
   // the feature set reads this instead of scanning the triangles every frame).
   std::vector<uint32_t> vertex_materials;
   std::vector<bool> material_in_use;
+  // Derived by prepare_mesh(): some material in use has a texture map (the textured
+  // path of the pre-pass and the tile loop, features.h).
+  bool textured = false;
 
   std::vector<std::string> warnings;  // what the loader accepted but wants said
+
+  // The maps of material m (none where the mesh has no maps).
+  const MaterialMaps* maps_of(uint32_t m) const {
+    return m < material_maps.size() && material_maps[m].any() ? &material_maps[m] : nullptr;
+  }
 };
 
 }  // namespace shadecast

@@ -15,7 +15,12 @@
 //   none is named; a negative or non-finite coefficient is refused;
 // - a missing MTL file or a material name no MTL defines is a warning (Mesh::warnings)
 //   and those faces get the default material; statements the renderer does not use
-//   (`vt`, `s`, `l`, `p`, curves, ...) are skipped with one warning per kind.
+//   (`l`, `p`, curves, ..., and `vt` where no material has a texture map) are skipped
+//   with one warning per kind;
+// - `s N` / `s off` give each face its smoothing group (Mesh::face_groups, normals.h);
+// - where some material has a texture map (`map_Ka`, `map_Kd`, `map_Ks`), the corners'
+//   `vt` are kept and a vertex of a textured material is a distinct (v, vn, vt,
+//   material); each texture file must be readable (MissingTextures).
 #pragma once
 
 #include <cstddef>
@@ -37,6 +42,7 @@ struct ObjOptions {
   int threads = 0;           // TBB threads for the parse; 0: TBB's default
   size_t chunk_bytes = 0;    // bytes per parse task (rounded up to a line end); 0: automatic
   ObjTimes* times = nullptr;  // filled in where given
+  MissingTextures missing_textures = MissingTextures::error;
 };
 
 Mesh load_obj(const std::string& path, const ObjOptions& options = {});

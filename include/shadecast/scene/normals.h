@@ -4,6 +4,7 @@
 
 #include "shadecast/base/index.h"
 #include "shadecast/scene/mesh.h"
+#include "shadecast/scene/normals_rule.h"
 #include "shadecast/scene/render_settings.h"
 
 namespace shadecast {
@@ -22,10 +23,19 @@ Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2);
 // `polygons: "triangles"` renders. Where that sum is zero (faces around the vertex
 // cancel) the vertex takes the normal of the first non-degenerate face that uses it,
 // and +Z where there is none; documented in docs/model.md.
+// `rule` chooses which of those polygons a corner averages over (normals_rule.h):
+// `all`, and `obj` for a file without `s` lines, are the lecture's rule above, every
+// polygon at the position. Otherwise a face's corner averages only the faces it shares
+// a normal with: the same smoothing group (`obj`; a face with smoothing off, group 0,
+// only itself), itself (`faces`), or those whose normal is within `crease_deg` of its
+// own (crease); a vertex whose faces get different normals is split into one vertex
+// per normal (triangles and polygon corners renumbered, first-seen order), as an
+// OpenGL vertex buffer splits it. Under `polygons: "triangles"` the same faces count,
+// each of their triangles once. Given `vn` always wins.
 // Also fills mesh.vertex_materials (below). With vertex_normals false (a scene
 // rendered flat or unlit) the vertex normals are dropped instead: no averaging, and
 // mesh.normals is left empty.
-void prepare_mesh(Mesh& mesh, bool vertex_normals = true);
+void prepare_mesh(Mesh& mesh, bool vertex_normals = true, NormalsRule rule = {});
 
 // The vertex normals a render in `mode` reads: the lecture's (polygons counted) or,
 // for `triangles`, those with each triangle counted, where they differ.

@@ -25,6 +25,10 @@ enum class PolygonMode { lecture, triangles };
 // centroide"): the mean of its vertices (the spec's default), or its first vertex in
 // the OBJ's order (OpenGL's provoking vertex for GL_POLYGON; a triangle's corner 0).
 enum class FlatPoint { centroid, first_vertex };
+// How a texture map is looked up (shade/texture_sampler.h): `mip`, filtered over the
+// footprint of the primary ray's differentials (the texture system's MIP mapping; every
+// image), or `bilinear` on the base level (what `validate` binds in OpenGL too).
+enum class TextureFilter { mip, bilinear };
 
 const char* to_string(ShadingMode m);
 const char* to_string(SpecularModel m);
@@ -59,12 +63,13 @@ struct AovSet {
   bool p = false;    // P.X P.Y P.Z: hit position
   bool id = false;   // id: primitive index (uint32)
   bool face = false; // face: the OBJ face (polygon) the hit triangle came from, scene-wide (uint32)
+  bool uv = false;   // uv.U uv.V: the texture coordinate at the sample (0 where the material has no map)
   // The equation's terms, each an RGB layer (ambient.R ambient.G ambient.B, ...).
   bool ambient = false, diffuse = false, specular = false;
   bool lights = false;  // one RGB layer per light: light.<name>.R ...
 
   // The per-sample AOVs, taken from one sample rather than filtered.
-  bool any_sampled() const { return z || n || p || id || face; }
+  bool any_sampled() const { return z || n || p || id || face || uv; }
   bool any_term() const { return ambient || diffuse || specular; }
 };
 // The channels asked for, as --aov names them ("z,n,id"), or "none".
@@ -103,6 +108,7 @@ struct RenderSettings {
   // stratified positions (the pixel centre at one sample). Validation renders with it
   // (a renderer that samples pixel corners; the other triangle at an edge tie-break).
   float sample_offset_x = 0, sample_offset_y = 0;
+  TextureFilter texture_filter = TextureFilter::mip;
 };
 
 }  // namespace shadecast

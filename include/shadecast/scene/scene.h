@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "shadecast/scene/lights.h"
@@ -13,6 +14,8 @@
 #include "shadecast/scene/scene_desc.h"
 
 namespace shadecast {
+
+class TextureSampler;  // shade/texture_sampler.h
 
 // An exact sphere: intersected exactly, lit per pixel with N = (P - c) / r whatever
 // the shading mode (the spec's ground truth for shading error).
@@ -38,6 +41,12 @@ struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Sphere> spheres;
   std::vector<Light> lights;
+  // The texture files the meshes' maps name, each once (the maps' indices are into
+  // it), and the sampler that looks them up: opened by prepare_scene only where there
+  // are any (textures/texture_plugin.h), so a scene without maps never loads the
+  // texture system.
+  std::vector<TextureFile> textures;
+  std::shared_ptr<const TextureSampler> texture_sampler;
 
   size_t triangle_count() const;
   float size() const;  // diagonal of the geometry's bounding box (1 if it has none)

@@ -8,6 +8,7 @@
 
 #include "shadecast/base/vec3.h"
 #include "shadecast/scene/material.h"
+#include "shadecast/scene/normals_rule.h"
 #include "shadecast/scene/render_settings.h"
 
 namespace shadecast {
@@ -53,6 +54,11 @@ struct SceneDesc {
   // The file's camera, shading, specular_model, interpolation, two_sided and
   // supersample: how the scene asks to be rendered by default.
   RenderSettings settings;
+  // Which faces a vertex normal averages over where a mesh gives no `vn` (the key
+  // `normals`; `render --normals` replaces it before the scene is prepared).
+  NormalsRule normals;
+  // A texture file that cannot be opened: an error, or a warning (`--missing-textures`).
+  MissingTextures missing_textures = MissingTextures::error;
   Rgb ambient{0, 0, 0};
   Rgb background{0, 0, 0};
   std::vector<ObjectDesc> objects;

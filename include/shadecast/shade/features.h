@@ -24,6 +24,7 @@ struct FeatureSet {
   // Materials (of the triangles and spheres there are).
   bool specular = false;  // some material has ks != 0
   size_t materials = 0;   // distinct materials in use
+  bool textured = false;  // some material in use has a texture map (the textured tile loop)
   // Shading.
   SpecularModel specular_model = SpecularModel::phong;
   ShadingMode shading = ShadingMode::phong;

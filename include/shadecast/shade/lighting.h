@@ -227,4 +227,26 @@ inline ShadeTerms illuminate(const SurfacePoint& s, const Material& m, std::span
   return illuminate(s, m, lights, ambient_light, model, [](size_t, const LightShare&) {});
 }
 
+// The equation with texture maps (docs/model.md, "Textures"), written once: the
+// shader, the GLSL mirror (validate/lighting_glsl.cpp) and the tests' reference follow
+// these.
+//
+// A map's value multiplies its coefficient at the sample (the MTL standard), so Phong
+// lights each sample with the coefficients there:
+inline Material textured_material(const Material& m, Rgb map_ka, Rgb map_kd, Rgb map_ks) {
+  return {m.ka * map_ka, m.kd * map_kd, m.ks * map_ks, m.ns};
+}
+// Flat and Gouraud keep the lecture's rule, the light evaluated per polygon / per
+// vertex, and the texture modulates per sample (OpenGL's modulate with separate
+// specular): the pre-pass keeps the light's sums per term without the coefficients,
+// the equation for the unit material below,
+//   A = Ia,  D = sum_l f_att,l I_l max(N.L, 0),  S = sum_l f_att,l I_l spec_l,
+// and each sample multiplies them by its own coefficients:
+//   I = ka A + kd D + ks S.
+// Each light's share likewise: kd D_l + ks S_l.
+inline Material unit_material(float ns) { return {Rgb{1, 1, 1}, Rgb{1, 1, 1}, Rgb{1, 1, 1}, ns}; }
+inline ShadeTerms modulated_terms(const Material& at_sample, Rgb a, Rgb d, Rgb s) {
+  return {at_sample.ka * a, at_sample.kd * d, at_sample.ks * s};
+}
+
 }  // namespace shadecast

@@ -99,4 +99,64 @@ class LayeredLighting {
   int count_ = 0;
 };
 
+// The pre-pass of a mesh with texture maps (flat and Gouraud): each item's light sums
+// per term without the coefficients (lighting.h, modulated_terms), lit with the unit
+// material of the item's ns, so each sample can multiply them by its own ka, kd, ks.
+// An item's values: A, D, S, then, where per-light layers are asked for, each light's
+// D_l and S_l.
+class TermLighting {
+ public:
+  static constexpr bool shades = true;
+  static constexpr int capacity = PointBatch::width;
+  explicit TermLighting(const LightingSetup& setup) : setup_(setup), values_(stride()) {}
+
+  size_t stride() const { return 3 + 2 * setup_.layers.lights; }
+  void add(const SurfacePoint& s, const Material& m, uint32_t slot) {
+    point_[count_] = s;
+    ns_[count_] = m.ns;
+    slot_[count_] = slot;
+    ++count_;
+  }
+  template <class Out>
+  void flush(Out&& out) {
+    Rgb* per_light = values_.data() + 3;
+    const bool lights = setup_.layers.lights > 0;
+    for (int l = 0; l < count_; ++l) {
+      const ShadeTerms t = illuminate(point_[l], unit_material(ns_[l]), setup_.lights, setup_.ambient_light,
+                                      setup_.model, [&](size_t i, const LightShare& share) {
+                                        if (!lights) return;
+                                        per_light[2 * i] = share.diffuse;
+                                        per_light[2 * i + 1] = share.specular;
+                                      });
+      values_[0] = t.ambient;
+      values_[1] = t.diffuse;
+      values_[2] = t.specular;
+      out(slot_[l], values_.data());
+    }
+    count_ = 0;
+  }
+
+ private:
+  const LightingSetup& setup_;
+  SurfacePoint point_[capacity];
+  float ns_[capacity];
+  uint32_t slot_[capacity];
+  std::vector<Rgb> values_;
+  int count_ = 0;
+};
+
+// A textured sample's value from its pre-pass term sums `sums` (TermLighting's layout)
+// and its coefficients: its colour, then the frame's layers (layers.h) in `out`.
+inline void compose_textured(const Material& at_sample, const Rgb* sums, const LayerSet& layers, Rgb* out) {
+  const ShadeTerms t = modulated_terms(at_sample, sums[0], sums[1], sums[2]);
+  out[0] = t.total();
+  if (layers.terms) {
+    out[1] = t.ambient;
+    out[2] = t.diffuse;
+    out[3] = t.specular;
+  }
+  for (size_t i = 0; i < layers.lights; ++i)
+    out[1 + layers.light_offset() + i] = at_sample.kd * sums[3 + 2 * i] + at_sample.ks * sums[4 + 2 * i];
+}
+
 }  // namespace shadecast

@@ -27,6 +27,13 @@ struct Camera {
     return normalize(fwd + sx * right + sy * up2);
   }
 
+  // How the unnormalised direction fwd + sx right + sy up2 changes from one pixel to the
+  // next, right (x) and down (y): the primary ray's differentials (Igehy, "Tracing Ray
+  // Differentials", 1999), which give a texture lookup its footprint (docs/model.md,
+  // "Textures").
+  Vec3 direction_step_x() const { return (2 * tan_half_fov / float(height)) * right; }
+  Vec3 direction_step_y() const { return (-2 * tan_half_fov / float(height)) * up2; }
+
   // Depth along the view axis (OpenGL's clip-space w): what screen-space
   // interpolation divides by.
   float view_depth(Vec3 p) const { return dot(p - eye, fwd); }

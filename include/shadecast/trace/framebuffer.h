@@ -27,6 +27,7 @@ struct Framebuffer {
   std::vector<Vec3> position;
   std::vector<uint32_t> id;
   std::vector<uint32_t> face;  // the OBJ face (polygon), scene-wide; miss_id where nothing
+  std::vector<float> uv;       // u v per pixel: the texture coordinate (0 0 where no map)
   // Layer values, box-filtered like RGBA: pixel i's layer k at [i * layer_set.count() + k].
   LayerSet layer_set;
   std::vector<Rgb> layers;
@@ -41,7 +42,7 @@ struct Framebuffer {
   // (the memory estimate of render, before anything is allocated).
   static size_t bytes_for(int w, int h, AovSet a, size_t light_count) {
     const size_t per_pixel = 4 * sizeof(float) + (a.z ? sizeof(float) : 0) + (a.n ? sizeof(Vec3) : 0) +
-                             (a.p ? sizeof(Vec3) : 0) + (a.id ? sizeof(uint32_t) : 0) +
+                             (a.p ? sizeof(Vec3) : 0) + (a.id ? sizeof(uint32_t) : 0) + (a.uv ? 2 * sizeof(float) : 0) +
                              shadecast::layer_set(a, light_count).count() * sizeof(Rgb);
     return size_t(w) * size_t(h) * per_pixel;
   }

@@ -12,6 +12,7 @@
 #include "shadecast/shade/interpolation.h"
 #include "shadecast/shade/prepass.h"
 #include "shadecast/shade/scanline.h"
+#include "shadecast/shade/texture_sampler.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/camera.h"
 
@@ -29,7 +30,28 @@ struct SurfaceContext {
   // Unique per frame (render() draws it from a counter): polygon_weights() keeps a
   // polygon's projection per thread for the frame it was made in, never beyond.
   uint64_t frame = 0;
+  // The spacing of the samples in pixels (1 / supersample): a texture footprint's scale.
+  float sample_spacing = 1;
 };
+
+// What a hit on a textured mesh adds (surface_at<M, true>): the hit material's maps
+// (null for a material without maps, a sphere, an untextured mesh), its constants, and
+// the texture coordinate with its footprint at the sample.
+struct TexturedHit {
+  const MaterialMaps* maps = nullptr;
+  const Material* material = nullptr;
+  TexCoord uv;
+  TextureFootprint footprint;  // d(u, v) per sample step right (x) and down (y)
+};
+
+// Fills `out.uv` and `out.footprint` for hit `h` along `dir` on a textured mesh. The
+// coordinate is interpolated as the normals are: the lecture polygon's scanline
+// weights under `polygons: "lecture"`, else the hit triangle's barycentrics,
+// perspective-correct unless `c.screen_space`. The footprint comes from the primary
+// ray's differentials: the rays one sample step right and down, met with the hit
+// triangle's plane, and the change of (u, v) across it (Igehy 1999). Out of line: only
+// textured meshes come here.
+void texture_coordinates(const SurfaceContext& c, const Mesh& mesh, const Hit& h, Vec3 dir, TexturedHit& out);
 
 struct Surface {
   // The ray's true hit point, eye + t dir (the spec), and V = -dir: set for a point to
@@ -88,10 +110,14 @@ template <ShadingMode M>
 // `stride` is the pre-pass's (1 + the layers carried; a compile-time 1 for the
 // specialised kernels, so their indexing folds away); `scratch` holds that many values
 // (Gouraud interpolates into it).
-template <ShadingMode M>
+// With `Textured` (a frame of a scene with maps), a hit on a mesh with maps also fills
+// `tex` (texture_coordinates), and its pre-pass values are the mesh's own stride
+// (TermLighting's term sums, point_lighting.h).
+template <ShadingMode M, bool Textured = false>
 SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 dir, bool want_normal,
-                                    bool want_position, size_t stride, Rgb* scratch) {
+                                    bool want_position, size_t stride, Rgb* scratch, TexturedHit* tex = nullptr) {
   Surface s;
+  if constexpr (Textured) tex->maps = nullptr;
   const Vec3 eye = c.camera.eye;
   // Only what the hit needs is computed: none and flat, the bulk of their hits, read a
   // value and nothing else (measured: 0.05 of the floor on none).
@@ -112,6 +138,15 @@ SHADECAST_INLINE Surface surface_at(const SurfaceContext& c, const Hit& h, Vec3 
   }
   const Mesh& mesh = c.scene.meshes[h.geom];
   const MeshPrepass& pre = c.prepass.meshes[h.geom];
+  if constexpr (Textured) {
+    if (mesh.textured) {
+      const uint32_t id = mesh.material_ids[h.prim];
+      tex->maps = mesh.maps_of(id);
+      tex->material = &mesh.materials[id];
+      if (tex->maps) texture_coordinates(c, mesh, h, dir, *tex);
+      stride = pre.stride;  // a textured mesh's pre-pass holds its term sums
+    }
+  }
   // The polygon the hit triangle is shaded as part of (no_index: the triangle itself,
   // always so in a mesh of triangles).
   auto polygon_of_hit = [&] { return shading_polygon(mesh, h.prim, c.polygons); };

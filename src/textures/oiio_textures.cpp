@@ -1,0 +1,185 @@
+// TextureSampler over OpenImageIO's TextureSystem (texture_plugin.h).
+//
+// OpenImageIO 2.4's texture system filters the texels as the file stores them; an 8-bit
+// sRGB JPEG would be filtered in sRGB and its mean come out too dark. So each file is
+// decoded once here, 8- and 16-bit channels linearised from sRGB in double (the sRGB
+// curve: c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055)^2.4), float files taken as
+// linear, into 32-bit float RGB; the texture system reads that from memory through a
+// small ImageInput and builds its MIP levels and tiles from it (automip), so its
+// filtering works on linear values. The same texels are what OpenGL is given.
+#include "shadecast/textures/texture_plugin.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <mutex>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagecache.h>
+#include <OpenImageIO/texture.h>
+#include <fmt/format.h>
+
+namespace shadecast {
+namespace {
+
+using OIIO::TextureOpt;
+using OIIO::TextureSystem;
+
+double srgb_to_linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+// The linearised images, by the name the texture cache knows each by (ImageInput's
+// creator takes no argument, so the input finds its image by name).
+std::mutex registry_mutex;
+std::map<std::string, std::shared_ptr<const LinearTexels>>& registry() {
+  static std::map<std::string, std::shared_ptr<const LinearTexels>> images;
+  return images;
+}
+
+class LinearInput final : public OIIO::ImageInput {
+ public:
+  const char* format_name() const override { return "shadecast-linear"; }
+  bool open(const std::string& name, OIIO::ImageSpec& newspec) override {
+    {
+      std::lock_guard<std::mutex> lock(registry_mutex);
+      const auto it = registry().find(name);
+      if (it == registry().end()) return false;
+      image_ = it->second;
+    }
+    m_spec = OIIO::ImageSpec(image_->width, image_->height, 3, OIIO::TypeDesc::FLOAT);
+    newspec = m_spec;
+    return true;
+  }
+  bool close() override { return true; }
+  bool read_native_scanline(int subimage, int miplevel, int y, int /*z*/, void* data) override {
+    if (subimage != 0 || miplevel != 0 || y < 0 || y >= image_->height) return false;
+    const size_t row = size_t(image_->width) * 3;
+    std::memcpy(data, image_->rgb.data() + size_t(y) * row, row * sizeof(float));
+    return true;
+  }
+
+ private:
+  std::shared_ptr<const LinearTexels> image_;
+};
+OIIO::ImageInput* create_linear_input() { return new LinearInput; }
+
+// Decodes `path` into linear RGB float, or says why it cannot.
+std::shared_ptr<LinearTexels> decode(const std::string& path, std::string& error) {
+  OIIO::ImageBuf buf(path);
+  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+    error = buf.geterror();
+    return nullptr;
+  }
+  const OIIO::ImageSpec& spec = buf.spec();
+  const OIIO::TypeDesc stored = buf.nativespec().format;
+  const bool encoded = stored.basetype == OIIO::TypeDesc::UINT8 || stored.basetype == OIIO::TypeDesc::UINT16 ||
+                       stored.basetype == OIIO::TypeDesc::INT8 || stored.basetype == OIIO::TypeDesc::INT16;
+  const int nc = spec.nchannels;
+  if (nc < 1 || spec.width < 1 || spec.height < 1) {
+    error = "no pixels";
+    return nullptr;
+  }
+  auto out = std::make_shared<LinearTexels>();
+  out->width = spec.width;
+  out->height = spec.height;
+  out->rgb.resize(size_t(spec.width) * size_t(spec.height) * 3);
+  std::vector<float> pixels(size_t(spec.width) * size_t(spec.height) * size_t(nc));
+  buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
+  // Grey (1 or 2 channels: grey, alpha) is grey in all three; alpha is not used.
+  const int take[3] = {0, nc >= 3 ? 1 : 0, nc >= 3 ? 2 : 0};
+  for (size_t p = 0; p < size_t(spec.width) * size_t(spec.height); ++p)
+    for (int c = 0; c < 3; ++c) {
+      const double v = pixels[p * size_t(nc) + size_t(take[c])];
+      out->rgb[p * 3 + size_t(c)] = float(encoded ? srgb_to_linear(v) : v);
+    }
+  return out;
+}
+
+class OiioSampler final : public TextureSampler {
+ public:
+  explicit OiioSampler(const std::vector<TextureFile>& files, std::vector<std::string>& failures)
+      : ts_(TextureSystem::create(false)) {
+    static std::atomic<uint64_t> instances{0};
+    const uint64_t me = ++instances;
+    ts_->attribute("automip", 1);
+    ts_->attribute("autotile", 64);
+    ts_->attribute("max_memory_MB", 1024.0f);
+    for (size_t i = 0; i < files.size(); ++i) {
+      std::string error;
+      std::shared_ptr<LinearTexels> image = decode(files[i].path, error);
+      if (!image) {
+        failures.push_back(fmt::format("{}:{}: `{}`: texture file \"{}\" cannot be decoded: {}", files[i].mtl,
+                                       files[i].line, files[i].statement, files[i].path, error));
+        handles_.push_back(nullptr);
+        images_.push_back(nullptr);
+        continue;
+      }
+      const std::string name = fmt::format("shadecast-linear:{}:{}:{}", me, i, files[i].path);
+      {
+        std::lock_guard<std::mutex> lock(registry_mutex);
+        registry()[name] = image;
+      }
+      names_.push_back(name);
+      ts_->imagecache()->add_file(OIIO::ustring(name), &create_linear_input);
+      TextureSystem::TextureHandle* h = ts_->get_texture_handle(OIIO::ustring(name));
+      if (!h || !ts_->good(h)) {
+        failures.push_back(fmt::format("{}:{}: `{}`: texture file \"{}\": {}", files[i].mtl, files[i].line,
+                                       files[i].statement, files[i].path, ts_->geterror()));
+        h = nullptr;
+      }
+      handles_.push_back(h);
+      images_.push_back(h ? image : nullptr);
+    }
+  }
+  ~OiioSampler() override {
+    TextureSystem::destroy(ts_, true);
+    std::lock_guard<std::mutex> lock(registry_mutex);
+    for (const std::string& n : names_) registry().erase(n);
+  }
+
+  Rgb sample(uint32_t texture, float s, float t, bool clamp, const TextureFootprint& f,
+             TextureFilter filter) const override {
+    TextureSystem::TextureHandle* h = texture < handles_.size() ? handles_[texture] : nullptr;
+    if (!h) return Rgb{1, 1, 1};
+    TextureOpt opt;
+    opt.swrap = opt.twrap = clamp ? TextureOpt::WrapClamp : TextureOpt::WrapPeriodic;
+    if (filter == TextureFilter::bilinear) {
+      opt.mipmode = TextureOpt::MipModeNoMIP;
+      opt.interpmode = TextureOpt::InterpBilinear;
+    }
+    float rgb[3] = {1, 1, 1};
+    const bool bilinear = filter == TextureFilter::bilinear;
+    ts_->texture(h, nullptr, opt, s, t, bilinear ? 0 : f.dsdx, bilinear ? 0 : f.dtdx, bilinear ? 0 : f.dsdy,
+                 bilinear ? 0 : f.dtdy, 3, rgb);
+    return {rgb[0], rgb[1], rgb[2]};
+  }
+
+  LinearTexels base_level(uint32_t texture) const override {
+    return texture < images_.size() && images_[texture] ? *images_[texture] : LinearTexels{};
+  }
+
+  size_t memory_bytes() const override {
+    size_t bytes = 0;
+    for (const auto& i : images_)
+      if (i) bytes += i->rgb.size() * sizeof(float);
+    long long cache = 0;
+    ts_->imagecache()->getattribute("stat:cache_memory_used", OIIO::TypeDesc::INT64, &cache);
+    return bytes + size_t(cache);
+  }
+
+ private:
+  TextureSystem* ts_;
+  std::vector<TextureSystem::TextureHandle*> handles_;
+  std::vector<std::shared_ptr<const LinearTexels>> images_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace
+
+OpenedTextures open_oiio_textures(const std::vector<TextureFile>& files) {
+  OpenedTextures out;
+  out.sampler = std::make_unique<OiioSampler>(files, out.failures);
+  return out;
+}
+
+}  // namespace shadecast
