@@ -29,6 +29,7 @@ add_executable(shadecast_tests
   test_scenes.cpp
   test_sheet.cpp
   test_smoothing.cpp
+  test_textures.cpp
   test_transform.cpp
 )
 # tinyobjloader is the oracle of the differential test (obj_oracle.cpp), not a dependency of the core.

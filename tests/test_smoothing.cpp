@@ -121,12 +121,12 @@ TEST_CASE("the box keeps its edges with `s off`, `faces` and a crease below 90 d
     check_rounded(m);
   }
   SECTION("a face of the file's own `vn` keeps it, whatever the rule") {
-    std::string obj = "vn 0 0 1\n" + box_text();
+    std::string obj = "vn 0.6 0 0.8\n" + box_text();
     // The first face, corner 1, given normal 1 (the rest as before).
     obj.replace(obj.find("f 4 3 2 1"), 9, "f 4//1 3 2 1");
     const Mesh m = prepared(obj, {K::faces, 0});
     size_t given = 0;
-    for (const Vec3& n : m.normals) given += n == Vec3{0, 0, 1};
+    for (const Vec3& n : m.normals) given += n == Vec3{0.6f, 0, 0.8f};
     CHECK(given == 1);
   }
 }
@@ -218,14 +218,26 @@ TEST_CASE("a cylinder's crease: the side is smooth, the caps keep their edge", "
     check(m, false);
   }
   SECTION("under `polygons: triangles` the same faces count, per triangle") {
+    // A side corner averages the side triangles at its position (one of one quad, two
+    // of the other, as the reader cut them), the caps' triangles left out: computed
+    // here in double from the triangles' own normals.
     const Mesh m = prepared(obj, {K::crease, 60}, "cylinder.obj");
     REQUIRE(m.triangle_normals.size() == m.normals.size());
-    // A side quad's two triangles are coplanar with it: the same directions.
-    for (size_t v = 0; v < m.normals.size(); ++v)
-      if (std::fabs(m.normals[v].z) < 0.5) {
-        CHECK(m.triangle_normals[v].x == Approx(m.normals[v].x).margin(1e-6));
-        CHECK(m.triangle_normals[v].y == Approx(m.normals[v].y).margin(1e-6));
+    for (size_t v = 0; v < m.normals.size(); ++v) {
+      if (std::fabs(m.normals[v].z) > 0.5) continue;  // a cap vertex
+      double sum[3] = {0, 0, 0};
+      for (size_t t = 0; t < m.triangles.size(); ++t) {
+        const Vec3 n = m.face_normals[t];
+        bool at = false;
+        for (uint32_t w : m.triangles[t].v) at = at || m.positions[w] == m.positions[v];
+        if (!at || std::fabs(n.z) > 0.5) continue;
+        sum[0] += n.x, sum[1] += n.y, sum[2] += n.z;
       }
+      const double len = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+      CHECK(m.triangle_normals[v].x == Approx(sum[0] / len).margin(1e-6));
+      CHECK(m.triangle_normals[v].y == Approx(sum[1] / len).margin(1e-6));
+      CHECK(m.triangle_normals[v].z == Approx(sum[2] / len).margin(1e-6));
+    }
   }
 }
 

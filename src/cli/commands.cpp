@@ -154,6 +154,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   }
   const std::vector<int> frames = frames_to_render(c, cameras.size());
   if (c.normals) desc.normals = *c.normals;
+  desc.missing_textures = c.missing_textures;
   // Prepare, keeping vertex normals only where the frames' shading mode reads them.
   const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));

@@ -110,7 +110,7 @@ void check_frame_pattern(const std::string& path, const char* option) {
 // The values CLI11 collects, before they are checked into a Command.
 struct RenderArgs {
   std::string scene, output, preview, shading, specular, polygons, flat_point, aov, kernel = "auto", tile, cameras,
-      compression = default_exr_compression, bvh = "auto", normals;
+      compression = default_exr_compression, bvh = "auto", normals, missing_textures = "error";
   std::string frames;
   std::optional<int> frame, width, height, supersample;
   int threads = 0;
@@ -139,6 +139,7 @@ RenderCommand render_command(const RenderArgs& a) {
       throw InputError(fmt::format("--normals {}: expected obj, all, faces or a crease angle in degrees, in (0, 180)",
                                    a.normals));
   }
+  c.missing_textures = a.missing_textures == "warn" ? MissingTextures::warn : MissingTextures::error;
   c.overrides.width = a.width;
   c.overrides.height = a.height;
   c.overrides.supersample = a.supersample;
@@ -203,6 +204,9 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex");
   render->add_option("--normals", r.normals,
                      "Override where vertex normals average (no vn): obj (smoothing groups), all, faces, or a crease angle");
+  render->add_option("--missing-textures", r.missing_textures,
+                     "A texture file that cannot be read: error (default), or warn (the material's constant)")
+      ->check(CLI::IsMember({"error", "warn"}));
   render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
   render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side));
   render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(integer_in(1, max_supersample));

@@ -159,10 +159,11 @@ class VertexSplit {
     uint32_t* link = &first_[v.old];
     for (; *link != no_index; link = &next_[*link])
       if (made_[*link].normal == v.normal && made_[*link].triangle_normal == v.triangle_normal) return *link;
-    *link = uint32_t(made_.size());
+    const uint32_t id = uint32_t(made_.size());
+    *link = id;  // before next_ grows: `link` may point into it
     made_.push_back(v);
     next_.push_back(no_index);
-    return *link;
+    return id;
   }
 
   // Replaces the mesh's per-vertex arrays with the split ones.

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "shadecast/scene/material.h"
 #include "shadecast/scene/normals_rule.h"
 #include "shadecast/scene/render_options.h"
 #include "shadecast/scene/render_settings.h"
@@ -43,6 +44,7 @@ struct RenderCommand {
   bool skip_existing = false;
   std::string stats_json;  // --stats-json FILE: the stats as JSON (machine_output.h)
   std::optional<NormalsRule> normals;  // --normals: replaces the scene's `normals` rule
+  MissingTextures missing_textures = MissingTextures::error;  // --missing-textures error|warn
 };
 
 // shadecast assemble: the whole frame from its bands (io/band_assembly.h).

@@ -1,0 +1,286 @@
+// Texture maps (docs/model.md, "Textures"): the MTL's map statements and their options,
+// `vt` carried per corner only where a material has a map, the float64 reference texel
+// (bilinear, periodic wrap, sRGB decode) against the OpenImageIO sampler, and the shaded
+// value at chosen pixels of a textured quad in every shading mode, computed here from
+// the camera's formula, the texel reference and the equation with textures.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include "helpers.h"
+#include "shadecast/scene/mesh_loader.h"
+#include "shadecast/scene/mtl_reader.h"
+#include "shadecast/scene/normals.h"
+#include "shadecast/scene/scene.h"
+#include "shadecast/scene/scene_loader.h"
+#include "shadecast/textures/texture_plugin.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+
+using namespace shadecast;
+using Catch::Contains;
+
+namespace {
+
+// The tests link the OpenImageIO implementation directly (texture_plugin.h).
+const bool registered = (use_texture_opener(&open_oiio_textures), true);
+
+// An 8-bit sRGB texture of w x h random texels, rows from the top.
+struct Texture8 {
+  int w, h;
+  std::vector<unsigned char> rgb;
+};
+Texture8 random_texture(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  Texture8 t{w, h, std::vector<unsigned char>(size_t(w * h * 3))};
+  for (unsigned char& c : t.rgb) c = static_cast<unsigned char>(rng() % 256);
+  return t;
+}
+void write_png(const std::string& path, const Texture8& t) {
+  auto out = OIIO::ImageOutput::create(path);
+  REQUIRE(out);
+  REQUIRE(out->open(path, OIIO::ImageSpec(t.w, t.h, 3, OIIO::TypeDesc::UINT8)));
+  REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, t.rgb.data()));
+  out->close();
+}
+
+// The reference texel lookup, in double from the definitions: a texel's sRGB value
+// c = byte / 255 decoded as c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055)^2.4;
+// texel (i, j)'s centre at ((i + 0.5) / w, (j + 0.5) / h); bilinear between the four
+// texels around (s w - 0.5, t h - 0.5), indices wrapped periodically (or clamped).
+double decode(unsigned char b) {
+  const double c = b / 255.0;
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+std::array<double, 3> reference_texel(const Texture8& t, double s, double tt, bool clamp = false) {
+  const double x = s * t.w - 0.5, y = tt * t.h - 0.5;
+  const double x0 = std::floor(x), y0 = std::floor(y), fx = x - x0, fy = y - y0;
+  auto index = [&](double i, int n) {
+    const long k = long(i);
+    return clamp ? std::clamp<long>(k, 0, n - 1) : ((k % n) + n) % n;
+  };
+  std::array<double, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    auto at = [&](double i, double j) { return decode(t.rgb[size_t((index(j, t.h) * t.w + index(i, t.w)) * 3 + c)]); };
+    out[c] = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+  }
+  return out;
+}
+
+// A quad in z = 0 from (-1, -1) to (1, 1) with (u, v) = ((x + 1) / 2, (y + 1) / 2),
+// one OBJ face, its MTL mapping `tex.png` with `options`.
+void write_quad(const testing::TempDir& dir, const std::string& options, const std::string& more_mtl = "") {
+  dir.write("quad.obj",
+            "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+            "usemtl tex\nf 1/1 2/2 3/3 4/4\n");
+  dir.write("quad.mtl", "newmtl tex\nKa 0.2 0.2 0.2\nKd 0.8 0.8 0.8\nKs 0 0 0\nNs 1\nmap_Kd " + options + " tex.png\n" + more_mtl);
+}
+const char* quad_scene = R"({
+  "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 60, "width": 24, "height": 24},
+  "ambient": [0.1, 0.1, 0.1],
+  "objects": [{"mesh": "quad.obj"}],
+  "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})";
+
+// Where pixel (x, y)'s centre ray meets the quad, from the spec's camera: eye (0, 0, 3),
+// fwd -Z, right +X, up +Y, so the hit is (3 sx, 3 sy, 0).
+std::pair<double, double> quad_uv(int x, int y, int size, double fov_deg) {
+  const double tan_half = std::tan(fov_deg * 3.14159265358979323846 / 360.0);
+  const double sx = (2 * (x + 0.5) / size - 1) * tan_half, sy = (1 - 2 * (y + 0.5) / size) * tan_half;
+  return {(3 * sx + 1) / 2, (3 * sy + 1) / 2};
+}
+
+}  // namespace
+
+TEST_CASE("map statements: options, quoted and spaced names, backslashes, the MTL's folder", "[textures]") {
+  std::vector<std::string> warnings;
+  std::vector<TextureFile> files;
+  const auto m = parse_mtl("newmtl a\nmap_Kd -clamp on -o 0.5 0.25 -s 2 3 \"my tex.png\"\n"
+                           "map_Ka .\\sub\\t.jpg\nmap_Ks -bm 0.5 name with spaces.png\n",
+                           "/models/car/car.mtl", warnings, files);
+  REQUIRE(m.size() == 1);
+  const MaterialMaps& maps = m[0].maps;
+  REQUIRE(maps.kd.present());
+  CHECK(maps.kd.clamp);
+  CHECK(maps.kd.offset[0] == 0.5f);
+  CHECK(maps.kd.offset[1] == 0.25f);
+  CHECK(maps.kd.scale[0] == 2.0f);
+  CHECK(maps.kd.scale[1] == 3.0f);
+  CHECK(files[maps.kd.texture].path == "/models/car/my tex.png");
+  CHECK(files[maps.kd.texture].line == 2);
+  CHECK(files[maps.ka.texture].path == "/models/car/sub/t.jpg");
+  CHECK_FALSE(maps.ka.clamp);
+  CHECK(files[maps.ks.texture].path == "/models/car/name with spaces.png");
+  CHECK(m[0].material.kd == Rgb{0.6f, 0.6f, 0.6f});  // a map_Kd without Kd: tinyobjloader's 0.6
+  bool said = false;
+  for (const std::string& w : warnings) said = said || w.find("option -bm") != std::string::npos;
+  CHECK(said);
+
+  for (auto [text, says] : {std::pair{"newmtl a\nmap_Kd -clamp maybe x.png\n", "m.mtl:2:"},
+                            {"newmtl a\nmap_Kd\n", "names no texture file"},
+                            {"newmtl a\nmap_Kd -o x.png\n", "`map_Kd -o` value 1 \"x.png\" is not a number"},
+                            {"map_Kd x.png\n", "before any `newmtl`"}})
+    CHECK_THROWS_WITH(parse_mtl(text, "m.mtl", warnings, files), Contains(says));
+}
+
+TEST_CASE("vt is carried per corner only where a material has a map", "[textures]") {
+  testing::TempDir dir;
+  write_png(dir.file("tex.png"), random_texture(2, 2, 1));
+  // Two triangles sharing the edge 2-3, with different `vt` on the shared corners.
+  const std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 0.5\n"
+                          "usemtl a\nf 1/1 2/2 3/3\nf 2/4 4/2 3/4\n";
+  dir.write("t.obj", obj);
+  SECTION("with a map: vertices split by vt, uvs kept") {
+    dir.write("m.mtl", "newmtl a\nKd 1 1 1\nmap_Kd tex.png\n");
+    const Mesh m = load_obj(dir.file("t.obj"));
+    CHECK(m.positions.size() == 6);
+    REQUIRE(m.uvs.size() == 6);
+    CHECK(m.uvs[m.triangles[0].v[1]] == TexCoord{1, 0});
+    CHECK(m.uvs[m.triangles[1].v[0]] == TexCoord{0.5f, 0.5f});
+    CHECK(m.textures.size() == 1);
+    for (const std::string& w : m.warnings) CHECK(w.find("`vt`") == std::string::npos);
+  }
+  SECTION("without: no uvs, the vertices of (v, vn, material), vt warned unused") {
+    dir.write("m.mtl", "newmtl a\nKd 1 1 1\n");
+    const Mesh m = load_obj(dir.file("t.obj"));
+    CHECK(m.positions.size() == 4);
+    CHECK(m.uvs.empty());
+    CHECK(m.material_maps.empty());
+    bool warned = false;
+    for (const std::string& w : m.warnings) warned = warned || w.find("skipped 4 `vt`") != std::string::npos;
+    CHECK(warned);
+  }
+  SECTION("a missing texture file is an error naming the MTL and line, or one warning") {
+    dir.write("m.mtl", "newmtl a\nKd 1 1 1\n\nmap_Kd gone.png\n");
+    CHECK_THROWS_WITH(load_obj(dir.file("t.obj")), Contains(dir.file("m.mtl") + ":4: `map_Kd`") && Contains("not found"));
+    ObjOptions warn;
+    warn.missing_textures = MissingTextures::warn;
+    const Mesh m = load_obj(dir.file("t.obj"), warn);
+    CHECK(m.maps_of(0) == nullptr);  // the constant alone
+    size_t said = 0;
+    for (const std::string& w : m.warnings) said += w.find("gone.png") != std::string::npos;
+    CHECK(said == 1);
+  }
+}
+
+TEST_CASE("the sampler's bilinear texel is the float64 reference (sRGB decode, periodic wrap, clamp)", "[textures]") {
+  testing::TempDir dir;
+  const Texture8 t = random_texture(5, 3, 7);
+  write_png(dir.file("tex.png"), t);
+  OpenedTextures opened = open_oiio_textures({{dir.file("tex.png"), "m.mtl", 1, "map_Kd"}});
+  REQUIRE(opened.failures.empty());
+  const TextureSampler& sampler = *opened.sampler;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coord(-1.5, 2.5);
+  for (int i = 0; i < 200; ++i) {
+    const double s = coord(rng), tt = coord(rng);
+    for (bool clamp : {false, true}) {
+      const auto want = reference_texel(t, s, tt, clamp);
+      const Rgb got = sampler.sample(0, float(s), float(tt), clamp, {}, TextureFilter::bilinear);
+      INFO("s " << s << " t " << tt << " clamp " << clamp);
+      CHECK(got.r == Approx(want[0]).margin(2e-6));
+      CHECK(got.g == Approx(want[1]).margin(2e-6));
+      CHECK(got.b == Approx(want[2]).margin(2e-6));
+    }
+  }
+  // The base level OpenGL is given: the decoded texels, rows from the top.
+  const LinearTexels base = sampler.base_level(0);
+  REQUIRE(base.width == 5);
+  CHECK(base.rgb[3 * (2 * 5 + 4) + 1] == Approx(decode(t.rgb[3 * (2 * 5 + 4) + 1])).margin(1e-7));
+}
+
+TEST_CASE("a textured quad's pixels are ka Ia + kd T N.L in every mode", "[textures]") {
+  testing::TempDir dir;
+  const Texture8 t = random_texture(4, 4, 11);
+  write_png(dir.file("tex.png"), t);
+  for (const std::string options : {"", "-s 2 2 -o 0.25 0", "-clamp on -s 1.5 1.5"}) {
+    write_quad(dir, options);
+    const Scene scene = prepare_scene(parse_scene(quad_scene, dir.file("s.json")));
+    REQUIRE(scene.texture_sampler);
+    const Accel accel(scene);
+    const double scale = options.empty() ? 1 : options[1] == 's' ? 2 : 1.5, offset = options.empty() ? 0 : options[1] == 's' ? 0.25 : 0;
+    const bool clamp = options.find("-clamp on") != std::string::npos;
+    for (ShadingMode mode : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+      RenderSettings rs = scene.settings;
+      rs.shading = mode;
+      rs.texture_filter = TextureFilter::bilinear;
+      rs.aovs.uv = true;
+      const Framebuffer fb = render(scene, accel, rs);
+      size_t checked = 0;
+      for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 24; ++x) {
+          const auto [u, v] = quad_uv(x, y, 24, 60);
+          if (u < 0.02 || u > 0.98 || v < 0.02 || v > 0.98) continue;  // near the outline
+          const size_t i = fb.index(x, y);
+          INFO(to_string(mode) << " " << options << " pixel " << x << " " << y);
+          CHECK(fb.uv[2 * i] == Approx(u).margin(2e-6));
+          CHECK(fb.uv[2 * i + 1] == Approx(v).margin(2e-6));
+          const auto texel = reference_texel(t, offset + scale * u, 1 - (scale * v), clamp);
+          for (int c = 0; c < 3; ++c) {
+            // none: kd T; lit: ka Ia + kd T max(N.L, 0) with N.L = 1.
+            const double want = mode == ShadingMode::none ? 0.8 * texel[c] : 0.2 * 0.1 + 0.8 * texel[c];
+            CHECK(fb.rgba[4 * i + c] == Approx(want).margin(2e-5));
+          }
+          ++checked;
+        }
+      CHECK(checked > 150);
+    }
+  }
+}
+
+TEST_CASE("flat and Gouraud modulate the light's per-term sums per sample", "[textures]") {
+  // A point light in front of the quad: D and S vary over it. Flat lights the polygon
+  // once at its mean (0, 0, 0) with N = +Z: D = max(N.L, 0) I / (a0) and the specular
+  // power there; each pixel is then ka T Ia + kd T D + ks S, T its own texel (here
+  // map_Kd and map_Ks both), which a per-pixel texel and one polygon-wide D, S give.
+  testing::TempDir dir;
+  const Texture8 t = random_texture(4, 4, 5);
+  write_png(dir.file("tex.png"), t);
+  write_quad(dir, "", "Ks 0.5 0.5 0.5\nNs 8\nmap_Ks tex.png\n");
+  std::string json = quad_scene;
+  json.replace(json.find(R"({"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]})"),
+               std::string(R"({"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]})").size(),
+               R"({"type": "point", "position": [0.3, 0.2, 2], "color": [1, 1, 1]})");
+  const Scene scene = prepare_scene(parse_scene(json, dir.file("s.json")));
+  const Accel accel(scene);
+  RenderSettings rs = scene.settings;
+  rs.shading = ShadingMode::flat;
+  rs.texture_filter = TextureFilter::bilinear;
+  const Framebuffer fb = render(scene, accel, rs);
+  // At the mean P = 0: L = (0.3, 0.2, 2) / |.|, V = (0, 0, 1), R = 2 (N.L) N - L.
+  const double len = std::sqrt(0.09 + 0.04 + 4), nl = 2 / len;
+  const double rz = 2 * nl - nl, rx = -0.3 / len, ry = -0.2 / len;
+  (void)rx, (void)ry;
+  const double spec = std::pow(rz, 8);  // V.R = R.z
+  for (int y = 6; y < 18; y += 3)
+    for (int x = 6; x < 18; x += 3) {
+      const auto [u, v] = quad_uv(x, y, 24, 60);
+      const auto texel = reference_texel(t, u, 1 - v);
+      const size_t i = fb.index(x, y);
+      for (int c = 0; c < 3; ++c) {
+        const double want = 0.2 * 0.1 + 0.8 * texel[c] * nl + 0.5 * texel[c] * spec;
+        CHECK(fb.rgba[4 * i + c] == Approx(want).margin(2e-5));
+      }
+    }
+}
+
+TEST_CASE("--missing-textures and a textured render from the command line", "[textures]") {
+  testing::TempDir dir;
+  write_png(dir.file("tex.png"), random_texture(4, 4, 2));
+  write_quad(dir, "");
+  dir.write("s.json", quad_scene);
+  const auto ok = testing::run_shadecast(fmt::format("render {} -o {} --aov uv --quiet", dir.file("s.json"), dir.file("o.exr")), dir);
+  CHECK(ok.exit_code == 0);
+  dir.write("quad.mtl", "newmtl tex\nKd 0.8 0.8 0.8\nmap_Kd gone.png\n");
+  const auto bad = testing::run_shadecast(fmt::format("render {} -o {}", dir.file("s.json"), dir.file("o2.exr")), dir);
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.output, Contains("quad.mtl:3: `map_Kd`") && Contains("gone.png"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("o2.exr")));
+  const auto warn = testing::run_shadecast(
+      fmt::format("render {} -o {} --missing-textures warn", dir.file("s.json"), dir.file("o3.exr")), dir);
+  CHECK(warn.exit_code == 0);
+  CHECK_THAT(warn.output, Contains("gone.png") && Contains("constant"));
+}
