@@ -214,7 +214,10 @@ TEST_CASE("statements the renderer does not use are skipped with one warning per
     return found;
   };
   CHECK_THAT(warning("vt"), StartsWith("t.obj:") && Contains("skipped 3 `vt` statements"));
-  CHECK_THAT(warning("s"), Contains("skipped 3 `s` statements"));
+  // `s` is read (smoothing groups, test_smoothing.cpp): not skipped. The faces before
+  // the first `s` line, and those after `s off`, are off.
+  for (const std::string& w : m.warnings) CHECK(w.find("`s`") == std::string::npos);
+  CHECK(m.face_groups == std::vector<uint32_t>(m.polygons.empty() ? m.triangles.size() : m.polygons.face_count(), 0));
   CHECK_THAT(warning("l"), Contains("skipped 1 `l` statement "));
   CHECK_THAT(warning("p"), Contains("skipped 1 `p` statement "));
   CHECK_THAT(warning("cstype"), Contains("free-form"));
@@ -241,8 +244,8 @@ TEST_CASE("MTL files are read strictly", "[obj_reader][mtl]") {
     CHECK(m[1].material.kd == Rgb{0.6f, 0.6f, 0.6f});  // a diffuse map without Kd
     CHECK(m[1].material.ka == Rgb{0.1f, 0.2f, 0.3f});
     CHECK(m[2].material.kd == Rgb{1, 0, 0});  // Kd after the map wins
-    REQUIRE(warnings.size() == 1);
-    CHECK_THAT(warnings[0], StartsWith("m.mtl: skipped 2 `map_Kd` statements"));
+    CHECK(m[1].maps.kd.present());  // the maps are read (test_textures.cpp)
+    CHECK(warnings.empty());
   }
   SECTION("names keep their spaces; texture maps and the rest warned once per kind") {
     const auto m = parse_mtl("newmtl  my mat  \r\nNs 20\r\nd 0.5\r\nd 1\r\nillum 2\r\nTr 0\r\n", "m.mtl", warnings);
