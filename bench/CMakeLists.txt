@@ -5,6 +5,9 @@ foreach(b error_vs_time throughput)
   target_link_libraries(${b} PRIVATE shadecast_images CLI11::CLI11)
   target_compile_definitions(${b} PRIVATE SHADECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# Textured Phong against untextured and the floor (issue 23).
+add_executable(textured textured.cpp)
+target_link_libraries(textured PRIVATE shadecast_images shadecast_textures CLI11::CLI11)
 add_executable(parse_only parse_only.cpp)
 target_link_libraries(parse_only PRIVATE tinyobjloader::tinyobjloader_double)
 add_executable(targets targets.cpp)
@@ -17,6 +20,7 @@ if(SHADECAST_BUILD_TESTS)
            COMMAND targets --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_targets.md)
   add_test(NAME bench_smoke_error_vs_time
            COMMAND error_vs_time --smoke --csv ${CMAKE_CURRENT_BINARY_DIR}/smoke_error_vs_time.csv)
+  add_test(NAME bench_smoke_textured COMMAND textured --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_textured.md)
   add_test(NAME bench_smoke_throughput
            COMMAND throughput --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_RESULTS.md)
 endif()

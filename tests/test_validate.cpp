@@ -144,3 +144,36 @@ TEST_CASE("validate says why it cannot run: no EGL vendor, no triangles", "[vali
   CHECK(none.exit_code == 1);
   CHECK_THAT(none.output, Catch::Contains("no triangles to compare") && !Catch::Contains("EXCEEDED"));
 }
+
+TEST_CASE("textured scenes agree with OpenGL: the same linear texels, bilinear on the base level", "[validate][textures]") {
+  // A quad with Debian's SpiderTex.jpg (sRGB, 249 x 250) under a point light with
+  // specular, seen at an angle; and the spider itself (five maps, `vt` outside [0, 1]).
+  testing::TempDir dir;
+  std::filesystem::copy_file("/usr/share/assimp/models/OBJ/SpiderTex.jpg", dir.file("tex.jpg"));
+  dir.write("quad.obj", "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                        "usemtl tex\nf 1/1 2/2 3/3 4/4\n");
+  dir.write("quad.mtl", "newmtl tex\nKa 0.2 0.2 0.2\nKd 0.8 0.8 0.8\nKs 0.3 0.3 0.3\nNs 10\nmap_Kd tex.jpg\nmap_Ks -s 2 2 tex.jpg\n");
+  const std::string lights = R"("ambient": [0.1, 0.1, 0.1], "lights": [{"type": "point", "position": [0.5, 0.5, 2], "color": [1, 1, 1]}]})";
+  dir.write("quad.json", R"({"camera": {"position": [0.3, -0.5, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50,
+    "width": 200, "height": 200}, "objects": [{"mesh": "quad.obj"}], )" + lights);
+  dir.write("spider.json", R"({"camera": {"position": [0, 80, 200], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40,
+    "width": 320, "height": 240}, "objects": [{"mesh": "/usr/share/assimp/models/OBJ/spider.obj"}], )" +
+                               std::string(R"("ambient": [0.3, 0.3, 0.3], "lights": [{"type": "directional", "direction": [-0.3, -1, -0.5], "color": [1, 1, 1]}]})"));
+  ValidateOptions options;
+  options.modes = {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
+  for (const char* name : {"quad.json", "spider.json"}) {
+    const Scene scene = prepare_scene(load_scene(dir.file(name)));
+    REQUIRE(scene.texture_sampler);
+    std::string skipped;
+    const auto reports = validate(scene, gl(), scene.settings, options, &skipped);
+    INFO(name << "\n" << describe(reports) << skipped);
+    REQUIRE(reports.size() == 4);  // the fixed-function row is skipped: it binds no textures
+    CHECK_THAT(skipped, Catch::Contains("texture maps"));
+    // The quad holds the documented bound. The spider's five maps are magnified where
+    // its legs are close: llvmpipe's snapped vertex positions move a pixel's (u, v) by
+    // up to 1/512 pixel, which a steep texel gradient shows; measured 2.4e-4 at worst
+    // (rmse 5e-6), so its bound here is 5e-4 (docs/validation.md, "Textures").
+    const double b = std::string(name) == "quad.json" ? bound : 5e-4;
+    for (const auto& r : reports) CHECK(r.holds(b));
+  }
+}

@@ -95,15 +95,27 @@ std::shared_ptr<LinearTexels> decode(const std::string& path, std::string& error
   return out;
 }
 
+// One texture system for the process, never destroyed: OpenImageIO 2.4 trips its own
+// tile accounting (decr_tiles: m_mem_used >= 0) when one of several private texture
+// systems is torn down while others are in use, so every sampler adds its files
+// (under names of its own) to this one.
+TextureSystem* texture_system() {
+  static TextureSystem* const ts = [] {
+    TextureSystem* t = TextureSystem::create(false);
+    t->attribute("automip", 1);
+    t->attribute("autotile", 64);
+    t->attribute("max_memory_MB", 1024.0f);
+    return t;
+  }();
+  return ts;
+}
+
 class OiioSampler final : public TextureSampler {
  public:
   explicit OiioSampler(const std::vector<TextureFile>& files, std::vector<std::string>& failures)
-      : ts_(TextureSystem::create(false)) {
+      : ts_(texture_system()) {
     static std::atomic<uint64_t> instances{0};
     const uint64_t me = ++instances;
-    ts_->attribute("automip", 1);
-    ts_->attribute("autotile", 64);
-    ts_->attribute("max_memory_MB", 1024.0f);
     for (size_t i = 0; i < files.size(); ++i) {
       std::string error;
       std::shared_ptr<LinearTexels> image = decode(files[i].path, error);
@@ -131,11 +143,9 @@ class OiioSampler final : public TextureSampler {
       images_.push_back(h ? image : nullptr);
     }
   }
-  ~OiioSampler() override {
-    TextureSystem::destroy(ts_, true);
-    std::lock_guard<std::mutex> lock(registry_mutex);
-    for (const std::string& n : names_) registry().erase(n);
-  }
+  // The files stay known to the process's texture system (its cache evicts their tiles
+  // as any other's); the linearised base levels are shared with it and stay too.
+  ~OiioSampler() override = default;
 
   Rgb sample(uint32_t texture, float s, float t, bool clamp, const TextureFootprint& f,
              TextureFilter filter) const override {

@@ -11,6 +11,7 @@
 
 #include "shadecast/scene/normals.h"
 #include "shadecast/shade/interpolation.h"
+#include "shadecast/shade/texture_sampler.h"
 #include "shadecast/validate/lighting_glsl.h"
 
 namespace shadecast {
@@ -22,27 +23,38 @@ const char* vertex_main = R"GLSL(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in uint a_material;
+layout(location = 3) in vec2 a_uv;
 uniform mat4 u_projection;
 uniform mat4 u_view;
 uniform vec3 u_eye;
 smooth out vec3 v_position;  // always: the equation is evaluated at the true P (spec)
 INTERP out vec3 v_normal;
 flat out uint v_material;
+INTERP out vec2 v_uv;
 #ifdef GOURAUD
 INTERP out vec3 v_front;
 INTERP out vec3 v_back;
+// a textured material's: the unit material's sums per term, both sides (TermLighting)
+INTERP out vec3 v_front_a, v_front_d, v_front_s, v_back_a, v_back_d, v_back_s;
 #endif
 void main() {
   gl_Position = u_projection * (u_view * vec4(a_position, 1.0));
   v_position = a_position;
   v_normal = a_normal;
   v_material = a_material;
+  v_uv = a_uv;
 #ifdef GOURAUD
   // mirrors prepass.cpp's gouraud_pass: the equation at the vertex, both sides
   Material m = materials[a_material];
   vec3 v = normalize_or(u_eye - a_position, a_normal, 1e-30);
-  v_front = illuminate(a_position, a_normal, v, m);
-  v_back = illuminate(a_position, -a_normal, v, m);
+  if (has_maps(m)) {
+    Material u = unit_material(m);
+    illuminate_terms(a_position, a_normal, v, u, v_front_a, v_front_d, v_front_s);
+    illuminate_terms(a_position, -a_normal, v, u, v_back_a, v_back_d, v_back_s);
+  } else {
+    v_front = illuminate(a_position, a_normal, v, m);
+    v_back = illuminate(a_position, -a_normal, v, m);
+  }
 #endif
 }
 )GLSL";
@@ -56,9 +68,11 @@ uniform uint u_mesh;
 smooth in vec3 v_position;
 INTERP in vec3 v_normal;
 flat in uint v_material;
+INTERP in vec2 v_uv;
 #ifdef GOURAUD
 INTERP in vec3 v_front;
 INTERP in vec3 v_back;
+INTERP in vec3 v_front_a, v_front_d, v_front_s, v_back_a, v_back_d, v_back_s;
 #endif
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uvec2 o_id;
@@ -68,22 +82,33 @@ void main() {
   // window-space winding, which is the plane test faces_away() for a pinhole camera
   bool flip = u_two_sided != 0 && !gl_FrontFacing;
   Material m = materials[v_material];
+  // the equation with textures (lighting.h): the coefficients at the sample
+  bool textured = has_maps(m);
+  Material at = textured ? textured_material(m, v_uv) : m;
   vec3 c;
 #if defined(NONE)
-  c = m.kd.rgb;
+  c = at.kd.rgb;
 #elif defined(FLAT)
-  // mirrors prepass.cpp's flat_pass: once per triangle, at its centroid
+  // mirrors prepass.cpp's flat_pass: once per triangle, at its centroid (a textured
+  // material: the unit material's sums per term, modulated per sample)
   vec3 n = flip ? -t.normal.xyz : t.normal.xyz;
   vec3 v = normalize_or(u_eye - t.center.xyz, n, 1e-30);
-  c = illuminate(t.center.xyz, n, v, m);
+  if (textured) {
+    vec3 a, d, s;
+    illuminate_terms(t.center.xyz, n, v, unit_material(m), a, d, s);
+    c = modulated(at, a, d, s);
+  } else {
+    c = illuminate(t.center.xyz, n, v, m);
+  }
 #elif defined(GOURAUD)
-  c = flip ? v_back : v_front;
+  if (textured) c = flip ? modulated(at, v_back_a, v_back_d, v_back_s) : modulated(at, v_front_a, v_front_d, v_front_s);
+  else c = flip ? v_back : v_front;
 #else
   // mirrors phong_normal (interpolation.h) and the per-pixel equation
   vec3 n = normalize_or(v_normal, t.normal.xyz, 1e-10);
   if (flip) n = -n;
   vec3 v = normalize_or(u_eye - v_position, n, 1e-30);
-  c = illuminate(v_position, n, v, m);
+  c = illuminate(v_position, n, v, at);
 #endif
   o_color = vec4(c, 1.0);
   o_id = uvec2(u_mesh + 1u, uint(gl_PrimitiveID));
@@ -150,8 +175,13 @@ std::string shader_program_header(const RenderSettings& settings) {
 struct GlLight {
   float position_type[4], to_light[4], axis[4], color[4], attenuation[4], cone[4];
 };
+struct GlMap {
+  int32_t image[4];  // first texel, width, height, clamp; width 0: no map
+  float transform[4];
+};
 struct GlMaterial {
   float ka[4], kd[4], ks[4], ns[4];
+  GlMap map_ka, map_kd, map_ks;
 };
 struct GlTriangle {
   float centroid[4], normal[4];
@@ -166,19 +196,52 @@ GlLight gl_light(const Light& l) {
           {l.a0, l.a1, l.a2, l.min_distance},
           {l.has_cone ? 1.0f : 0.0f, l.cos_cutoff, l.one_minus_cos_cutoff, l.exponent}};
 }
-GlMaterial gl_material(const Material& m) {
-  return {{m.ka.r, m.ka.g, m.ka.b, 0}, {m.kd.r, m.kd.g, m.kd.b, 0}, {m.ks.r, m.ks.g, m.ks.b, 0}, {m.ns, 0, 0, 0}};
+// A map for the shaders: where its texture's texels start in the scene's texel buffer
+// (`first`, per texture; -1: not loaded) and its size.
+GlMap gl_map(const TextureMap& map, const std::vector<int32_t>& first, const std::vector<LinearTexels>& images) {
+  if (!map.present() || map.texture >= first.size() || first[map.texture] < 0) return {{0, 0, 0, 0}, {0, 0, 1, 1}};
+  const LinearTexels& t = images[map.texture];
+  return {{first[map.texture], t.width, t.height, map.clamp ? 1 : 0},
+          {map.offset[0], map.offset[1], map.scale[0], map.scale[1]}};
 }
+GlMaterial gl_material(const Material& m, const MaterialMaps* maps = nullptr, const std::vector<int32_t>& first = {},
+                       const std::vector<LinearTexels>& images = {}) {
+  const GlMap none{{0, 0, 0, 0}, {0, 0, 1, 1}};
+  return {{m.ka.r, m.ka.g, m.ka.b, 0},
+          {m.kd.r, m.kd.g, m.kd.b, 0},
+          {m.ks.r, m.ks.g, m.ks.b, 0},
+          {m.ns, 0, 0, 0},
+          maps ? gl_map(maps->ka, first, images) : none,
+          maps ? gl_map(maps->kd, first, images) : none,
+          maps ? gl_map(maps->ks, first, images) : none};
+}
+
+// The scene's textures for the shaders: every base level, linearised, one after the
+// other (texture_sampler.h: the texels the ray caster filters).
+struct GlTexels {
+  std::vector<LinearTexels> images;
+  std::vector<int32_t> first;  // per texture: its first float in `all`
+  std::vector<float> all;
+  explicit GlTexels(const Scene& scene) {
+    for (size_t i = 0; i < scene.textures.size(); ++i) {
+      images.push_back(scene.texture_sampler ? scene.texture_sampler->base_level(uint32_t(i)) : LinearTexels{});
+      first.push_back(images.back().width > 0 ? int32_t(all.size()) : -1);
+      all.insert(all.end(), images.back().rgb.begin(), images.back().rgb.end());
+    }
+    all.resize(std::max<size_t>(all.size(), 3));
+  }
+};
 
 // The GL objects for one mesh: vertex attributes, indices, and the per-triangle and
 // material buffers the shaders read.
 struct GlMesh {
-  GLuint vao = 0, positions = 0, normals = 0, materials_of_vertex = 0, indices = 0, triangles = 0, materials = 0;
+  GLuint vao = 0, positions = 0, normals = 0, materials_of_vertex = 0, indices = 0, triangles = 0, materials = 0,
+         uvs = 0;
   GLsizei count = 0;
 
   // `client_arrays`: also set the fixed-function vertex and normal arrays (a
   // compatibility-profile context only; a core context refuses them).
-  GlMesh(const Mesh& m, bool client_arrays) {
+  GlMesh(const Mesh& m, bool client_arrays, const GlTexels& texels) {
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
     auto buffer = [](GLenum target, const void* data, size_t bytes) {
@@ -202,6 +265,12 @@ struct GlMesh {
     materials_of_vertex = buffer(GL_ARRAY_BUFFER, vm.data(), vm.size() * sizeof(uint32_t));
     glEnableVertexAttribArray(2);
     glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, 0, nullptr);
+    // The texture coordinates (zero where the mesh carries none).
+    std::vector<TexCoord> uv = m.uvs;
+    uv.resize(m.positions.size());
+    uvs = buffer(GL_ARRAY_BUFFER, uv.data(), uv.size() * sizeof(TexCoord));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     indices = buffer(GL_ELEMENT_ARRAY_BUFFER, m.triangles.data(), m.triangles.size() * sizeof(Triangle));
     count = GLsizei(3 * m.triangles.size());
     std::vector<GlTriangle> tris(m.triangles.size());
@@ -213,12 +282,13 @@ struct GlMesh {
     }
     triangles = buffer(GL_SHADER_STORAGE_BUFFER, tris.data(), tris.size() * sizeof(GlTriangle));
     std::vector<GlMaterial> mats;
-    for (const Material& mat : m.materials) mats.push_back(gl_material(mat));
+    for (size_t i = 0; i < m.materials.size(); ++i)
+      mats.push_back(gl_material(m.materials[i], m.textured ? m.maps_of(uint32_t(i)) : nullptr, texels.first, texels.images));
     materials = buffer(GL_SHADER_STORAGE_BUFFER, mats.data(), mats.size() * sizeof(GlMaterial));
   }
   ~GlMesh() {
-    const GLuint b[] = {positions, normals, materials_of_vertex, indices, triangles, materials};
-    glDeleteBuffers(6, b);
+    const GLuint b[] = {positions, normals, materials_of_vertex, indices, triangles, materials, uvs};
+    glDeleteBuffers(7, b);
     glDeleteVertexArrays(1, &vao);
   }
 };
@@ -392,6 +462,8 @@ std::optional<std::string> Rasterizer::fixed_function_limits(const Scene& scene)
   for (const Mesh& m : scene.meshes)
     for (const Material& mat : m.materials)
       if (mat.ns > 128) return fmt::format("shininess {} (OpenGL's GL_SHININESS is at most 128)", mat.ns);
+  for (const Mesh& m : scene.meshes)
+    if (m.textured) return std::string("texture maps (the fixed-function comparison binds no textures)");
   for (const Light& l : scene.lights)
     if (l.type == LightType::spot && l.exponent > 128)
       return fmt::format("spot exponent {} (OpenGL's GL_SPOT_EXPONENT is at most 128)", l.exponent);
@@ -418,8 +490,14 @@ RasterFrame Rasterizer::render(const Scene& scene, const RenderSettings& setting
   RasterFrame frame;
   {
     GlTarget target(camera.width, camera.height);
+    const GlTexels texels(scene);
     std::vector<std::unique_ptr<GlMesh>> meshes;
-    for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<GlMesh>(m, fixed));
+    for (const Mesh& m : scene.meshes) meshes.push_back(std::make_unique<GlMesh>(m, fixed, texels));
+    GLuint texel_buffer;
+    glGenBuffers(1, &texel_buffer);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, texel_buffer);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(texels.all.size() * sizeof(float)), texels.all.data(), GL_STATIC_DRAW);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, texel_buffer);
     std::vector<GlLight> lights;
     for (const Light& l : scene.lights) lights.push_back(gl_light(l));
     lights.resize(std::max<size_t>(lights.size(), 1));
@@ -557,6 +635,7 @@ RasterFrame Rasterizer::render(const Scene& scene, const RenderSettings& setting
     }
     target.read(frame);
     glDeleteBuffers(1, &light_buffer);
+    glDeleteBuffers(1, &texel_buffer);
     meshes.clear();
   }
   const GLenum err = glGetError();

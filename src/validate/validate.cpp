@@ -133,6 +133,8 @@ std::vector<ModeReport> validate(const Scene& scene, Rasterizer& raster, const R
   // A rasterizer draws triangles: its quads are two, each interpolated on its own.
   settings.polygons = PolygonMode::triangles;
   settings.supersample = 1;  // both sample the pixel centres
+  // Both look textures up bilinearly on the base level (docs/model.md, "Textures").
+  settings.texture_filter = TextureFilter::bilinear;
   settings.threads = options.threads;
   settings.aovs = AovSet{};
   settings.aovs.id = true;

@@ -1,0 +1,113 @@
+// The cost of texture maps (bench/RESULTS.md, "Textured Phong"): the 1M-triangle
+// sphere at 1920 x 1080 under Phong, untextured and with a 4096 x 4096 8-bit sRGB
+// map_Kd (MIP-mapped lookups with ray-differential footprints, and bilinear on the
+// base level), against the Embree-only floor, and the texture cache's memory.
+//
+//   build/bench/textured [--out FILE] [--repeats R] [--smoke]
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <CLI/CLI.hpp>
+#include <OpenImageIO/imageio.h>
+
+#include "bench_util.h"
+#include "shadecast/scene/mesh_generator.h"
+#include "shadecast/textures/texture_plugin.h"
+#include "shadecast/trace/accel.h"
+#include "shadecast/trace/render.h"
+
+using namespace shadecast;
+
+namespace {
+
+// A side x side map of smooth colour bands with noise (detail at every scale, so the
+// MIP levels are not all one colour).
+void write_map(const std::string& path, int side) {
+  std::mt19937 rng(1);
+  std::vector<unsigned char> rgb(size_t(side) * side * 3);
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x)
+      for (int c = 0; c < 3; ++c)
+        rgb[(size_t(y) * side + x) * 3 + c] =
+            static_cast<unsigned char>(128 + 60 * std::sin(0.01 * (x + 37 * c)) * std::cos(0.013 * y) + rng() % 60);
+  auto out = OIIO::ImageOutput::create(path);
+  out->open(path, OIIO::ImageSpec(side, side, 3, OIIO::TypeDesc::UINT8));
+  out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+  out->close();
+}
+
+// The benchmark sphere with (u, v) from its positions, u = atan2(z, x) / 2 pi + 1/2,
+// v = 1 - acos(y) / pi, and one material whose map_Kd is `map`.
+MeshSource textured_sphere(const std::string& map) {
+  return [map](const ObjectDesc& o) {
+    Mesh m = make_uv_sphere(std::stoul(o.mesh_path.substr(o.mesh_path.find(':') + 1)), 1.0f);
+    for (const Vec3& p : m.positions)
+      m.uvs.push_back({float(std::atan2(p.z, p.x) / (2 * 3.14159265358979) + 0.5),
+                       float(1 - std::acos(std::clamp(double(p.y), -1.0, 1.0)) / 3.14159265358979)});
+    m.materials.assign(1, Material{{1, 1, 1}, {0.7f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 50});
+    std::fill(m.material_ids.begin(), m.material_ids.end(), 0u);
+    MaterialMaps maps;
+    maps.kd.texture = 0;
+    m.material_maps.assign(1, maps);
+    m.textures.push_back({map, "bench.mtl", 1, "map_Kd"});
+    return m;
+  };
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"textured Phong against untextured and the floor"};
+  std::string out_path;
+  int repeats = 5;
+  bool smoke = false;
+  app.add_option("--out", out_path, "Markdown output");
+  app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
+  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  CLI11_PARSE(app, argc, argv);
+  use_texture_opener(&open_oiio_textures);
+  const size_t tris = smoke ? 2000 : 1000000;
+  const int w = smoke ? 64 : 1920, h = smoke ? 36 : 1080, side = smoke ? 64 : 4096;
+  if (smoke) repeats = 1;
+  const std::string map = (std::filesystem::temp_directory_path() / fmt::format("shadecast-bench-map-{}.png", side)).string();
+  write_map(map, side);
+
+  bench::Report emit;
+  emit("## Textured Phong ({} x {}, {} triangles, a {} x {} map_Kd, all threads)\n\n", w, h, tris, side, side);
+  emit("Machine: {}. `build/bench/textured{}`, median of {} frames each.\n\n", bench::machine(),
+       smoke ? " --smoke" : "", repeats);
+
+  SceneDesc plain_desc = bench::sphere_scene(tris, w, h, "textured");
+  const Scene plain = prepare_scene(plain_desc, bench::uv_sphere_source());
+  SceneDesc tex_desc = plain_desc;
+  tex_desc.objects[0].material.reset();  // the source's material, with its map
+  const Scene textured = prepare_scene(tex_desc, textured_sphere(map));
+  const Accel plain_bvh(plain), tex_bvh(textured);
+  RenderSettings s = plain.settings;
+  s.shading = ShadingMode::phong;
+  render(plain, plain_bvh, s);  // warm up
+  const double floor = bench::median_ms(repeats, [&] { trace_only(plain, plain_bvh, s); });
+  const double untextured = bench::median_ms(repeats, [&] { render(plain, plain_bvh, s); });
+  RenderSettings st = s;
+  render(textured, tex_bvh, st);  // warm up: the cache reads its tiles
+  const double mip = bench::median_ms(repeats, [&] { render(textured, tex_bvh, st); });
+  st.texture_filter = TextureFilter::bilinear;
+  const double bilinear = bench::median_ms(repeats, [&] { render(textured, tex_bvh, st); });
+  const double cache_mb = double(textured.texture_sampler->memory_bytes()) / (1 << 20);
+
+  emit("| frame | ms | / untextured | / floor |\n|---|---|---|---|\n");
+  emit("| floor (Embree only) | {:.1f} | {:.2f} | 1.00 |\n", floor, floor / untextured);
+  emit("| Phong, untextured (the specialised kernel) | {:.1f} | 1.00 | {:.2f} |\n", untextured, untextured / floor);
+  emit("| Phong, map_Kd, MIP-mapped (images) | {:.1f} | {:.2f} | {:.2f} |\n", mip, mip / untextured, mip / floor);
+  emit("| Phong, map_Kd, bilinear base level (validate) | {:.1f} | {:.2f} | {:.2f} |\n\n", bilinear,
+       bilinear / untextured, bilinear / floor);
+  emit("Target: textured at most 2x the untextured frame: {} ({:.2f}x). Texture memory after the frames: {:.0f} MiB "
+       "(the linearised base level, {} x {} x 3 floats = {:.0f} MiB, and the cache's tiles and MIP levels).\n",
+       mip <= 2 * untextured ? "met" : "NOT met", mip / untextured, cache_mb, side, side,
+       double(side) * side * 12 / (1 << 20));
+  if (!out_path.empty()) std::ofstream(out_path) << emit.text;
+  std::filesystem::remove(map);
+  return 0;
+}
