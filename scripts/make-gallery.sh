@@ -19,3 +19,9 @@ done
 "$bin" sheet scenes/polygons.json --width 320 --polygons -o "$out/polygons-lecture-triangles.png" > /dev/null
 "$bin" render scenes/quad-roll.json --cameras scenes/cameras/quad-roll.json -o "$out/quad-roll-#.png" --quiet
 echo "made $out/polygons-lecture-triangles.png $out/quad-roll-{0,1}.png"
+# Textured models and smoothing (docs/gallery.md, issue 23): the modes sheets only.
+for scene in scenes/textured/*.json; do
+  name=$(basename "$scene" .json)
+  "$bin" sheet "$scene" --width 256 -o "$out/$name-modes.png" > /dev/null
+  echo "made $out/$name-modes.png"
+done
