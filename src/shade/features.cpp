@@ -70,9 +70,6 @@ KernelChoice choose_kernel(const FeatureSet& f, KernelRequest request) {
   if (request == KernelRequest::generic) {
     k.generic = true;
     k.why = "--kernel generic";
-  } else if (f.textured) {
-    k.generic = true;
-    k.why = "texture maps: the generic kernel looks up each sample's ka, kd, ks";
   } else if (f.layers()) {
     k.generic = true;
     k.why = "term or light layers asked for (--aov): only the generic kernel reports each share";

@@ -122,14 +122,15 @@ bool textured_sample(const Frame& f, const Surface& s, const TexturedHit& tex, L
   material = textured_material(*tex.material, map_value(sampler, maps.ka, tex.uv, tex.footprint, filter),
                                map_value(sampler, maps.kd, tex.uv, tex.footprint, filter),
                                map_value(sampler, maps.ks, tex.uv, tex.footprint, filter));
-  const LayerSet& layers = f.lighting.layers;
+  // Only the generic kernel carries layers (the specialised ones: the colour alone).
+  const LayerSet layers = std::is_same_v<Lighting, LayeredLighting> ? f.lighting.layers : LayerSet{};
   if (s.material) {
     lighting.add({s.position, s.normal, s.to_eye}, material, k);
     return false;
   }
   if constexpr (M == ShadingMode::none) {
     out[0] = material.kd;
-    unlit_layers(material.kd, layers, out + 1);
+    if constexpr (std::is_same_v<Lighting, LayeredLighting>) unlit_layers(material.kd, layers, out + 1);
   } else {
     compose_textured(material, s.values, layers, out);
   }
@@ -327,11 +328,13 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
                                   settings.polygons, next_frame_id(), 1.0f / float(settings.supersample)};
     const Frame frame{settings,     surfaces,         lighting, first_id, first_face, scene.origin,
                       scene.background, 1 + fb.layer_set.count()};
-    // A scene with maps: the generic kernel, textured (features.h).
+    // A scene with maps: the textured tile loop (features.h), with either kernel.
     r.nonfinite_pixels =
-        features.textured ? render_mode<LayeredLighting, true>(settings.shading, frame, accel, window, fb, on_tile)
-        : kernel.generic  ? render_mode<LayeredLighting>(settings.shading, frame, accel, window, fb, on_tile)
-                          : render_mode<BatchLighting>(settings.shading, frame, accel, window, fb, on_tile);
+        features.textured
+            ? (kernel.generic ? render_mode<LayeredLighting, true>(settings.shading, frame, accel, window, fb, on_tile)
+                              : render_mode<BatchLighting, true>(settings.shading, frame, accel, window, fb, on_tile))
+        : kernel.generic ? render_mode<LayeredLighting>(settings.shading, frame, accel, window, fb, on_tile)
+                         : render_mode<BatchLighting>(settings.shading, frame, accel, window, fb, on_tile);
     r.trace_shade_s = seconds_since(t0);
   });
   if (report) *report = r;
