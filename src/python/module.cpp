@@ -40,6 +40,7 @@ py::dict frame_dict(Framebuffer&& frame) {
   if (fb->aovs.p) out["P"] = view(owner, &fb->position.data()->x, *fb, 3, 3);
   if (fb->aovs.id) out["id"] = view(owner, fb->id.data(), *fb, 0, 1);
   if (fb->aovs.face) out["face"] = view(owner, fb->face.data(), *fb, 0, 1);
+  if (fb->aovs.uv) out["uv"] = view(owner, fb->uv.data(), *fb, 2, 2);
   const ssize_t layers = ssize_t(fb->layer_set.count());
   const float* first = fb->layers.empty() ? nullptr : &fb->layers.data()->r;
   if (fb->layer_set.terms) {
