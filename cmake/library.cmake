@@ -35,7 +35,7 @@ endif()
 # shadecast.h and every header it includes (the consumer test builds against the
 # installed ones alone, so a header missing here fails it).
 set(SHADECAST_PUBLIC_HEADERS
-  shadecast.h base/error.h base/index.h base/vec3.h scene/render_settings.h scene/material.h
+  shadecast.h base/error.h base/index.h base/vec3.h scene/render_settings.h scene/material.h scene/normals_rule.h
   scene/scene_desc.h scene/lights.h shade/layers.h shade/lighting.h shade/numerics.h trace/framebuffer.h)
 foreach(_h IN LISTS SHADECAST_PUBLIC_HEADERS)
   get_filename_component(_dir "${_h}" DIRECTORY)

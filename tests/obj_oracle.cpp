@@ -111,18 +111,37 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
   constexpr uint32_t none = 0xFFFFFFFFu;
   std::vector<uint32_t> first_of(nv, none), next_of;
   std::vector<uint32_t> normal_of, material_of;  // per vertex: its vn + 1 and material
+  // With texture maps (the strict reader's rule, docs/model.md "Textures"), a vertex of
+  // a material with a map is a distinct (v, vn, vt, material), and every vertex keeps
+  // its vt (0 0 where the corner has none).
+  auto has_map = [&](uint32_t id) {
+    return id < tmats.size() &&
+           !(tmats[id].ambient_texname.empty() && tmats[id].diffuse_texname.empty() && tmats[id].specular_texname.empty());
+  };
+  bool any_maps = false;
+  for (uint32_t id = 0; id < tmats.size(); ++id) any_maps = any_maps || has_map(id);
+  const bool keep_uvs = any_maps && !attrib.texcoords.empty();
+  std::vector<uint32_t> coord_of;  // per vertex: its vt + 1 (0: none), with keep_uvs
   mesh.positions.reserve(nv);
   mesh.normals.reserve(nv);
   mesh.position_id.reserve(nv);
-  auto vertex = [&](int v, int vn, uint32_t material) -> uint32_t {
+  auto vertex = [&](int v, int vn, uint32_t material, int vt) -> uint32_t {
+    const uint32_t coord = keep_uvs && has_map(material) ? uint32_t(vt + 1) : 0;
     uint32_t* link = &first_of[size_t(v)];
     for (; *link != none; link = &next_of[*link])
-      if (normal_of[*link] == uint32_t(vn + 1) && material_of[*link] == material) return *link;
+      if (normal_of[*link] == uint32_t(vn + 1) && material_of[*link] == material &&
+          (!keep_uvs || coord_of[*link] == coord))
+        return *link;
     const uint32_t id = uint32_t(mesh.positions.size());
     *link = id;
     next_of.push_back(none);
     normal_of.push_back(uint32_t(vn + 1));
     material_of.push_back(material);
+    if (keep_uvs) {
+      coord_of.push_back(coord);
+      mesh.uvs.push_back(coord > 0 ? TexCoord{float(attrib.texcoords[2 * (coord - 1)]), float(attrib.texcoords[2 * (coord - 1) + 1])}
+                                   : TexCoord{});
+    }
     {
       mesh.positions.push_back({float(attrib.vertices[3 * v] - centre[0]),
                                 float(attrib.vertices[3 * v + 1] - centre[1]),
@@ -183,7 +202,7 @@ Mesh build_mesh(const tinyobj::ObjReader& reader,
               bad_v ? "vertex" : "normal",
               (bad_v ? idx.vertex_index : idx.normal_index) + 1, bad_v ? nv : nn));
         }
-        poly.push_back(vertex(idx.vertex_index, idx.normal_index, id));
+        poly.push_back(vertex(idx.vertex_index, idx.normal_index, id, idx.texcoord_index));
       }
       offset += count;
       const size_t before = mesh.triangles.size();

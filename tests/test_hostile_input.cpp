@@ -269,12 +269,12 @@ TEST_CASE("a full stdout is an error, not exit 0", "[hostile][cli]") {
 TEST_CASE("MTL colours: one value is grey, a malformed number is refused, unused statements warned", "[hostile]") {
   const std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
   // The MTL format: "Kd r [g b]": with r alone, g and b equal r.
-  const Mesh grey = parse_obj(obj, "newmtl a\nKd 0.5\nd 0.5\nmap_Kd t.png\n", "m.obj");
+  const Mesh grey = parse_obj(obj, "newmtl a\nKd 0.5\nd 0.5\nmap_Ns t.png\n", "m.obj");
   REQUIRE(grey.materials.size() == 1);
   CHECK(grey.materials[0].kd == Rgb{0.5f, 0.5f, 0.5f});
   std::string warnings;
   for (const std::string& w : grey.warnings) warnings += w + "\n";
-  CHECK_THAT(warnings, Contains("`d`") && Contains("`map_Kd`") && Contains("not used by the renderer"));
+  CHECK_THAT(warnings, Contains("`d`") && Contains("`map_Ns`") && Contains("not used by the renderer"));
   CHECK_THROWS_WITH(parse_obj(obj, "newmtl a\nKd 0.5x 1 1\n", "m.obj"),
                     Contains("m.mtl:2:4") && Contains("\"0.5x\" is not a number"));
 }

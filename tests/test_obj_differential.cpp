@@ -61,6 +61,12 @@ void require_same_mesh(const Mesh& strict, const Mesh& old) {
   REQUIRE(strict.normals.size() == old.normals.size());
   REQUIRE(strict.triangles.size() == old.triangles.size());
   CHECK(strict.position_id == old.position_id);
+  // The texture coordinates, where a material has a map (obj_oracle.cpp), as read.
+  REQUIRE(strict.uvs.size() == old.uvs.size());
+  size_t uv_bad = 0;
+  for (size_t i = 0; i < old.uvs.size(); ++i)
+    uv_bad += !close(strict.uvs[i].u, old.uvs[i].u, 1e-6) || !close(strict.uvs[i].v, old.uvs[i].v, 1e-6);
+  CHECK(uv_bad == 0);
   size_t tri_mismatch = 0;
   for (size_t i = 0; i < strict.triangles.size(); ++i)
     for (int k = 0; k < 3; ++k) tri_mismatch += strict.triangles[i].v[k] != old.triangles[i].v[k];

@@ -267,7 +267,7 @@ TEST_CASE("flat and Gouraud modulate the light's per-term sums per sample", "[te
     }
 }
 
-TEST_CASE("--missing-textures and a textured render from the command line", "[textures]") {
+TEST_CASE("the command line: a textured render, a missing texture file, and --missing-textures warn", "[textures]") {
   testing::TempDir dir;
   write_png(dir.file("tex.png"), random_texture(4, 4, 2));
   write_quad(dir, "");

@@ -228,8 +228,8 @@ inline ShadeTerms illuminate(const SurfacePoint& s, const Material& m, std::span
 }
 
 // The equation with texture maps (docs/model.md, "Textures"), written once: the
-// shader, the GLSL mirror (validate/lighting_glsl.cpp) and the tests' reference follow
-// these.
+// shader and the pre-pass call these, the GLSL mirror (validate/lighting_glsl.cpp)
+// mirrors them, and tests/test_textures.cpp checks pixels against them in double.
 //
 // A map's value multiplies its coefficient at the sample (the MTL standard), so Phong
 // lights each sample with the coefficients there:
