@@ -62,7 +62,7 @@ class DebianPackage(unittest.TestCase):
     def test_depends_cover_every_needed_library(self):
         depends = {re.split(r"[ (]", d.strip())[0] for d in run("dpkg-deb", "-f", self.deb, "Depends").split(",")}
         elves = list(self.elf_files())
-        self.assertEqual(len(elves), 4)  # shadecast, its plugin, libshadecast.so, the Python module
+        self.assertEqual(len(elves), 5)  # shadecast, its image and texture plugins, libshadecast.so, the Python module
         for elf in elves:
             needed = re.findall(r"\(NEEDED\)\s+Shared library: \[([^]]+)\]", run("readelf", "-d", elf))
             resolved = dict(re.findall(r"^\s*(\S+) => (\S+)", run("ldd", elf, env=self.env), re.M))
