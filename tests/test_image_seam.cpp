@@ -182,7 +182,8 @@ TEST_CASE("Framebuffer::bytes_for is what the framebuffer allocates, for every A
     // Counted from the arrays themselves, not from the table.
     const size_t held = fb.rgba.size() * sizeof(float) + fb.z.size() * sizeof(float) + fb.normal.size() * sizeof(Vec3) +
                         fb.position.size() * sizeof(Vec3) + fb.id.size() * sizeof(uint32_t) +
-                        fb.face.size() * sizeof(uint32_t) + fb.layers.size() * sizeof(Rgb);
+                        fb.face.size() * sizeof(uint32_t) + fb.uv.size() * sizeof(float) +
+                        fb.layers.size() * sizeof(Rgb);
     INFO(to_string(a));
     CHECK(Framebuffer::bytes_for(7, 5, a, lights.size()) == held);
   }
@@ -195,7 +196,7 @@ TEST_CASE("frame_image names the channels as shadecast always has, and keeps the
   std::vector<std::string> names;
   for (const ImageChannel& c : image.channels) names.push_back(c.name);
   const std::vector<std::string> expected = {
-      "R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z", "id", "face",
+      "R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z", "id", "face", "uv.U", "uv.V",
       "ambient.R", "ambient.G", "ambient.B", "diffuse.R", "diffuse.G", "diffuse.B",
       "specular.R", "specular.G", "specular.B", "light.key.R", "light.key.G", "light.key.B",
       "light.rim.R", "light.rim.G", "light.rim.B"};
@@ -215,10 +216,12 @@ TEST_CASE("frame_image names the channels as shadecast always has, and keeps the
   for (size_t c = 0; c < 11; ++c) CHECK(as_float(w[c]) == floats[c]);
   CHECK(w[11] == fb.id[px]);
   CHECK(w[12] == fb.face[px]);
+  CHECK(as_float(w[13]) == fb.uv[2 * px]);
+  CHECK(as_float(w[14]) == fb.uv[2 * px + 1]);
   for (size_t l = 0; l < L; ++l) {
-    CHECK(as_float(w[13 + 3 * l]) == fb.layers[px * L + l].r);
-    CHECK(as_float(w[14 + 3 * l]) == fb.layers[px * L + l].g);
-    CHECK(as_float(w[15 + 3 * l]) == fb.layers[px * L + l].b);
+    CHECK(as_float(w[15 + 3 * l]) == fb.layers[px * L + l].r);
+    CHECK(as_float(w[16 + 3 * l]) == fb.layers[px * L + l].g);
+    CHECK(as_float(w[17 + 3 * l]) == fb.layers[px * L + l].b);
   }
   // A crop keeps its place in the display window.
   Framebuffer crop(5, 3, AovSet{});

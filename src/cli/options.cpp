@@ -127,7 +127,7 @@ void check_frame_pattern(const std::string& path, const char* option) {
 // The values CLI11 collects, before they are checked into a Command.
 struct RenderArgs {
   std::string scene, output, preview, shading, specular, polygons, flat_point, aov, kernel = "auto", tile, cameras,
-      compression = default_exr_compression, bvh = "auto";
+      compression = default_exr_compression, bvh = "auto", normals, missing_textures = "error";
   std::string frames;
   std::optional<int> frame, width, height, supersample;
   int threads = 0;
@@ -150,6 +150,13 @@ RenderCommand render_command(const RenderArgs& a) {
   if (!a.specular.empty()) c.overrides.specular_model = parse_specular_option(a.specular);
   if (!a.polygons.empty()) c.overrides.polygons = parse_polygons_option(a.polygons);
   if (!a.flat_point.empty()) c.overrides.flat_point = parse_flat_point_option(a.flat_point);
+  if (!a.normals.empty()) {
+    c.normals = parse_normals_rule(a.normals);
+    if (!c.normals)
+      throw InputError(fmt::format("--normals {}: expected obj, all, faces or a crease angle in degrees, in (0, 180)",
+                                   a.normals));
+  }
+  c.missing_textures = a.missing_textures == "warn" ? MissingTextures::warn : MissingTextures::error;
   c.overrides.width = a.width;
   c.overrides.height = a.height;
   c.overrides.supersample = a.supersample;
@@ -275,11 +282,18 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
       ->default_str(from_scene);
   render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex")
       ->default_str(from_scene);
+  render->add_option("--normals", r.normals,
+                     "Override where vertex normals average (no vn): obj (smoothing groups), all, faces, or a crease angle")
+      ->default_str(from_scene);
+  render->add_option("--missing-textures", r.missing_textures,
+                     "A texture file that cannot be read: error (default), or warn (the material's constant)")
+      ->check(CLI::IsMember({"error", "warn"}))
+      ->capture_default_str();
   render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side))->default_str(from_scene);
   render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side))->default_str(from_scene);
   render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(integer_in(1, max_supersample))->default_str(from_scene);
   render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads))->capture_default_str();
-  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,ambient,diffuse,specular,terms,lights");
+  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,uv,ambient,diffuse,specular,terms,lights");
   render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
   render->add_option("--stats-json", r.stats_json,

@@ -13,6 +13,7 @@ Framebuffer::Framebuffer(int w, int h, AovSet a, const std::vector<std::string>&
   if (a.p) position.assign(n, Vec3{0, 0, 0});
   if (a.id) id.assign(n, miss_id);
   if (a.face) face.assign(n, miss_id);
+  if (a.uv) uv.assign(2 * n, 0.0f);
 }
 
 size_t Framebuffer::bytes_for(int w, int h, AovSet a, size_t light_count) {
@@ -30,6 +31,7 @@ const void* Framebuffer::sampled_words(const AovInfo& info) const {
   if (info.flag == &AovSet::p) return position.data();
   if (info.flag == &AovSet::id) return id.data();
   if (info.flag == &AovSet::face) return face.data();
+  if (info.flag == &AovSet::uv) return uv.data();
   return nullptr;
 }
 

@@ -19,12 +19,13 @@ struct AovSet {
   bool p = false;    // P.X P.Y P.Z: hit position
   bool id = false;   // id: primitive index (uint32)
   bool face = false; // face: the OBJ face (polygon) the hit triangle came from, scene-wide (uint32)
+  bool uv = false;   // uv.U uv.V: the texture coordinate at the sample (0 where the material has no map)
   // The equation's terms, each an RGB layer (ambient.R ambient.G ambient.B, ...).
   bool ambient = false, diffuse = false, specular = false;
   bool lights = false;  // one RGB layer per light: light.<name>.R ...
 
   // The per-sample AOVs, taken from one sample rather than filtered.
-  bool any_sampled() const { return z || n || p || id || face; }
+  bool any_sampled() const { return z || n || p || id || face || uv; }
   bool any_term() const { return ambient || diffuse || specular; }
 };
 
@@ -42,30 +43,35 @@ struct AovInfo {
   bool AovSet::*flag;      // whether a render fills it
   AovKind kind;
   const char* channel;     // the EXR channel, or the layer before ".X"/".R" (and the Python key)
-  int components;          // 1, or 3 (N.X N.Y N.Z; ambient.R ambient.G ambient.B)
+  int components;          // 1, 2 (uv.U uv.V) or 3 (N.X N.Y N.Z; ambient.R ambient.G ambient.B)
   ChannelType type;
 
   size_t bytes_per_pixel() const { return size_t(components) * 4; }
 };
 
 // In the order of the EXR's channels after R G B A and of every list that names them.
-inline constexpr std::array<AovInfo, 9> aov_table = {{
+inline constexpr std::array<AovInfo, 10> aov_table = {{
     {"z", &AovSet::z, AovKind::sampled, "Z", 1, ChannelType::float32},
     {"n", &AovSet::n, AovKind::sampled, "N", 3, ChannelType::float32},
     {"p", &AovSet::p, AovKind::sampled, "P", 3, ChannelType::float32},
     {"id", &AovSet::id, AovKind::sampled, "id", 1, ChannelType::uint32},
     {"face", &AovSet::face, AovKind::sampled, "face", 1, ChannelType::uint32},
+    {"uv", &AovSet::uv, AovKind::sampled, "uv", 2, ChannelType::float32},
     {"ambient", &AovSet::ambient, AovKind::term, "ambient", 3, ChannelType::float32},
     {"diffuse", &AovSet::diffuse, AovKind::term, "diffuse", 3, ChannelType::float32},
     {"specular", &AovSet::specular, AovKind::term, "specular", 3, ChannelType::float32},
     {"lights", &AovSet::lights, AovKind::lights, "light", 3, ChannelType::float32},
 }};
 
-// The suffixes of a 3-component channel: a vector's axes, or a layer's colours.
+// The suffixes of a channel of several components: a texture coordinate's, a vector's
+// axes, or a layer's colours.
 inline const char* component_suffix(const AovInfo& a, int c) {
+  static constexpr const char* texture[] = {".U", ".V"};
   static constexpr const char* axes[] = {".X", ".Y", ".Z"};
   static constexpr const char* colours[] = {".R", ".G", ".B"};
-  return a.components == 1 ? "" : a.kind == AovKind::sampled ? axes[c] : colours[c];
+  if (a.components == 1) return "";
+  if (a.components == 2) return texture[c];
+  return a.kind == AovKind::sampled ? axes[c] : colours[c];
 }
 
 // The filtered layers a frame carries (shade/layers.h says what they hold): per

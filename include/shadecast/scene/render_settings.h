@@ -26,6 +26,10 @@ enum class PolygonMode { lecture, triangles };
 // centroide"): the mean of its vertices (the spec's default), or its first vertex in
 // the OBJ's order (OpenGL's provoking vertex for GL_POLYGON; a triangle's corner 0).
 enum class FlatPoint { centroid, first_vertex };
+// How a texture map is looked up (shade/texture_sampler.h): `mip`, filtered over the
+// footprint of the primary ray's differentials (the texture system's MIP mapping; every
+// image), or `bilinear` on the base level (what `validate` binds in OpenGL too).
+enum class TextureFilter { mip, bilinear };
 
 const char* to_string(ShadingMode m);
 const char* to_string(SpecularModel m);
@@ -86,6 +90,7 @@ struct RenderSettings {
   // stratified positions (the pixel centre at one sample). Validation renders with it
   // (a renderer that samples pixel corners; the other triangle at an edge tie-break).
   float sample_offset_x = 0, sample_offset_y = 0;
+  TextureFilter texture_filter = TextureFilter::mip;
 };
 
 }  // namespace shadecast

@@ -29,6 +29,7 @@ struct Framebuffer {
   std::vector<Vec3> position;
   std::vector<uint32_t> id;
   std::vector<uint32_t> face;  // the OBJ face (polygon), scene-wide; miss_id where nothing
+  std::vector<float> uv;       // u v per pixel: the texture coordinate (0 0 where no map)
   // Layer values, box-filtered like RGBA: pixel i's layer k at [i * layer_set.count() + k].
   LayerSet layer_set;
   std::vector<Rgb> layers;
