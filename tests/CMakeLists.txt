@@ -10,6 +10,7 @@ add_executable(shadecast_tests
   test_camera.cpp
   test_foreign_inputs.cpp
   test_hostile_input.cpp
+  test_hostile_outputs.cpp
   test_cli.cpp
   test_farm.cpp
   test_interpolation.cpp

@@ -10,6 +10,7 @@
 #include <random>
 
 #include <sys/mount.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -125,7 +126,7 @@ TEST_CASE("render killed by SIGTERM or SIGINT while writing its EXR leaves no te
     "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}],
     "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})");
   fs::create_directories(dir.file("out"));
-  for (int sig : {SIGTERM, SIGINT}) {
+  for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
     INFO("signal " << sig);
     const pid_t child = ::fork();
     REQUIRE(child >= 0);
@@ -151,4 +152,171 @@ TEST_CASE("render killed by SIGTERM or SIGINT while writing its EXR leaves no te
     CHECK(WTERMSIG(status) == sig);
     CHECK(fs::is_empty(dir.file("out")));
   }
+}
+
+namespace {
+
+// Runs `body` in a child process and returns its wait status (the parent's Catch
+// handlers are replaced there by what each case sets).
+template <class F>
+int in_child(F body) {
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    std::signal(SIGHUP, SIG_DFL);
+    ::_exit(body());
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  return status;
+}
+
+volatile sig_atomic_t host_handler_calls = 0;
+void host_handler(int) { host_handler_calls = host_handler_calls + 1; }
+
+}  // namespace
+
+TEST_CASE("a signal the process inherited as ignored stays ignored", "[atomic_file][hostile25]") {
+  // nohup, `trap '' INT`, a non-interactive shell's background job: SIGINT ignored. The
+  // cleanup handler used to replace that, and SIGINT then ended the process.
+  const int status = in_child([] {
+    std::signal(SIGINT, SIG_IGN);
+    sc::remove_temporary_files_on_signals();
+    std::raise(SIGINT);
+    return 7;
+  });
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 7);
+}
+
+TEST_CASE("a host that survives SIGINT keeps the cleanup, and a write under way fails without a file", "[atomic_file][hostile25]") {
+  // Python: its handler only notes the signal. With SA_RESETHAND the second Ctrl-C was
+  // the default action and ended the interpreter; a write under way renamed a file the
+  // handler had unlinked ("cannot rename ... (Success)").
+  testing::TempDir dir;
+  const std::string target = dir.file("out.bin");
+  const int status = in_child([&] {
+    std::signal(SIGINT, host_handler);
+    sc::remove_temporary_files_on_signals();
+    std::raise(SIGINT);
+    std::raise(SIGINT);
+    if (host_handler_calls != 2) return 1;
+    try {
+      sc::write_atomically(target, [](const std::string& tmp) {
+        std::ofstream(tmp) << "half";
+        std::raise(SIGINT);
+        std::ofstream(tmp, std::ios::app) << " and the rest";
+      });
+      return 2;  // must not succeed
+    } catch (const std::runtime_error& e) {
+      if (std::string(e.what()).find("interrupted by a signal") == std::string::npos) return 3;
+    }
+    try {
+      const std::string data(1 << 16, 'x');
+      sc::write_atomically(target, [&](const std::string& tmp) {
+        sc::CheckedFile file(tmp, target);
+        file.write_at(data.data(), 100, 0);
+        std::raise(SIGINT);
+        file.write_at(data.data(), data.size(), 100);
+        file.close_or_throw();
+      });
+      return 4;
+    } catch (const std::runtime_error& e) {
+      if (std::string(e.what()).find("Interrupted") == std::string::npos) return 5;
+    }
+    return host_handler_calls == 4 ? 0 : 6;
+  });
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(fs::is_empty(dir.path()));
+}
+
+TEST_CASE("over ulimit -f a write fails with the limit named and leaves no file", "[atomic_file][hostile25]") {
+  testing::TempDir dir;
+  const std::string target = dir.file("big.bin");
+  const int status = in_child([&] {
+    struct rlimit r {4096, 4096};
+    if (::setrlimit(RLIMIT_FSIZE, &r) != 0) return 10;
+    sc::ignore_file_size_signal();
+    const std::string data(10000, 'x');
+    try {
+      sc::write_bytes_atomically(target, data.data(), data.size());
+      return 1;
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      return m.find("File too large") != std::string::npos && m.find("ulimit -f) is 4096 bytes") != std::string::npos
+                 ? 0 : 2;
+    }
+  });
+  // Before SIGXFSZ was ignored, the signal ended the child (and left the file).
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(fs::is_empty(dir.path()));
+}
+
+TEST_CASE("the CLI over ulimit -f says the limit and leaves nothing", "[atomic_file][hostile25][cli]") {
+  testing::TempDir dir;
+  const std::string scene = dir.write("s.json", R"({
+    "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 256, "height": 256},
+    "objects": [{"sphere": {"center": [0, 0, 0], "radius": 1}}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})");
+  fs::create_directories(dir.file("out"));
+  // 64 blocks of 512 bytes: the 256 x 256 float RGBA EXR (1 MB) is over it.
+  const testing::RunResult r =
+      testing::run_shadecast("render " + scene + " -o " + dir.file("out/a.exr") + " --quiet", dir, "ulimit -f 64;");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::Contains("ulimit -f"));
+  CHECK(fs::is_empty(dir.file("out")));
+}
+
+TEST_CASE("a failed rename keeps its reason", "[atomic_file][hostile25]") {
+  testing::TempDir dir;
+  // A non-empty folder where the file goes: rename(2) fails (EISDIR); the cleanup of the
+  // temporary file used to reset the error, and the message said "(Success)".
+  fs::create_directories(dir.file("x.json/inside"));
+  CHECK_THROWS_WITH(sc::write_bytes_atomically(dir.file("x.json"), "{}", 2),
+                    Catch::Contains("cannot rename") && Catch::Contains("Is a directory"));
+}
+
+TEST_CASE("outputs are written through links; a pipe is a stream", "[atomic_file][hostile25]") {
+  testing::TempDir dir;
+  fs::create_symlink("target.txt", dir.file("link.txt"));  // relative, dangling
+  sc::write_bytes_atomically(dir.file("link.txt"), "one", 3);
+  CHECK(fs::is_symlink(dir.file("link.txt")));
+  CHECK(contents(dir.file("target.txt")) == "one");
+  sc::write_bytes_atomically(dir.file("link.txt"), "two", 3);
+  CHECK(contents(dir.file("target.txt")) == "two");
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  const std::string through = "/proc/self/fd/" + std::to_string(fds[1]);
+  sc::write_bytes_atomically(through, "piped", 5);
+  char got[8] = {};
+  CHECK(::read(fds[0], got, sizeof got) == 5);
+  CHECK(std::string(got) == "piped");
+  // A stream cannot be sought back: a writer that does is told so.
+  CHECK_THROWS_WITH(sc::write_atomically(through,
+                                         [&](const std::string& p) {
+                                           sc::CheckedFile f(p, through);
+                                           f.write_at("ab", 2, 4);
+                                           f.close_or_throw();
+                                         }),
+                    Catch::Contains("seek failed"));
+  ::close(fds[0]);
+  ::close(fds[1]);
+}
+
+TEST_CASE("check_outputs: each output against the inputs and against each other", "[atomic_file][hostile25]") {
+  testing::TempDir dir;
+  const std::string scene = dir.write("scene.json", "{}");
+  fs::create_symlink(dir.file("a.exr"), dir.file("alias.exr"));
+  CHECK_NOTHROW(sc::check_outputs({{dir.file("a.exr"), "-o"}, {dir.file("b.json"), "--stats-json"}}, {scene}));
+  CHECK_THROWS_WITH(sc::check_outputs({{dir.file("a.exr"), "-o"}, {dir.file("alias.exr"), "--preview"}}, {scene}),
+                    Catch::Contains("alias.exr: --preview: is the same file as -o"));
+  CHECK_THROWS_WITH(sc::check_outputs({{dir.file("new/../a.exr"), "-o"}, {dir.file("a.exr"), "--json"}}, {}),
+                    Catch::Contains("is the same file as -o"));
+  CHECK_THROWS_WITH(sc::check_outputs({{dir.file("x.exr"), "-o"}, {scene, "--stats-json"}}, {scene}),
+                    Catch::Contains("is the input file"));
+  CHECK_NOTHROW(sc::check_outputs({{"/dev/null", "-o"}, {"/dev/null", "--stats-json"}}, {scene}));
 }

@@ -174,8 +174,9 @@ TEST_CASE("every input file is a regular file of bounded size, or refused saying
   // Over the scene file's bound (a sparse file: no disk used).
   const std::string big = dir.file("big.json");
   std::filesystem::resize_file(dir.write("big.json", "{"), max_scene_file_bytes + 1);
-  CHECK_THROWS_WITH(load_scene(big), Contains("big.json: cannot open scene file: is 16.0 MiB") &&
-                                         Contains("at most 16.0 MiB"));
+  // One byte over: in bytes, where MiB to one decimal would print both as 16.0 MiB.
+  CHECK_THROWS_WITH(load_scene(big), Contains("big.json: cannot open scene file: is 16777217 bytes") &&
+                                         Contains("at most 16777216 bytes"));
 }
 
 TEST_CASE("the command line's numbers are parsed strictly and derived sizes checked", "[hostile][cli]") {

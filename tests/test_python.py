@@ -6,6 +6,7 @@ usage: test_python.py SHADECAST_BIN SOURCE_DIR"""
 
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -232,6 +233,77 @@ class Gil(unittest.TestCase):
         t0, t1 = span
         inside = [x for x in ticks if t0 + 0.25 * (t1 - t0) < x < t1 - 0.25 * (t1 - t0)]
         self.assertGreater(len(inside), 10)
+
+
+class HostileInput(unittest.TestCase):
+    """Issue 25: Ctrl-C, folders left behind, NaN that validated."""
+
+    def test_ctrl_c_stops_a_long_render_between_tiles(self):
+        scene = shadecast.load(SHOWCASE)
+        shadecast.render(scene, width=32)  # BVH built
+        t0 = time.perf_counter()
+        shadecast.render(scene, width=1024, supersample=4)
+        full = time.perf_counter() - t0
+        timer = threading.Timer(0.1 * full, lambda: os.kill(os.getpid(), signal.SIGINT))
+        t0 = time.perf_counter()
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):
+            shadecast.render(scene, width=1024, supersample=4)
+        stopped = time.perf_counter() - t0
+        timer.join()
+        # Before, the render ran to its end and Python raised only then (stopped ~ full).
+        self.assertLess(stopped, 0.6 * full, (stopped, full))
+
+    def test_the_second_ctrl_c_is_a_keyboard_interrupt_too(self):
+        # SA_RESETHAND made the second SIGINT after any render(output=...) kill Python.
+        with tempfile.TemporaryDirectory() as tmp:
+            code = (
+                "import os, signal, shadecast, sys\n"
+                f"shadecast.render({SPHERE!r}, output={os.path.join(tmp, 'x.exr')!r})\n"
+                "for _ in range(2):\n"
+                "    try:\n"
+                "        os.kill(os.getpid(), signal.SIGINT)\n"
+                "        for _ in range(10**6): pass\n"
+                "    except KeyboardInterrupt:\n"
+                "        print('interrupted')\n"
+            )
+            r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                               env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stdout.split(), ["interrupted", "interrupted"])
+
+    def test_a_failed_render_removes_the_folders_it_made(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            with self.assertRaises(shadecast.Error):
+                shadecast.render(SPHERE, output=os.path.join(tmp, "out/new/sub/x.exr"), width=0)
+            self.assertEqual(os.listdir(tmp), [])
+            os.mkdir(os.path.join(tmp, "out"))  # a folder that was there stays
+            with self.assertRaises(shadecast.Error):
+                shadecast.render(SPHERE, output=os.path.join(tmp, "out/new/x.exr"), width=0)
+            self.assertEqual(os.listdir(tmp), ["out"])
+            self.assertEqual(os.listdir(os.path.join(tmp, "out")), [])
+
+    def test_nan_is_refused_or_never_holds(self):
+        scene = json.loads(json.dumps(SPHERE))
+        scene["ambient"] = [float("nan"), 0, 0]
+        with self.assertRaises(shadecast.Error) as e:
+            shadecast.load(scene, path="nan.json")
+        self.assertIn("NaN or infinite", str(e.exception))
+        mesh_scene = shadecast.load(os.path.join(SOURCE, "scenes/shading-phong.json"))
+        rgba = np.array(shadecast.render(mesh_scene)["rgba"])
+        self.assertTrue(shadecast.validate(mesh_scene, rgba)["held"])
+        for bound in (float("nan"), float("inf")):
+            with self.assertRaises(shadecast.Error) as e:
+                shadecast.validate(mesh_scene, np.zeros_like(rgba), max_error=bound)
+            self.assertIn("max_error", str(e.exception))
+        rgba[16, 10:30, 1] = np.nan  # 20 pixels, one channel each
+        report = shadecast.validate(mesh_scene, rgba)
+        self.assertFalse(report["held"])
+        self.assertEqual(report["nonfinite_pixels"], 20)
+        self.assertIsNone(report["max_abs"])  # infinite: JSON has no inf
+        with self.assertRaises(shadecast.Error) as e:
+            shadecast.validate(mesh_scene, rgba, mode="bogus")
+        self.assertTrue(str(e.exception).startswith("validate: mode: unknown mode"), str(e.exception))
 
 
 class Version(unittest.TestCase):

@@ -72,8 +72,17 @@ struct RenderStats {
 };
 
 // Renders the scene as `settings` say: the same pixels, bit for bit, as `shadecast
-// render` with the same settings, for any thread count.
+// render` with the same settings, for any thread count. After watch_signals(), a
+// SIGINT, SIGTERM or SIGHUP stops it between tiles (std::runtime_error "interrupted");
+// a frame larger than the memory the process may allocate is an InputError naming its
+// size, not a bare std::bad_alloc.
 SHADECAST_API Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats = nullptr);
+
+// Installs the library's handler for SIGINT, SIGTERM and SIGHUP, for a host that goes on
+// after them (Python): it removes the temporary files of writes in progress, makes a
+// render stop between tiles and a write fail, and hands the signal on to the handler it
+// replaced. A signal the process ignores stays ignored. Once per process.
+SHADECAST_API void watch_signals();
 inline Framebuffer render(const Scene& scene, RenderStats* stats = nullptr) {
   return render(scene, scene.settings(), stats);
 }

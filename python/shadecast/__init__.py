@@ -32,7 +32,13 @@ def load(scene, path=None):
     if isinstance(scene, Scene):
         return scene
     if isinstance(scene, dict):
-        return _shadecast.parse_scene(_json.dumps(scene), path or "<dict>")
+        try:
+            # allow_nan=False: json.dumps writes NaN, which no JSON parser (nor the scene
+            # format) takes; say it here rather than as a JSON syntax error.
+            text = _json.dumps(scene, allow_nan=False)
+        except ValueError:
+            raise Error(f"{path or '<dict>'}: a number is NaN or infinite; the scene format takes finite numbers") from None
+        return _shadecast.parse_scene(text, path or "<dict>")
     if isinstance(scene, (str, _os.PathLike)):
         return _shadecast.load_scene(_os.fspath(scene))
     raise TypeError(f"scene: expected a path, a dict or a shadecast.Scene, not {type(scene).__name__}")
@@ -54,11 +60,26 @@ def _options(overrides):
 def render_with_stats(scene, output=None, preview=None, exr_compression="none", **overrides):
     """render(), and what `render --stats` says about it (kernel, feature set, times)."""
     outputs = [_os.fspath(p) for p in (output, preview) if p is not None]
-    for path in outputs:
-        parent = _os.path.dirname(path)
-        if parent:
-            _os.makedirs(parent, exist_ok=True)
-    return _shadecast.render(load(scene), _options(overrides), outputs, exr_compression)
+    scene = load(scene)
+    created = []  # the folders this call makes, outermost first: removed again if it fails
+    try:
+        for path in outputs:
+            missing = []
+            parent = _os.path.dirname(path)
+            while parent and not _os.path.exists(parent):
+                missing.append(parent)
+                parent = _os.path.dirname(parent)
+            for folder in reversed(missing):
+                _os.mkdir(folder)
+                created.append(folder)
+        return _shadecast.render(scene, _options(overrides), outputs, exr_compression)
+    except BaseException:
+        for folder in reversed(created):
+            try:
+                _os.rmdir(folder)
+            except OSError:
+                pass  # something else was put there meanwhile: left as it is
+        raise
 
 
 def render(scene, output=None, preview=None, exr_compression="none", **overrides):
@@ -87,18 +108,25 @@ def validate(scene, image=None, max_error=1e-4, mode=None, **overrides):
     default all, and report["modes"] has one entry per mode.
     """
     scene = load(scene)
+    max_error = float(max_error)  # NaN and inf are refused by the library (they held anything)
     if image is None:
         modes = [] if mode is None else [mode] if isinstance(mode, str) else list(mode)
-        held, text = _shadecast.validate_raster(scene, _options(overrides), modes, float(max_error))
+        held, text = _shadecast.validate_raster(scene, _options(overrides), modes, max_error)
     else:
         if mode is not None:
             overrides["shading"] = mode
         options = _options(overrides)
-        if isinstance(image, (str, _os.PathLike)):
-            held, text = _shadecast.validate_file(scene, options, _os.fspath(image), float(max_error))
-        else:
-            rgba = image["rgba"] if isinstance(image, dict) else image
-            held, text = _shadecast.validate_pixels(scene, options, rgba, float(max_error))
+        try:
+            if isinstance(image, (str, _os.PathLike)):
+                held, text = _shadecast.validate_file(scene, options, _os.fspath(image), max_error)
+            else:
+                rgba = image["rgba"] if isinstance(image, dict) else image
+                held, text = _shadecast.validate_pixels(scene, options, rgba, max_error)
+        except Error as e:
+            # The one parser's message, under this function's name for the option.
+            if mode is None or not str(e).startswith("--shading"):
+                raise
+            raise Error("validate: mode" + str(e)[len("--shading"):]) from None
     report = _json.loads(text)
     report["held"] = held
     return report

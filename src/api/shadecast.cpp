@@ -7,11 +7,17 @@
 
 #include <dlfcn.h>
 
+#include <cmath>
 #include <filesystem>
+#include <new>
+#include <optional>
 #include <mutex>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "shadecast/base/atomic_file.h"
+#include "shadecast/base/error.h"
 #include "shadecast/io/image_plugin.h"
 #include "shadecast/scene/render_options.h"
 #include "shadecast/scene/scene.h"
@@ -88,9 +94,28 @@ RenderSettings with_options(RenderSettings settings, const std::vector<std::pair
 
 std::vector<std::string> option_names() { return render_option_names(); }
 
+void watch_signals() { remove_temporary_files_on_signals(); }
+
 Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats) {
   RenderReport report;
-  Framebuffer fb = shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report);
+  // Between tiles: a signal seen since the render began (watch_signals) stops it, so
+  // Ctrl-C in Python takes effect within a tile, not when a long render returns.
+  const auto stop_on_signal = [before = signals_seen_count()](size_t, size_t) {
+    if (signals_seen_count() != before) throw std::runtime_error("render: interrupted by a signal");
+  };
+  std::optional<Framebuffer> frame;
+  try {
+    frame.emplace(shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report, stop_on_signal));
+  } catch (const std::bad_alloc&) {
+    const CameraDesc& c = settings.camera;
+    throw InputError(fmt::format("render: out of memory for a {} x {} frame (about {:.2f} GiB with its AOVs); render it "
+                                 "smaller or in parts (tile)",
+                                 c.width, c.height,
+                                 double(Framebuffer::bytes_for(c.width, c.height, settings.aovs,
+                                                               scene.impl().scene.lights.size())) /
+                                     double(1ull << 30)));
+  }
+  Framebuffer& fb = *frame;
   if (stats) {
     stats->kernel = report.kernel.name();
     stats->features = describe_features(report.features, report.kernel);
@@ -98,7 +123,7 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
     stats->trace_shade_s = report.trace_shade_s;
     stats->nonfinite_pixels = report.nonfinite_pixels;
   }
-  return fb;
+  return std::move(fb);
 }
 
 void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
@@ -144,6 +169,8 @@ Validation validate_image(const Scene& scene, const RenderSettings& settings, co
 Validation validate_raster(const Scene& scene, const RenderSettings& settings, const std::vector<std::string>& modes,
                            double max_error) {
 #ifdef SHADECAST_HAVE_GL
+  if (!std::isfinite(max_error) || !(max_error >= 0))  // NaN held anything, as check_image refuses
+    throw InputError(fmt::format("max_error: must be a finite number >= 0 (got {})", max_error));
   std::string names;
   for (const std::string& m : modes) names += (names.empty() ? "" : ",") + m;
   const ValidateModes parsed = parse_validate_modes(names);

@@ -3,13 +3,16 @@
 #include <atomic>
 #include <cerrno>
 #include <climits>
+#include <cstdint>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -53,22 +56,79 @@ class TemporaryFile {
   Slot* slot_ = nullptr;
 };
 
+// The signals that end the process with its temporary files live: Ctrl-C, kill, and
+// the terminal closing (nohup'd jobs aside). SIGXFSZ is not among them: it is ignored
+// (ignore_file_size_signal), so the write fails with EFBIG and the normal error path
+// removes the file and says the limit.
+constexpr int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr size_t cleanup_signal_count = sizeof(cleanup_signals) / sizeof(cleanup_signals[0]);
+
 // The handlers found when ours was installed. The image plugin links its own copy of
 // this file (its own table), and installs its handler after the executable's: each
 // empties its table and then calls the one before it, the first re-raises.
-struct sigaction previous_int {}, previous_term {};
+struct sigaction previous_action[cleanup_signal_count] = {};
 
-void unlink_temporary_files(int sig) {
+// Signals seen by this copy's handler: a write that began before one and is still
+// going (in a process whose own handler lets it go on, Python's) fails as interrupted
+// instead of renaming an unlinked file. Lock-free, so the handler may touch it.
+std::atomic<unsigned> signals_seen{0};
+static_assert(std::atomic<unsigned>::is_always_lock_free);
+
+void unlink_temporary_files(int sig, siginfo_t* info, void* context) {
   for (Slot& s : live_files)
     if (s.state.load() == live_slot) ::unlink(s.path);
-  const struct sigaction& before = sig == SIGINT ? previous_int : previous_term;
-  if (!(before.sa_flags & SA_SIGINFO) && before.sa_handler != SIG_DFL && before.sa_handler != SIG_IGN &&
-      before.sa_handler != unlink_temporary_files) {
-    before.sa_handler(sig);
-    return;
+  signals_seen.fetch_add(1);
+  size_t k = 0;
+  while (k + 1 < cleanup_signal_count && cleanup_signals[k] != sig) ++k;
+  const struct sigaction& before = previous_action[k];
+  if (before.sa_flags & SA_SIGINFO) {
+    if (before.sa_sigaction != unlink_temporary_files) return before.sa_sigaction(sig, info, context);
+  } else if (before.sa_handler != SIG_DFL && before.sa_handler != SIG_IGN) {
+    return before.sa_handler(sig);
   }
+  // The default action, as if we had never been installed (the exit status says the
+  // signal: 130 for SIGINT in a shell). The signal is blocked while we run, so it is
+  // delivered as we return.
   std::signal(sig, SIG_DFL);
   std::raise(sig);
+}
+
+// Keeps the errno of a failed call for the message built after the cleanup.
+std::string reason(int error) { return std::strerror(error); }
+
+// Where an output really goes: the path with every symbolic link followed, the last one
+// included (a dangling link names the file to create). A device, FIFO or socket at the
+// end is a stream, written in place.
+struct OutputTarget {
+  std::string path;
+  bool stream = false;
+  bool exists = false;
+};
+
+OutputTarget resolve_output(const std::string& path) {
+  namespace fs = std::filesystem;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (!S_ISREG(st.st_mode)) return {path, !S_ISDIR(st.st_mode), true};
+    std::error_code ec;
+    const fs::path real = fs::canonical(path, ec);
+    return {ec ? path : real.string(), false, true};
+  }
+  fs::path p(path);
+  for (int hops = 0; hops < 40; ++hops) {
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return {p.string(), false, false};
+    std::error_code ec;
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) return {p.string(), false, false};
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  throw std::runtime_error(fmt::format("{}: too many levels of symbolic links (a link loop?)", path));
+}
+
+std::string file_size_limit() {
+  struct rlimit r {};
+  if (::getrlimit(RLIMIT_FSIZE, &r) != 0 || r.rlim_cur == RLIM_INFINITY) return {};
+  return fmt::format("; the file size limit (ulimit -f) is {} bytes", uintmax_t(r.rlim_cur));
 }
 
 }  // namespace
@@ -81,7 +141,15 @@ std::string temporary_path_for(const std::string& path) {
 }
 
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
-  const std::string tmp = temporary_path_for(path);
+  const OutputTarget target = resolve_output(path);
+  if (target.stream) {  // /dev/null, a terminal, a pipe: nothing to replace, nothing to clean up
+    write(target.path);
+    return;
+  }
+  // Through a symbolic link: the temporary file beside the link's target, renamed onto
+  // it, so the link stays a link and the rename stays within one folder.
+  const std::string tmp = temporary_path_for(target.path);
+  const unsigned signals_before = signals_seen.load();
   const TemporaryFile live(tmp);
   std::error_code ec;
   try {
@@ -90,20 +158,27 @@ void write_atomically(const std::string& path, const std::function<void(const st
     std::filesystem::remove(tmp, ec);
     throw;
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
+  if (signals_seen.load() != signals_before) {
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot rename the finished file into place ({})", path, ec.message()));
+    throw std::runtime_error(fmt::format("{}: not written: interrupted by a signal", path));
+  }
+  if (::rename(tmp.c_str(), target.path.c_str()) != 0) {
+    const int error = errno;  // before the cleanup, which may set its own
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot rename the finished file into place ({})", path, reason(error)));
   }
 }
 
-CheckedFile::CheckedFile(const std::string& tmp, const std::string& path) : path_(path) {
+CheckedFile::CheckedFile(const std::string& tmp, const std::string& path)
+    : path_(path), signals_before_(signals_seen.load()) {
   fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd_ < 0) {
     failed_step_ = "open";
     error_ = errno;
     close_or_throw();
   }
+  // A pipe or terminal (write_atomically's stream) takes bytes in order only.
+  stream_ = ::lseek(fd_, 0, SEEK_CUR) < 0 && errno == ESPIPE;
 }
 
 CheckedFile::~CheckedFile() {
@@ -112,8 +187,18 @@ CheckedFile::~CheckedFile() {
 
 void CheckedFile::write_at(const void* data, size_t size, size_t offset) {
   const char* p = static_cast<const char*>(data);
+  if (!failed() && signals_seen.load() != signals_before_) {
+    failed_step_ = "write";
+    error_ = EINTR;  // a signal whose handler let the process go on (Python's): stop here
+    return;
+  }
+  if (!failed() && stream_ && offset != streamed_) {
+    failed_step_ = "seek";  // the format goes back to fill in a table: a stream cannot
+    error_ = ESPIPE;
+    return;
+  }
   while (size > 0 && !failed()) {
-    const ssize_t n = ::pwrite(fd_, p, size, off_t(offset));
+    const ssize_t n = stream_ ? ::write(fd_, p, size) : ::pwrite(fd_, p, size, off_t(offset));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       failed_step_ = "write";
@@ -123,6 +208,7 @@ void CheckedFile::write_at(const void* data, size_t size, size_t offset) {
     p += n;
     size -= size_t(n);
     offset += size_t(n);
+    if (stream_) streamed_ = offset;
   }
 }
 
@@ -134,8 +220,8 @@ void CheckedFile::close_or_throw() {
   }
   fd_ = -1;
   if (failed())
-    throw std::runtime_error(
-        fmt::format("{}: cannot write the file: {} failed ({})", path_, failed_step_, std::strerror(error_)));
+    throw std::runtime_error(fmt::format("{}: cannot write the file: {} failed ({}{})", path_, failed_step_,
+                                         std::strerror(error_), error_ == EFBIG ? file_size_limit() : ""));
 }
 
 void write_bytes_atomically(const std::string& path, const void* data, size_t size) {
@@ -150,12 +236,23 @@ void check_output_path(const std::string& path, const char* option, const std::v
   namespace fs = std::filesystem;
   auto refuse = [&](const std::string& why) { throw InputError(fmt::format("{}: {}: {}", path, option, why)); };
   std::error_code ec;
-  const fs::path target(path);
-  if (fs::is_directory(target, ec)) refuse("is a directory");
+  if (fs::is_directory(path, ec)) refuse("is a directory");
   for (const std::string& in : inputs)
-    if (!in.empty() && fs::equivalent(target, in, ec)) refuse(fmt::format("is the input file {}", in));
-  const fs::path tmp_name = fs::path(temporary_path_for(path)).filename();
-  fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    if (!in.empty() && fs::equivalent(path, in, ec)) refuse(fmt::format("is the input file {}", in));
+  OutputTarget target;
+  try {
+    target = resolve_output(path);
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("{}: {}", option, e.what()));
+  }
+  if (target.stream) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISSOCK(st.st_mode)) refuse("is a socket");
+    return;  // a device or a pipe: written in place, nothing beside it
+  }
+  const fs::path real(target.path);
+  const fs::path tmp_name = fs::path(temporary_path_for(target.path)).filename();
+  fs::path folder = real.parent_path().empty() ? fs::path(".") : real.parent_path();
   const long name_max = ::pathconf(fs::exists(folder, ec) ? folder.c_str() : ".", _PC_NAME_MAX);
   if (name_max > 0 && tmp_name.string().size() > size_t(name_max))
     refuse(fmt::format("the name is too long: its temporary file {} would be over the file system's {} bytes",
@@ -172,15 +269,58 @@ void check_output_path(const std::string& path, const char* option, const std::v
     refuse(fmt::format("cannot write in the folder {} ({})", folder.string(), std::strerror(errno)));
 }
 
+namespace {
+
+// What identifies an output's file: its target with every link followed, made absolute
+// and normal (for a file that does not exist yet, its folder's real path and its name).
+std::string output_identity(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(resolve_output(path).path, ec);
+  return ec ? std::filesystem::absolute(path, ec).lexically_normal().string() : p.string();
+}
+
+}  // namespace
+
+void check_outputs(const std::vector<OutputPath>& outputs, const std::vector<std::string>& inputs) {
+  std::unordered_map<std::string, size_t> seen;  // identity -> the first output of it
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const OutputPath& o = outputs[i];
+    check_output_path(o.path, o.option, inputs);
+    if (resolve_output(o.path).stream) continue;  // /dev/null twice loses nothing
+    const auto [it, fresh] = seen.try_emplace(output_identity(o.path), i);
+    if (!fresh) {
+      const OutputPath& first = outputs[it->second];
+      throw InputError(fmt::format("{}: {}: is the same file as {} {}: one output would replace the other", o.path,
+                                   o.option, first.option, first.path));
+    }
+  }
+}
+
 void remove_temporary_files_on_signals() {
   static std::atomic<bool> installed{false};
   if (installed.exchange(true)) return;  // once per copy: a second would chain to itself
   struct sigaction sa {};
-  sa.sa_handler = unlink_temporary_files;
+  sa.sa_sigaction = unlink_temporary_files;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &sa, &previous_int);
-  sigaction(SIGTERM, &sa, &previous_term);
+  // No SA_RESETHAND: a process that goes on after the signal (Python's KeyboardInterrupt)
+  // keeps the cleanup for the next one. SA_RESTART: reads and writes in progress go on.
+  sa.sa_flags = SA_SIGINFO | SA_RESTART;
+  for (size_t k = 0; k < cleanup_signal_count; ++k) {
+    struct sigaction current {};
+    sigaction(cleanup_signals[k], nullptr, &current);
+    // An ignored signal stays ignored: nohup, `trap '' INT`, a non-interactive shell's
+    // background job asked for it not to end the process.
+    if (!(current.sa_flags & SA_SIGINFO) && current.sa_handler == SIG_IGN) continue;
+    sigaction(cleanup_signals[k], &sa, &previous_action[k]);
+  }
 }
+
+void ignore_file_size_signal() {
+  struct sigaction current {};
+  sigaction(SIGXFSZ, nullptr, &current);
+  if (!(current.sa_flags & SA_SIGINFO) && current.sa_handler == SIG_DFL) std::signal(SIGXFSZ, SIG_IGN);
+}
+
+unsigned signals_seen_count() { return signals_seen.load(); }
 
 }  // namespace shadecast

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <string_view>
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -23,6 +24,15 @@ const char* kind_of(mode_t m) {
 
 std::string mib(size_t bytes) { return fmt::format("{:.1f} MiB", double(bytes) / double(1 << 20)); }
 
+// A size against its bound, in bytes where MiB to one decimal would print both alike
+// ("16384.0 MiB; ... at most 16384.0 MiB" for a file one byte over).
+std::string over_bound(size_t size, size_t bound, const char* what) {
+  const bool alike = mib(size) == mib(bound);
+  const char* article = std::string_view("aeiou").find(what[0]) != std::string_view::npos ? "an" : "a";
+  return alike ? fmt::format("is {} bytes; {} {} may be at most {} bytes", size, article, what, bound)
+               : fmt::format("is {}; {} {} may be at most {}", mib(size), article, what, mib(bound));
+}
+
 }  // namespace
 
 InputFile::InputFile(const std::string& path, const char* what, size_t max_bytes) : path_(path), what_(what) {
@@ -36,7 +46,7 @@ InputFile::InputFile(const std::string& path, const char* what, size_t max_bytes
   if (::fstat(fd_, &st) != 0) refuse(std::strerror(errno));
   if (!S_ISREG(st.st_mode)) refuse(kind_of(st.st_mode));
   size_ = size_t(st.st_size);
-  if (size_ > max_bytes) refuse(fmt::format("is {}; a {} may be at most {}", mib(size_), what, mib(max_bytes)));
+  if (size_ > max_bytes) refuse(over_bound(size_, max_bytes, what));
   // Back to blocking reads (O_NONBLOCK was for opening a FIFO only).
   ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
 }

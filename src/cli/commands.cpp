@@ -1,6 +1,7 @@
 #include "shadecast/cli/commands.h"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
@@ -41,6 +42,7 @@ void make_parent(const std::string& path) {
 }
 
 void print_warnings(const Scene& scene) {
+  for (const std::string& w : scene.warnings) fmt::print(stderr, "shadecast: warning: {}: {}\n", scene.path, w);
   for (const Mesh& m : scene.meshes)
     for (const std::string& w : m.warnings) fmt::print(stderr, "shadecast: warning: {}: {}\n", m.source, w);
 }
@@ -76,8 +78,32 @@ std::vector<int> frames_to_render(const RenderCommand& c, size_t camera_count) {
                                  c.frames->last, c.cameras, camera_count, last_camera));
   const FrameRange r = c.frame ? FrameRange{*c.frame, *c.frame, 1} : c.frames.value_or(FrameRange{0, last_camera, 1});
   std::vector<int> frames;
-  for (int f = r.first; f <= r.last; f += r.step) frames.push_back(f);
+  // In 64 bits: `1:3:2147483647` stepped past INT_MAX and wrapped around.
+  for (int64_t f = r.first; f <= r.last; f += r.step) frames.push_back(int(f));
   return frames;
+}
+
+// Every file this render writes (each frame's image and preview, --stats-json), for the
+// one check against the inputs and each other (atomic_file.h, check_outputs).
+std::vector<OutputPath> render_outputs(const RenderCommand& c, const std::vector<int>& frames) {
+  std::vector<OutputPath> out;
+  for (const int f : frames) {
+    out.push_back({c.cameras.empty() ? c.output : frame_path(c.output, f), "-o"});
+    if (!c.preview.empty()) out.push_back({c.cameras.empty() ? c.preview : frame_path(c.preview, f), "--preview"});
+  }
+  if (!c.stats_json.empty()) out.push_back({c.stats_json, "--stats-json"});
+  return out;
+}
+
+// The files a prepared scene was read from: the scene, the camera sequence, every OBJ
+// and MTL.
+std::vector<std::string> scene_inputs(const Scene& scene, const std::string& cameras) {
+  std::vector<std::string> in = {scene.path, cameras};
+  for (const Mesh& m : scene.meshes) {
+    in.push_back(m.source);
+    in.insert(in.end(), m.material_files.begin(), m.material_files.end());
+  }
+  return in;
 }
 
 // --skip-existing: true when the frame's files are all there and its EXR records the
@@ -139,14 +165,8 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   auto t0 = Clock::now();
   // Where the images go is checked before any work (and again against the meshes).
   const int first_frame = c.frame ? *c.frame : c.frames ? c.frames->first : 0;
-  const auto first_path = [&](const std::string& p) { return c.cameras.empty() ? p : frame_path(p, first_frame); };
-  std::vector<std::string> input_paths = {c.scene, c.cameras};
-  check_output_path(first_path(c.output), "-o", input_paths);
-  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
+  check_outputs(render_outputs(c, {first_frame}), {c.scene, c.cameras});
   SceneDesc desc = load_scene(c.scene);
-  for (const ObjectDesc& o : desc.objects) input_paths.push_back(o.mesh_path);
-  check_output_path(first_path(c.output), "-o", input_paths);
-  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
   std::vector<CameraDesc> cameras;
   if (!c.cameras.empty()) {
     cameras = load_cameras(c.cameras);
@@ -157,6 +177,8 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
   if (!c.quiet) print_warnings(scene);
+  // Now that every input is known (the meshes and their MTL files), every frame's.
+  check_outputs(render_outputs(c, frames), scene_inputs(scene, c.cameras));
   const InputHashes inputs = hash_inputs(scene, c.cameras);
   const double load_s = since(t0);
   const double load_peak_mb = double(peak_resident_bytes()) / 1e6;
@@ -270,6 +292,10 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
 }
 
 int run_assemble(const AssembleCommand& c, ImagePlugin& images) {
+  check_outputs({{c.output, "-o"}}, c.parts);
+  // Each part as every other input is (a FIFO or a directory as a part hung or failed
+  // inside OpenImageIO).
+  for (const std::string& p : c.parts) check_input_file(p, "band", max_image_file_bytes);
   const ImageFunctions& io = images.get();
   std::vector<ExrImage> parts;
   for (const std::string& p : c.parts) parts.push_back(io.read_exr(p, true));
@@ -292,8 +318,9 @@ int run_info(const InfoCommand& c) {
 }
 
 int run_sheet(const SheetCommand& c, ImagePlugin& images) {
-  check_output_path(c.output, "-o", {c.scene});
+  check_outputs({{c.output, "-o"}}, {c.scene});
   const Scene scene = prepare_scene(load_scene(c.scene));
+  check_outputs({{c.output, "-o"}}, scene_inputs(scene, ""));
   RenderSettings settings = scene.settings;
   settings.threads = c.threads;
   if (c.width) {
@@ -323,10 +350,13 @@ void say_polygons_as_triangles(const Scene& scene) {
 }
 
 int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
-  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene, c.image});
-  if (!c.json.empty()) check_output_path(c.json, "--json", {c.scene, c.image});
+  std::vector<OutputPath> outputs;
+  if (!c.diff.empty()) outputs.push_back({c.diff, "--diff"});
+  if (!c.json.empty()) outputs.push_back({c.json, "--json"});
+  check_outputs(outputs, {c.scene, c.image});
   check_input_file(c.image, "image", max_image_file_bytes);
   const Scene scene = prepare_scene(load_scene(c.scene));
+  check_outputs(outputs, scene_inputs(scene, c.image));
   say_polygons_as_triangles(scene);
   RenderSettings settings = scene.settings;
   if (c.mode) settings.shading = *c.mode;
@@ -347,11 +377,36 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
 
 }  // namespace
 
+#ifdef SHADECAST_HAVE_GL
+// validate's heat map of one mode: --diff itself when one mode is compared, else with
+// the mode's first word before the extension (heat-phong.png, heat-fixed-function.png).
+std::string diff_path(const std::string& diff, const std::string& label, size_t reports) {
+  if (reports <= 1) return diff;
+  const auto dot = diff.rfind('.');
+  return diff.substr(0, dot) + "-" + label.substr(0, label.find(' ')) + diff.substr(dot);
+}
+
+// The labels validate may compare under (the fixed-function pipeline may be skipped).
+std::vector<std::string> validate_labels(const ValidateCommand& c) {
+  std::vector<std::string> labels;
+  for (const ShadingMode m : c.modes) labels.push_back(to_string(m));
+  if (c.fixed_function) labels.push_back("fixed-function");
+  return labels;
+}
+#endif
+
 int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   if (!c.image.empty()) return run_validate_image(c, images);
 #ifdef SHADECAST_HAVE_GL
-  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene});
+  const auto diff_outputs = [&](const std::vector<std::string>& labels) {
+    std::vector<OutputPath> out = {{c.diff, "--diff"}};  // one mode compared, or all but one skipped
+    if (labels.size() > 1)
+      for (const std::string& label : labels) out.push_back({diff_path(c.diff, label, labels.size()), "--diff"});
+    return out;
+  };
+  if (!c.diff.empty()) check_outputs(diff_outputs({""}), {c.scene});
   const Scene scene = prepare_scene(load_scene(c.scene));
+  if (!c.diff.empty()) check_outputs(diff_outputs(validate_labels(c)), scene_inputs(scene, ""));
   require_triangles(scene);
   const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
   ValidateOptions o;
@@ -370,14 +425,8 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   for (const ModeReport& r : reports) held = held && r.holds(c.max_error);
   if (write) {
     make_parent(c.diff);
-    for (const ModeReport& r : reports) {
-      std::string path = c.diff;
-      if (reports.size() > 1) {
-        const auto dot = path.rfind('.');
-        path = path.substr(0, dot) + "-" + r.label.substr(0, r.label.find(' ')) + path.substr(dot);
-      }
-      write->write_heat_map(path, r.width, r.height, r.error);
-    }
+    for (const ModeReport& r : reports)
+      write->write_heat_map(diff_path(c.diff, r.label, reports.size()), r.width, r.height, r.error);
   }
   fmt::print("bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", c.max_error,
              held ? "held" : "EXCEEDED");
@@ -389,7 +438,10 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
 }
 
 int run_mesh(const MeshCommand& c) {
-  check_output_path(c.output, "-o");
+  // The text is OBJ whatever the name says: "s.exr" would be an EXR that no reader opens.
+  if (std::filesystem::path(c.output).extension() != ".obj")
+    throw InputError(fmt::format("{}: -o: mesh writes an OBJ file; the name must end in .obj", c.output));
+  check_outputs({{c.output, "-o"}}, {});
   const Mesh m = c.shape == "sphere" ? make_uv_sphere(c.triangles, c.radius)
                  : c.shape == "torus" ? make_torus(c.triangles, c.radius, c.minor_radius)
                                       : make_plane(c.triangles, c.radius);

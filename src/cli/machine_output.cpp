@@ -100,12 +100,8 @@ std::string stats_json(const std::string& scene, const FeatureSet& features, con
 void write_text_file(const std::string& path, const std::string& text) {
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  write_atomically(path, [&](const std::string& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot write", path));
-    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    if ((std::fclose(f) != 0) || !ok) throw std::runtime_error(fmt::format("{}: cannot write", path));
-  });
+  // Checked writes: the message says why ("No space left on device", not "cannot write").
+  write_bytes_atomically(path, text.data(), text.size());
 }
 
 }  // namespace shadecast::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   // 1M-triangle OBJ, the parse 12% faster (bench/RESULTS.md, time to image).
   sc::keep_freed_memory();
   sc::remove_temporary_files_on_signals();
+  sc::ignore_file_size_signal();  // over `ulimit -f`: EFBIG, a message and no file left
   try {
     const auto parsed = sc::cli::parse_command_line(argc, argv);
     if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;

@@ -229,8 +229,14 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   mesh->add_option("shape", mesh_cmd.shape, "sphere, torus or plane")->required()->check(CLI::IsMember({"sphere", "torus", "plane"}));
   mesh->add_option("-n,--triangles", mesh_cmd.triangles, "At least this many triangles")
       ->check(integer_in(1, 1 << 28));
-  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")->check(finite_number(true));
-  mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius")->check(finite_number(true));
+  // At most 1e36: the written coordinates (a torus's R + r) stay inside the 1e37 the OBJ
+  // reader takes; 1e39 overflowed float and wrote `v -nan inf -nan`.
+  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")
+      ->check(finite_number(true))
+      ->check(CLI::Range(0.0, 1e36));
+  mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius")
+      ->check(finite_number(true))
+      ->check(CLI::Range(0.0, 1e36));
   mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
   mesh->add_option("-o,--output", mesh_cmd.output, "Output .obj")->required();
 

@@ -1,7 +1,9 @@
 #include "shadecast/io/image_plugin.h"
 
 #include <dlfcn.h>
+#include <sys/resource.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -59,7 +61,14 @@ const ImageFunctions* load(const std::string& library_dir) {
                       "install or rebuild both together)", path));
     return table;  // never unloaded: the process ends first
   }
-  throw std::runtime_error(fmt::format("cannot load the image writers ({}); tried:{}", plugin_name, tried));
+  // dlopen's "failed to map segment" under `ulimit -v` does not say which limit.
+  struct rlimit as {};
+  const std::string limit = ::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY
+                                ? fmt::format("\n  (the address-space limit, ulimit -v, is {} MiB: OpenImageIO's "
+                                              "libraries may need more)",
+                                              uintmax_t(as.rlim_cur >> 20))
+                                : std::string();
+  throw std::runtime_error(fmt::format("cannot load the image writers ({}); tried:{}{}", plugin_name, tried, limit));
 }
 
 }  // namespace

@@ -75,10 +75,28 @@ Framebuffer framebuffer_of(const py::array_t<float, py::array::c_style | py::arr
   return fb;
 }
 
+// Runs `work` (which releases the GIL); a failure that a pending signal caused (Ctrl-C:
+// the library's handler stops the render between tiles, or fails the write) is
+// Python's KeyboardInterrupt, raised by Python's own handler, not shadecast.Error.
+template <class F>
+auto interruptible(F&& work) {
+  try {
+    return work();
+  } catch (const py::error_already_set&) {
+    throw;
+  } catch (...) {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    throw;
+  }
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_shadecast, m) {
   m.doc() = "shadecast's binding (use the package: import shadecast)";
+  // Python survives SIGINT (KeyboardInterrupt): the library's handler, chained before
+  // Python's, removes half-written files and stops a render between tiles.
+  api::watch_signals();
   m.attr("__version__") = api::version();
 
   // One exception type for what the command line reports as "shadecast: error: ...",
@@ -112,12 +130,12 @@ PYBIND11_MODULE(_shadecast, m) {
       [](const api::Scene& scene, const Options& options, const std::vector<std::string>& outputs,
          const std::string& compression) {
         api::RenderStats stats;
-        Framebuffer fb = [&] {
+        Framebuffer fb = interruptible([&] {
           py::gil_scoped_release unlocked;  // the render runs on TBB's threads, not Python's
           Framebuffer f = api::render(scene, api::with_options(scene.settings(), options), &stats);
           for (const std::string& path : outputs) api::write_image(path, f, compression);
           return f;
-        }();
+        });
         py::dict out = frame_dict(std::move(fb));
         return py::make_tuple(out, stats_dict(stats));
       },

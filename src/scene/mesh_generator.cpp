@@ -116,12 +116,7 @@ void write_obj(const Mesh& mesh, const std::string& path, bool with_normals) {
     else
       fmt::format_to(out, "f {} {} {}\n", t.v[0] + 1, t.v[1] + 1, t.v[2] + 1);
   }
-  write_atomically(path, [&](const std::string& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot create file", path));
-    const bool ok = std::fwrite(buf.data(), 1, buf.size(), f) == buf.size();
-    if (std::fclose(f) != 0 || !ok) throw std::runtime_error(fmt::format("{}: cannot write file", path));
-  });
+  write_bytes_atomically(path, buf.data(), buf.size());  // every write checked, with its reason
 }
 
 }  // namespace shadecast

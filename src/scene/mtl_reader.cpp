@@ -1,6 +1,7 @@
 #include "shadecast/scene/mtl_reader.h"
 
 #include <cmath>
+#include <unordered_set>
 #include <utility>
 
 #include <fmt/format.h>
@@ -50,6 +51,11 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
   std::vector<NamedMaterial> out;
   std::vector<SkipCount> skips;
   bool has_kd = false;
+  // A name defined again is dropped (the first wins, as in tinyobjloader), and said.
+  std::unordered_set<std::string> names;
+  size_t duplicates = 0, first_duplicate_line = 0;
+  std::string first_duplicate;
+  size_t statements = 0, not_statements = 0;  // lines that are MTL statements, and lines that start with no keyword
   const char* p = text.data();
   const char* const end = p + text.size();
   if (text.size() >= 3 && static_cast<unsigned char>(p[0]) == 0xEF && static_cast<unsigned char>(p[1]) == 0xBB &&
@@ -72,10 +78,12 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
     if (key.empty() || key[0] == '#') {
       p = line_end(p, end);
     } else if (key == "newmtl") {
+      ++statements;
       const char* b = skip_blanks(p, end);
-      const char* e = line_end(b, end);
-      while (e > b && is_blank(e[-1])) --e;
-      out.push_back({std::string(b, e), Material{}});
+      const char* e = argument_end(b, end);
+      std::string name(b, e);
+      if (!names.insert(name).second && duplicates++ == 0) first_duplicate = name, first_duplicate_line = line;
+      out.push_back({std::move(name), Material{}});
       Material& m = out.back().material;
       m.ka = m.kd = m.ks = Rgb{0, 0, 0};
       m.ns = 1;
@@ -83,6 +91,7 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
       p = e;
       p = line_end(p, end);
     } else if (key == "Ka" || key == "Kd" || key == "Ks" || key == "Ns") {
+      ++statements;
       if (out.empty()) fail(kw, fmt::format("`{}` before any `newmtl`", key));
       const char* const values = skip_blanks(p, end);
       if (key != "Ns" && (std::string_view(values, size_t(token_end(values, end) - values)) == "spectral" ||
@@ -120,7 +129,12 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
     } else {
       std::string why = "unknown statement";
       for (const Skipped& s : skipped_kinds)
-        if (key == s.kind) why = s.why;
+        if (key == s.kind) why = s.why, ++statements;
+      if (!is_keyword(key)) {  // never quoted: it may be any file's text
+        ++not_statements;
+        p = next_line(line_end(p, end), end);
+        continue;
+      }
       // tinyobjloader's default: a diffuse map without a Kd makes Kd 0.6.
       if (key == "map_Kd" && !out.empty() && !has_kd) out.back().material.kd = Rgb{0.6f, 0.6f, 0.6f};
       const std::string kind = key.size() > 24 ? std::string(key.substr(0, 24)) + "..." : std::string(key);
@@ -135,10 +149,24 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
     }
     p = next_line(p, end);
   }
+  if (statements == 0 && (not_statements > 0 || !skips.empty())) {
+    // Nothing of the format in it (`mtllib /etc/passwd`): one warning, nothing quoted.
+    warnings.push_back(fmt::format("{}: not a material library (no MTL statement in {} lines); its materials get the "
+                                   "default material",
+                                   file, line));
+    return out;
+  }
   for (const SkipCount& s : skips)
     warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({}: not used by the renderer)", file, s.count,
-                                   unquoted(s.kind),
-                                   s.count == 1 ? "" : "s", s.why));
+                                   s.kind, s.count == 1 ? "" : "s", s.why));
+  if (not_statements > 0)
+    warnings.push_back(fmt::format("{}: skipped {} line{} that start with no MTL keyword", file, not_statements,
+                                   not_statements == 1 ? "" : "s"));
+  if (duplicates > 0)
+    warnings.push_back(fmt::format("{}:{}: material \"{}\" is defined again{}; the first definition of a name is "
+                                   "used, the later ones are ignored",
+                                   file, first_duplicate_line, unquoted(first_duplicate),
+                                   duplicates == 1 ? std::string() : fmt::format(" ({} such repeated `newmtl` in all)", duplicates)));
   return out;
 }
 

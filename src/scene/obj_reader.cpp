@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <new>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -76,14 +77,14 @@ struct SkipCount {
   size_t count;
 };
 
-// Counts a skipped statement by its keyword (its first 24 bytes), in order of first
-// appearance. Every kind is kept per chunk (so the merged counts and their order do
+// Counts a skipped statement by its keyword (is_keyword; any other first token counts
+// under "", never quoted), in order of first appearance. Every kind is kept per chunk (so the merged counts and their order do
 // not depend on the chunking); the warnings name the first 32 and lump the rest.
 struct SkipCounts {
   std::vector<SkipCount> list;
   std::unordered_map<std::string, size_t> index;
   void add(std::string_view kind, size_t n = 1) {
-    std::string key(kind.substr(0, 24));
+    std::string key(is_keyword(kind) ? kind.substr(0, 24) : std::string_view());
     auto [it, fresh] = index.try_emplace(key, list.size());
     if (fresh) list.push_back({std::move(key), 0});
     list[it->second].count += n;
@@ -317,8 +318,7 @@ class ChunkParser {
         if (!check_) c_.skips.add("vt");
       } else if (std::string_view(kw, n) == "usemtl") {
         const char* b = skip_blanks(p_, end_);
-        const char* e = line_end(b, end_);
-        while (e > b && is_blank(e[-1])) --e;
+        const char* e = argument_end(b, end_);
         if (!check_) c_.usemtl.push_back({c_.face_size.size(), std::string(b, e), line_});
         p_ = line_end(e, end_);
       } else if (std::string_view(kw, n) == "mtllib") {
@@ -397,7 +397,10 @@ class ChunkParser {
     if (q < end_ && (*q == '-' || *q == '+')) negative = *q++ == '-';
     const char* const digits = q;
     uint64_t value = 0;
-    while (q < end_ && static_cast<unsigned char>(*q - '0') < 10 && q - digits < 11) value = value * 10 + uint64_t(*q++ - '0');
+    while (q < end_ && *q == '0') ++q;  // leading zeros: `000000000001` is 1, not 12 digits
+    const char* const significant = q;
+    while (q < end_ && static_cast<unsigned char>(*q - '0') < 10 && q - significant < 11)
+      value = value * 10 + uint64_t(*q++ - '0');
     // No digits, zero, over 32 bits, or a fraction / exponent / 12th digit after them.
     if (q == digits || value - 1 >= 0xFFFFFFFFull ||
         (q < end_ && (*q == '.' || *q == 'e' || *q == 'E' || static_cast<unsigned char>(*q - '0') < 10)))
@@ -501,7 +504,7 @@ class ChunkParser {
     Mtllib lib{{}, line_};
     std::string name;
     const char* q = skip_blanks(p_, end_);
-    const char* const e = line_end(q, end_);
+    const char* const e = argument_end(q, end_);
     for (; q < e; ++q) {
       if (*q == '\\' && q + 1 < e && is_blank(q[1])) {
         name += *++q;
@@ -649,15 +652,14 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   // `usemtl` names against them (the first material of a name wins, as in tinyobjloader).
   std::vector<NamedMaterial> named;
   {
-    std::vector<std::string> loaded;
+    std::unordered_set<std::string> loaded;
     first_line = 1;
     for (const Chunk& c : chunks) {
       for (const Mtllib& lib : c.mtllib) {
         if (lib.names.empty())
           mesh.warnings.push_back(fmt::format("{}:{}: `mtllib` names no file", file, first_line + lib.line - 1));
         for (const std::string& name : lib.names) {
-          if (std::find(loaded.begin(), loaded.end(), name) != loaded.end()) continue;
-          loaded.push_back(name);
+          if (!loaded.insert(name).second) continue;
           const std::optional<MtlText> m = mtl ? mtl(name) : std::nullopt;
           if (!m) {
             mesh.warnings.push_back(fmt::format("{}:{}: material library \"{}\" not found; its materials get the "
@@ -681,15 +683,16 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   }
   for (const NamedMaterial& nm : named) mesh.materials.push_back(nm.material);
   const uint32_t default_id = uint32_t(mesh.materials.size());
-  auto material_id = [&, unknown = std::vector<std::string>()](const std::string& name, size_t line) mutable {
-    for (size_t i = 0; i < named.size(); ++i)
-      if (named[i].name == name) return uint32_t(i);
-    if (std::find(unknown.begin(), unknown.end(), name) == unknown.end()) {
-      unknown.push_back(name);
-      mesh.warnings.push_back(fmt::format("{}:{}: material \"{}\" is not defined by any MTL file; its faces get "
-                                          "the default material",
-                                          file, line, unquoted(name)));
-    }
+  // By name, the first material of a name (hashed: 100k `usemtl` of 100k materials
+  // searched the list each time, 45 s). Undefined names: one warning with the count.
+  std::unordered_map<std::string, uint32_t> material_of_name;
+  for (size_t i = 0; i < named.size(); ++i) material_of_name.try_emplace(named[i].name, uint32_t(i));
+  std::unordered_set<std::string> unknown;
+  std::string first_unknown;
+  size_t first_unknown_line = 0;
+  auto material_id = [&](const std::string& name, size_t line) {
+    if (const auto it = material_of_name.find(name); it != material_of_name.end()) return it->second;
+    if (unknown.insert(name).second && unknown.size() == 1) first_unknown = name, first_unknown_line = line;
     return default_id;
   };
   // Resolved per event, in file order (so the warnings come in file order).
@@ -699,6 +702,14 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
     for (const Usemtl& u : chunks[i].usemtl) event_material[i].push_back(material_id(u.name, first_line + u.line - 1));
     first_line += chunks[i].lines;
   }
+  if (unknown.size() == 1)
+    mesh.warnings.push_back(fmt::format("{}:{}: material \"{}\" is not defined by any MTL file; its faces get the "
+                                        "default material",
+                                        file, first_unknown_line, unquoted(first_unknown)));
+  else if (unknown.size() > 1)
+    mesh.warnings.push_back(fmt::format("{}:{}: {} material names are not defined by any MTL file (the first: \"{}\"); "
+                                        "their faces get the default material",
+                                        file, first_unknown_line, unknown.size(), unquoted(first_unknown)));
 
   // Warnings for what was skipped, one per kind, in order of first appearance.
   {
@@ -717,8 +728,12 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
         ++other_kinds;
         continue;
       }
-      mesh.warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({})", file, s.count, unquoted(s.kind),
-                                          s.count == 1 ? "" : "s", why_skipped(s.kind)));
+      if (s.kind.empty())  // not shown: it may be any text (atomic: a file named by mistake)
+        mesh.warnings.push_back(fmt::format("{}: skipped {} line{} that start with no OBJ keyword", file, s.count,
+                                            s.count == 1 ? "" : "s"));
+      else
+        mesh.warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({})", file, s.count, s.kind,
+                                            s.count == 1 ? "" : "s", why_skipped(s.kind)));
     }
     if (others > 0)
       mesh.warnings.push_back(fmt::format("{}: skipped {} more statement{} of {} other unknown kinds", file, others,
@@ -804,12 +819,30 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   mesh.material_ids.reserve(tri_total);
   advise_huge(mesh.triangles.data(), tri_total * sizeof(Triangle));
   advise_huge(mesh.material_ids.data(), tri_total * sizeof(uint32_t));
+  // A position's chain holds its first `chain_most` vertices; the rest are hashed (300k
+  // faces sharing vertex 1, each with its own `vn`, walked a 300k chain: 107 s).
+  constexpr size_t chain_most = 16;
+  struct CornerKey {
+    uint32_t v, vn, material;
+    bool operator==(const CornerKey&) const = default;
+  };
+  struct CornerHash {
+    size_t operator()(const CornerKey& k) const {
+      return size_t(((uint64_t(k.v) << 32 | k.vn) ^ (uint64_t(k.material) << 16)) * 0x9E3779B97F4A7C15ull >> 7);
+    }
+  };
+  std::unordered_map<CornerKey, uint32_t, CornerHash> overflow;
   auto vertex = [&](uint32_t v, uint32_t vn, uint32_t material) -> uint32_t {
     uint32_t* link = &first_of[v];
-    for (; *link != none; link = &next_of[*link])
+    size_t walked = 0;
+    for (; *link != none && walked < chain_most; link = &next_of[*link], ++walked)
       if (normal_of[*link] == vn && material_of[*link] == material) return *link;
     const uint32_t id = uint32_t(mesh.positions.size());
-    *link = id;
+    if (walked < chain_most) {
+      *link = id;
+    } else if (const auto [it, fresh] = overflow.try_emplace(CornerKey{v, vn, material}, id); !fresh) {
+      return it->second;
+    }
     next_of.push_back(none);
     normal_of.push_back(vn);
     material_of.push_back(material);
@@ -847,7 +880,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       const size_t before = mesh.triangles.size();
       triangulate(poly, mesh.positions, mesh.triangles);
       mesh.material_ids.insert(mesh.material_ids.end(), mesh.triangles.size() - before, material);
-      // triangulate() always cuts an n-gon into n - 2 triangles (ear clipping or fan).
+      // triangulate() cuts an n-gon into n - 2 triangles (fewer for a huge face that repeats its corners).
       polygons.face_of.insert(polygons.face_of.end(), mesh.triangles.size() - before,
                               uint32_t(polygons.corner_start.size()));
       polygons.corner_start.push_back(uint32_t(polygons.corners.size()));

@@ -1,5 +1,6 @@
 #include "shadecast/scene/scene.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -8,6 +9,7 @@
 #include "shadecast/base/error.h"
 #include "shadecast/scene/mesh_loader.h"
 #include "shadecast/scene/normals.h"
+#include "shadecast/scene/polygons.h"
 #include "shadecast/scene/transform.h"
 
 namespace shadecast {
@@ -75,6 +77,24 @@ void check_shading_range(const Scene& scene, const std::string& path) {
         path, brightest, max_shading_value));
 }
 
+// The farthest a surface may lie from the camera (the origin of every ray). Embree's
+// ray-triangle test multiplies three lengths (an edge cross product dotted with a
+// vertex), so beyond about 7e12 a product overflows float: at 1e13 every covered pixel
+// came out NaN, from 1e18 nothing was hit, silently. 1e12 keeps that product at 1e36,
+// two orders of magnitude inside float.
+double farthest_coordinate(const Mesh& m) {
+  float far = 0;
+  for (const Vec3& p : m.positions) far = std::fmax(far, std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z))));
+  return std::isfinite(far) ? double(far) : HUGE_VAL;
+}
+
+void check_trace_range(double far, const std::string& path, const std::string& field) {
+  if (far <= max_trace_coordinate) return;
+  throw InputError(fmt::format("{}: {}: a surface lies {:.3g} from the camera (on one axis), beyond the {:.0e} that "
+                               "float ray tracing represents; scale the scene down or move the camera nearer",
+                               path, field, far, max_trace_coordinate));
+}
+
 }  // namespace
 
 Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals) {
@@ -99,7 +119,9 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
         std::fill(mesh.material_ids.begin(), mesh.material_ids.end(), 0u);
       }
       apply_transform(o.transform, mesh, scene.origin);
+      check_trace_range(farthest_coordinate(mesh), desc.path, o.field);
       prepare_mesh(mesh, normals);
+      if (auto crossing = self_crossing_warning(mesh)) mesh.warnings.push_back(std::move(*crossing));
       scene.meshes.push_back(std::move(mesh));
     } else {
       const TransformDesc& t = o.transform;
@@ -108,12 +130,21 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
         throw InputError(fmt::format("{}: {}.transform.scale: a sphere needs a uniform scale",
                                      desc.path, o.field));
       const Transform tf = Transform::from(t);
-      scene.spheres.push_back({to_float(tf.point(o.center) - scene.origin), o.radius * s,
-                               o.material.value_or(Material{})});
+      const DVec3 centre = tf.point(o.center) - scene.origin;
+      check_trace_range(std::max({std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z)}) + double(o.radius) * s,
+                        desc.path, o.field);
+      scene.spheres.push_back({to_float(centre), o.radius * s, o.material.value_or(Material{})});
     }
   }
   std::vector<LightDesc> lights = desc.lights;
   for (LightDesc& l : lights) l.position = l.position - scene.origin;
+  for (size_t i = 0; i < lights.size(); ++i)
+    // The spec: "180 means no cone: f_ang = 1, a point light" (OpenGL's GL_SPOT_CUTOFF
+    // 180 too), so its exponent has nothing to act on; said, since 179.9999 uses it.
+    if (lights[i].type == LightType::spot && lights[i].cutoff_deg == 180 && lights[i].exponent != 0)
+      scene.warnings.push_back(fmt::format("lights[{}]: exponent {:g} is not used: cutoff_deg 180 means no cone, "
+                                           "f_ang = 1 (a point light; the spec, shared/spec/illumination.md)",
+                                           i, lights[i].exponent));
   scene.lights = prepare_lights(lights, scene.size());
   check_shading_range(scene, desc.path);
   return scene;

@@ -105,6 +105,11 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
                        const std::string& image_path, const ImageCheckOptions& options) {
   const RenderSettings settings = reference_settings(given, options.threads);
   const int w = settings.camera.width, h = settings.camera.height;
+  if (!std::isfinite(options.max_error) || !(options.max_error >= 0))
+    throw InputError(fmt::format("max_error: must be a finite number >= 0 (got {})", options.max_error));
+  if (w < 3 || h < 3)  // a pixel is judged with its 8 neighbours: a smaller frame judges none
+    throw InputError(fmt::format("{}: renders {} x {} pixels; an image is judged at 3 x 3 pixels or more", scene.path,
+                                 w, h));
   if (image.channels < 3)
     throw InputError(fmt::format("{}: {} channel(s); expected RGB or RGBA", image_path, image.channels));
   if (image.width != w || image.height != h)
@@ -120,6 +125,11 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
     c.mode += fmt::format(" ({}, {})", to_string(settings.specular_model), to_string(settings.interpolation));
   c.width = w;
   c.height = h;
+  // A NaN or infinite value anywhere in the image is an error of infinite size: NaN
+  // compared as nothing ("max 0 ... held" for 20 NaN pixels).
+  for (size_t i = 0; i < size_t(w) * size_t(h); ++i)
+    c.nonfinite_pixels += !(std::isfinite(image.rgba[4 * i]) && std::isfinite(image.rgba[4 * i + 1]) &&
+                            std::isfinite(image.rgba[4 * i + 2]) && std::isfinite(image.rgba[4 * i + 3]));
   c.file = image;
   c.file.rgba.clear();
   c.file.rgba.shrink_to_fit();
@@ -224,7 +234,7 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
     for (int k = 0; k < 3; ++k) {
       const float a = enc.prep(k == 0 ? r.r : k == 1 ? r.g : r.b);
       const float b = k == 0 ? v.r : k == 1 ? v.g : v.b;
-      const double d = std::fabs(double(a) - double(b));
+      const double d = std::isfinite(b) ? std::fabs(double(a) - double(b)) : HUGE_VAL;
       err = std::max(err, d);
       excess = std::max(excess, d - enc.allowance(a) - t.max_error);
     }
@@ -331,8 +341,9 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
     }
   }
   const bool within = t.allowed_fraction > 0 ? c.share_over_bound <= t.allowed_fraction : c.over_bound == 0;
-  c.held = c.judged > 0 && within && c.coverage_disagreement() <= t.coverage_disagreement;
-  if (c.held || !options.diagnose) return c;
+  if (c.nonfinite_pixels > 0) c.max_abs = c.rmse = c.worst_excess = HUGE_VAL;
+  c.held = c.judged > 0 && within && c.coverage_disagreement() <= t.coverage_disagreement && c.nonfinite_pixels == 0;
+  if (c.held || !options.diagnose || c.nonfinite_pixels > 0) return c;  // NaN is no renderer's slip to name
 
   // The diagnosis: the image (RGB; the background where its alpha says uncovered)
   // against renders under each hypothesis, over the pixels inside the meshes.
@@ -448,6 +459,9 @@ std::string format_image_check(const ImageCheck& c) {
   s += fmt::format("  coverage: reference only {} at edge / {} isolated, image only {} / {} ({:.3g}% of covered)\n",
                    c.only_reference_at_edge, c.only_reference_isolated, c.only_image_at_edge, c.only_image_isolated,
                    100 * c.coverage_disagreement());
+  if (c.nonfinite_pixels > 0)
+    s += fmt::format("  {} pixel(s) of the image hold NaN or infinity: an error of infinite size, never held\n",
+                     c.nonfinite_pixels);
   if (c.judged == 0)
     s += "  no pixel judged: nothing is covered inside a mesh by both (exact spheres are not judged: a rasterizer "
          "draws triangles)\n";
@@ -494,6 +508,7 @@ std::string image_check_json(const ImageCheck& c) {
   j["mode"] = c.mode;
   j["width"] = c.width;
   j["height"] = c.height;
+  j["nonfinite_pixels"] = c.nonfinite_pixels;  // then max_abs and rmse are infinite (JSON: null)
   j["file"] = {{"format", c.file.format}, {"channels", c.file.channels}, {"bits", c.file.bits},
                {"float", c.file.is_float}, {"srgb_decoded", c.file.srgb_decoded}, {"alpha", c.file.has_alpha},
                {"jpeg", c.file.jpeg}};

@@ -2,8 +2,11 @@
 // temporary file beside the target (same folder, so the rename is atomic; same
 // extension, so format-by-extension writers such as OpenImageIO still work) and is
 // renamed over the target only once written. A failed write leaves nothing behind,
-// and neither does SIGINT or SIGTERM: every live temporary file is in one registry
-// that the signal handler empties before the signal ends the process.
+// and neither does SIGINT, SIGTERM or SIGHUP: every live temporary file is in one
+// registry that the signal handler empties before the signal ends the process. An
+// output that is a symbolic link is written through it (the temporary file beside the
+// link's target, renamed onto the target); one that is a device or a pipe is a stream,
+// written in place.
 #pragma once
 
 #include <cstddef>
@@ -15,7 +18,8 @@ namespace shadecast {
 
 // Calls `write(temporary_path)`, which writes the whole file or throws; then renames
 // the temporary file to `path`. On any failure the temporary file is removed and the
-// error (std::runtime_error naming `path`) propagates.
+// error (std::runtime_error naming `path`) propagates. A signal caught while `write`
+// runs (in a process that goes on after it: Python) fails the write as interrupted.
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
 // A file being written with every write(2) and the close(2) checked (a full disk, a
@@ -41,6 +45,9 @@ class CheckedFile {
   std::string path_;
   const char* failed_step_ = nullptr;
   int error_ = 0;
+  unsigned signals_before_ = 0;
+  bool stream_ = false;  // a pipe or terminal: written in order, never at an offset
+  size_t streamed_ = 0;
 };
 
 // Writes `size` bytes to `path` the same way, through a CheckedFile, so a short file
@@ -57,9 +64,33 @@ std::string temporary_path_for(const std::string& path);
 // and `option` and saying why.
 void check_output_path(const std::string& path, const char* option, const std::vector<std::string>& inputs = {});
 
-// Installs the SIGINT / SIGTERM handler that unlinks every live temporary file and
-// then lets the signal end the process as it would have (default action, re-raised).
-// Async-signal-safe: the handler only reads a fixed table and calls unlink(2).
+// An output of a command and the option that names it, for messages.
+struct OutputPath {
+  std::string path;
+  const char* option;
+};
+
+// The one check of a command's outputs, before any work: each as check_output_path
+// does against every input, and each against every other output, after following
+// symbolic links ("-o x.exr --stats-json x.exr", "--json a.png --diff a.png", a link to
+// another output). Devices and pipes are streams and may repeat. Throws InputError.
+void check_outputs(const std::vector<OutputPath>& outputs, const std::vector<std::string>& inputs);
+
+// Installs the SIGINT / SIGTERM / SIGHUP handler that unlinks every live temporary
+// file and then hands the signal to the handler it replaced, or lets it end the
+// process as it would have (default action, re-raised). A signal the process inherited
+// as ignored (nohup, `trap '' INT`) stays ignored. Not reset after the first signal
+// (a Python session survives Ctrl-C). Async-signal-safe: the handler reads a fixed
+// table, calls unlink(2) and bumps a lock-free counter.
 void remove_temporary_files_on_signals();
+
+// SIGXFSZ ignored (unless the process was given a handler for it): over `ulimit -f` a
+// write fails with EFBIG, so the temporary file is removed and the limit said, instead
+// of the signal ending the process with the file left behind.
+void ignore_file_size_signal();
+
+// How many of the signals above this copy's handler has seen (a render between tiles
+// stops when it changes: api::render, the Python module).
+unsigned signals_seen_count();
 
 }  // namespace shadecast

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "shadecast/base/index.h"
@@ -29,8 +31,11 @@ Vec3 newell_sum(const Vec3* positions, const uint32_t* corners, size_t n);
 // Self-intersecting or degenerate polygons, where no ear can be found, fall back to a
 // fan from the first corner. (Unchanged from the tinyobjloader-based loader but for the
 // work bound: a polygon of thousands of corners, which that loader refused, is fanned
-// once ear clipping has done 2^26 containment tests, so no face can take minutes.) The
-// OBJ reader and the tests' tinyobjloader oracle both call it.
+// once ear clipping has done 2^26 containment tests, so no face can take minutes.) A
+// fallback of more than 1024 corners is cut by halving diagonals instead of a fan (a
+// fan's slivers all overlap at corner 0: a 1M-corner face took a minute to trace), and
+// leaves out the triangles that name a corner twice or repeat one already made (a face
+// `1 2 3 1 2 3 ...`). The OBJ reader and the tests' tinyobjloader oracle both call it.
 void triangulate(const std::vector<uint32_t>& poly, const PaddedVector<Vec3>& pos, std::vector<Triangle>& out);
 
 // The polygon triangle t is shaded as part of: its OBJ face where the mode is `lecture`
@@ -70,6 +75,10 @@ Vec3 polygon_mean(const Mesh& m, uint32_t f);
 // How many faces of these meshes have more than three corners: the polygons on which
 // `lecture` and `triangles` differ.
 size_t polygon_count(const std::vector<Mesh>& meshes);
+
+// The warning for faces whose outline crosses itself (a bow-tie), checked for faces of
+// 4 to 256 corners: how many, the first, and what each polygon mode makes of them.
+std::optional<std::string> self_crossing_warning(const Mesh& m);
 
 // Fills m.polygons.normals: each face's Newell normal, normalised (zero for no area).
 void compute_polygon_normals(Mesh& m);

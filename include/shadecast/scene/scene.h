@@ -38,6 +38,9 @@ struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Sphere> spheres;
   std::vector<Light> lights;
+  // What the scene file asks for that is accepted but not used (the meshes keep their
+  // own: Mesh::warnings).
+  std::vector<std::string> warnings;
 
   size_t triangle_count() const;
   float size() const;  // diagonal of the geometry's bounding box (1 if it has none)
@@ -49,6 +52,10 @@ struct Scene {
 // accepted scene overflows float (an inf, and inf * 0 = NaN). 1e30 leaves float 8
 // orders of magnitude: the box filter's sums of up to 64 x 64 samples fit.
 inline constexpr double max_shading_value = 1e30;
+
+// The farthest (on any axis) a mesh vertex or a sphere's surface may lie from the camera:
+// prepare_scene refuses a scene beyond it, naming the object (scene.cpp says why).
+inline constexpr double max_trace_coordinate = 1e12;
 
 // Loads every mesh (OBJ + MTL), applies material overrides and transforms, computes
 // normals, and prepares lights. Throws InputError for bad meshes or a sphere under a

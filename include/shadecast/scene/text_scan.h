@@ -45,6 +45,28 @@ inline const char* next_line(const char* p, const char* end) {
 // True where nothing but blanks (and a comment) is left on the line.
 inline bool at_statement_end(const char* p, const char* end) { return p >= end || is_eol(*p) || *p == '#'; }
 
+// Where a statement's free text (a `usemtl` / `newmtl` name, `mtllib`'s file names) ends:
+// at the line end or at a comment (a `#` that starts a token, docs/obj.md), with the
+// blanks before it trimmed. `usemtl red # c` names "red".
+inline const char* argument_end(const char* b, const char* end) {
+  const char* e = b;
+  while (e < end && !is_eol(*e) && !(*e == '#' && (e == b || is_blank(e[-1])))) ++e;
+  while (e > b && is_blank(e[-1])) --e;
+  return e;
+}
+
+// Whether a skipped statement's first token may be named in a warning (cut to 24
+// bytes): a letter, then letters, digits or `_`. Any other first token (a line of
+// /etc/passwd named by `mtllib`) is counted, never quoted: a warning must not echo a
+// file's contents.
+inline bool is_keyword(std::string_view k) {
+  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  if (k.empty() || !letter(k[0])) return false;
+  for (const char c : k)
+    if (!letter(c) && !(c >= '0' && c <= '9') && c != '_') return false;
+  return true;
+}
+
 // A token quoted for a message: at most 40 bytes, control bytes escaped.
 inline std::string quote(const char* b, const char* e) {
   std::string out = "\"";

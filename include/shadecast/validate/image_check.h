@@ -81,6 +81,7 @@ struct ImageCheck {
   double rmse = 0, max_abs = 0, p999 = 0, worst_excess = 0;
   double share_over_1e3 = 0, share_over_255 = 0, share_over_bound = 0;
   size_t tie_breaks = 0, silhouette = 0, sphere_pixels = 0;
+  size_t nonfinite_pixels = 0;  // of the image: any is an infinite error (never held)
   size_t only_reference_at_edge = 0, only_reference_isolated = 0, only_image_at_edge = 0, only_image_isolated = 0;
   size_t interior_edge = 0, highlight = 0, spot_edge = 0;  // judged pixels by class
   std::vector<PixelNote> worst;     // the judged pixels furthest over (or nearest to) their bound
