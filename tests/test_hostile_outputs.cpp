@@ -248,6 +248,47 @@ TEST_CASE("a spot's unused exponent, a bow-tie face and a repeated newmtl are wa
   CHECK(m.materials[m.material_ids[0]].kd.r == 1);  // the first definition wins
 }
 
+namespace {
+
+// The quad scene with every length times `s` (camera, quad, lights), lit by a point and
+// a spot light so that distances enter the shading.
+std::string scaled_scene(const testing::TempDir& dir, double s) {
+  const std::string obj = fmt::format("q{:g}.obj", s);
+  dir.write(obj, fmt::format("v {0} {0} 0\nv {1} {0} 0\nv {1} {1} 0\nv {0} {1} 0\nf 1 2 3 4\n", -s, s));
+  return dir.write(fmt::format("s{:g}.json", s), fmt::format(R"({{
+      "camera": {{"position": [{0}, {1}, {2}], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40, "width": 64, "height": 48}},
+      "ambient": [0.1, 0.1, 0.1], "objects": [{{"mesh": "{4}", "material": {{"kd": [0.5, 0.5, 0.5], "ks": [0.3, 0.3, 0.3], "ns": 10}}}}],
+      "lights": [{{"type": "point", "position": [0, 0, {3}], "color": [1, 1, 1]}},
+                 {{"type": "spot", "position": [0, 0, {3}], "direction": [0, 0, -1], "cutoff_deg": 30, "exponent": 5, "color": [1, 1, 1]}}]}})",
+                                                        0.3 * s, 0.2 * s, 4 * s, 3 * s, obj));
+}
+
+}  // namespace
+
+TEST_CASE("coordinates float tracing cannot represent are refused; those it can render right", "[hostile25]") {
+  testing::TempDir dir;
+  const Scene unit = prepare_scene(load_scene(scaled_scene(dir, 1)));
+  const Accel unit_accel(unit);
+  const Framebuffer expected = render(unit, unit_accel, unit.settings);
+  // 2.4e11: the quad's far corner 9.6e11 from the camera, inside the 1e12 bound. The image
+  // is the unit scene's (lengths cancel in every term but rounding).
+  const Scene far = prepare_scene(load_scene(scaled_scene(dir, 2.4e11)));
+  const Accel far_accel(far);
+  RenderReport report;
+  const Framebuffer got = render(far, far_accel, far.settings, &report);
+  CHECK(report.nonfinite_pixels == 0);
+  float worst = 0;
+  size_t covered = 0;
+  for (size_t i = 0; i < expected.rgba.size(); ++i) worst = std::max(worst, std::fabs(got.rgba[i] - expected.rgba[i]));
+  for (size_t i = 0; i < expected.pixels(); ++i) covered += expected.rgba[4 * i + 3] > 0;
+  CHECK(covered > 500);
+  CHECK(worst < 1e-5f);
+  // 1e13 gave NaN on every covered pixel, 1e18 nothing at all: refused with the bound.
+  for (const double s : {1e12, 1e18})
+    CHECK_THROWS_WITH(prepare_scene(load_scene(scaled_scene(dir, s))),
+                      Contains("objects[0]: a surface lies") && Contains("beyond the 1e+12 that float ray tracing"));
+}
+
 // ---- Unbounded time: the structures that made loads quadratic give the same mesh.
 
 TEST_CASE("corners past a position's chain, hashed, are the same vertices as before", "[hostile25]") {

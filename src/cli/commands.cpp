@@ -378,6 +378,8 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
 }  // namespace
 
 #ifdef SHADECAST_HAVE_GL
+namespace {
+
 // validate's heat map of one mode: --diff itself when one mode is compared, else with
 // the mode's first word before the extension (heat-phong.png, heat-fixed-function.png).
 std::string diff_path(const std::string& diff, const std::string& label, size_t reports) {
@@ -393,6 +395,8 @@ std::vector<std::string> validate_labels(const ValidateCommand& c) {
   if (c.fixed_function) labels.push_back("fixed-function");
   return labels;
 }
+
+}  // namespace
 #endif
 
 int run_validate(const ValidateCommand& c, ImagePlugin& images) {
