@@ -54,11 +54,17 @@ ScanlineEdges bucket_edges(const ScreenPoint* c, size_t n) {
     const size_t lo = bucket_of(e, std::min(a.y, b.y)), hi = bucket_of(e, std::max(a.y, b.y));
     for (size_t k = lo; k <= hi; ++k) visit(k);
   };
-  // Count first, refusing buckets that would not pay.
-  std::vector<uint32_t> count(n, 0);
+  // The size first, from each edge's bucket range alone, refusing buckets that would not
+  // pay before visiting any: a face whose every edge spans it (`1 2 3 1 2 3 ...`, 4.2M
+  // corners) visited n buckets per edge, n^2 steps, to find that out.
   size_t total = 0;
-  for (size_t i = 0; i < n; ++i) span(i, [&](size_t k) { ++count[k], ++total; });
+  for (size_t i = 0; i < n && total <= 8 * n; ++i) {
+    const ScreenPoint a = c[i], b = c[i + 1 == n ? 0 : i + 1];
+    if (a.y != b.y) total += bucket_of(e, std::max(a.y, b.y)) - bucket_of(e, std::min(a.y, b.y)) + 1;
+  }
   if (total > 8 * n) return ScanlineEdges{};
+  std::vector<uint32_t> count(n, 0);
+  for (size_t i = 0; i < n; ++i) span(i, [&](size_t k) { ++count[k]; });
   for (size_t k = 0; k < n; ++k) e.start[k + 1] = e.start[k] + count[k];
   e.edges.resize(total);
   std::vector<uint32_t> fill(e.start.begin(), e.start.end() - 1);

@@ -65,6 +65,12 @@ size_t polygon_weights(const SurfaceContext& c, const Mesh& mesh, uint32_t polyg
   }
   if (p->behind) return 0;
   const size_t n = p->screen.size();
+  // Without buckets each sample walks every edge: a face of 4.2M corners `1 2 3 1 2 3 ...`
+  // (every edge spans the face, so bucketing does not pay) ran for minutes. Past
+  // unbucketed_most corners such a face is shaded by its triangles' own barycentrics, as
+  // a face with a corner behind the eye is (docs/numerics.md, "Hostile input").
+  constexpr size_t unbucketed_most = 1024;
+  if (n > unbucketed_most && p->edges.start.empty()) return 0;
   if (crossings.size() < n) crossings.resize(n);
   const DVec3 d = to_double(dir);
   const double dw = along(d, c.camera.fwd);

@@ -49,7 +49,8 @@ struct Surface {
 // `c.screen_space`: written to `out` (room for 4: at most four corners carry weight),
 // their number returned. 0 where some corner is at or behind the eye (no projection
 // exists; the hit triangle's own barycentrics are used instead, as to_screen_space
-// does). Out of line: only the triangles of polygons under `polygons: "lecture"` come here.
+// does), and for a face of more than 1024 corners whose edges cannot be bucketed
+// (each sample would walk all of them). Out of line: only the triangles of polygons under `polygons: "lecture"` come here.
 size_t polygon_weights(const SurfaceContext& c, const Mesh& mesh, uint32_t polygon, Vec3 dir, CornerWeight* out);
 
 // A hit on polygon `polygon` under `polygons: "lecture"` (Gouraud, Phong): its corners
