@@ -315,7 +315,7 @@ TEST_CASE("assemble: bands give the whole frame's bits in every channel, or are 
   refused(part(0) + " " + part(1) + " " + part(2) + " " + part(3) + " " + part(4) + " " + part(2),
           part(2) + ": band 2/5 given twice, also by " + part(2));
   refused(f.dir.file("whole.exr"), "whole.exr: not a band: it has no shadecast:tile");
-  refused(part(0) + " " + f.dir.file("nothere.exr"), "nothere.exr: cannot read image");
+  refused(part(0) + " " + f.dir.file("nothere.exr"), "nothere.exr: cannot open band: No such file");
   // A stale band: rendered from another version of the mesh.
   f.dir.write("quad.obj", std::string(quad_obj) + "# edited\n");
   REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("stale/p3.exr") + " --tile 3/5" + settings).exit_code == 0);

@@ -283,6 +283,26 @@ class HostileInput(unittest.TestCase):
             self.assertEqual(os.listdir(tmp), ["out"])
             self.assertEqual(os.listdir(os.path.join(tmp, "out")), [])
 
+    def test_outputs_are_checked_against_the_inputs_first(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = os.path.join(tmp, "s.json")
+            with open(scene, "w") as f:
+                json.dump(SPHERE, f)
+            before = open(scene).read()
+            with self.assertRaises(shadecast.Error) as e:
+                shadecast.render(scene, output=scene.replace(".json", ".exr"), preview=scene)
+            self.assertIn("is the input file", str(e.exception))
+            self.assertEqual(open(scene).read(), before)
+            with self.assertRaises(shadecast.Error) as e:
+                shadecast.render(scene, output=os.path.join(tmp, "x.exr"), preview=os.path.join(tmp, "./x.exr"))
+            self.assertIn("is the same file as output", str(e.exception))
+
+    def test_a_frame_too_big_for_memory_is_said_with_its_size(self):
+        # 65536 x 65536 with every AOV: hundreds of GiB, beyond any machine this runs on.
+        with self.assertRaises(shadecast.Error) as e:
+            shadecast.render(SPHERE, width=65536, aov="z,n,p,id,terms")
+        self.assertIn("65536 x 65536 frame needs about", str(e.exception))
+
     def test_nan_is_refused_or_never_holds(self):
         scene = json.loads(json.dumps(SPHERE))
         scene["ambient"] = [float("nan"), 0, 0]

@@ -83,6 +83,11 @@ SHADECAST_API Framebuffer render(const Scene& scene, const RenderSettings& setti
 // render stop between tiles and a write fail, and hands the signal on to the handler it
 // replaced. A signal the process ignores stays ignored. Once per process.
 SHADECAST_API void watch_signals();
+
+// Refuses, before any work, outputs (path, the argument that names it) that are one of
+// the scene's input files (scene, OBJ, MTL) or one another, after following links, or
+// cannot be written (the command line's check: docs/numerics.md). InputError.
+SHADECAST_API void check_outputs(const Scene& scene, const std::vector<std::pair<std::string, std::string>>& outputs);
 inline Framebuffer render(const Scene& scene, RenderStats* stats = nullptr) {
   return render(scene, scene.settings(), stats);
 }

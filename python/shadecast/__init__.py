@@ -59,8 +59,11 @@ def _options(overrides):
 
 def render_with_stats(scene, output=None, preview=None, exr_compression="none", **overrides):
     """render(), and what `render --stats` says about it (kernel, feature set, times)."""
-    outputs = [_os.fspath(p) for p in (output, preview) if p is not None]
+    output, preview = (None if p is None else _os.fspath(p) for p in (output, preview))
+    outputs = [p for p in (output, preview) if p is not None]
     scene = load(scene)
+    # Before any work: not an input of the scene, not each other (as the command line).
+    _shadecast.check_outputs(scene, [(p, n) for p, n in ((output, "output"), (preview, "preview")) if p is not None])
     created = []  # the folders this call makes, outermost first: removed again if it fails
     try:
         for path in outputs:

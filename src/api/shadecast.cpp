@@ -18,6 +18,7 @@
 
 #include "shadecast/base/atomic_file.h"
 #include "shadecast/base/error.h"
+#include "shadecast/base/memory_stats.h"
 #include "shadecast/io/image_plugin.h"
 #include "shadecast/scene/render_options.h"
 #include "shadecast/scene/scene.h"
@@ -96,6 +97,18 @@ std::vector<std::string> option_names() { return render_option_names(); }
 
 void watch_signals() { remove_temporary_files_on_signals(); }
 
+void check_outputs(const Scene& scene, const std::vector<std::pair<std::string, std::string>>& outputs) {
+  const shadecast::Scene& s = scene.impl().scene;
+  std::vector<std::string> inputs = {s.path};
+  for (const Mesh& m : s.meshes) {
+    inputs.push_back(m.source);
+    inputs.insert(inputs.end(), m.material_files.begin(), m.material_files.end());
+  }
+  std::vector<OutputPath> list;
+  for (const auto& [path, name] : outputs) list.push_back({path, name.c_str()});
+  shadecast::check_outputs(list, inputs);
+}
+
 Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats) {
   RenderReport report;
   // Between tiles: a signal seen since the render began (watch_signals) stops it, so
@@ -103,6 +116,16 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
   const auto stop_on_signal = [before = signals_seen_count()](size_t, size_t) {
     if (signals_seen_count() != before) throw std::runtime_error("render: interrupted by a signal");
   };
+  // As the command line does before rendering: a frame that cannot fit is said with its
+  // size (a 65536-wide frame was a bare std::bad_alloc, or the OOM killer).
+  const Crop crop = settings.crop.value_or(Crop{0, 0, settings.camera.width, settings.camera.height});
+  const size_t need = Framebuffer::bytes_for(crop.x1 - crop.x0, crop.y1 - crop.y0, settings.aovs,
+                                             scene.impl().scene.lights.size());
+  if (need > available_memory_bytes())
+    throw InputError(fmt::format("render: a {} x {} frame needs about {:.2f} GiB, more than the {:.2f} GiB this "
+                                 "process can allocate now; render it smaller or in parts (tile)",
+                                 settings.camera.width, settings.camera.height, double(need) / double(1ull << 30),
+                                 double(available_memory_bytes()) / double(1ull << 30)));
   std::optional<Framebuffer> frame;
   try {
     frame.emplace(shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report, stop_on_signal));

@@ -107,6 +107,10 @@ struct OutputTarget {
 
 OutputTarget resolve_output(const std::string& path) {
   namespace fs = std::filesystem;
+  // A process's own descriptors by name (`--stats-json /dev/stdout`): written in place
+  // whatever they are, so a redirection to a file keeps the file the shell opened.
+  for (const char* stream : {"/dev/stdout", "/dev/stderr", "/dev/fd/", "/proc/self/fd/"})
+    if (path.rfind(stream, 0) == 0) return {path, true, true};
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
     if (!S_ISREG(st.st_mode)) return {path, !S_ISDIR(st.st_mode), true};
@@ -303,8 +307,10 @@ void remove_temporary_files_on_signals() {
   sa.sa_sigaction = unlink_temporary_files;
   sigemptyset(&sa.sa_mask);
   // No SA_RESETHAND: a process that goes on after the signal (Python's KeyboardInterrupt)
-  // keeps the cleanup for the next one. SA_RESTART: reads and writes in progress go on.
-  sa.sa_flags = SA_SIGINFO | SA_RESTART;
+  // keeps the cleanup for the next one. No SA_RESTART either: Python relies on a blocking
+  // call returning EINTR to see Ctrl-C (time.sleep, input); our own reads and writes
+  // retry on EINTR.
+  sa.sa_flags = SA_SIGINFO | SA_ONSTACK;
   for (size_t k = 0; k < cleanup_signal_count; ++k) {
     struct sigaction current {};
     sigaction(cleanup_signals[k], nullptr, &current);

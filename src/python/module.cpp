@@ -124,6 +124,7 @@ PYBIND11_MODULE(_shadecast, m) {
   m.def("load_scene", &api::load_scene, py::arg("path"), py::call_guard<py::gil_scoped_release>());
   m.def("parse_scene", &api::parse_scene, py::arg("json"), py::arg("path"), py::call_guard<py::gil_scoped_release>());
   m.def("option_names", &api::option_names);
+  m.def("check_outputs", &api::check_outputs, py::arg("scene"), py::arg("outputs"));
 
   m.def(
       "render",
