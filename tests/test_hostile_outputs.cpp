@@ -283,6 +283,11 @@ TEST_CASE("coordinates float tracing cannot represent are refused; those it can 
   for (size_t i = 0; i < expected.pixels(); ++i) covered += expected.rgba[4 * i + 3] > 0;
   CHECK(covered > 500);
   CHECK(worst < 1e-5f);
+  // mesh --radius 1e39 overflowed float and wrote `v -nan inf -nan`.
+  const testing::RunResult r = testing::run_shadecast("mesh torus -n 100 --radius 1e39 -o " + dir.file("t.obj"), dir);
+  CHECK(r.exit_code != 0);
+  CHECK_THAT(r.output, Contains("1e39"));
+  CHECK(!fs::exists(dir.file("t.obj")));
   // 1e13 gave NaN on every covered pixel, 1e18 nothing at all: refused with the bound.
   for (const double s : {1e12, 1e18})
     CHECK_THROWS_WITH(prepare_scene(load_scene(scaled_scene(dir, s))),

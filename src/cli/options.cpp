@@ -34,12 +34,13 @@ CLI::Validator integer_in(long long lo, long long hi) {
 
 // A finite number, for options CLI11 would otherwise let NaN through (NaN > 0 is false,
 // but so is NaN <= 0, which is what CLI11's PositiveNumber tests).
-CLI::Validator finite_number(bool positive) {
+CLI::Validator finite_number(bool positive, double most = HUGE_VAL) {
   return CLI::Validator(
-      [positive](const std::string& text) -> std::string {
+      [positive, most](const std::string& text) -> std::string {
         double v = 0;
         if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0)))
           return fmt::format("{}: must be a finite number {} 0", text, positive ? ">" : ">=");
+        if (v > most) return fmt::format("{}: must be at most {:g}", text, most);
         return {};
       },
       positive ? "POSITIVE" : "NONNEGATIVE");
@@ -232,11 +233,8 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   // At most 1e36: the written coordinates (a torus's R + r) stay inside the 1e37 the OBJ
   // reader takes; 1e39 overflowed float and wrote `v -nan inf -nan`.
   mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")
-      ->check(finite_number(true))
-      ->check(CLI::Range(0.0, 1e36));
-  mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius")
-      ->check(finite_number(true))
-      ->check(CLI::Range(0.0, 1e36));
+      ->check(finite_number(true, 1e36));
+  mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius")->check(finite_number(true, 1e36));
   mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
   mesh->add_option("-o,--output", mesh_cmd.output, "Output .obj")->required();
 
