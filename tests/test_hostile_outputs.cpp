@@ -92,6 +92,8 @@ TEST_CASE("an output on an input or on another output is refused before any work
   // mesh writes OBJ text: under another name it would be a file nothing reads.
   refused(fmt::format("mesh sphere -n 100 -o {}", dir.file("s.exr")), "must end in .obj");
   CHECK(!fs::exists(dir.file("s.exr")));
+  fs::create_symlink("/dev/null", dir.file("null"));  // a stream has no name to mislead
+  CHECK(testing::run_shadecast(fmt::format("mesh sphere -n 100 -o {}", dir.file("null")), dir).exit_code == 0);
 }
 
 TEST_CASE("assemble refuses an output on a band and a part that is not a regular file", "[hostile25][cli]") {

@@ -285,6 +285,14 @@ std::string output_identity(const std::string& path) {
 
 }  // namespace
 
+bool output_is_stream(const std::string& path) {
+  try {
+    return resolve_output(path).stream;
+  } catch (const std::runtime_error&) {
+    return false;  // a link loop: refused by check_output_path
+  }
+}
+
 void check_outputs(const std::vector<OutputPath>& outputs, const std::vector<std::string>& inputs) {
   std::unordered_map<std::string, size_t> seen;  // identity -> the first output of it
   for (size_t i = 0; i < outputs.size(); ++i) {

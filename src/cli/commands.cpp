@@ -442,8 +442,9 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
 }
 
 int run_mesh(const MeshCommand& c) {
-  // The text is OBJ whatever the name says: "s.exr" would be an EXR that no reader opens.
-  if (std::filesystem::path(c.output).extension() != ".obj")
+  // The text is OBJ whatever the name says: "s.exr" would be an EXR that no reader opens
+  // (a stream, `-o /dev/stdout`, has no name to mislead).
+  if (!output_is_stream(c.output) && std::filesystem::path(c.output).extension() != ".obj")
     throw InputError(fmt::format("{}: -o: mesh writes an OBJ file; the name must end in .obj", c.output));
   check_outputs({{c.output, "-o"}}, {});
   const Mesh m = c.shape == "sphere" ? make_uv_sphere(c.triangles, c.radius)

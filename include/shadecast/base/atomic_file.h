@@ -76,6 +76,10 @@ struct OutputPath {
 // another output). Devices and pipes are streams and may repeat. Throws InputError.
 void check_outputs(const std::vector<OutputPath>& outputs, const std::vector<std::string>& inputs);
 
+// Whether an output is a stream (a device, FIFO or terminal, after links; /dev/stdout):
+// written in place, with no name of its own to judge by.
+bool output_is_stream(const std::string& path);
+
 // Installs the SIGINT / SIGTERM / SIGHUP handler that unlinks every live temporary
 // file and then hands the signal to the handler it replaced, or lets it end the
 // process as it would have (default action, re-raised). A signal the process inherited
