@@ -8,12 +8,18 @@
 
 #include <dlfcn.h>
 
+#include <cmath>
 #include <filesystem>
+#include <new>
+#include <optional>
 #include <mutex>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "shadecast/base/atomic_file.h"
+#include "shadecast/base/error.h"
+#include "shadecast/base/memory_stats.h"
 #include "shadecast/io/frame_image.h"
 #include "shadecast/io/image_files.h"
 #include "shadecast/io/image_plugin.h"
@@ -103,9 +109,50 @@ RenderSettings with_options(RenderSettings settings, const std::vector<std::pair
 
 std::vector<std::string> option_names() { return render_option_names(); }
 
+void watch_signals() { remove_temporary_files_on_signals(); }
+
+void check_outputs(const Scene& scene, const std::vector<std::pair<std::string, std::string>>& outputs) {
+  const shadecast::Scene& s = scene.impl().scene;
+  std::vector<std::string> inputs = {s.path};
+  for (const Mesh& m : s.meshes) {
+    inputs.push_back(m.source);
+    inputs.insert(inputs.end(), m.material_files.begin(), m.material_files.end());
+  }
+  std::vector<OutputPath> list;
+  for (const auto& [path, name] : outputs) list.push_back({path, name.c_str()});
+  shadecast::check_outputs(list, inputs);
+}
+
 Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats) {
   RenderReport report;
-  Framebuffer fb = shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report);
+  // Between tiles: a signal seen since the render began (watch_signals) stops it, so
+  // Ctrl-C in Python takes effect within a tile, not when a long render returns.
+  const auto stop_on_signal = [before = signals_seen_count()](size_t, size_t) {
+    if (signals_seen_count() != before) throw std::runtime_error("render: interrupted by a signal");
+  };
+  // As the command line does before rendering: a frame that cannot fit is said with its
+  // size (a 65536-wide frame was a bare std::bad_alloc, or the OOM killer).
+  const Crop crop = settings.crop.value_or(Crop{0, 0, settings.camera.width, settings.camera.height});
+  const size_t need = Framebuffer::bytes_for(crop.x1 - crop.x0, crop.y1 - crop.y0, settings.aovs,
+                                             scene.impl().scene.lights.size());
+  if (need > available_memory_bytes())
+    throw InputError(fmt::format("render: a {} x {} frame needs about {:.2f} GiB, more than the {:.2f} GiB this "
+                                 "process can allocate now; render it smaller or in parts (tile)",
+                                 settings.camera.width, settings.camera.height, double(need) / double(1ull << 30),
+                                 double(available_memory_bytes()) / double(1ull << 30)));
+  std::optional<Framebuffer> frame;
+  try {
+    frame.emplace(shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report, stop_on_signal));
+  } catch (const std::bad_alloc&) {
+    const CameraDesc& c = settings.camera;
+    throw InputError(fmt::format("render: out of memory for a {} x {} frame (about {:.2f} GiB with its AOVs); render it "
+                                 "smaller or in parts (tile)",
+                                 c.width, c.height,
+                                 double(Framebuffer::bytes_for(c.width, c.height, settings.aovs,
+                                                               scene.impl().scene.lights.size())) /
+                                     double(1ull << 30)));
+  }
+  Framebuffer& fb = *frame;
   if (stats) {
     stats->kernel = report.kernel.name();
     stats->features = describe_features(report.features, report.kernel);
@@ -113,7 +160,7 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
     stats->trace_shade_s = report.trace_shade_s;
     stats->nonfinite_pixels = report.nonfinite_pixels;
   }
-  return fb;
+  return std::move(fb);
 }
 
 Image to_image(const Framebuffer& fb, const std::string& compression) {
@@ -165,6 +212,8 @@ Validation validate_image(const Scene& scene, const RenderSettings& settings, co
 Validation validate_raster(const Scene& scene, const RenderSettings& settings, const std::vector<std::string>& modes,
                            double max_error) {
 #ifdef SHADECAST_HAVE_GL
+  if (!std::isfinite(max_error) || !(max_error >= 0))  // NaN held anything, as check_image refuses
+    throw InputError(fmt::format("max_error: must be a finite number >= 0 (got {})", max_error));
   std::string names;
   for (const std::string& m : modes) names += (names.empty() ? "" : ",") + m;
   const ValidateModes parsed = parse_validate_modes(names);

@@ -1,6 +1,7 @@
 #include "shadecast/cli/commands.h"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
@@ -114,8 +115,32 @@ std::vector<int> frames_to_render(const RenderCommand& c, size_t camera_count) {
                                  c.frames->last, c.cameras, camera_count, last_camera));
   const FrameRange r = c.frame ? FrameRange{*c.frame, *c.frame, 1} : c.frames.value_or(FrameRange{0, last_camera, 1});
   std::vector<int> frames;
-  for (int f = r.first; f <= r.last; f += r.step) frames.push_back(f);
+  // In 64 bits: `1:3:2147483647` stepped past INT_MAX and wrapped around.
+  for (int64_t f = r.first; f <= r.last; f += r.step) frames.push_back(int(f));
   return frames;
+}
+
+// Every file this render writes (each frame's image and preview, --stats-json), for the
+// one check against the inputs and each other (atomic_file.h, check_outputs).
+std::vector<OutputPath> render_outputs(const RenderCommand& c, const std::vector<int>& frames) {
+  std::vector<OutputPath> out;
+  for (const int f : frames) {
+    out.push_back({c.cameras.empty() ? c.output : frame_path(c.output, f), "-o"});
+    if (!c.preview.empty()) out.push_back({c.cameras.empty() ? c.preview : frame_path(c.preview, f), "--preview"});
+  }
+  if (!c.stats_json.empty() && c.stats_json != stdin_path) out.push_back({c.stats_json, "--stats-json"});
+  return out;
+}
+
+// The files a prepared scene was read from: the scene, the camera sequence, every OBJ
+// and MTL.
+std::vector<std::string> scene_inputs(const Scene& scene, const std::string& cameras) {
+  std::vector<std::string> in = {scene.path == stdin_scene_name ? "" : scene.path, cameras};
+  for (const Mesh& m : scene.meshes) {
+    in.push_back(m.source);
+    in.insert(in.end(), m.material_files.begin(), m.material_files.end());
+  }
+  return in;
 }
 
 // Why an existing file is not the frame `job` would make now, or "" when it is: it
@@ -199,15 +224,9 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   auto t0 = Clock::now();
   // Where the images go is checked before any work (and again against the meshes).
   const int first_frame = c.frame ? *c.frame : c.frames ? c.frames->first : 0;
-  const auto first_path = [&](const std::string& p) { return c.cameras.empty() ? p : frame_path(p, first_frame); };
-  std::vector<std::string> input_paths = {c.scene, c.cameras};
-  check_output_path(first_path(c.output), "-o", input_paths);
-  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
+  check_outputs(render_outputs(c, {first_frame}), {c.scene == stdin_path ? "" : c.scene, c.cameras});
   std::string scene_text;
   SceneDesc desc = load_scene_argument(c.scene, &scene_text);
-  for (const ObjectDesc& o : desc.objects) input_paths.push_back(o.mesh_path);
-  check_output_path(first_path(c.output), "-o", input_paths);
-  if (!c.preview.empty()) check_output_path(first_path(c.preview), "--preview", input_paths);
   std::vector<CameraDesc> cameras;
   if (!c.cameras.empty()) {
     cameras = load_cameras(c.cameras);
@@ -220,6 +239,8 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
   const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
   if (!c.quiet) print_warnings(scene);
+  // Now that every input is known (the meshes and their MTL files), every frame's.
+  check_outputs(render_outputs(c, frames), scene_inputs(scene, c.cameras));
   const InputHashes inputs = hash_inputs(scene, c.cameras, c.scene == stdin_path ? &scene_text : nullptr);
 
   RenderSettings settings = c.overrides.applied_to(scene.settings);
@@ -343,6 +364,10 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
 }
 
 int run_assemble(const AssembleCommand& c) {
+  check_outputs({{c.output, "-o"}}, c.parts);
+  // Each part as every other input is (a FIFO or a directory as a part would hang or
+  // fail inside the reader).
+  for (const std::string& p : c.parts) check_input_file(p, "band", max_image_file_bytes);
   // Every band's header is checked before any band's pixels are read (a forged
   // shadecast:tile or window allocates nothing).
   std::vector<Image> parts;
@@ -374,8 +399,9 @@ int run_info(const InfoCommand& c) {
 }
 
 int run_sheet(const SheetCommand& c, ImagePlugin& images) {
-  check_output_path(c.output, "-o", {c.scene});
+  check_outputs({{c.output, "-o"}}, {c.scene == stdin_path ? "" : c.scene});
   const Scene scene = prepare_scene(load_scene_argument(c.scene));
+  check_outputs({{c.output, "-o"}}, scene_inputs(scene, ""));
   print_warnings(scene);
   RenderSettings settings = scene.settings;
   settings.threads = c.threads;
@@ -406,10 +432,13 @@ void say_polygons_as_triangles(const Scene& scene, std::FILE* out) {
 }
 
 int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
-  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene, c.image});
-  if (!c.json.empty() && c.json != stdin_path) check_output_path(c.json, "--json", {c.scene, c.image});
+  std::vector<OutputPath> outputs;
+  if (!c.diff.empty()) outputs.push_back({c.diff, "--diff"});
+  if (!c.json.empty() && c.json != stdin_path) outputs.push_back({c.json, "--json"});
+  check_outputs(outputs, {c.scene == stdin_path ? "" : c.scene, c.image});
   check_input_file(c.image, "image", max_image_file_bytes);
   const Scene scene = prepare_scene(load_scene_argument(c.scene));
+  check_outputs(outputs, scene_inputs(scene, c.image));
   std::FILE* text = c.json == stdin_path ? stderr : stdout;  // stdout is the JSON's then
   say_polygons_as_triangles(scene, text);
   RenderSettings settings = scene.settings;
@@ -430,12 +459,46 @@ int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
 
 }  // namespace
 
+#ifdef SHADECAST_HAVE_GL
+namespace {
+
+// validate's heat map of one mode: --diff itself when one mode is compared, else with
+// the mode's first word before the extension (heat-phong.png, heat-fixed-function.png).
+std::string diff_path(const std::string& diff, const std::string& label, size_t reports) {
+  if (reports <= 1) return diff;
+  const auto dot = diff.rfind('.');
+  return diff.substr(0, dot) + "-" + label.substr(0, label.find(' ')) + diff.substr(dot);
+}
+
+// The labels validate may compare under (the fixed-function pipeline may be skipped).
+std::vector<std::string> validate_labels(const ValidateCommand& c) {
+  std::vector<std::string> labels;
+  for (const ShadingMode m : c.modes) labels.push_back(to_string(m));
+  if (c.fixed_function) labels.push_back("fixed-function");
+  return labels;
+}
+
+}  // namespace
+#endif
+
 int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   if (!c.image.empty()) return run_validate_image(c, images);
 #ifdef SHADECAST_HAVE_GL
-  if (!c.diff.empty()) check_output_path(c.diff, "--diff", {c.scene});
-  if (!c.json.empty() && c.json != stdin_path) check_output_path(c.json, "--json", {c.scene});
+  const auto diff_outputs = [&](const std::vector<std::string>& labels) {
+    std::vector<OutputPath> out;
+    if (!c.diff.empty()) {
+      out.push_back({c.diff, "--diff"});  // one mode compared, or all but one skipped
+      if (labels.size() > 1)
+        for (const std::string& label : labels) out.push_back({diff_path(c.diff, label, labels.size()), "--diff"});
+    }
+    if (!c.json.empty() && c.json != stdin_path) out.push_back({c.json, "--json"});
+    return out;
+  };
+  if (!c.diff.empty() || (!c.json.empty() && c.json != stdin_path))
+    check_outputs(diff_outputs({""}), {c.scene == stdin_path ? "" : c.scene});
   const Scene scene = prepare_scene(load_scene_argument(c.scene));
+  if (!c.diff.empty() || (!c.json.empty() && c.json != stdin_path))
+    check_outputs(diff_outputs(validate_labels(c)), scene_inputs(scene, ""));
   require_triangles(scene);
   std::FILE* text = c.json == stdin_path ? stderr : stdout;  // stdout is the JSON's then
   const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
@@ -455,14 +518,8 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   for (const ModeReport& r : reports) held = held && r.holds(c.max_error);
   if (write) {
     make_parent(c.diff);
-    for (const ModeReport& r : reports) {
-      std::string path = c.diff;
-      if (reports.size() > 1) {
-        const auto dot = path.rfind('.');
-        path = path.substr(0, dot) + "-" + r.label.substr(0, r.label.find(' ')) + path.substr(dot);
-      }
-      write->write_heat_map(path, r.width, r.height, r.error);
-    }
+    for (const ModeReport& r : reports)
+      write->write_heat_map(diff_path(c.diff, r.label, reports.size()), r.width, r.height, r.error);
   }
   fmt::print(text, "bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", c.max_error,
              held ? "held" : "EXCEEDED");
@@ -484,7 +541,11 @@ bool needs_image_plugin(const Command& command) {
 }
 
 int run_mesh(const MeshCommand& c) {
-  check_output_path(c.output, "-o");
+  // The text is OBJ whatever the name says: "s.exr" would be an EXR that no reader opens
+  // (a stream, `-o /dev/stdout`, has no name to mislead).
+  if (!output_is_stream(c.output) && std::filesystem::path(c.output).extension() != ".obj")
+    throw InputError(fmt::format("{}: -o: mesh writes an OBJ file; the name must end in .obj", c.output));
+  check_outputs({{c.output, "-o"}}, {});
   const Mesh m = c.shape == "sphere" ? make_uv_sphere(c.triangles, c.radius)
                  : c.shape == "torus" ? make_torus(c.triangles, c.radius, c.minor_radius)
                                       : make_plane(c.triangles, c.radius);

@@ -37,12 +37,13 @@ CLI::Validator integer_in(long long lo, long long hi) {
 
 // A finite number, for options CLI11 would otherwise let NaN through (NaN > 0 is false,
 // but so is NaN <= 0, which is what CLI11's PositiveNumber tests).
-CLI::Validator finite_number(bool positive) {
+CLI::Validator finite_number(bool positive, double most = HUGE_VAL) {
   return CLI::Validator(
-      [positive](const std::string& text) -> std::string {
+      [positive, most](const std::string& text) -> std::string {
         double v = 0;
         if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || (positive ? !(v > 0) : !(v >= 0)))
           return fmt::format("{}: must be a finite number {} 0", text, positive ? ">" : ">=");
+        if (v > most) return fmt::format("{}: must be at most {:g}", text, most);
         return {};
       },
       positive ? "POSITIVE" : "NONNEGATIVE");
@@ -324,9 +325,12 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   mesh->add_option("shape", mesh_cmd.shape, "sphere, torus or plane")->required()->check(CLI::IsMember({"sphere", "torus", "plane"}));
   mesh->add_option("-n,--triangles", mesh_cmd.triangles, "At least this many triangles")
       ->check(integer_in(1, 1 << 28))->capture_default_str();
-  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")->check(finite_number(true))->capture_default_str();
+  // At most 1e36: the written coordinates (a torus's R + r) stay inside the 1e37 the OBJ
+  // reader takes; 1e39 overflowed float and wrote `v -nan inf -nan`.
+  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")
+      ->check(finite_number(true, 1e36))->capture_default_str();
   auto* minor_option = mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius (at most --radius)")
-                            ->check(finite_number(true))->capture_default_str();
+                            ->check(finite_number(true, 1e36))->capture_default_str();
   mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
   mesh->add_option("-o,--output", mesh_cmd.output, "Output .obj")->required();
 

@@ -29,6 +29,7 @@ SceneCounts count_scene(const Scene& scene) {
 
 std::vector<std::string> loader_warnings(const Scene& scene) {
   std::vector<std::string> out;
+  for (const std::string& w : scene.warnings) out.push_back(scene.path + ": " + w);
   for (const Mesh& m : scene.meshes) out.insert(out.end(), m.warnings.begin(), m.warnings.end());
   return out;
 }
