@@ -67,6 +67,7 @@ add_library(shadecast_core STATIC
   src/base/content_hash.cpp
   src/base/input_file.cpp
   src/base/memory_stats.cpp
+  src/base/plugin_loader.cpp
   src/scene/aovs.cpp
   src/scene/lights.cpp
   src/scene/mesh_generator.cpp

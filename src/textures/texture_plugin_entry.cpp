@@ -4,6 +4,8 @@
 
 #include "shadecast/textures/texture_plugin.h"
 
-extern "C" __attribute__((visibility("default"))) shadecast::TextureOpener shadecast_texture_opener(const char* abi) {
-  return abi && std::strcmp(abi, shadecast::texture_plugin_abi()) == 0 ? &shadecast::open_oiio_textures : nullptr;
+extern "C" __attribute__((visibility("default"))) const shadecast::TextureOpener* shadecast_texture_opener(
+    const char* abi) {
+  static const shadecast::TextureOpener opener = &shadecast::open_oiio_textures;
+  return abi && std::strcmp(abi, shadecast::texture_plugin_abi()) == 0 ? &opener : nullptr;
 }

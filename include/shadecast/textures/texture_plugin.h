@@ -43,5 +43,6 @@ const char* texture_plugin_abi();
 
 }  // namespace shadecast
 
-// The plugin's one exported symbol: its opener, or null when `abi` is not its own.
-extern "C" shadecast::TextureOpener shadecast_texture_opener(const char* abi);
+// The plugin's one exported symbol: where its opener is, or null when `abi` is not its
+// own (a data pointer, as base/plugin_loader.h's entry points all answer).
+extern "C" const shadecast::TextureOpener* shadecast_texture_opener(const char* abi);
