@@ -14,8 +14,8 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/scene.h"
+#include "scene/mesh_generator.h"
+#include "scene/scene.h"
 
 namespace bench {
 

@@ -20,11 +20,11 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_util.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/base/allocator.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
+#include "trace/accel.h"
+#include "base/allocator.h"
+#include "scene/mesh_generator.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
 
 using namespace shadecast;
 

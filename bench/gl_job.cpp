@@ -10,9 +10,9 @@
 #include <cstdio>
 
 #include "obj_oracle.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/validate/raster.h"
+#include "io/image_files.h"
+#include "scene/scene_loader.h"
+#include "validate/gl/raster.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

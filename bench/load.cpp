@@ -29,17 +29,17 @@
 #include <fmt/format.h>
 
 #include "bench_util.h"
-#include "shadecast/base/allocator.h"
-#include "shadecast/base/memory_stats.h"
-#include "shadecast/base/atomic_file.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/scene/transform.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "base/allocator.h"
+#include "base/memory_stats.h"
+#include "base/atomic_file.h"
+#include "io/image_files.h"
+#include "scene/mesh_generator.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
+#include "scene/scene_loader.h"
+#include "scene/transform.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 extern char** environ;
 using namespace shadecast;

@@ -13,10 +13,10 @@
 #include <OpenImageIO/imageio.h>
 
 #include "bench_util.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/textures/texture_plugin.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "scene/mesh_generator.h"
+#include "scene/texture_plugin.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 

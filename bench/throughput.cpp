@@ -16,12 +16,12 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_util.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/base/allocator.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/io/image_formats.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/trace/render.h"
+#include "trace/accel.h"
+#include "base/allocator.h"
+#include "io/image_files.h"
+#include "io/image_formats.h"
+#include "scene/mesh_generator.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 

@@ -27,8 +27,7 @@ set_target_properties(shadecast_library PROPERTIES
 add_library(shadecast::shadecast ALIAS shadecast_library)
 target_link_libraries(shadecast_library PRIVATE nlohmann_json::nlohmann_json)
 if(SHADECAST_HAVE_GL)  # validate_raster
-  set_target_properties(shadecast_raster PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into a shared library
-  target_link_libraries(shadecast_library PRIVATE shadecast_raster)
+  target_link_libraries(shadecast_library PRIVATE shadecast_validate_gl)
   target_compile_definitions(shadecast_library PRIVATE SHADECAST_HAVE_GL=1)
 endif()
 
@@ -36,7 +35,7 @@ endif()
 # installed ones alone, so a header missing here fails it).
 set(SHADECAST_PUBLIC_HEADERS
   shadecast.h base/error.h base/index.h base/vec3.h scene/aovs.h scene/render_settings.h io/image.h
-  trace/framebuffer.h)
+  trace/framebuffer.h validate/bounds.h)
 foreach(_h IN LISTS SHADECAST_PUBLIC_HEADERS)
   get_filename_component(_dir "${_h}" DIRECTORY)
   install(FILES include/shadecast/${_h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shadecast/${_dir} COMPONENT dev)

@@ -28,8 +28,8 @@
 #include <string>
 
 #include "shadecast/base/error.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
 #ifdef SHADECAST_FUZZ_DIFFERENTIAL
 #include "obj_oracle.h"
 #endif

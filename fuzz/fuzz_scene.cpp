@@ -10,11 +10,11 @@
 #include <string>
 
 #include "shadecast/base/error.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "scene/mesh_generator.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace sc = shadecast;

@@ -36,10 +36,10 @@ add_executable(shadecast_tests
   test_transform.cpp
 )
 # tinyobjloader is the oracle of the differential test (obj_oracle.cpp), not a dependency of the core.
-target_link_libraries(shadecast_tests PRIVATE shadecast_images shadecast_textures Catch2::Catch2 tinyobjloader::tinyobjloader_double)
+target_link_libraries(shadecast_tests PRIVATE shadecast_core shadecast_images shadecast_textures Catch2::Catch2 tinyobjloader::tinyobjloader_double)
 if(SHADECAST_HAVE_GL)
   target_sources(shadecast_tests PRIVATE test_validate.cpp test_validate_image.cpp)
-  target_link_libraries(shadecast_tests PRIVATE shadecast_raster)
+  target_link_libraries(shadecast_tests PRIVATE shadecast_validate_gl)
 else()
   message(STATUS "tests/test_validate.cpp skipped: no OpenGL")
 endif()
@@ -89,6 +89,8 @@ elseif(SHADECAST_HAVE_PYTHON)
   # shown to fail on a page broken on purpose.
   add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs PROPERTIES TIMEOUT 900 RESOURCE_LOCK "farm;cpack")
+  # The folders, targets, installed headers and include directions docs/architecture.md draws.
+  add_test(NAME layout COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_layout.py ${PROJECT_SOURCE_DIR})
   add_test(NAME docs_drift
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs_drift.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs_drift PROPERTIES TIMEOUT 300)

@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "image_functions.h"  // the image plugin's code, linked in (src/image_plugin/)
-#include "shadecast/io/image_files.h"
+#include "io/image_files.h"
 
 // Images the tests write or read through io/image_files.h use the plugin's code linked
 // into the test binary, not a dlopen'ed copy.

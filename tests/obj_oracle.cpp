@@ -16,7 +16,7 @@
 #include <tiny_obj_loader.h>
 
 #include "shadecast/base/error.h"
-#include "shadecast/scene/polygons.h"
+#include "scene/polygons.h"
 
 // We link the double-precision build of tinyobjloader (tinyobjloader_double, whose
 // CMake target defines TINYOBJLOADER_USE_DOUBLE): coordinates far from the origin keep

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "shadecast/scene/mesh.h"
+#include "scene/mesh.h"
 
 namespace shadecast::oracle {
 

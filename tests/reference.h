@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "shadecast/scene/scene_desc.h"
+#include "scene/scene_desc.h"
 
 namespace ref {
 

@@ -8,11 +8,11 @@
 #include <fmt/format.h>
 
 #include "reference.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/shade/lighting.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
+#include "trace/accel.h"
+#include "shade/lighting.h"
+#include "scene/mesh_generator.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
 
 using namespace shadecast;
 

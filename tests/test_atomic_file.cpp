@@ -15,9 +15,9 @@
 #include <unistd.h>
 
 #include "helpers.h"
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 #include "shadecast/base/error.h"
-#include "shadecast/io/image_files.h"
+#include "io/image_files.h"
 
 namespace sc = shadecast;
 namespace fs = std::filesystem;

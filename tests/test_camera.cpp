@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "reference.h"
-#include "shadecast/trace/camera.h"
+#include "trace/camera.h"
 
 using namespace shadecast;
 

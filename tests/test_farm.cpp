@@ -16,10 +16,10 @@
 #include <OpenImageIO/imageio.h>
 
 #include "helpers.h"
-#include "shadecast/base/content_hash.h"
-#include "shadecast/io/band_assembly.h"
-#include "shadecast/io/exr_file.h"
-#include "shadecast/io/provenance.h"
+#include "base/content_hash.h"
+#include "io/band_assembly.h"
+#include "io/exr_file.h"
+#include "io/provenance.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "shadecast/trace/accel.h"
+#include "trace/accel.h"
 #include "shadecast/base/error.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
+#include "scene/mesh_loader.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
 
 using namespace shadecast;
 namespace fs = std::filesystem;

@@ -12,14 +12,14 @@
 
 #include "helpers.h"
 #include "shadecast/base/error.h"
-#include "shadecast/base/input_file.h"
-#include "shadecast/scene/lights.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/camera.h"
-#include "shadecast/trace/render.h"
+#include "base/input_file.h"
+#include "scene/lights.h"
+#include "scene/mesh_loader.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/camera.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

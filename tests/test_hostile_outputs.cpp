@@ -16,16 +16,16 @@
 
 #include "helpers.h"
 #include "shadecast/base/error.h"
-#include "shadecast/base/input_file.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/mtl_reader.h"
-#include "shadecast/scene/obj_reader.h"
-#include "shadecast/scene/polygons.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/validate/image_check.h"
+#include "base/input_file.h"
+#include "scene/mesh_loader.h"
+#include "scene/mtl_reader.h"
+#include "scene/obj_reader.h"
+#include "scene/polygons.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
+#include "validate/image_check.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

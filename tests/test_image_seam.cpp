@@ -16,16 +16,16 @@
 
 #include "helpers.h"
 #include "shadecast/base/error.h"
-#include "shadecast/io/band_assembly.h"
-#include "shadecast/io/exr_file.h"
-#include "shadecast/io/frame_image.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/io/image_formats.h"
-#include "shadecast/io/png_file.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "io/band_assembly.h"
+#include "io/exr_file.h"
+#include "io/frame_image.h"
+#include "io/image_files.h"
+#include "io/image_formats.h"
+#include "io/png_file.h"
+#include "scene/mesh_generator.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

@@ -1,7 +1,7 @@
 // The interpolation module on known triangles, without Embree.
 #include <catch2/catch.hpp>
 
-#include "shadecast/shade/interpolation.h"
+#include "shade/interpolation.h"
 
 using namespace shadecast;
 

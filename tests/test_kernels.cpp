@@ -8,10 +8,10 @@
 #include <random>
 #include <set>
 
-#include "shadecast/trace/accel.h"
-#include "shadecast/shade/features.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/trace/render.h"
+#include "trace/accel.h"
+#include "shade/features.h"
+#include "scene/mesh_generator.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 

@@ -6,13 +6,13 @@
 #include <fmt/format.h>
 
 #include "helpers.h"
-#include "shadecast/trace/accel.h"
+#include "trace/accel.h"
 #include "shadecast/base/error.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/shade/layers.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
+#include "io/image_files.h"
+#include "shade/layers.h"
+#include "scene/mesh_generator.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "reference.h"
-#include "shadecast/shade/lighting.h"
+#include "shade/lighting.h"
 
 using namespace shadecast;
 

@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "helpers.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
+#include "scene/mesh_generator.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
 
 using namespace shadecast;
 

@@ -5,8 +5,8 @@
 
 #include "helpers.h"
 #include "shadecast/base/error.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

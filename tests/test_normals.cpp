@@ -1,8 +1,8 @@
 // Face normals and the lecture's averaged vertex normals.
 #include <catch2/catch.hpp>
 
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
 
 using namespace shadecast;
 

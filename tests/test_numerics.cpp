@@ -9,11 +9,11 @@
 
 #include "helpers.h"
 #include "reference.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/shade/interpolation.h"
-#include "shadecast/shade/lighting.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
+#include "trace/accel.h"
+#include "shade/interpolation.h"
+#include "shade/lighting.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
 #include "stability_cases.h"
 
 using namespace shadecast;

@@ -22,9 +22,9 @@
 #include "helpers.h"
 #include "obj_oracle.h"
 #include "shadecast/base/error.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/mtl_reader.h"
+#include "scene/mesh_generator.h"
+#include "scene/mesh_loader.h"
+#include "scene/mtl_reader.h"
 
 using namespace shadecast;
 namespace fs = std::filesystem;

@@ -10,10 +10,10 @@
 
 #include "helpers.h"
 #include "shadecast/base/error.h"
-#include "shadecast/base/memory_stats.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/mtl_reader.h"
+#include "base/memory_stats.h"
+#include "scene/mesh_generator.h"
+#include "scene/mesh_loader.h"
+#include "scene/mtl_reader.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

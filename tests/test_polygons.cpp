@@ -15,13 +15,13 @@
 
 #include "helpers.h"
 #include "reference.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
-#include "shadecast/scene/polygons.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/shade/scanline.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
+#include "scene/polygons.h"
+#include "scene/scene_loader.h"
+#include "shade/scanline.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 using ref::D3;

@@ -10,10 +10,10 @@
 
 #include "helpers.h"
 #include "reference.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/camera.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/camera.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
 
 using namespace shadecast;
 

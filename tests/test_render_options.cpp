@@ -1,10 +1,10 @@
-// The command line's render options by name (scene/render_options.h), as the library's
+// The command line's render options by name (options/render_options.h), as the library's
 // with_options and the Python module's keyword arguments give them: each sets what its
 // option sets, with the command line's checks; the sizes against hand-computed ones.
 #include <catch2/catch.hpp>
 
 #include "shadecast/base/error.h"
-#include "shadecast/scene/render_options.h"
+#include "options/render_options.h"
 
 using namespace shadecast;
 

@@ -9,10 +9,10 @@
 #include <filesystem>
 
 #include "helpers.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "scene/mesh_generator.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

@@ -4,7 +4,7 @@
 
 #include "helpers.h"
 #include "shadecast/base/error.h"
-#include "shadecast/scene/scene_loader.h"
+#include "scene/scene_loader.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
 
 using namespace shadecast;
 

@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 
 #include "helpers.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/scene_loader.h"
+#include "scene/mesh_generator.h"
+#include "scene/scene_loader.h"
 #include "sheet_writer.h"  // the image plugin's (src/image_plugin/)
-#include "shadecast/validate/sheet.h"
+#include "validate/sheet.h"
 
 using namespace shadecast;
 

@@ -12,12 +12,12 @@
 #include <fmt/format.h>
 
 #include "helpers.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 

@@ -12,14 +12,14 @@
 #include <fmt/format.h>
 
 #include "helpers.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/mtl_reader.h"
-#include "shadecast/scene/normals.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/textures/texture_plugin.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "scene/mesh_loader.h"
+#include "scene/mtl_reader.h"
+#include "scene/normals.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+#include "scene/texture_plugin.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 using namespace shadecast;
 using Catch::Contains;

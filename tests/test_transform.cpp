@@ -2,9 +2,9 @@
 // transpose, and mirroring that keeps front faces front.
 #include <catch2/catch.hpp>
 
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
-#include "shadecast/scene/transform.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
+#include "scene/transform.h"
 
 using namespace shadecast;
 

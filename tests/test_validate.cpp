@@ -8,11 +8,11 @@
 #include <fmt/format.h>
 
 #include "helpers.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/validate/validate.h"
+#include "trace/accel.h"
+#include "scene/mesh_generator.h"
+#include "trace/render.h"
+#include "scene/scene_loader.h"
+#include "validate/gl/validate.h"
 
 using namespace shadecast;
 

@@ -9,14 +9,14 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "helpers.h"
-#include "shadecast/io/image_formats.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/io/image_formats.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/validate/image_check.h"
-#include "shadecast/validate/validate.h"
+#include "io/image_formats.h"
+#include "io/image_files.h"
+#include "io/image_formats.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
+#include "validate/image_check.h"
+#include "validate/gl/validate.h"
 
 using namespace shadecast;
 

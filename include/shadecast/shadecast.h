@@ -20,6 +20,7 @@
 #include "shadecast/io/image.h"
 #include "shadecast/scene/render_settings.h"
 #include "shadecast/trace/framebuffer.h"
+#include "shadecast/validate/bounds.h"
 
 #define SHADECAST_API __attribute__((visibility("default")))
 
@@ -118,10 +119,10 @@ struct Validation {
   std::string json;    // the whole report as `--json` writes it
 };
 SHADECAST_API Validation validate_image(const Scene& scene, const RenderSettings& settings, const std::string& image_path,
-                                        double max_error = 1e-4);
+                                        double max_error = default_max_error);
 // The same for pixels in memory (their RGBA; the framebuffer's AOVs are not read).
 SHADECAST_API Validation validate_image(const Scene& scene, const RenderSettings& settings, const Framebuffer& image,
-                                        double max_error = 1e-4);
+                                        double max_error = default_max_error);
 
 // `shadecast validate SCENE --mode ...`: the ray caster against a real rasterizer
 // (OpenGL 4.5 over EGL: headless Mesa, or a GPU's driver), pixel by pixel, per mode
@@ -129,6 +130,6 @@ SHADECAST_API Validation validate_image(const Scene& scene, const RenderSettings
 // function), as --mode names them; empty: all. `json` holds one report per mode.
 // Throws std::runtime_error where the build has no OpenGL or no EGL display opens.
 SHADECAST_API Validation validate_raster(const Scene& scene, const RenderSettings& settings,
-                                         const std::vector<std::string>& modes = {}, double max_error = 1e-4);
+                                         const std::vector<std::string>& modes = {}, double max_error = default_max_error);
 
 }  // namespace shadecast::api

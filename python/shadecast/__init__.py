@@ -16,7 +16,8 @@ from . import _shadecast
 from ._shadecast import Error, Scene
 
 __version__ = _shadecast.__version__
-__all__ = ["Error", "Scene", "load", "render", "render_with_stats", "validate", "option_names", "__version__"]
+DEFAULT_MAX_ERROR: float = _shadecast.DEFAULT_MAX_ERROR  # validate's bound (docs/validation.md)
+__all__ = ["Error", "Scene", "load", "render", "render_with_stats", "validate", "option_names", "DEFAULT_MAX_ERROR", "__version__"]
 
 
 def option_names():
@@ -104,7 +105,7 @@ def render(scene, output=None, preview=None, exr_compression="none", **overrides
     return render_with_stats(scene, output, preview, exr_compression, **overrides)[0]
 
 
-def validate(scene, image=None, max_error=1e-4, mode=None, **overrides):
+def validate(scene, image=None, max_error=None, mode=None, **overrides):
     """`shadecast validate`: the report as a dict, with report["held"] (the command
     line's exit 0; exceeded: exit 3).
 
@@ -115,7 +116,8 @@ def validate(scene, image=None, max_error=1e-4, mode=None, **overrides):
     default all, and report["modes"] has one entry per mode.
     """
     scene = load(scene)
-    max_error = 1e-4 if max_error is None else float(max_error)  # NaN and inf are refused by the library
+    # None: the default bound (shadecast/validate/bounds.h); NaN and inf are refused by the library.
+    max_error = _shadecast.DEFAULT_MAX_ERROR if max_error is None else float(max_error)
     if image is None:
         modes = [] if mode is None else [mode] if isinstance(mode, str) else list(mode)
         held, text = _shadecast.validate_raster(scene, _options(overrides), modes, max_error)

@@ -9,6 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+DEFAULT_MAX_ERROR: float
 __all__: List[str]
 
 class Error(RuntimeError): ...

@@ -17,21 +17,21 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 #include "shadecast/base/error.h"
-#include "shadecast/base/memory_stats.h"
-#include "shadecast/io/frame_image.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/io/image_plugin.h"
-#include "shadecast/scene/render_options.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/scene/scene_info.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/validate/image_check.h"
+#include "base/memory_stats.h"
+#include "io/frame_image.h"
+#include "io/image_files.h"
+#include "io/image_plugin.h"
+#include "options/render_options.h"
+#include "scene/scene.h"
+#include "scene/scene_info.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
+#include "validate/image_check.h"
 #ifdef SHADECAST_HAVE_GL
-#include "shadecast/validate/validate.h"
+#include "validate/gl/validate.h"
 #endif
 
 namespace shadecast::api {
@@ -214,21 +214,11 @@ Validation validate_raster(const Scene& scene, const RenderSettings& settings, c
 #ifdef SHADECAST_HAVE_GL
   if (!std::isfinite(max_error) || !(max_error >= 0))  // NaN held anything, as check_image refuses
     throw InputError(fmt::format("max_error: must be a finite number >= 0 (got {})", max_error));
-  std::string names;
-  for (const std::string& m : modes) names += (names.empty() ? "" : ",") + m;
-  const ValidateModes parsed = parse_validate_modes(names);
-  require_triangles(scene.impl().scene);
-  ValidateOptions o;
-  o.threads = settings.threads;
-  o.modes = parsed.modes;
-  o.fixed_function = parsed.fixed_function;
-  Rasterizer raster;
-  std::string skipped;
-  const std::vector<ModeReport> reports = validate(scene.impl().scene, raster, settings, o, &skipped);
-  bool held = true;
-  for (const ModeReport& r : reports) held = held && r.holds(max_error);
-  const std::string json = reports_json(scene.path(), raster.renderer(), max_error, reports, skipped);
-  return {held, format_reports(reports) + (skipped.empty() ? "" : skipped + "\n"), json};
+  const ValidateModes parsed = parse_validate_modes(modes);
+  const RasterValidation v = validate_against_gl(scene.impl().scene, settings,
+                                                 {parsed.modes, parsed.fixed_function, settings.threads}, max_error);
+  const std::string json = reports_json(scene.path(), v.rasterizer, max_error, v.reports, v.skipped);
+  return {v.held, format_reports(v.reports) + (v.skipped.empty() ? "" : v.skipped + "\n"), json};
 #else
   (void)scene, (void)settings, (void)modes, (void)max_error;
   throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");

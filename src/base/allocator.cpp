@@ -1,4 +1,4 @@
-#include "shadecast/base/allocator.h"
+#include "base/allocator.h"
 
 #include <malloc.h>
 

@@ -1,4 +1,4 @@
-#include "shadecast/base/content_hash.h"
+#include "base/content_hash.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "shadecast/base/input_file.h"
+#include "base/input_file.h"
 
 #include <cerrno>
 #include <cstring>

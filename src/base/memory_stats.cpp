@@ -1,4 +1,4 @@
-#include "shadecast/base/memory_stats.h"
+#include "base/memory_stats.h"
 
 #include <algorithm>
 #include <cstdint>

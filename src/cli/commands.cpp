@@ -1,4 +1,4 @@
-#include "shadecast/cli/commands.h"
+#include "cli/commands.h"
 
 #include <chrono>
 #include <cstdint>
@@ -7,30 +7,30 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 #include "shadecast/base/error.h"
-#include "shadecast/base/input_file.h"
-#include "shadecast/base/memory_stats.h"
-#include "shadecast/cli/exit_codes.h"
-#include "shadecast/cli/machine_output.h"
-#include "shadecast/cli/progress.h"
-#include "shadecast/io/band_assembly.h"
-#include "shadecast/io/exr_file.h"
-#include "shadecast/io/frame_image.h"
-#include "shadecast/io/image_files.h"
-#include "shadecast/io/image_formats.h"
-#include "shadecast/io/provenance.h"
-#include "shadecast/scene/mesh_generator.h"
-#include "shadecast/scene/scene.h"
-#include "shadecast/scene/scene_info.h"
-#include "shadecast/scene/polygons.h"
-#include "shadecast/scene/scene_loader.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
-#include "shadecast/validate/image_check.h"
-#include "shadecast/validate/sheet.h"
+#include "base/input_file.h"
+#include "base/memory_stats.h"
+#include "cli/exit_codes.h"
+#include "cli/machine_output.h"
+#include "cli/progress.h"
+#include "io/band_assembly.h"
+#include "io/exr_file.h"
+#include "io/frame_image.h"
+#include "io/image_files.h"
+#include "io/image_formats.h"
+#include "io/provenance.h"
+#include "scene/mesh_generator.h"
+#include "scene/scene.h"
+#include "scene/scene_info.h"
+#include "scene/polygons.h"
+#include "scene/scene_loader.h"
+#include "trace/accel.h"
+#include "trace/render.h"
+#include "validate/image_check.h"
+#include "validate/sheet.h"
 #ifdef SHADECAST_HAVE_GL
-#include "shadecast/validate/validate.h"
+#include "validate/gl/validate.h"
 #endif
 
 namespace shadecast::cli {
@@ -100,6 +100,7 @@ struct FrameJob {
   RenderSettings settings;
   std::string output, preview;
   ImageMetadata provenance;
+  std::string where;  // the scene, and the frame of its sequence, for messages
 };
 
 // The frames of the camera sequence this process renders: --frame N, --frames A:B:S or
@@ -215,13 +216,41 @@ void check_frame_memory(const RenderSettings& s, size_t lights, bool preview, co
         double(need) / double(1ull << 30), double(have) / double(1ull << 30)));
 }
 
-}  // namespace
+// The frames of one `render`, planned before any is rendered: each one's settings
+// (the overrides on the scene's, its camera, its tile), files and provenance.
+std::vector<FrameJob> plan_frames(const RenderCommand& c, const RenderSettings& settings,
+                                  const std::vector<CameraDesc>& cameras, const std::vector<int>& frames) {
+  std::vector<FrameJob> jobs;
+  for (const int f : frames) {
+    FrameJob job;
+    job.frame = f;
+    job.settings = settings;
+    if (!cameras.empty()) job.settings.camera = c.overrides.applied_to(cameras[size_t(f)]);
+    const CameraDesc& camera = job.settings.camera;
+    const std::string where = cameras.empty() ? "" : fmt::format(" (frame {} of {})", f, c.cameras);
+    if (c.tile && c.tile->second > camera.height)
+      throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({}){}", c.tile->first, c.tile->second,
+                                   camera.height, where));
+    if (c.tile) job.settings.crop = tile_of(camera.width, camera.height, c.tile->first, c.tile->second);
+    job.output = cameras.empty() ? c.output : frame_path(c.output, f);
+    job.preview = cameras.empty() || c.preview.empty() ? c.preview : frame_path(c.preview, f);
+    job.where = c.scene + where;
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
 
-int run_render(const RenderCommand& c, ImagePlugin& images) {
-  // Load: the scene and its camera sequence. A sequence's first camera is the scene's
-  // camera (its position is the origin every frame is traced relative to, so one BVH
-  // serves them all).
-  auto t0 = Clock::now();
+// What `render` loads before its frames: the scene (with its camera sequence's first
+// camera, whose position is the origin every frame is traced relative to, so one BVH
+// serves them all), the planned frames, and what the inputs hash to.
+struct RenderInputs {
+  Scene scene;
+  std::vector<FrameJob> jobs;
+  InputHashes hashes;
+  bool sequence = false;
+};
+
+RenderInputs load_render(const RenderCommand& c) {
   // Where the images go is checked before any work (and again against the meshes).
   const int first_frame = c.frame ? *c.frame : c.frames ? c.frames->first : 0;
   check_outputs(render_outputs(c, {first_frame}), {c.scene == stdin_path ? "" : c.scene, c.cameras});
@@ -237,129 +266,128 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   desc.missing_textures = c.missing_textures;
   // Prepare, keeping vertex normals only where the frames' shading mode reads them.
   const ShadingMode mode = c.overrides.shading.value_or(desc.settings.shading);
-  const Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
+  Scene scene = prepare_scene(std::move(desc), vertex_normals_for(mode));
   if (!c.quiet) print_warnings(scene);
   // Now that every input is known (the meshes and their MTL files), every frame's.
   check_outputs(render_outputs(c, frames), scene_inputs(scene, c.cameras));
-  const InputHashes inputs = hash_inputs(scene, c.cameras, c.scene == stdin_path ? &scene_text : nullptr);
+  InputHashes hashes = hash_inputs(scene, c.cameras, c.scene == stdin_path ? &scene_text : nullptr);
+  std::vector<FrameJob> jobs = plan_frames(c, c.overrides.applied_to(scene.settings), cameras, frames);
+  // Every frame this process renders is checked before the first is rendered.
+  for (const FrameJob& job : jobs) check_frame_memory(job.settings, scene.lights.size(), !c.preview.empty(), job.where);
+  return {std::move(scene), std::move(jobs), std::move(hashes), !cameras.empty()};
+}
 
-  RenderSettings settings = c.overrides.applied_to(scene.settings);
-  settings.aovs = c.aovs;
-  settings.kernel = c.kernel;
-  // Every frame this process renders is checked before the first is: its size (as the
-  // overrides make it), the tile it is cut into, and the memory it needs.
-  for (const int f : frames) {
-    RenderSettings frame = settings;
-    if (!cameras.empty()) frame.camera = c.overrides.applied_to(cameras[size_t(f)]);
-    const std::string where = cameras.empty() ? "" : fmt::format(" (frame {} of {})", f, c.cameras);
-    if (c.tile && c.tile->second > frame.camera.height)
-      throw InputError(fmt::format("--tile {}/{}: needs n <= the image height ({}){}", c.tile->first, c.tile->second,
-                                   frame.camera.height, where));
-    if (c.tile) frame.crop = tile_of(frame.camera.width, frame.camera.height, c.tile->first, c.tile->second);
-    check_frame_memory(frame, scene.lights.size(), !c.preview.empty(), c.scene + where);
+// The times and peaks of the stages every frame shares.
+struct SharedStages {
+  double load_s = 0, load_peak_mb = 0, bvh_s = 0, bvh_peak_mb = 0;
+  bool fast_bvh = false;
+};
+
+// `render --stats`: the feature set, the kernel and each stage of one frame.
+void print_stats(const FrameJob& job, size_t pixels, const SharedStages& shared, const RenderReport& report,
+                 double render_peak_mb, double write_s, double write_peak_mb, const ImagePlugin& images) {
+  const RenderSettings& s = job.settings;
+  const double rays = double(pixels) * s.supersample * s.supersample;
+  fmt::print(stderr, "{}", describe_features(report.features, report.kernel));
+  // Peak memory is the process's high-water mark (VmHWM) at the end of each stage.
+  fmt::print(stderr,
+             "load          {:9.3f} ms  peak {:7.1f} MB\n"
+             "bvh build     {:9.3f} ms  peak {:7.1f} MB  ({})\n"
+             "pre-pass      {:9.3f} ms                  ({})\n"
+             "trace + shade {:9.3f} ms  peak {:7.1f} MB  ({:.2f} Mrays/s)\n"
+             "write         {:9.3f} ms  peak {:7.1f} MB\n"
+             "non-finite    {:9} pixels\n"
+             "image plugin  {}\n",
+             shared.load_s * 1e3, shared.load_peak_mb, shared.bvh_s * 1e3, shared.bvh_peak_mb,
+             shared.fast_bvh ? "fast" : "quality", report.prepass_s * 1e3,
+             s.shading == ShadingMode::flat      ? "flat: per face"
+             : s.shading == ShadingMode::gouraud ? "gouraud: per vertex"
+                                                 : "none needed",
+             report.trace_shade_s * 1e3, render_peak_mb, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
+             write_peak_mb, report.nonfinite_pixels,
+             images.started() ? fmt::format("loaded (OpenImageIO; waited {:.1f} ms)", images.waited_s() * 1e3)
+                              : std::string("not loaded (EXR and PNG are written by the core)"));
+}
+
+// One frame rendered and written (the EXR or preview and the preview beside it), with
+// its stages for --stats-json.
+FrameStats render_frame(const RenderCommand& c, const Scene& scene, const Accel& accel, const FrameJob& job,
+                        const SharedStages& shared, ImagePlugin& images, RenderReport& report) {
+  Progress progress(!c.quiet);
+  const Framebuffer fb =
+      render(scene, accel, job.settings, &report, [&](size_t done, size_t total) { progress.update(done, total); });
+  progress.finish();
+  const double render_peak_mb = double(peak_resident_bytes()) / 1e6;
+  const auto t0 = Clock::now();
+  {
+    const Image image = frame_image(fb, job.provenance, c.compression);
+    make_parent(job.output);
+    write_image(job.output, image, images);
+    if (!job.preview.empty()) {
+      make_parent(job.preview);
+      write_image(job.preview, image, images);
+    }
   }
+  const double write_s = since(t0);
+  const double write_peak_mb = double(peak_resident_bytes()) / 1e6;
+  report_nonfinite(report, job.output);
+  if (c.stats) print_stats(job, fb.pixels(), shared, report, render_peak_mb, write_s, write_peak_mb, images);
+  if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", job.output, job.preview.empty() ? "" : " and " + job.preview);
+  const RenderSettings& s = job.settings;
+  const double rays = double(fb.pixels()) * s.supersample * s.supersample;
+  return {job.output, s.camera.width, s.camera.height, s.supersample, shared.fast_bvh ? "fast" : "quality",
+          {{"load", shared.load_s, shared.load_peak_mb},
+           {"bvh build", shared.bvh_s, shared.bvh_peak_mb},
+           {"pre-pass", report.prepass_s, 0},
+           {"trace + shade", report.trace_shade_s, render_peak_mb},
+           {"write", write_s, write_peak_mb}},
+          rays / report.trace_shade_s * 1e-6, report.nonfinite_pixels};
+}
+
+}  // namespace
+
+// The phases: load (scene, cameras, planned frames, checked outputs), skip what exists
+// (--skip-existing), build the BVH once, then render and write each frame; the stats last.
+int run_render(const RenderCommand& c, ImagePlugin& images) {
+  SharedStages shared;
+  auto t0 = Clock::now();
+  RenderInputs in = load_render(c);
   // A JPEG needs the image plugin: a missing one is said before any rendering, and the
   // wait for it counts in the load stage.
   if (plugin_writes(c.output) || plugin_writes(c.preview)) images.get();
-  const double load_s = since(t0);
-  const double load_peak_mb = double(peak_resident_bytes()) / 1e6;
+  shared.load_s = since(t0);
+  shared.load_peak_mb = double(peak_resident_bytes()) / 1e6;
 
-  std::vector<FrameJob> jobs;
-  for (const int f : frames) {
-    FrameJob job;
-    job.frame = f;
-    job.settings = settings;
-    if (!cameras.empty()) job.settings.camera = c.overrides.applied_to(cameras[size_t(f)]);
-    if (c.tile)
-      job.settings.crop = tile_of(job.settings.camera.width, job.settings.camera.height, c.tile->first, c.tile->second);
-    job.output = cameras.empty() ? c.output : frame_path(c.output, f);
-    job.preview = cameras.empty() || c.preview.empty() ? c.preview : frame_path(c.preview, f);
-    jobs.push_back(std::move(job));
+  const auto provenance_of = [&](const FrameJob& job, bool fast) {
+    return provenance_metadata({SHADECAST_VERSION, in.hashes, job.settings, c.tile,
+                                in.sequence ? std::optional<int>(job.frame) : std::nullopt, fast ? "fast" : "quality"});
+  };
+  if (c.skip_existing) {
+    for (FrameJob& job : in.jobs) job.provenance = provenance_of(job, false);
+    std::vector<std::string> light_names;
+    for (const Light& l : in.scene.lights) light_names.push_back(l.name);
+    std::erase_if(in.jobs, [&](const FrameJob& job) { return already_made(job, light_names, c.quiet); });
+    if (in.jobs.empty()) return exit_ok;
   }
-
   // One frame: Embree's fast (Morton) build, 4 to 5 times quicker on a 1M-triangle mesh
   // for a floor about 8% slower; several frames amortise the SAH build (bench/RESULTS.md).
   // Counted over the frames this process renders, after --skip-existing.
-  const auto provenance_of = [&](const FrameJob& job, bool fast) {
-    return provenance_metadata({SHADECAST_VERSION, inputs, job.settings, c.tile,
-                                cameras.empty() ? std::nullopt : std::optional<int>(job.frame), fast ? "fast" : "quality"});
-  };
-  if (c.skip_existing) {
-    for (FrameJob& job : jobs) job.provenance = provenance_of(job, false);
-    std::vector<std::string> light_names;
-    for (const Light& l : scene.lights) light_names.push_back(l.name);
-    std::erase_if(jobs, [&](const FrameJob& job) { return already_made(job, light_names, c.quiet); });
-    if (jobs.empty()) return exit_ok;
-  }
-  const bool fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && jobs.size() == 1);
+  shared.fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && in.jobs.size() == 1);
   t0 = Clock::now();
-  const Accel accel(scene, fast_bvh ? BuildQuality::fast : BuildQuality::quality);
-  const double bvh_s = since(t0);
-  const double bvh_peak_mb = double(peak_resident_bytes()) / 1e6;
+  const Accel accel(in.scene, shared.fast_bvh ? BuildQuality::fast : BuildQuality::quality);
+  shared.bvh_s = since(t0);
+  shared.bvh_peak_mb = double(peak_resident_bytes()) / 1e6;
 
   std::vector<FrameStats> frame_stats;
-  RenderReport last_report;
-  for (FrameJob& job : jobs) {
-    const RenderSettings& frame_settings = job.settings;
-    job.provenance = provenance_of(job, fast_bvh);
-    Progress progress(!c.quiet);
+  RenderReport last;
+  for (FrameJob& job : in.jobs) {
+    job.provenance = provenance_of(job, shared.fast_bvh);
     RenderReport report;
-    const Framebuffer fb =
-        render(scene, accel, frame_settings, &report, [&](size_t done, size_t total) { progress.update(done, total); });
-    progress.finish();
-    const double render_peak_mb = double(peak_resident_bytes()) / 1e6;
-
-    t0 = Clock::now();
-    {
-      const Image image = frame_image(fb, job.provenance, c.compression);
-      make_parent(job.output);
-      write_image(job.output, image, images);
-      if (!job.preview.empty()) {
-        make_parent(job.preview);
-        write_image(job.preview, image, images);
-      }
-    }
-    const double write_s = since(t0);
-    const double write_peak_mb = double(peak_resident_bytes()) / 1e6;
-    report_nonfinite(report, job.output);
-    if (!c.stats_json.empty()) {
-      const double rays = double(fb.pixels()) * frame_settings.supersample * frame_settings.supersample;
-      frame_stats.push_back({job.output, frame_settings.camera.width, frame_settings.camera.height,
-                             frame_settings.supersample, fast_bvh ? "fast" : "quality",
-                             {{"load", load_s, load_peak_mb},
-                              {"bvh build", bvh_s, bvh_peak_mb},
-                              {"pre-pass", report.prepass_s, 0},
-                              {"trace + shade", report.trace_shade_s, render_peak_mb},
-                              {"write", write_s, write_peak_mb}},
-                             rays / report.trace_shade_s * 1e-6, report.nonfinite_pixels});
-      last_report = report;
-    }
-    if (c.stats) {
-      const double rays = double(fb.pixels()) * frame_settings.supersample * frame_settings.supersample;
-      fmt::print(stderr, "{}", describe_features(report.features, report.kernel));
-      // Peak memory is the process's high-water mark (VmHWM) at the end of each stage.
-      fmt::print(stderr,
-                 "load          {:9.3f} ms  peak {:7.1f} MB\n"
-                 "bvh build     {:9.3f} ms  peak {:7.1f} MB  ({})\n"
-                 "pre-pass      {:9.3f} ms                  ({})\n"
-                 "trace + shade {:9.3f} ms  peak {:7.1f} MB  ({:.2f} Mrays/s)\n"
-                 "write         {:9.3f} ms  peak {:7.1f} MB\n"
-                 "non-finite    {:9} pixels\n"
-                 "image plugin  {}\n",
-                 load_s * 1e3, load_peak_mb, bvh_s * 1e3, bvh_peak_mb, fast_bvh ? "fast" : "quality",
-                 report.prepass_s * 1e3,
-                 frame_settings.shading == ShadingMode::flat      ? "flat: per face"
-                 : frame_settings.shading == ShadingMode::gouraud ? "gouraud: per vertex"
-                                                                  : "none needed",
-                 report.trace_shade_s * 1e3, render_peak_mb, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
-                 write_peak_mb, report.nonfinite_pixels,
-                 images.started() ? fmt::format("loaded (OpenImageIO; waited {:.1f} ms)", images.waited_s() * 1e3)
-                                  : std::string("not loaded (EXR and PNG are written by the core)"));
-    }
-    if (!c.quiet) fmt::print(stderr, "wrote {}{}\n", job.output, job.preview.empty() ? "" : " and " + job.preview);
+    frame_stats.push_back(render_frame(c, in.scene, accel, job, shared, images, report));
+    last = report;
   }
   if (!c.stats_json.empty())
-    write_machine_output(c.stats_json, stats_json(scene.path, last_report.features, last_report.kernel, frame_stats));
+    write_machine_output(c.stats_json, stats_json(in.scene.path, last.features, last.kernel, frame_stats));
   return exit_ok;
 }
 
@@ -410,10 +438,10 @@ int run_sheet(const SheetCommand& c, ImagePlugin& images) {
     panel.width = c.width;
     settings.camera = panel.applied_to(settings.camera);
   }
-  const ImageFunctions& write = images.get();  // a missing plugin is said before the panels are rendered
+  const ImageFunctions& plugin = images.get();  // a missing plugin is said before the panels are rendered
   const Sheet sheet = make_sheet(scene, settings, c.options);
   make_parent(c.output);
-  write.write_sheet(c.output, sheet.image);
+  plugin.write_sheet(c.output, sheet.image);
   for (const SheetPanel& p : sheet.panels) fmt::print("{}\n", p.label);
   return 0;
 }
@@ -499,33 +527,26 @@ int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   const Scene scene = prepare_scene(load_scene_argument(c.scene));
   if (!c.diff.empty() || (!c.json.empty() && c.json != stdin_path))
     check_outputs(diff_outputs(validate_labels(c)), scene_inputs(scene, ""));
-  require_triangles(scene);
+  require_triangles(scene);  // before the plugin is waited for
   std::FILE* text = c.json == stdin_path ? stderr : stdout;  // stdout is the JSON's then
-  const ImageFunctions* write = c.diff.empty() ? nullptr : &images.get();
-  ValidateOptions o;
-  o.modes = c.modes;
-  o.fixed_function = c.fixed_function;
-  o.threads = c.threads;
-  Rasterizer raster;
-  std::string skipped;
-  const std::vector<ModeReport> reports = validate(scene, raster, scene.settings, o, &skipped);
+  const ImageFunctions* plugin = c.diff.empty() ? nullptr : &images.get();
+  const RasterValidation v =
+      validate_against_gl(scene, scene.settings, {c.modes, c.fixed_function, c.threads}, c.max_error);
   fmt::print(text, "{}: {} x {}, {} triangles; rasterizer: {}\n", scene.path, scene.settings.camera.width,
-             scene.settings.camera.height, scene.triangle_count(), raster.renderer());
-  fmt::print(text, "{}", format_reports(reports));
+             scene.settings.camera.height, scene.triangle_count(), v.rasterizer);
+  fmt::print(text, "{}", format_reports(v.reports));
   say_polygons_as_triangles(scene, text);
-  if (!skipped.empty()) fmt::print(text, "{}\n", skipped);
-  bool held = true;
-  for (const ModeReport& r : reports) held = held && r.holds(c.max_error);
-  if (write) {
+  if (!v.skipped.empty()) fmt::print(text, "{}\n", v.skipped);
+  if (plugin) {
     make_parent(c.diff);
-    for (const ModeReport& r : reports)
-      write->write_heat_map(diff_path(c.diff, r.label, reports.size()), r.width, r.height, r.error);
+    for (const ModeReport& r : v.reports)
+      plugin->write_heat_map(diff_path(c.diff, r.label, v.reports.size()), r.width, r.height, r.error);
   }
   fmt::print(text, "bound: max abs <= {:g} and at most 2% coverage disagreement: {}\n", c.max_error,
-             held ? "held" : "EXCEEDED");
+             v.held ? "held" : "EXCEEDED");
   if (!c.json.empty())
-    write_machine_output(c.json, reports_json(scene.path, raster.renderer(), c.max_error, reports, skipped));
-  return held ? exit_ok : exit_bound_exceeded;
+    write_machine_output(c.json, reports_json(scene.path, v.rasterizer, c.max_error, v.reports, v.skipped));
+  return v.held ? exit_ok : exit_bound_exceeded;
 #else
   (void)c, (void)images;
   throw std::runtime_error("validate: this build has no OpenGL (libepoxy was not found at build time)");

@@ -1,4 +1,4 @@
-#include "shadecast/cli/machine_output.h"
+#include "cli/machine_output.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "shadecast/base/atomic_file.h"
-#include "shadecast/scene/scene_info.h"
+#include "base/atomic_file.h"
+#include "scene/scene_info.h"
 
 namespace shadecast::cli {
 namespace {

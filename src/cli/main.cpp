@@ -10,10 +10,10 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/base/allocator.h"
-#include "shadecast/base/atomic_file.h"
-#include "shadecast/cli/commands.h"
-#include "shadecast/cli/exit_codes.h"
+#include "base/allocator.h"
+#include "base/atomic_file.h"
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
 
 namespace sc = shadecast;
 

@@ -1,7 +1,7 @@
-#include "shadecast/cli/options.h"
+#include "cli/options.h"
 
 #include <algorithm>
-#include <charconv>
+#include <climits>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -15,13 +15,13 @@
 #include <fmt/ranges.h>
 
 #include "shadecast/base/error.h"
-#include "shadecast/cli/exit_codes.h"
-#include "shadecast/io/image_formats.h"
+#include "cli/exit_codes.h"
+#include "io/image_formats.h"
 
 namespace shadecast::cli {
 namespace {
 
-// parse_integer_option (scene/render_options.h) as a CLI11 check: runs on the text before CLI11 converts it.
+// parse_integer_option (options/render_options.h) as a CLI11 check: runs on the text before CLI11 converts it.
 CLI::Validator integer_in(long long lo, long long hi) {
   return CLI::Validator(
       [lo, hi](const std::string& text) -> std::string {
@@ -102,16 +102,14 @@ FrameRange parse_frames(const std::string& text) {
   const std::string usage =
       fmt::format("--frames {}: expected A:B or A:B:S, frames A to B (inclusive) every S frames", text);
   std::vector<int> numbers;
-  size_t begin = 0;
-  while (true) {
-    const size_t end = std::min(text.find(':', begin), text.size());
-    int value = -1;
-    const char *first = text.data() + begin, *last = text.data() + end;
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    if (first == last || *first == '-' || *first == '+' || ec != std::errc() || ptr != last) throw InputError(usage);
-    numbers.push_back(value);
-    if (end == text.size()) break;
-    begin = end + 1;
+  for (size_t begin = 0; begin <= text.size(); begin = std::min(text.find(':', begin), text.size()) + 1) {
+    const std::string number = text.substr(begin, text.find(':', begin) - begin);
+    if (number.starts_with('-')) throw InputError(usage);  // frame numbers have no sign, not even -0
+    try {
+      numbers.push_back(int(parse_integer_option(number, "", 0, INT_MAX)));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{} ({})", usage, std::string_view(e.what()).substr(1)));  // without the empty name's space
+    }
   }
   if (numbers.size() < 2 || numbers.size() > 3) throw InputError(usage);
   const FrameRange r{numbers[0], numbers[1], numbers.size() == 3 ? numbers[2] : 1};
@@ -125,54 +123,106 @@ void check_frame_pattern(const std::string& path, const char* option) {
     throw InputError(fmt::format("{}: {}: with --cameras the name needs a run of '#' for the frame number", path, option));
 }
 
-// The values CLI11 collects, before they are checked into a Command.
+// Defaults are shown in --help: the value itself, or where it comes from.
+constexpr const char* scene_help =
+    "Scene file (JSON); - reads it from standard input (mesh paths then relative to the working folder)";
+constexpr const char* from_scene = "the scene's";
+
+// A render option's own check and message (options/render_options.h) as a CLI11 check,
+// for the options whose bad value is a usage error (RenderOption::usage_error); the
+// message without the option's name, which CLI11 puts first.
+CLI::Validator render_option_check(const RenderOption& option) {
+  return CLI::Validator(
+      [&option](const std::string& text) -> std::string {
+        try {
+          SettingsOverrides scratch;
+          option.set(scratch, text);
+          return {};
+        } catch (const InputError& e) {
+          // "--width 0: must be ..." and "--kernel: fast not in ..." lose "--width " and "--kernel: ".
+          std::string_view what = e.what();
+          const std::string name = std::string("--") + option.name;
+          if (what.starts_with(name)) what.remove_prefix(name.size());
+          if (what.starts_with(": ")) what.remove_prefix(2);
+          else if (what.starts_with(" ")) what.remove_prefix(1);
+          return std::string(what);
+        }
+      },
+      "");  // --help shows the value's form as the option's type
+}
+
+// The values CLI11 collects for `render`, before they are checked into a RenderCommand.
 struct RenderArgs {
-  std::string scene, output, preview, shading, specular, polygons, flat_point, aov, kernel = "auto", tile, cameras,
-      compression = default_exr_compression, bvh = "auto", normals, missing_textures = "error";
-  std::string frames;
-  std::optional<int> frame, width, height, supersample;
-  int threads = 0;
+  std::string scene, output, preview, tile, cameras, compression = default_exr_compression, bvh = "auto", normals,
+      missing_textures = "error", frames, stats_json;
+  std::optional<int> frame;
   bool quiet = false, stats = false, skip_existing = false;
-  std::string stats_json;
+  // The render options of options/render_options.h, as given: name, text.
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::vector<std::string> setting_text = std::vector<std::string>(render_options().size());
+  std::vector<CLI::Option*> setting_option;
+  std::string given(const char* name) const {
+    for (const auto& [n, text] : settings)
+      if (n == name) return text;
+    return {};
+  }
 };
 
-RenderCommand render_command(const RenderArgs& a) {
-  RenderCommand c;
-  c.scene = a.scene;
-  c.output = a.output;
-  c.preview = a.preview;
+void add_render(CLI::App& app, RenderArgs& r) {
+  auto* render = app.add_subcommand("render", "Render a scene file to EXR (or a PNG/JPG preview)");
+  render->add_option("scene", r.scene, scene_help)->required();
+  render->add_option("-o,--output", r.output, "Output image: .exr (linear float) or .png/.jpg (sRGB preview)")->required();
+  render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
+  for (size_t i = 0; i < render_options().size(); ++i) {
+    const RenderOption& o = render_options()[i];
+    CLI::Option* option = render->add_option(std::string("--") + o.name, r.setting_text[i], o.help);
+    option->type_name(o.value_form);
+    if (o.usage_error) option->check(render_option_check(o));
+    if (*o.default_text) option->default_str(o.default_text);
+    r.setting_option.push_back(option);
+  }
+  render->add_option("--normals", r.normals,
+                     "Override where vertex normals average (no vn): obj (smoothing groups), all, faces, or a crease angle")
+      ->default_str(from_scene);
+  render->add_option("--missing-textures", r.missing_textures,
+                     "A texture file that cannot be read: error (default), or warn (the material's constant)")
+      ->check(CLI::IsMember({"error", "warn"}))
+      ->capture_default_str();
+  render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
+  render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
+  render->add_option("--stats-json", r.stats_json,
+                     "Write the feature set, the kernel and each stage's time and peak memory as JSON (- for standard output)");
+  render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
+  render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
+  auto* frame_option =
+      render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(integer_in(0, 1 << 30));
+  render->add_option("--frames", r.frames, "With --cameras: render frames A to B (inclusive) every S: A:B or A:B:S")
+      ->excludes(frame_option);
+  render->add_flag("--skip-existing", r.skip_existing,
+                   "Do not render a frame or band again whose EXR exists and records the same provenance");
+  render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (the fastest), rle, zips, zip, piz")
+      ->check(CLI::IsMember(exr_compressions()))->capture_default_str();
+  render->add_option("--bvh", r.bvh, "BVH build: auto (fast when this process renders one frame, else quality), fast, quality")
+      ->check(CLI::IsMember({"auto", "fast", "quality"}))->capture_default_str();
+}
+
+// The render options given, set as the library sets them by name: a bad name is bad
+// input here (exit 1); the usage errors' checks already ran in the parse.
+void set_render_options(RenderArgs& a, SettingsOverrides& o) {
+  for (size_t i = 0; i < a.setting_option.size(); ++i) {
+    if (a.setting_option[i]->count() == 0) continue;
+    a.settings.emplace_back(render_options()[i].name, a.setting_text[i]);
+    set_render_option(o, render_options()[i].name, a.setting_text[i]);
+  }
+}
+
+// The output images: known formats, and not one file twice (the second would replace the first).
+void check_render_images(const RenderCommand& c) {
   check_image_path(c.output, "-o");
   if (!c.preview.empty()) check_image_path(c.preview, "--preview");
-  // Two images written to one file: the second would replace the first.
   if (!c.preview.empty() && std::filesystem::absolute(c.preview).lexically_normal() ==
                                 std::filesystem::absolute(c.output).lexically_normal())
     throw InputError(fmt::format("{}: --preview: is the -o image itself", c.preview));
-  if (!a.shading.empty()) c.overrides.shading = parse_shading_option(a.shading, "--shading");
-  if (!a.specular.empty()) c.overrides.specular_model = parse_specular_option(a.specular);
-  if (!a.polygons.empty()) c.overrides.polygons = parse_polygons_option(a.polygons);
-  if (!a.flat_point.empty()) c.overrides.flat_point = parse_flat_point_option(a.flat_point);
-  if (!a.normals.empty()) {
-    c.normals = parse_normals_rule(a.normals);
-    if (!c.normals)
-      throw InputError(fmt::format("--normals {}: expected obj, all, faces or a crease angle in degrees, in (0, 180)",
-                                   a.normals));
-  }
-  c.missing_textures = a.missing_textures == "warn" ? MissingTextures::warn : MissingTextures::error;
-  c.overrides.width = a.width;
-  c.overrides.height = a.height;
-  c.overrides.supersample = a.supersample;
-  c.overrides.threads = capped_threads(a.threads, a.quiet);
-  c.aovs = parse_aov_option(a.aov);
-  c.kernel = a.kernel == "generic" ? KernelRequest::generic : KernelRequest::automatic;
-  if (!a.tile.empty()) c.tile = parse_tile(a.tile);
-  c.cameras = a.cameras;
-  c.frame = a.frame;
-  if (c.frame && c.cameras.empty()) throw InputError("--frame: needs --cameras (a camera sequence)");
-  if (!a.frames.empty()) {
-    c.frames = parse_frames(a.frames);
-    if (c.cameras.empty()) throw InputError("--frames: needs --cameras (a camera sequence)");
-  }
-  c.skip_existing = a.skip_existing;
   if (c.skip_existing && !ends_with_exr(c.output))
     throw InputError(fmt::format("{}: -o: --skip-existing needs an EXR (only EXR files record their provenance)",
                                  c.output));
@@ -180,20 +230,51 @@ RenderCommand render_command(const RenderArgs& a) {
     check_frame_pattern(c.output, "-o");
     if (!c.preview.empty()) check_frame_pattern(c.preview, "--preview");
   }
+}
+
+// A camera sequence's --frame / --frames, which need --cameras.
+void set_frames(const RenderArgs& a, RenderCommand& c) {
+  c.cameras = a.cameras;
+  c.frame = a.frame;
+  if (c.frame && c.cameras.empty()) throw InputError("--frame: needs --cameras (a camera sequence)");
+  if (!a.frames.empty()) {
+    c.frames = parse_frames(a.frames);
+    if (c.cameras.empty()) throw InputError("--frames: needs --cameras (a camera sequence)");
+  }
+}
+
+Command render_command(RenderArgs& a) {
+  RenderCommand c;
+  c.scene = a.scene;
+  c.output = a.output;
+  c.preview = a.preview;
+  c.quiet = a.quiet;
+  c.stats = a.stats;
+  c.stats_json = a.stats_json;
+  c.skip_existing = a.skip_existing;
+  set_render_options(a, c.overrides);
+  c.overrides.threads = capped_threads(c.overrides.threads, a.quiet);
+  if (!a.normals.empty()) {
+    c.normals = parse_normals_rule(a.normals);
+    if (!c.normals)
+      throw InputError(fmt::format("--normals {}: expected obj, all, faces or a crease angle in degrees, in (0, 180)",
+                                   a.normals));
+  }
+  c.missing_textures = a.missing_textures == "warn" ? MissingTextures::warn : MissingTextures::error;
+  if (!a.tile.empty()) c.tile = parse_tile(a.tile);
+  set_frames(a, c);
+  check_render_images(c);
   // Accepted, and not used: said, naming the option.
   if (!ends_with_exr(c.output)) {
-    if (!a.aov.empty())
-      warn(c.quiet, fmt::format("--aov {}: {} is an RGB preview; the AOVs go only into an EXR (give -o x.exr)", a.aov,
-                                c.output));
+    if (!a.given("aov").empty())
+      warn(c.quiet, fmt::format("--aov {}: {} is an RGB preview; the AOVs go only into an EXR (give -o x.exr)",
+                                a.given("aov"), c.output));
     if (c.tile)
       warn(c.quiet, fmt::format("--tile {}: {} is a preview without a data window: it holds the band's rows, but "
                                 "not where they go (give -o x.exr to assemble the parts)", a.tile, c.output));
   }
   c.compression = a.compression;
   c.bvh = a.bvh == "fast" ? BvhChoice::fast : a.bvh == "quality" ? BvhChoice::quality : BvhChoice::automatic;
-  c.quiet = a.quiet;
-  c.stats = a.stats;
-  c.stats_json = a.stats_json;
   return c;
 }
 
@@ -260,6 +341,146 @@ std::string usage_error(const CLI::App& app, const CLI::ParseError& e, int argc,
   return fmt::format("{}: {}", first, e.what());
 }
 
+// The other subcommands: each registers its options (add_*) and checks what was given
+// into its Command (*_command).
+struct MeshArgs {
+  MeshCommand cmd;
+  bool no_normals = false;
+  CLI::Option* minor_radius = nullptr;
+};
+void add_mesh(CLI::App& app, MeshArgs& m) {
+  auto* mesh = app.add_subcommand("mesh", "Generate a test mesh as OBJ");
+  mesh->add_option("shape", m.cmd.shape, "sphere, torus or plane")->required()->check(CLI::IsMember({"sphere", "torus", "plane"}));
+  mesh->add_option("-n,--triangles", m.cmd.triangles, "At least this many triangles")
+      ->check(integer_in(1, 1 << 28))->capture_default_str();
+  // At most 1e36: the written coordinates (a torus's R + r) stay inside the 1e37 the OBJ
+  // reader takes; 1e39 overflowed float and wrote `v -nan inf -nan`.
+  mesh->add_option("--radius", m.cmd.radius, "Sphere radius, torus major radius, plane half-size")
+      ->check(finite_number(true, 1e36))->capture_default_str();
+  m.minor_radius = mesh->add_option("--minor-radius", m.cmd.minor_radius, "Torus tube radius (at most --radius)")
+                       ->check(finite_number(true, 1e36))->capture_default_str();
+  mesh->add_flag("--no-normals", m.no_normals, "Write no vn lines (the loader then averages normals)");
+  mesh->add_option("-o,--output", m.cmd.output, "Output .obj")->required();
+}
+Command mesh_command(MeshArgs& m) {
+  MeshCommand& c = m.cmd;
+  c.normals = !m.no_normals;
+  if (m.minor_radius->count() > 0 && c.shape != "torus")
+    warn(false, fmt::format("--minor-radius {}: a {} has no tube; only a torus uses it", c.minor_radius, c.shape));
+  // Beyond its major radius a torus's tube passes through the axis and the surface
+  // intersects itself (a spindle torus): inside-out triangles, not a torus.
+  if (c.shape == "torus" && c.minor_radius > c.radius)
+    throw InputError(fmt::format("--minor-radius {}: exceeds the torus's major radius (--radius {}); the surface "
+                                 "would pass through itself",
+                                 c.minor_radius, c.radius));
+  return c;
+}
+
+struct SheetArgs {
+  SheetCommand cmd;
+  std::string modes;
+  bool terms = false, error = false, polygons = false;
+};
+void add_sheet(CLI::App& app, SheetArgs& s) {
+  auto* sheet = app.add_subcommand("sheet", "A labelled PNG of the scene per shading mode, per term, or its error");
+  sheet->add_option("scene", s.cmd.scene, scene_help)->required();
+  sheet->add_option("-o,--output", s.cmd.output, "Output .png or .jpg")->required();
+  sheet->add_option("--modes", s.modes, "Comma-separated shading modes (default none,flat,gouraud,phong; flat,gouraud,phong with --error)");
+  auto* terms_flag = sheet->add_flag("--terms", s.terms, "Panels ambient | diffuse | specular | final for the scene's mode");
+  auto* error_flag = sheet->add_flag("--error", s.error, "Per mode, the difference against Phong at 4x4 supersampling, false-coloured")->excludes(terms_flag);
+  sheet->add_flag("--polygons", s.polygons, "Per mode (default flat,gouraud), the lecture's polygons beside their triangles")
+      ->excludes(terms_flag)
+      ->excludes(error_flag);
+  sheet->add_option("--width", s.cmd.width, "Panel width (keeps the aspect ratio)")->check(integer_in(16, 8192))
+      ->default_str(from_scene);
+  sheet->add_option("--threads", s.cmd.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads))
+      ->capture_default_str();
+}
+Command sheet_command(SheetArgs& s) {
+  SheetCommand& c = s.cmd;
+  c.threads = capped_threads(c.threads, false);
+  check_image_path(c.output, "-o");
+  if (ends_with_exr(c.output)) throw InputError(fmt::format("{}: -o: a sheet is a .png or .jpg", c.output));
+  SheetOptions& o = c.options;
+  o.kind = s.terms ? SheetKind::terms : s.error ? SheetKind::error : s.polygons ? SheetKind::polygons : SheetKind::modes;
+  if (s.error) o.modes = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
+  if (s.polygons) o.modes = {ShadingMode::flat, ShadingMode::gouraud};
+  if (!s.modes.empty()) o.modes = parse_shading_list(s.modes, "--modes");
+  return c;
+}
+
+struct ValidateArgs {
+  ValidateCommand cmd;
+  std::string modes;
+  CLI::Option* mode = nullptr;
+};
+void add_validate(CLI::App& app, ValidateArgs& v) {
+  auto* validate = app.add_subcommand(
+      "validate", "Compare the ray caster with an OpenGL rasterizer, or with your renderer's image (--image), pixel by pixel");
+  validate->add_option("scene", v.cmd.scene, scene_help)->required();
+  validate->add_option("--image", v.cmd.image,
+                       "Judge this image of the scene (linear EXR, or 8/16-bit sRGB PNG, JPEG or TIFF) instead of OpenGL's");
+  validate->add_option("--json", v.cmd.json,
+                       "Write the whole report as JSON (- for standard output, the text then going to standard error)");
+  v.mode = validate->add_option("--mode", v.modes,
+                                "Comma-separated: none, flat, gouraud, phong, fixed (Mesa's fixed function), or all "
+                                "(default); with --image one mode, default the scene's")
+               ->default_str("all");
+  validate->add_option("--diff", v.cmd.diff, "Write a false-colour heat map of |ray - raster| (PNG; one per mode, suffixed)");
+  validate->add_option("--max-error", v.cmd.max_error, "Bound on the max abs error over compared pixels (exit 3 above it)")
+      ->check(finite_number(false))->capture_default_str();
+  validate->add_option("--threads", v.cmd.threads, "Ray-caster threads (0 = all cores)")->check(integer_in(0, max_threads))
+      ->capture_default_str();
+}
+Command validate_command(ValidateArgs& v) {
+  ValidateCommand& c = v.cmd;
+  c.threads = capped_threads(c.threads, false);
+  if (!std::isfinite(c.max_error)) throw InputError("--max-error: must be a finite number");
+  if (!c.diff.empty()) check_image_path(c.diff, "--diff");
+  if (!c.image.empty()) {
+    if (!is_readable_image_path(c.image))
+      throw InputError(fmt::format("{}: --image: unknown image format (use .exr, .png, .jpg or .tif)", c.image));
+    if (v.mode->count() > 0) {
+      const std::vector<ShadingMode> m = parse_shading_list(v.modes, "--mode");
+      if (m.size() != 1) throw InputError("--mode: with --image, name one mode (none, flat, gouraud or phong)");
+      c.mode = m[0];
+    }
+    return c;
+  }
+  if (v.mode->count() > 0 && split_list(v.modes).empty())
+    throw InputError(fmt::format("--mode \"{}\": names no mode (none, flat, gouraud, phong, fixed or all)", v.modes));
+  const ValidateModes modes = parse_validate_modes(v.modes);
+  c.modes = modes.modes;
+  c.fixed_function = modes.fixed_function;
+  return c;
+}
+
+struct AssembleArgs {
+  AssembleCommand cmd;
+  std::string compression;
+};
+void add_assemble(CLI::App& app, AssembleArgs& a) {
+  auto* assemble = app.add_subcommand(
+      "assemble", "Compose the whole frame from its bands (render --tile i/n), refusing bands of another render");
+  assemble->add_option("parts", a.cmd.parts, "The bands' EXR files, in any order")->required();
+  assemble->add_option("-o,--output", a.cmd.output, "The whole frame (.exr)")->required();
+  assemble->add_option("--exr-compression", a.compression, "Lossless EXR codec (default: the bands')")
+      ->check(CLI::IsMember(exr_compressions()));
+  assemble->add_flag("--quiet", a.cmd.quiet, "No summary");
+}
+Command assemble_command(AssembleArgs& a) {
+  if (!ends_with_exr(a.cmd.output))
+    throw InputError(fmt::format("{}: -o: the assembled frame is an EXR", a.cmd.output));
+  if (!a.compression.empty()) a.cmd.compression = a.compression;
+  return a.cmd;
+}
+
+void add_info(CLI::App& app, InfoCommand& c) {
+  auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
+  info->add_option("scene", c.scene, scene_help)->required();
+  info->add_flag("--json", c.json, "Print it as JSON");
+}
+
 }  // namespace
 
 std::variant<Command, int> parse_command_line(int argc, char** argv) {
@@ -267,119 +488,18 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   CLI::App app{"shadecast: a ray-cast shader for the classic illumination model", "shadecast"};
   app.set_version_flag("--version", "shadecast " SHADECAST_VERSION);
   app.require_subcommand(1);
-
-  // Defaults are shown in --help: the value itself, or where it comes from.
-  const char* scene_help = "Scene file (JSON); - reads it from standard input (mesh paths then relative to the working folder)";
-  const std::string from_scene = "the scene's";
-  RenderArgs r;
-  auto* render = app.add_subcommand("render", "Render a scene file to EXR (or a PNG/JPG preview)");
-  render->add_option("scene", r.scene, scene_help)->required();
-  render->add_option("-o,--output", r.output, "Output image: .exr (linear float) or .png/.jpg (sRGB preview)")->required();
-  render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
-  render->add_option("--shading", r.shading, "Override the shading mode: none, flat, gouraud, phong")->default_str(from_scene);
-  render->add_option("--specular", r.specular, "Override the specular model: phong, blinn")->default_str(from_scene);
-  render->add_option("--polygons", r.polygons,
-                     "Override what one surface is: lecture (an OBJ face), triangles (each triangle)")
-      ->default_str(from_scene);
-  render->add_option("--flat-point", r.flat_point, "Override where flat shading lights a polygon: centroid, first_vertex")
-      ->default_str(from_scene);
-  render->add_option("--normals", r.normals,
-                     "Override where vertex normals average (no vn): obj (smoothing groups), all, faces, or a crease angle")
-      ->default_str(from_scene);
-  render->add_option("--missing-textures", r.missing_textures,
-                     "A texture file that cannot be read: error (default), or warn (the material's constant)")
-      ->check(CLI::IsMember({"error", "warn"}))
-      ->capture_default_str();
-  render->add_option("--width", r.width, "Image width (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side))->default_str(from_scene);
-  render->add_option("--height", r.height, "Image height (alone: keeps the aspect ratio)")->check(integer_in(1, max_image_side))->default_str(from_scene);
-  render->add_option("--supersample", r.supersample, "n x n stratified samples per pixel")->check(integer_in(1, max_supersample))->default_str(from_scene);
-  render->add_option("--threads", r.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads))->capture_default_str();
-  render->add_option("--aov", r.aov, "Extra EXR channels, comma-separated: z,n,p,id,face,uv,ambient,diffuse,specular,terms,lights");
-  render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
-  render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
-  render->add_option("--stats-json", r.stats_json,
-                     "Write the feature set, the kernel and each stage's time and peak memory as JSON (- for standard output)");
-  render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
-  render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
-  auto* frame_option =
-      render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(integer_in(0, 1 << 30));
-  render->add_option("--frames", r.frames, "With --cameras: render frames A to B (inclusive) every S: A:B or A:B:S")
-      ->excludes(frame_option);
-  render->add_flag("--skip-existing", r.skip_existing,
-                   "Do not render a frame or band again whose EXR exists and records the same provenance");
-  render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (the fastest), rle, zips, zip, piz")
-      ->check(CLI::IsMember(exr_compressions()))->capture_default_str();
-  render->add_option("--bvh", r.bvh, "BVH build: auto (fast when this process renders one frame, else quality), fast, quality")
-      ->check(CLI::IsMember({"auto", "fast", "quality"}))->capture_default_str();
-  render->add_option("--kernel", r.kernel, "auto: specialised for the scene's features; generic: the general kernel")
-      ->check(CLI::IsMember({"auto", "generic"}))->capture_default_str();
-
-  InfoCommand info_cmd;
-  auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
-  info->add_option("scene", info_cmd.scene, scene_help)->required();
-  info->add_flag("--json", info_cmd.json, "Print it as JSON");
-
-  MeshCommand mesh_cmd;
-  bool no_normals = false;
-  auto* mesh = app.add_subcommand("mesh", "Generate a test mesh as OBJ");
-  mesh->add_option("shape", mesh_cmd.shape, "sphere, torus or plane")->required()->check(CLI::IsMember({"sphere", "torus", "plane"}));
-  mesh->add_option("-n,--triangles", mesh_cmd.triangles, "At least this many triangles")
-      ->check(integer_in(1, 1 << 28))->capture_default_str();
-  // At most 1e36: the written coordinates (a torus's R + r) stay inside the 1e37 the OBJ
-  // reader takes; 1e39 overflowed float and wrote `v -nan inf -nan`.
-  mesh->add_option("--radius", mesh_cmd.radius, "Sphere radius, torus major radius, plane half-size")
-      ->check(finite_number(true, 1e36))->capture_default_str();
-  auto* minor_option = mesh->add_option("--minor-radius", mesh_cmd.minor_radius, "Torus tube radius (at most --radius)")
-                            ->check(finite_number(true, 1e36))->capture_default_str();
-  mesh->add_flag("--no-normals", no_normals, "Write no vn lines (the loader then averages normals)");
-  mesh->add_option("-o,--output", mesh_cmd.output, "Output .obj")->required();
-
-  SheetCommand sheet_cmd;
-  std::string sheet_modes;
-  bool sheet_terms = false, sheet_error = false, sheet_polygons = false;
-  auto* sheet = app.add_subcommand("sheet", "A labelled PNG of the scene per shading mode, per term, or its error");
-  sheet->add_option("scene", sheet_cmd.scene, scene_help)->required();
-  sheet->add_option("-o,--output", sheet_cmd.output, "Output .png or .jpg")->required();
-  sheet->add_option("--modes", sheet_modes, "Comma-separated shading modes (default none,flat,gouraud,phong; flat,gouraud,phong with --error)");
-  auto* terms_flag = sheet->add_flag("--terms", sheet_terms, "Panels ambient | diffuse | specular | final for the scene's mode");
-  auto* error_flag = sheet->add_flag("--error", sheet_error, "Per mode, the difference against Phong at 4x4 supersampling, false-coloured")->excludes(terms_flag);
-  sheet->add_flag("--polygons", sheet_polygons, "Per mode (default flat,gouraud), the lecture's polygons beside their triangles")
-      ->excludes(terms_flag)
-      ->excludes(error_flag);
-  sheet->add_option("--width", sheet_cmd.width, "Panel width (keeps the aspect ratio)")->check(integer_in(16, 8192))
-      ->default_str(from_scene);
-  sheet->add_option("--threads", sheet_cmd.threads, "Worker threads (0 = all cores)")->check(integer_in(0, max_threads))
-      ->capture_default_str();
-
-  ValidateCommand val_cmd;
-  std::string val_modes;
-  auto* validate = app.add_subcommand(
-      "validate", "Compare the ray caster with an OpenGL rasterizer, or with your renderer's image (--image), pixel by pixel");
-  validate->add_option("scene", val_cmd.scene, scene_help)->required();
-  validate->add_option("--image", val_cmd.image,
-                       "Judge this image of the scene (linear EXR, or 8/16-bit sRGB PNG, JPEG or TIFF) instead of OpenGL's");
-  validate->add_option("--json", val_cmd.json,
-                       "Write the whole report as JSON (- for standard output, the text then going to standard error)");
-  auto* mode_option = validate->add_option("--mode", val_modes,
-                       "Comma-separated: none, flat, gouraud, phong, fixed (Mesa's fixed function), or all (default); "
-                       "with --image one mode, default the scene's")
-      ->default_str("all");
-  validate->add_option("--diff", val_cmd.diff, "Write a false-colour heat map of |ray - raster| (PNG; one per mode, suffixed)");
-  validate->add_option("--max-error", val_cmd.max_error, "Bound on the max abs error over compared pixels (exit 3 above it)")
-      ->check(finite_number(false))->capture_default_str();
-  validate->add_option("--threads", val_cmd.threads, "Ray-caster threads (0 = all cores)")->check(integer_in(0, 4096))
-      ->capture_default_str();
-
-  AssembleCommand assemble_cmd;
-  std::string assemble_compression;
-  auto* assemble = app.add_subcommand(
-      "assemble", "Compose the whole frame from its bands (render --tile i/n), refusing bands of another render");
-  assemble->add_option("parts", assemble_cmd.parts, "The bands' EXR files, in any order")->required();
-  assemble->add_option("-o,--output", assemble_cmd.output, "The whole frame (.exr)")->required();
-  assemble->add_option("--exr-compression", assemble_compression, "Lossless EXR codec (default: the bands')")
-      ->check(CLI::IsMember(exr_compressions()));
-  assemble->add_flag("--quiet", assemble_cmd.quiet, "No summary");
-
+  RenderArgs render;
+  InfoCommand info;
+  MeshArgs mesh;
+  SheetArgs sheet;
+  ValidateArgs validate;
+  AssembleArgs assemble;
+  add_render(app, render);
+  add_info(app, info);
+  add_mesh(app, mesh);
+  add_sheet(app, sheet);
+  add_validate(app, validate);
+  add_assemble(app, assemble);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -392,63 +512,13 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
                usage_error(app, e, argc, argv), known ? std::string(" ") + argv[1] : "");
     return exit_usage;
   }
-
-  if (*render) return render_command(r);
-  if (*assemble) {
-    if (!ends_with_exr(assemble_cmd.output))
-      throw InputError(fmt::format("{}: -o: the assembled frame is an EXR", assemble_cmd.output));
-    if (!assemble_compression.empty()) assemble_cmd.compression = assemble_compression;
-    return assemble_cmd;
-  }
-  sheet_cmd.threads = capped_threads(sheet_cmd.threads, false);
-  val_cmd.threads = capped_threads(val_cmd.threads, false);
-  if (*info) return info_cmd;
-  if (*mesh) {
-    mesh_cmd.normals = !no_normals;
-    if (minor_option->count() > 0 && mesh_cmd.shape != "torus")
-      warn(false, fmt::format("--minor-radius {}: a {} has no tube; only a torus uses it", mesh_cmd.minor_radius,
-                              mesh_cmd.shape));
-    // Beyond its major radius a torus's tube passes through the axis and the surface
-    // intersects itself (a spindle torus): inside-out triangles, not a torus.
-    if (mesh_cmd.shape == "torus" && mesh_cmd.minor_radius > mesh_cmd.radius)
-      throw InputError(fmt::format("--minor-radius {}: exceeds the torus's major radius (--radius {}); the surface "
-                                   "would pass through itself",
-                                   mesh_cmd.minor_radius, mesh_cmd.radius));
-    return mesh_cmd;
-  }
-  if (*sheet) {
-    check_image_path(sheet_cmd.output, "-o");
-    if (ends_with_exr(sheet_cmd.output))
-      throw InputError(fmt::format("{}: -o: a sheet is a .png or .jpg", sheet_cmd.output));
-    SheetOptions& o = sheet_cmd.options;
-    o.kind = sheet_terms      ? SheetKind::terms
-             : sheet_error    ? SheetKind::error
-             : sheet_polygons ? SheetKind::polygons
-                              : SheetKind::modes;
-    if (sheet_error) o.modes = {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong};
-    if (sheet_polygons) o.modes = {ShadingMode::flat, ShadingMode::gouraud};
-    if (!sheet_modes.empty()) o.modes = parse_shading_list(sheet_modes, "--modes");
-    return sheet_cmd;
-  }
-  // validate
-  if (!std::isfinite(val_cmd.max_error)) throw InputError("--max-error: must be a finite number");
-  if (!val_cmd.diff.empty()) check_image_path(val_cmd.diff, "--diff");
-  if (!val_cmd.image.empty()) {
-    if (!is_readable_image_path(val_cmd.image))
-      throw InputError(fmt::format("{}: --image: unknown image format (use .exr, .png, .jpg or .tif)", val_cmd.image));
-    if (mode_option->count() > 0) {
-      const std::vector<ShadingMode> m = parse_shading_list(val_modes, "--mode");
-      if (m.size() != 1) throw InputError("--mode: with --image, name one mode (none, flat, gouraud or phong)");
-      val_cmd.mode = m[0];
-    }
-    return val_cmd;
-  }
-  if (mode_option->count() > 0 && split_list(val_modes).empty())
-    throw InputError(fmt::format("--mode \"{}\": names no mode (none, flat, gouraud, phong, fixed or all)", val_modes));
-  const ValidateModes modes = parse_validate_modes(val_modes);
-  val_cmd.modes = modes.modes;
-  val_cmd.fixed_function = modes.fixed_function;
-  return val_cmd;
+  const std::string chosen = app.get_subcommands()[0]->get_name();
+  if (chosen == "render") return render_command(render);
+  if (chosen == "info") return info;
+  if (chosen == "mesh") return mesh_command(mesh);
+  if (chosen == "sheet") return sheet_command(sheet);
+  if (chosen == "assemble") return assemble_command(assemble);
+  return validate_command(validate);
 }
 
 }  // namespace shadecast::cli

@@ -1,4 +1,4 @@
-#include "shadecast/cli/progress.h"
+#include "cli/progress.h"
 
 #include <algorithm>
 #include <chrono>

@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "image_functions.h"
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 
 extern "C" __attribute__((visibility("default"))) const shadecast::ImageFunctions* shadecast_image_functions(
     const char* abi) {

@@ -8,7 +8,7 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
-#include "shadecast/io/image_formats.h"
+#include "io/image_formats.h"
 
 namespace shadecast {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "shadecast/io/image_file.h"
+#include "io/image_file.h"
 
 namespace shadecast {
 

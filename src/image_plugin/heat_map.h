@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "shadecast/validate/bounds.h"
+
 namespace shadecast {
 
 // The scale, as powers of ten: 10^low_exp (black) to 10^high_exp (white), four decades.
@@ -15,7 +17,7 @@ namespace shadecast {
 // image is graded where it is worst instead of saturating; at least 1e-4 (validate's
 // default bound), so an image within it keeps the fixed 1e-8 .. 1e-4.
 struct HeatScale {
-  int low_exp = -8, high_exp = -4;
+  int low_exp = default_max_error_decade - 4, high_exp = default_max_error_decade;
 };
 HeatScale heat_scale(const std::vector<float>& error);
 

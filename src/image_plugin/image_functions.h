@@ -3,7 +3,7 @@
 // benchmarks: io/image_files.h, use_linked_image_plugin).
 #pragma once
 
-#include "shadecast/io/image_plugin.h"
+#include "io/image_plugin.h"
 
 namespace shadecast {
 

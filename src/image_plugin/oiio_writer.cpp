@@ -6,7 +6,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <fmt/format.h>
 
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace shadecast {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "shadecast/io/sheet_image.h"
+#include "io/sheet_image.h"
 
 namespace shadecast {
 

@@ -1,4 +1,4 @@
-#include "shadecast/io/band_assembly.h"
+#include "io/band_assembly.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
-#include "shadecast/io/provenance.h"
+#include "io/provenance.h"
 #include "shadecast/scene/render_settings.h"
 
 namespace shadecast {

@@ -1,4 +1,4 @@
-#include "shadecast/io/exr_file.h"
+#include "io/exr_file.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -20,9 +20,9 @@
 #include <OpenEXR/ImfThreading.h>
 #include <fmt/format.h>
 
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 #include "shadecast/base/error.h"
-#include "shadecast/io/image_formats.h"
+#include "io/image_formats.h"
 #include "shadecast/scene/render_settings.h"
 
 namespace shadecast {

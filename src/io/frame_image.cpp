@@ -1,11 +1,11 @@
-#include "shadecast/io/frame_image.h"
+#include "io/frame_image.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
-#include "shadecast/io/image_formats.h"
+#include "io/image_formats.h"
 
 namespace shadecast {
 namespace {

@@ -1,14 +1,14 @@
-#include "shadecast/io/image_files.h"
+#include "io/image_files.h"
 
 #include <memory>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "shadecast/io/exr_file.h"
-#include "shadecast/io/frame_image.h"
-#include "shadecast/io/image_formats.h"
-#include "shadecast/io/png_file.h"
+#include "io/exr_file.h"
+#include "io/frame_image.h"
+#include "io/image_formats.h"
+#include "io/png_file.h"
 
 namespace shadecast {
 

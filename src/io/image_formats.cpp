@@ -1,4 +1,4 @@
-#include "shadecast/io/image_formats.h"
+#include "io/image_formats.h"
 
 #include <algorithm>
 #include <cctype>

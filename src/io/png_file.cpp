@@ -1,4 +1,4 @@
-#include "shadecast/io/png_file.h"
+#include "io/png_file.h"
 
 #include <png.h>
 
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace shadecast {
 namespace {

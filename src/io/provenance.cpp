@@ -1,10 +1,10 @@
-#include "shadecast/io/provenance.h"
+#include "io/provenance.h"
 
 #include <algorithm>
 
 #include <fmt/format.h>
 
-#include "shadecast/base/content_hash.h"
+#include "base/content_hash.h"
 
 namespace shadecast {
 namespace {

@@ -99,12 +99,15 @@ auto interruptible(F&& work) {
 
 }  // namespace
 
+// The module's one registration list (a function per binding, each a few lines): about
+// 80 lines because it is a list, read top to bottom, not a procedure to split.
 PYBIND11_MODULE(_shadecast, m) {
   m.doc() = "shadecast's binding (use the package: import shadecast)";
   // Python survives SIGINT (KeyboardInterrupt): the library's handler, chained before
   // Python's, removes half-written files and stops a render between tiles.
   api::watch_signals();
   m.attr("__version__") = api::version();
+  m.attr("DEFAULT_MAX_ERROR") = shadecast::default_max_error;
 
   // One exception type for what the command line reports as "shadecast: error: ...",
   // with the same message.

@@ -1,4 +1,4 @@
-#include "shadecast/scene/lights.h"
+#include "scene/lights.h"
 
 #include <cmath>
 #include <numbers>

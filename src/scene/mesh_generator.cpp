@@ -1,6 +1,6 @@
-#include "shadecast/scene/mesh_generator.h"
+#include "scene/mesh_generator.h"
 
-#include "shadecast/base/atomic_file.h"
+#include "base/atomic_file.h"
 
 #include <cmath>
 #include <cstdio>

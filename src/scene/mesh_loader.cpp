@@ -1,4 +1,4 @@
-#include "shadecast/scene/mesh_loader.h"
+#include "scene/mesh_loader.h"
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
-#include "shadecast/base/input_file.h"
-#include "shadecast/scene/obj_reader.h"
+#include "base/input_file.h"
+#include "scene/obj_reader.h"
 
 namespace shadecast {
 namespace {

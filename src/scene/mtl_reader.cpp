@@ -1,4 +1,4 @@
-#include "shadecast/scene/mtl_reader.h"
+#include "scene/mtl_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
-#include "shadecast/scene/text_scan.h"
+#include "scene/text_scan.h"
 
 namespace shadecast {
 namespace {
@@ -125,6 +125,187 @@ class MapStatement {
   const std::function<void(const char*, const std::string&)>& fail_;
 };
 
+// One MTL file, statement by statement (parse_mtl): the materials, their maps and
+// texture files, and what the warnings say once the file is read.
+class MtlParser {
+ public:
+  MtlParser(std::string_view text, const std::string& file, std::vector<TextureFile>& textures)
+      : file_(file), textures_(textures), p_(text.data()), end_(text.data() + text.size()) {
+    const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
+    if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) p_ += 3;
+    if (size_t(end_ - p_) >= 2 && ((static_cast<unsigned char>(p_[0]) == 0xFE && static_cast<unsigned char>(p_[1]) == 0xFF) ||
+                                   (static_cast<unsigned char>(p_[0]) == 0xFF && static_cast<unsigned char>(p_[1]) == 0xFE)))
+      throw InputError(fmt::format("{}: the file is UTF-16 encoded; MTL files must be ASCII or UTF-8", file));
+  }
+
+  std::vector<NamedMaterial> run(std::vector<std::string>& warnings) {
+    while (p_ < end_) {
+      ++line_;
+      line_start_ = p_;
+      p_ = skip_blanks(p_, end_);
+      const char* const kw = p_;
+      p_ = token_end(p_, end_);
+      statement(kw, std::string_view(kw, size_t(p_ - kw)));
+      p_ = next_line(p_, end_);
+    }
+    add_warnings(warnings);
+    return std::move(out_);
+  }
+
+ private:
+  void statement(const char* kw, std::string_view key) {
+    if (key.empty() || key[0] == '#') {
+      p_ = line_end(p_, end_);
+      return;
+    }
+    if (key == "newmtl") return newmtl();
+    if (key == "Ka" || key == "Kd" || key == "Ks" || key == "Ns") return coefficient(kw, key);
+    if (key == "map_Ka" || key == "map_Kd" || key == "map_Ks") return texture_map(kw, key);
+    skipped(key);
+  }
+
+  void newmtl() {
+    ++statements_;
+    const char* b = skip_blanks(p_, end_);
+    const char* e = argument_end(b, end_);
+    std::string name(b, e);
+    // A name defined again is dropped (the first wins, as in tinyobjloader), and said.
+    if (!names_.insert(name).second && duplicates_++ == 0) first_duplicate_ = name, first_duplicate_line_ = line_;
+    out_.push_back({std::move(name), Material{}, MaterialMaps{}});
+    Material& m = out_.back().material;
+    m.ka = m.kd = m.ks = Rgb{0, 0, 0};
+    m.ns = 1;
+    has_kd_ = false;
+    p_ = line_end(e, end_);
+  }
+
+  // `Ka`/`Kd`/`Ks` r g b (or one grey value) and `Ns` n: finite and >= 0.
+  void coefficient(const char* kw, std::string_view key) {
+    ++statements_;
+    if (out_.empty()) fail(kw, fmt::format("`{}` before any `newmtl`", key));
+    const char* const values = skip_blanks(p_, end_);
+    const std::string_view first(values, size_t(token_end(values, end_) - values));
+    if (key != "Ns" && (first == "spectral" || first == "xyz"))
+      fail(values, fmt::format("`{} {}` colours are not supported (give r g b)", key, first));
+    const size_t wanted = key == "Ns" ? 1 : 3;
+    double c[3] = {0, 0, 0};
+    const size_t n = read_values(key, wanted, c);
+    if (n == 1) c[1] = c[2] = c[0];
+    NamedMaterial& nm = out_.back();
+    for (size_t i = 0; i < wanted; ++i)
+      if (!(c[i] >= 0) || !std::isfinite(float(c[i])))
+        fail(values, fmt::format("material \"{}\": {} must be finite and >= 0 (got {})", nm.name, key, c[i]));
+    if (key == "Ns") {
+      nm.material.ns = float(c[0]);
+    } else {
+      (key == "Ka" ? nm.material.ka : key == "Kd" ? nm.material.kd : nm.material.ks) =
+          Rgb{float(c[0]), float(c[1]), float(c[2])};
+      has_kd_ = has_kd_ || key == "Kd";
+    }
+    p_ = line_end(p_, end_);
+  }
+
+  // The numbers of a coefficient statement: 1 or `wanted`, nothing after them.
+  size_t read_values(std::string_view key, size_t wanted, double* c) {
+    size_t n = 0;
+    for (; n < 3; ++n) {
+      const NumberResult r = read_real(p_, end_, c[n]);
+      if (r.status == NumberStatus::missing) break;
+      if (r.status != NumberStatus::ok) fail(r.begin, fmt::format("`{}` value {} {}", key, n + 1, describe(r)));
+      if (n + 1 > wanted)
+        fail(r.begin, fmt::format("`{}` takes {} value{}", key, wanted, wanted == 1 ? "" : "s (r g b) or 1 (grey)"));
+    }
+    if (n == 0) fail(p_, fmt::format("`{}` needs {}", key, key == "Ns" ? "a value" : "r g b (or one grey value)"));
+    if (n == 2) fail(p_, fmt::format("`{}` has 2 values; give r g b, or one value for grey", key));
+    if (const char* t = skip_blanks(p_, end_); !at_statement_end(t, end_))
+      fail(t, fmt::format("unexpected {} after the `{}` values", quote(t, token_end(t, end_)), key));
+    return n;
+  }
+
+  void texture_map(const char* kw, std::string_view key) {
+    ++statements_;
+    if (out_.empty()) fail(kw, fmt::format("`{}` before any `newmtl`", key));
+    // tinyobjloader's default: a diffuse map without a Kd makes Kd 0.6.
+    if (key == "map_Kd" && !has_kd_) out_.back().material.kd = Rgb{0.6f, 0.6f, 0.6f};
+    MaterialMaps& maps = out_.back().maps;
+    TextureMap& map = key == "map_Ka" ? maps.ka : key == "map_Kd" ? maps.kd : maps.ks;
+    map = TextureMap{};
+    MapStatement statement(p_, end_, fail_);
+    const std::string name = statement.read(key, map, unused_options_);
+    map.texture = uint32_t(textures_.size());
+    textures_.push_back({texture_path(file_, name), file_, line_, std::string(key)});
+    p_ = statement.end();
+  }
+
+  // A statement the renderer does not use, counted by kind (the first 32 kinds); a line
+  // that starts with no keyword is counted apart and never quoted (it may be any file's text).
+  void skipped(std::string_view key) {
+    std::string why = "unknown statement";
+    for (const Skipped& s : skipped_kinds)
+      if (key == s.kind) why = s.why, ++statements_;
+    if (!is_keyword(key)) {
+      ++not_statements_;
+      p_ = line_end(p_, end_);
+      return;
+    }
+    const std::string kind = key.size() > 24 ? std::string(key.substr(0, 24)) + "..." : std::string(key);
+    const auto s = std::find_if(skips_.begin(), skips_.end(), [&](const SkipCount& c) { return c.kind == kind; });
+    if (s != skips_.end()) ++s->count;
+    else if (skips_.size() < 32) skips_.push_back({kind, why, 1});
+    p_ = line_end(p_, end_);
+  }
+
+  void add_warnings(std::vector<std::string>& warnings) const {
+    if (statements_ == 0 && (not_statements_ > 0 || !skips_.empty())) {
+      // Nothing of the format in it (`mtllib /etc/passwd`): one warning, nothing quoted.
+      warnings.push_back(fmt::format("{}: not a material library (no MTL statement in {} lines); its materials get "
+                                     "the default material",
+                                     file_, line_));
+      return;
+    }
+    for (size_t i = 0; i < unused_options_.size(); ++i)
+      if (std::find(unused_options_.begin(), unused_options_.begin() + std::ptrdiff_t(i), unused_options_[i]) ==
+          unused_options_.begin() + std::ptrdiff_t(i))
+        warnings.push_back(fmt::format("{}: texture map option {} read and not used (only -clamp, -o and -s change "
+                                       "the lookup)", file_, unused_options_[i]));
+    for (const SkipCount& s : skips_)
+      warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({}: not used by the renderer)", file_, s.count,
+                                     s.kind, s.count == 1 ? "" : "s", s.why));
+    if (not_statements_ > 0)
+      warnings.push_back(fmt::format("{}: skipped {} line{} that start with no MTL keyword", file_, not_statements_,
+                                     not_statements_ == 1 ? "" : "s"));
+    if (duplicates_ > 0)
+      warnings.push_back(fmt::format(
+          "{}:{}: material \"{}\" is defined again{}; the first definition of a name is used, the later ones are "
+          "ignored",
+          file_, first_duplicate_line_, unquoted(first_duplicate_),
+          duplicates_ == 1 ? std::string() : fmt::format(" ({} such repeated `newmtl` in all)", duplicates_)));
+  }
+
+  [[noreturn]] void fail(const char* at, const std::string& message) const {
+    throw InputError(fmt::format("{}:{}:{}: {}", file_, line_, at - line_start_ + 1, message));
+  }
+
+  const std::string& file_;
+  std::vector<TextureFile>& textures_;
+  const char* p_;
+  const char* const end_;
+  const char* line_start_ = nullptr;
+  size_t line_ = 0;
+  // fail, for MapStatement.
+  const std::function<void(const char*, const std::string&)> fail_ = [this](const char* at, const std::string& msg) {
+    fail(at, msg);
+  };
+  std::vector<NamedMaterial> out_;
+  std::vector<std::string> unused_options_;
+  std::vector<SkipCount> skips_;
+  bool has_kd_ = false;
+  std::unordered_set<std::string> names_;
+  size_t duplicates_ = 0, first_duplicate_line_ = 0;
+  std::string first_duplicate_;
+  size_t statements_ = 0, not_statements_ = 0;  // MTL statements, and lines that start with no keyword
+};
+
 }  // namespace
 
 std::string texture_path(const std::string& mtl_file, const std::string& name) {
@@ -144,143 +325,7 @@ std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& f
 
 std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& file,
                                      std::vector<std::string>& warnings, std::vector<TextureFile>& textures) {
-  std::vector<NamedMaterial> out;
-  std::vector<std::string> unused_options;
-  std::vector<SkipCount> skips;
-  bool has_kd = false;
-  // A name defined again is dropped (the first wins, as in tinyobjloader), and said.
-  std::unordered_set<std::string> names;
-  size_t duplicates = 0, first_duplicate_line = 0;
-  std::string first_duplicate;
-  size_t statements = 0, not_statements = 0;  // lines that are MTL statements, and lines that start with no keyword
-  const char* p = text.data();
-  const char* const end = p + text.size();
-  if (text.size() >= 3 && static_cast<unsigned char>(p[0]) == 0xEF && static_cast<unsigned char>(p[1]) == 0xBB &&
-      static_cast<unsigned char>(p[2]) == 0xBF)
-    p += 3;
-  if (text.size() >= 2 && ((static_cast<unsigned char>(p[0]) == 0xFE && static_cast<unsigned char>(p[1]) == 0xFF) ||
-                           (static_cast<unsigned char>(p[0]) == 0xFF && static_cast<unsigned char>(p[1]) == 0xFE)))
-    throw InputError(fmt::format("{}: the file is UTF-16 encoded; MTL files must be ASCII or UTF-8", file));
-  size_t line = 0;
-  while (p < end) {
-    ++line;
-    const char* const line_start = p;
-    p = skip_blanks(p, end);
-    const char* kw = p;
-    p = token_end(p, end);
-    const std::string_view key(kw, size_t(p - kw));
-    const std::function<void(const char*, const std::string&)> fail = [&](const char* at, const std::string& msg) {
-      throw InputError(fmt::format("{}:{}:{}: {}", file, line, at - line_start + 1, msg));
-    };
-    if (key.empty() || key[0] == '#') {
-      p = line_end(p, end);
-    } else if (key == "newmtl") {
-      ++statements;
-      const char* b = skip_blanks(p, end);
-      const char* e = argument_end(b, end);
-      std::string name(b, e);
-      if (!names.insert(name).second && duplicates++ == 0) first_duplicate = name, first_duplicate_line = line;
-      out.push_back({std::move(name), Material{}, MaterialMaps{}});
-      Material& m = out.back().material;
-      m.ka = m.kd = m.ks = Rgb{0, 0, 0};
-      m.ns = 1;
-      has_kd = false;
-      p = e;
-      p = line_end(p, end);
-    } else if (key == "Ka" || key == "Kd" || key == "Ks" || key == "Ns") {
-      ++statements;
-      if (out.empty()) fail(kw, fmt::format("`{}` before any `newmtl`", key));
-      const char* const values = skip_blanks(p, end);
-      if (key != "Ns" && (std::string_view(values, size_t(token_end(values, end) - values)) == "spectral" ||
-                          std::string_view(values, size_t(token_end(values, end) - values)) == "xyz"))
-        fail(values, fmt::format("`{} {}` colours are not supported (give r g b)", key,
-                                 std::string_view(values, size_t(token_end(values, end) - values))));
-      const size_t wanted = key == "Ns" ? 1 : 3;
-      double c[3] = {0, 0, 0};
-      size_t n = 0;
-      for (; n < 3; ++n) {
-        const NumberResult r = read_real(p, end, c[n]);
-        if (r.status == NumberStatus::missing) break;
-        if (r.status != NumberStatus::ok) fail(r.begin, fmt::format("`{}` value {} {}", key, n + 1, describe(r)));
-        if (n + 1 > wanted) fail(r.begin, fmt::format("`{}` takes {} value{}", key, wanted, wanted == 1 ? "" : "s (r g b) or 1 (grey)"));
-      }
-      if (n == 0) fail(p, fmt::format("`{}` needs {}", key, key == "Ns" ? "a value" : "r g b (or one grey value)"));
-      if (n == 2) fail(p, fmt::format("`{}` has 2 values; give r g b, or one value for grey", key));
-      if (!at_statement_end(skip_blanks(p, end), end)) {
-        const char* t = skip_blanks(p, end);
-        fail(t, fmt::format("unexpected {} after the `{}` values", quote(t, token_end(t, end)), key));
-      }
-      if (n == 1) c[1] = c[2] = c[0];
-      NamedMaterial& nm = out.back();
-      for (size_t i = 0; i < wanted; ++i)
-        if (!(c[i] >= 0) || !std::isfinite(float(c[i])))
-          fail(values, fmt::format("material \"{}\": {} must be finite and >= 0 (got {})", nm.name, key, c[i]));
-      if (key == "Ns") {
-        nm.material.ns = float(c[0]);
-      } else {
-        const Rgb rgb{float(c[0]), float(c[1]), float(c[2])};
-        (key == "Ka" ? nm.material.ka : key == "Kd" ? nm.material.kd : nm.material.ks) = rgb;
-        if (key == "Kd") has_kd = true;
-      }
-      p = line_end(p, end);
-    } else if (key == "map_Ka" || key == "map_Kd" || key == "map_Ks") {
-      ++statements;
-      if (out.empty()) fail(kw, fmt::format("`{}` before any `newmtl`", key));
-      // tinyobjloader's default: a diffuse map without a Kd makes Kd 0.6.
-      if (key == "map_Kd" && !has_kd) out.back().material.kd = Rgb{0.6f, 0.6f, 0.6f};
-      MaterialMaps& maps = out.back().maps;
-      TextureMap& map = key == "map_Ka" ? maps.ka : key == "map_Kd" ? maps.kd : maps.ks;
-      map = TextureMap{};
-      MapStatement statement(p, end, fail);
-      const std::string name = statement.read(key, map, unused_options);
-      map.texture = uint32_t(textures.size());
-      textures.push_back({texture_path(file, name), file, line, std::string(key)});
-      p = statement.end();
-    } else {
-      std::string why = "unknown statement";
-      for (const Skipped& s : skipped_kinds)
-        if (key == s.kind) why = s.why, ++statements;
-      if (!is_keyword(key)) {  // never quoted: it may be any file's text
-        ++not_statements;
-        p = next_line(line_end(p, end), end);
-        continue;
-      }
-      const std::string kind = key.size() > 24 ? std::string(key.substr(0, 24)) + "..." : std::string(key);
-      bool found = false;
-      for (SkipCount& s : skips)
-        if (s.kind == kind) {
-          ++s.count;
-          found = true;
-        }
-      if (!found && skips.size() < 32) skips.push_back({kind, why, 1});
-      p = line_end(p, end);
-    }
-    p = next_line(p, end);
-  }
-  if (statements == 0 && (not_statements > 0 || !skips.empty())) {
-    // Nothing of the format in it (`mtllib /etc/passwd`): one warning, nothing quoted.
-    warnings.push_back(fmt::format("{}: not a material library (no MTL statement in {} lines); its materials get the "
-                                   "default material",
-                                   file, line));
-    return out;
-  }
-  for (size_t i = 0; i < unused_options.size(); ++i)
-    if (std::find(unused_options.begin(), unused_options.begin() + std::ptrdiff_t(i), unused_options[i]) ==
-        unused_options.begin() + std::ptrdiff_t(i))
-      warnings.push_back(fmt::format("{}: texture map option {} read and not used (only -clamp, -o and -s change the "
-                                     "lookup)", file, unused_options[i]));
-  for (const SkipCount& s : skips)
-    warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({}: not used by the renderer)", file, s.count,
-                                   s.kind, s.count == 1 ? "" : "s", s.why));
-  if (not_statements > 0)
-    warnings.push_back(fmt::format("{}: skipped {} line{} that start with no MTL keyword", file, not_statements,
-                                   not_statements == 1 ? "" : "s"));
-  if (duplicates > 0)
-    warnings.push_back(fmt::format("{}:{}: material \"{}\" is defined again{}; the first definition of a name is "
-                                   "used, the later ones are ignored",
-                                   file, first_duplicate_line, unquoted(first_duplicate),
-                                   duplicates == 1 ? std::string() : fmt::format(" ({} such repeated `newmtl` in all)", duplicates)));
-  return out;
+  return MtlParser(text, file, textures).run(warnings);
 }
 
 }  // namespace shadecast

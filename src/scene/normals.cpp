@@ -1,4 +1,4 @@
-#include "shadecast/scene/normals.h"
+#include "scene/normals.h"
 
 #include <charconv>
 #include <span>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
-#include "shadecast/scene/polygons.h"
+#include "scene/polygons.h"
 
 namespace shadecast {
 

@@ -13,9 +13,9 @@
 // 3. The bounding-box centre (an order-independent min/max), positions relative to it in
 //    float and unit `vn` are computed per chunk in parallel; the doubles are freed.
 // 4. One sequential pass over the faces in file order deduplicates (v, vn, material)
-//    corners into vertices (first-seen numbering) and triangulates each face, exactly as
-//    the tinyobjloader-based loader did.
-#include "shadecast/scene/obj_reader.h"
+//    corners into vertices (first-seen numbering) and triangulates each face, as
+//    tinyobjloader (the tests' oracle) numbers and cuts them.
+#include "scene/obj_reader.h"
 
 #include <algorithm>
 #include <chrono>
@@ -39,9 +39,9 @@
 #include <tbb/task_arena.h>
 
 #include "shadecast/base/error.h"
-#include "shadecast/scene/mtl_reader.h"
-#include "shadecast/scene/polygons.h"
-#include "shadecast/scene/text_scan.h"
+#include "scene/mtl_reader.h"
+#include "scene/polygons.h"
+#include "scene/text_scan.h"
 
 namespace shadecast {
 namespace {
@@ -217,7 +217,7 @@ struct Chunk {
   const char* end = nullptr;
   size_t file_bytes = 0;  // the whole text's size
   Span<double> v;  // x y z per `v`
-  Span<float> vn;  // x y z per `vn`, float(double) as the old loader converted
+  Span<float> vn;  // x y z per `vn`, float(double) as tinyobjloader converts (the oracle)
   uint64_t vt = 0;
   Span<float> uv;  // u v per `vt` (w dropped), float(double)
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // bounding box of this chunk's `v`
@@ -606,46 +606,44 @@ uint32_t texture_index(Mesh& mesh, const TextureFile& t, const ObjOptions& optio
   return uint32_t(mesh.textures.size() - 1);
 }
 
-}  // namespace
-
-Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& mtl, const ObjOptions& options,
-              const ChunkDone& chunk_done) {
-  const char* begin = text.data();
-  const char* const end = begin + text.size();
-  const auto byte = [&](size_t i) { return static_cast<unsigned char>(begin[i]); };
+// The text past a UTF-8 byte-order mark; UTF-16 is refused (it is not ASCII-compatible).
+std::string_view without_byte_order_mark(std::string_view text, const std::string& file) {
+  const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
   if (text.size() >= 2 && ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE)))
     throw InputError(fmt::format("{}: the file is UTF-16 encoded; OBJ files must be ASCII or UTF-8", file));
-  if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) begin += 3;  // UTF-8 BOM
+  if (text.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) text.remove_prefix(3);
+  return text;
+}
 
-  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  const size_t concurrency = size_t(std::max(1, arena.max_concurrency()));
-  const size_t size = size_t(end - begin);
-  const size_t chunk_bytes = options.chunk_bytes > 0
-                                 ? std::min(options.chunk_bytes, size_t(1) << 30)
-                                 : std::clamp<size_t>(size / (8 * concurrency), size_t(1) << 16, size_t(1) << 22);
+// Calls f(chunk index, the file line of the chunk's first line) for each chunk in file order.
+template <class F>
+void for_each_chunk(const std::vector<Chunk>& chunks, F&& f) {
+  size_t first_line = 1;
+  for (size_t i = 0; i < chunks.size(); ++i) {
+    f(i, first_line);
+    first_line += chunks[i].lines;
+  }
+}
 
-  using clock = std::chrono::steady_clock;
-  const auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
-  auto t0 = clock::now();
-
-  // 1. Chunks at line ends, parsed in parallel.
+// 1. The text cut at line ends into chunks of about `chunk_bytes` (the last line of a
+// chunk is whole), parsed in parallel; the first failed chunk in file order names the error.
+std::vector<Chunk> parse_chunks(std::string_view text, size_t chunk_bytes, tbb::task_arena& arena,
+                                tbb::enumerable_thread_specific<ThreadStore>& stores, const ChunkDone& chunk_done,
+                                const std::string& file) {
   std::vector<Chunk> chunks;
-  for (const char* b = begin; b < end;) {
+  const char* const end = text.data() + text.size();
+  for (const char* b = text.data(); b < end;) {
     const char* e = b + std::min(chunk_bytes, size_t(end - b));
-    if (e < end) {
-      while (e < end && e[-1] != '\n') ++e;
-    }
+    while (e < end && e[-1] != '\n') ++e;
     Chunk c;
     c.begin = b;
     c.end = e;
-    c.file_bytes = size;
+    c.file_bytes = text.size();
     chunks.push_back(std::move(c));
     b = e;
   }
-  const size_t nc = chunks.size();
-  tbb::enumerable_thread_specific<ThreadStore> stores;
   arena.execute([&] {
-    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
       Chunk& c = chunks[i];
       try {
         parse_chunk(c, nullptr, &stores.local());
@@ -656,25 +654,19 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
       if (chunk_done) chunk_done(c.begin, c.end);
     });
   });
-  size_t first_line = 1;
-  for (const Chunk& c : chunks) {
+  for_each_chunk(chunks, [&](size_t i, size_t first_line) {
+    const Chunk& c = chunks[i];
     if (c.failed)
-      throw InputError(
-          fmt::format("{}:{}:{}: {}", file, first_line + c.error.line - 1, c.error.column, c.error.message));
-    first_line += c.lines;
-  }
+      throw InputError(fmt::format("{}:{}:{}: {}", file, first_line + c.error.line - 1, c.error.column, c.error.message));
+  });
+  return chunks;
+}
 
-  if (options.times) {
-    options.times->parse = since(t0);
-    options.times->bytes = size;
-    options.times->chunks = nc;
-  }
-  t0 = clock::now();
-
-  // 2. Prefix counts, index ranges, relative indices.
-  std::vector<Ranges> ranges(nc);
+// 2a. Every chunk's global `v`/`vn`/`vt` offsets (prefix counts) and the file's totals.
+std::vector<Ranges> prefix_counts(const std::vector<Chunk>& chunks, const std::string& file) {
+  std::vector<Ranges> ranges(chunks.size());
   uint64_t total[3] = {0, 0, 0};
-  for (size_t i = 0; i < nc; ++i) {
+  for (size_t i = 0; i < chunks.size(); ++i) {
     const uint64_t local[3] = {chunks[i].v.size() / 3, chunks[i].vn.size() / 3, chunks[i].vt};
     for (int k = 0; k < 3; ++k) {
       ranges[i].prefix[k] = total[k];
@@ -684,157 +676,170 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   for (int k = 0; k < 3; ++k)
     if (total[k] > uint64_t(INT32_MAX))
       throw InputError(fmt::format("{}: more than {} {} lines", file, INT32_MAX, kind_lines[k]));
-  first_line = 1;
-  for (size_t i = 0; i < nc; ++i) {
-    Chunk& c = chunks[i];
-    for (int k = 0; k < 3; ++k) ranges[i].total[k] = total[k];
+  for (Ranges& r : ranges) std::copy(total, total + 3, r.total);
+  return ranges;
+}
+
+// 2b. Every index checked against the totals; the first chunk with a bad one is parsed
+// again, sequentially, with its ranges, to name the line and column.
+void check_index_ranges(const std::vector<Chunk>& chunks, const std::vector<Ranges>& ranges, const std::string& file) {
+  for_each_chunk(chunks, [&](size_t i, size_t first_line) {
+    const Chunk& c = chunks[i];
     bool bad = false;
     for (int k = 0; k < 3; ++k)
-      bad = bad || c.max_index[k] > total[k] || int64_t(ranges[i].prefix[k]) + c.min_target[k] < 0;
-    if (bad) {
-      Chunk again;
-      again.begin = c.begin;
-      again.end = c.end;
-      try {
-        parse_chunk(again, &ranges[i], nullptr);
-      } catch (LocalError& e) {
-        throw InputError(fmt::format("{}:{}:{}: {}", file, first_line + e.line - 1, e.column, e.message));
-      }
-      throw InputError(fmt::format("{}: an index is out of range", file));  // not reached
+      bad = bad || c.max_index[k] > ranges[i].total[k] || int64_t(ranges[i].prefix[k]) + c.min_target[k] < 0;
+    if (!bad) return;
+    Chunk again;
+    again.begin = c.begin;
+    again.end = c.end;
+    try {
+      parse_chunk(again, &ranges[i], nullptr);
+    } catch (LocalError& e) {
+      throw InputError(fmt::format("{}:{}:{}: {}", file, first_line + e.line - 1, e.column, e.message));
     }
-    first_line += c.lines;
-  }
+    throw InputError(fmt::format("{}: an index is out of range", file));  // not reached
+  });
+}
+
+// 2c. Relative (negative) indices made global, in parallel; their lists freed.
+void resolve_relative_indices(std::vector<Chunk>& chunks, const std::vector<Ranges>& ranges, tbb::task_arena& arena) {
   arena.execute([&] {
-    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
+    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
       Chunk& c = chunks[i];
-      for (const Relative& r : c.relative_v) c.corner_v[r.slot] = uint32_t(int64_t(ranges[i].prefix[kv]) + r.target);
-      for (const Relative& r : c.relative_vn) c.corner_vn[r.slot] = uint32_t(int64_t(ranges[i].prefix[kvn]) + r.target);
-      for (const Relative& r : c.relative_vt) c.corner_vt[r.slot] = uint32_t(int64_t(ranges[i].prefix[kvt]) + r.target);
-      std::vector<Relative>().swap(c.relative_v);
-      std::vector<Relative>().swap(c.relative_vn);
-      std::vector<Relative>().swap(c.relative_vt);
+      const auto resolve = [&](std::vector<Relative>& relative, Span<uint32_t>& corners, Kind kind) {
+        for (const Relative& r : relative) corners[r.slot] = uint32_t(int64_t(ranges[i].prefix[kind]) + r.target);
+        std::vector<Relative>().swap(relative);
+      };
+      resolve(c.relative_v, c.corner_v, kv);
+      resolve(c.relative_vn, c.corner_vn, kvn);
+      resolve(c.relative_vt, c.corner_vt, kvt);
     });
   });
+}
 
-  Mesh mesh;
-  mesh.source = file;
-
-  // Materials: every MTL an `mtllib` names (each file once), in file order; then the
-  // `usemtl` names against them (the first material of a name wins, as in tinyobjloader).
+// 2d. The materials of every MTL an `mtllib` names (each file once), in file order, their
+// texture files checked (texture_index).
+std::vector<NamedMaterial> load_material_libraries(const std::vector<Chunk>& chunks, const std::string& file,
+                                                   const MtlLookup& mtl, const ObjOptions& options, Mesh& mesh) {
   std::vector<NamedMaterial> named;
   std::vector<std::string> missing;  // texture files not found, under MissingTextures::warn
-  {
-    std::unordered_set<std::string> loaded;
-    first_line = 1;
-    for (const Chunk& c : chunks) {
-      for (const Mtllib& lib : c.mtllib) {
-        if (lib.names.empty())
-          mesh.warnings.push_back(fmt::format("{}:{}: `mtllib` names no file", file, first_line + lib.line - 1));
-        for (const std::string& name : lib.names) {
-          if (!loaded.insert(name).second) continue;
-          const std::optional<MtlText> m = mtl ? mtl(name) : std::nullopt;
-          if (!m) {
-            mesh.warnings.push_back(fmt::format("{}:{}: material library \"{}\" not found; its materials get the "
-                                                "default material",
-                                                file, first_line + lib.line - 1, name));
-            continue;
-          }
-          std::vector<NamedMaterial> more;
-          std::vector<TextureFile> files;
-          try {
-            more = parse_mtl(m->text, m->file, mesh.warnings, files);
-          } catch (const InputError& e) {
-            // The OBJ first (the line that names the MTL), then the MTL's own file:line.
-            throw InputError(fmt::format("{}:{}: in the material library it names: {}", file,
-                                         first_line + lib.line - 1, e.what()));
-          }
-          for (NamedMaterial& nm : more) {
-            for (TextureMap* map : {&nm.maps.ka, &nm.maps.kd, &nm.maps.ks})
-              if (map->present()) map->texture = texture_index(mesh, files[map->texture], options, missing);
-            named.push_back(std::move(nm));
-          }
+  std::unordered_set<std::string> loaded;
+  for_each_chunk(chunks, [&](size_t i, size_t first_line) {
+    for (const Mtllib& lib : chunks[i].mtllib) {
+      const size_t line = first_line + lib.line - 1;
+      if (lib.names.empty()) mesh.warnings.push_back(fmt::format("{}:{}: `mtllib` names no file", file, line));
+      for (const std::string& name : lib.names) {
+        if (!loaded.insert(name).second) continue;
+        const std::optional<MtlText> m = mtl ? mtl(name) : std::nullopt;
+        if (!m) {
+          mesh.warnings.push_back(fmt::format(
+              "{}:{}: material library \"{}\" not found; its materials get the default material", file, line, name));
+          continue;
+        }
+        std::vector<NamedMaterial> more;
+        std::vector<TextureFile> files;
+        try {
+          more = parse_mtl(m->text, m->file, mesh.warnings, files);
+        } catch (const InputError& e) {
+          // The OBJ first (the line that names the MTL), then the MTL's own file:line.
+          throw InputError(fmt::format("{}:{}: in the material library it names: {}", file, line, e.what()));
+        }
+        for (NamedMaterial& nm : more) {
+          for (TextureMap* map : {&nm.maps.ka, &nm.maps.kd, &nm.maps.ks})
+            if (map->present()) map->texture = texture_index(mesh, files[map->texture], options, missing);
+          named.push_back(std::move(nm));
         }
       }
-      first_line += c.lines;
     }
-  }
+  });
   if (!missing.empty())
-    mesh.warnings.push_back(fmt::format("{}{}; {} rendered with the material's constant alone (--missing-textures warn)",
-                                        missing[0],
-                                        missing.size() > 1 ? fmt::format(" (and {} more texture files)", missing.size() - 1) : "",
-                                        missing.size() > 1 ? "their maps are" : "its map is"));
-  bool any_maps = false;
-  for (const NamedMaterial& nm : named) any_maps = any_maps || nm.maps.any();
-  for (const NamedMaterial& nm : named) {
-    mesh.materials.push_back(nm.material);
-    if (any_maps) mesh.material_maps.push_back(nm.maps);
-  }
-  const uint32_t default_id = uint32_t(mesh.materials.size());
-  // By name, the first material of a name (hashed: 100k `usemtl` of 100k materials
-  // searched the list each time, 45 s). Undefined names: one warning with the count.
+    mesh.warnings.push_back(fmt::format(
+        "{}{}; {} rendered with the material's constant alone (--missing-textures warn)", missing[0],
+        missing.size() > 1 ? fmt::format(" (and {} more texture files)", missing.size() - 1) : "",
+        missing.size() > 1 ? "their maps are" : "its map is"));
+  return named;
+}
+
+// 2e. Each `usemtl` event's material id, per chunk, in file order (so the warnings come
+// in file order): the first material of a name (hashed: 100k `usemtl` of 100k materials
+// searched the list each time, 45 s); an undefined name gets `default_id`, and all
+// undefined names make one warning with their count.
+std::vector<std::vector<uint32_t>> resolve_usemtl(const std::vector<Chunk>& chunks,
+                                                  const std::vector<NamedMaterial>& named, uint32_t default_id,
+                                                  const std::string& file, std::vector<std::string>& warnings) {
   std::unordered_map<std::string, uint32_t> material_of_name;
   for (size_t i = 0; i < named.size(); ++i) material_of_name.try_emplace(named[i].name, uint32_t(i));
   std::unordered_set<std::string> unknown;
   std::string first_unknown;
   size_t first_unknown_line = 0;
-  auto material_id = [&](const std::string& name, size_t line) {
-    if (const auto it = material_of_name.find(name); it != material_of_name.end()) return it->second;
-    if (unknown.insert(name).second && unknown.size() == 1) first_unknown = name, first_unknown_line = line;
-    return default_id;
-  };
-  // Resolved per event, in file order (so the warnings come in file order).
-  std::vector<std::vector<uint32_t>> event_material(nc);
-  first_line = 1;
-  for (size_t i = 0; i < nc; ++i) {
-    for (const Usemtl& u : chunks[i].usemtl) event_material[i].push_back(material_id(u.name, first_line + u.line - 1));
-    first_line += chunks[i].lines;
-  }
+  std::vector<std::vector<uint32_t>> event_material(chunks.size());
+  for_each_chunk(chunks, [&](size_t i, size_t first_line) {
+    for (const Usemtl& u : chunks[i].usemtl) {
+      const auto it = material_of_name.find(u.name);
+      event_material[i].push_back(it != material_of_name.end() ? it->second : default_id);
+      if (it == material_of_name.end() && unknown.insert(u.name).second && unknown.size() == 1)
+        first_unknown = u.name, first_unknown_line = first_line + u.line - 1;
+    }
+  });
   if (unknown.size() == 1)
-    mesh.warnings.push_back(fmt::format("{}:{}: material \"{}\" is not defined by any MTL file; its faces get the "
-                                        "default material",
-                                        file, first_unknown_line, unquoted(first_unknown)));
+    warnings.push_back(fmt::format(
+        "{}:{}: material \"{}\" is not defined by any MTL file; its faces get the default material", file,
+        first_unknown_line, unquoted(first_unknown)));
   else if (unknown.size() > 1)
-    mesh.warnings.push_back(fmt::format("{}:{}: {} material names are not defined by any MTL file (the first: \"{}\"); "
-                                        "their faces get the default material",
-                                        file, first_unknown_line, unknown.size(), unquoted(first_unknown)));
+    warnings.push_back(fmt::format("{}:{}: {} material names are not defined by any MTL file (the first: \"{}\"); "
+                                   "their faces get the default material",
+                                   file, first_unknown_line, unknown.size(), unquoted(first_unknown)));
+  return event_material;
+}
 
-  // Warnings for what was skipped, one per kind, in order of first appearance.
-  {
-    SkipCounts skips;
-    uint64_t colours = 0;
-    for (Chunk& c : chunks) {
-      colours += c.colours;
-      for (const SkipCount& s : c.skips.list)
-        if (!(any_maps && s.kind == "vt")) skips.add(s.kind, s.count);
-      c.skips = SkipCounts{};
-    }
-    size_t others = 0, other_kinds = 0;
-    for (size_t i = 0; i < skips.list.size(); ++i) {
-      const SkipCount& s = skips.list[i];
-      if (i >= 32) {
-        others += s.count;
-        ++other_kinds;
-        continue;
-      }
-      if (s.kind.empty())  // not shown: it may be any text (atomic: a file named by mistake)
-        mesh.warnings.push_back(fmt::format("{}: skipped {} line{} that start with no OBJ keyword", file, s.count,
-                                            s.count == 1 ? "" : "s"));
-      else
-        mesh.warnings.push_back(fmt::format("{}: skipped {} `{}` statement{} ({})", file, s.count, s.kind,
-                                            s.count == 1 ? "" : "s", why_skipped(s.kind)));
-    }
-    if (others > 0)
-      mesh.warnings.push_back(fmt::format("{}: skipped {} more statement{} of {} other unknown kinds", file, others,
-                                          others == 1 ? "" : "s", other_kinds));
-    if (colours > 0)
-      mesh.warnings.push_back(fmt::format("{}: ignored the r g b vertex colours of {} `v` line{} (colours come from "
-                                          "the material)",
-                                          file, colours, colours == 1 ? "" : "s"));
+// 2f. One warning per kind of skipped statement, in order of first appearance (the first
+// 32 kinds named, the rest lumped), and one for ignored vertex colours. `vt` is not
+// skipped where a material has a map.
+void warn_skipped(std::vector<Chunk>& chunks, bool any_maps, const std::string& file,
+                  std::vector<std::string>& warnings) {
+  SkipCounts skips;
+  uint64_t colours = 0;
+  for (Chunk& c : chunks) {
+    colours += c.colours;
+    for (const SkipCount& s : c.skips.list)
+      if (!(any_maps && s.kind == "vt")) skips.add(s.kind, s.count);
+    c.skips = SkipCounts{};
   }
+  constexpr size_t named_kinds = 32;
+  size_t others = 0;
+  for (size_t i = named_kinds; i < skips.list.size(); ++i) others += skips.list[i].count;
+  for (size_t i = 0; i < std::min(named_kinds, skips.list.size()); ++i) {
+    const SkipCount& s = skips.list[i];
+    const char* const plural = s.count == 1 ? "" : "s";
+    if (s.kind.empty())  // not shown: it may be any text (atomic: a file named by mistake)
+      warnings.push_back(fmt::format("{}: skipped {} line{} that start with no OBJ keyword", file, s.count, plural));
+    else
+      warnings.push_back(
+          fmt::format("{}: skipped {} `{}` statement{} ({})", file, s.count, s.kind, plural, why_skipped(s.kind)));
+  }
+  if (others > 0)
+    warnings.push_back(fmt::format("{}: skipped {} more statement{} of {} other unknown kinds", file, others,
+                                   others == 1 ? "" : "s", skips.list.size() - named_kinds));
+  if (colours > 0)
+    warnings.push_back(fmt::format(
+        "{}: ignored the r g b vertex colours of {} `v` line{} (colours come from the material)", file, colours,
+        colours == 1 ? "" : "s"));
+}
 
-  // 3. Bounding-box centre (min and max are exact, so the merge order cannot change
-  // them), positions relative to it in float, unit normals.
-  const size_t nv = size_t(total[kv]), nn = size_t(total[kvn]), nt_coords = any_maps ? size_t(total[kvt]) : 0;
+// The file's coordinates, made once the chunks are parsed (phase 3).
+struct Coordinates {
+  ThpBuffer<Vec3> position, normal;  // positions relative to Mesh::offset; unit `vn` (zero: none)
+  ThpBuffer<TexCoord> coord;         // only where a material has a map
+};
+
+// 3. The bounding-box centre (min and max are exact, so the merge order cannot change
+// them) as Mesh::offset, positions relative to it in float, unit normals, (u, v) where
+// `keep_coords`; computed per chunk in parallel.
+void make_coordinates(const std::vector<Chunk>& chunks, const std::vector<Ranges>& ranges, bool keep_coords,
+                      bool big, tbb::task_arena& arena, Mesh& mesh, Coordinates& out) {
+  const uint64_t* const total = ranges.empty() ? nullptr : ranges[0].total;
+  const size_t nv = total ? size_t(total[kv]) : 0, nn = total ? size_t(total[kvn]) : 0;
+  const size_t nt = total && keep_coords ? size_t(total[kvt]) : 0;
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   bool any = false;
   for (const Chunk& c : chunks) {
@@ -848,77 +853,81 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   mesh.offset = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
   const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
   mesh.position_count = uint32_t(nv);
-  ThpBuffer<Vec3> position, normal;
-  ThpBuffer<TexCoord> coord;  // only where a material has a map
-  position.use_huge_pages(size >= (size_t(8) << 20));
-  normal.use_huge_pages(size >= (size_t(8) << 20));
-  position.resize_for_overwrite(nv);
-  normal.resize_for_overwrite(nn);
-  coord.resize_for_overwrite(nt_coords);
+  out.position.use_huge_pages(big);
+  out.normal.use_huge_pages(big);
+  out.position.resize_for_overwrite(nv);
+  out.normal.resize_for_overwrite(nn);
+  out.coord.resize_for_overwrite(nt);
   arena.execute([&] {
-    tbb::parallel_for(size_t(0), nc, [&](size_t i) {
-      Chunk& c = chunks[i];
-      Vec3* pos = position.data() + ranges[i].prefix[kv];
+    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
+      const Chunk& c = chunks[i];
+      Vec3* pos = out.position.data() + ranges[i].prefix[kv];
       for (size_t j = 0; j < c.v.size() / 3; ++j)
         pos[j] = {float(c.v[3 * j] - centre[0]), float(c.v[3 * j + 1] - centre[1]), float(c.v[3 * j + 2] - centre[2])};
-      Vec3* nrm = normal.data() + ranges[i].prefix[kvn];
+      Vec3* nrm = out.normal.data() + ranges[i].prefix[kvn];
       // A `vn` of zero or non-finite length is "no normal": the averaged one is used.
       for (size_t j = 0; j < c.vn.size() / 3; ++j)
         nrm[j] = normalize_or(Vec3{c.vn[3 * j], c.vn[3 * j + 1], c.vn[3 * j + 2]}, Vec3{0, 0, 0});
-      if (nt_coords == 0) return;
-      TexCoord* uv = coord.data() + ranges[i].prefix[kvt];
+      if (nt == 0) return;
+      TexCoord* uv = out.coord.data() + ranges[i].prefix[kvt];
       for (size_t j = 0; j < c.uv.size() / 2; ++j) uv[j] = {c.uv[2 * j], c.uv[2 * j + 1]};
     });
   });
-  for (ThreadStore& st : stores) {
-    st.v.release();
-    st.vn.release();
-    st.vt.release();
+}
+
+// The mesh's vertices, made from face corners in first-seen order (phase 4). A vertex is
+// a distinct (v, vn, material) triple, as in an OpenGL vertex buffer drawn per material:
+// Gouraud's vertex intensity depends on the material, so a vertex on a material boundary
+// is two vertices. With texture maps, a vertex of a textured material is a distinct (v,
+// vn, vt, material): its texture coordinate is the corner's. Found through a chain per
+// OBJ position: first_of[v] is the first vertex made from position v, next_of[i] the
+// next vertex with vertex i's position. A chain holds its first `chain_most` vertices;
+// the rest are hashed (300k faces sharing vertex 1, each with its own `vn`, walked a
+// 300k chain: 107 s).
+class CornerVertices {
+ public:
+  CornerVertices(const Coordinates& coordinates, size_t positions, bool big, Mesh& mesh)
+      : coordinates_(coordinates), keep_coords_(coordinates.coord.size() > 0), mesh_(mesh) {
+    for (ThpBuffer<uint32_t>* b : {&first_of_, &next_of_, &normal_of_, &material_of_, &coord_of_})
+      b->use_huge_pages(big);
+    first_of_.resize_for_overwrite(positions);
+    std::fill(first_of_.data(), first_of_.data() + positions, none);
+    mesh.positions.reserve(positions);
+    mesh.normals.reserve(positions);
+    mesh.position_id.reserve(positions);
+    advise_huge(mesh.positions.data(), positions * sizeof(Vec3));
+    advise_huge(mesh.normals.data(), positions * sizeof(Vec3));
+    advise_huge(mesh.position_id.data(), positions * sizeof(uint32_t));
   }
 
-  if (options.times) options.times->resolve = since(t0);
-  t0 = clock::now();
+  // The vertex of corner (v, vn, vt) of a face of `material`; vt is `none` where the
+  // material has no map (the corner is not split by it).
+  uint32_t operator()(uint32_t v, uint32_t vn, uint32_t material, uint32_t vt) {
+    if (!keep_coords_) vt = none;
+    uint32_t* link = &first_of_[v];
+    size_t walked = 0;
+    for (; *link != none && walked < chain_most; link = &next_of_[*link], ++walked)
+      if (normal_of_[*link] == vn && material_of_[*link] == material && coord_of(*link) == vt) return *link;
+    const uint32_t id = uint32_t(mesh_.positions.size());
+    if (walked < chain_most)
+      *link = id;
+    else if (const auto [it, fresh] = overflow_.try_emplace(CornerKey{v, vn, material, vt}, id); !fresh)
+      return it->second;
+    next_of_.push_back(none);
+    normal_of_.push_back(vn);
+    material_of_.push_back(material);
+    mesh_.positions.push_back(coordinates_.position[v]);
+    mesh_.normals.push_back(vn != none ? coordinates_.normal[vn] : Vec3{0, 0, 0});
+    mesh_.position_id.push_back(v);
+    if (keep_coords_) {
+      coord_of_.push_back(vt);
+      mesh_.uvs.push_back(vt != none ? coordinates_.coord[vt] : TexCoord{});
+    }
+    return id;
+  }
 
-  // 4. Vertices and triangles, in file order. A vertex is a distinct (v, vn, material)
-  // triple, as in an OpenGL vertex buffer drawn per material: Gouraud's vertex
-  // intensity depends on the material, so a vertex on a material boundary is two
-  // vertices. Found through a chain per OBJ position: first_of[v] is the first vertex
-  // made from position v, next_of[i] the next vertex with vertex i's position.
-  // With texture maps, a vertex of a textured material is a distinct (v, vn, vt,
-  // material): its texture coordinate is the corner's.
-  ThpBuffer<uint32_t> first_of, next_of, normal_of, material_of, coord_of;
-  const bool big = size >= (size_t(8) << 20);
-  for (ThpBuffer<uint32_t>* b : {&first_of, &next_of, &normal_of, &material_of, &coord_of}) b->use_huge_pages(big);
-  first_of.resize_for_overwrite(nv);
-  std::fill(first_of.data(), first_of.data() + nv, none);
-  mesh.positions.reserve(nv);
-  mesh.normals.reserve(nv);
-  mesh.position_id.reserve(nv);
-  advise_huge(mesh.positions.data(), nv * sizeof(Vec3));
-  advise_huge(mesh.normals.data(), nv * sizeof(Vec3));
-  advise_huge(mesh.position_id.data(), nv * sizeof(uint32_t));
-  size_t tri_total = 0, face_total = 0, corner_total = 0;
-  for (const Chunk& c : chunks) {
-    for (uint32_t s : c.face_size) tri_total += s - 2, corner_total += s;
-    face_total += c.face_size.size();
-  }
-  // Faces of more than three corners are kept as polygons (mesh.h, MeshPolygons); a
-  // mesh of triangles keeps none.
-  const bool keep_polygons = tri_total != face_total;
-  MeshPolygons& polygons = mesh.polygons;
-  if (keep_polygons) {
-    polygons.face_of.reserve(tri_total);
-    polygons.corner_start.reserve(face_total + 1);
-    polygons.corners.reserve(corner_total);
-  }
-  mesh.triangles.reserve(tri_total);
-  mesh.material_ids.reserve(tri_total);
-  advise_huge(mesh.triangles.data(), tri_total * sizeof(Triangle));
-  advise_huge(mesh.material_ids.data(), tri_total * sizeof(uint32_t));
-  // A position's chain holds its first `chain_most` vertices; the rest are hashed (300k
-  // faces sharing vertex 1, each with its own `vn`, walked a 300k chain: 107 s). A corner
-  // is one vertex per (v, vn, material) and, where the material has a map, vt.
-  constexpr size_t chain_most = 16;
+ private:
+  static constexpr size_t chain_most = 16;
   struct CornerKey {
     uint32_t v, vn, material, vt;
     bool operator==(const CornerKey&) const = default;
@@ -930,85 +939,153 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
                     7);
     }
   };
-  std::unordered_map<CornerKey, uint32_t, CornerHash> overflow;
-  auto vertex = [&](uint32_t v, uint32_t vn, uint32_t material, uint32_t vt = none) -> uint32_t {
-    uint32_t* link = &first_of[v];
-    size_t walked = 0;
-    for (; *link != none && walked < chain_most; link = &next_of[*link], ++walked)
-      if (normal_of[*link] == vn && material_of[*link] == material && (nt_coords == 0 || coord_of[*link] == vt))
-        return *link;
-    const uint32_t id = uint32_t(mesh.positions.size());
-    if (walked < chain_most) {
-      *link = id;
-    } else if (const auto [it, fresh] = overflow.try_emplace(CornerKey{v, vn, material, nt_coords == 0 ? none : vt}, id);
-               !fresh) {
-      return it->second;
-    }
-    next_of.push_back(none);
-    normal_of.push_back(vn);
-    material_of.push_back(material);
-    mesh.positions.push_back(position[v]);
-    mesh.normals.push_back(vn != none ? normal[vn] : Vec3{0, 0, 0});
-    mesh.position_id.push_back(v);
-    if (nt_coords > 0) {
-      coord_of.push_back(vt);
-      mesh.uvs.push_back(vt != none ? coord[vt] : TexCoord{});
-    }
-    return id;
-  };
-  // A corner's `vt` where its material has a map (none otherwise: not split by it).
-  const auto textured_material = [&](uint32_t m) { return m < mesh.material_maps.size() && mesh.material_maps[m].any(); };
-  uint32_t material = default_id;
-  bool uses_default = false;
+  uint32_t coord_of(uint32_t vertex) const { return keep_coords_ ? coord_of_[vertex] : none; }
+
+  const Coordinates& coordinates_;
+  const bool keep_coords_;
+  Mesh& mesh_;
+  ThpBuffer<uint32_t> first_of_, next_of_, normal_of_, material_of_, coord_of_;
+  std::unordered_map<CornerKey, uint32_t, CornerHash> overflow_;
+};
+
+// The faces' sizes over the whole file.
+struct FaceTotals {
+  size_t triangles = 0, faces = 0, corners = 0;
+};
+FaceTotals face_totals(const std::vector<Chunk>& chunks) {
+  FaceTotals t;
+  for (const Chunk& c : chunks) {
+    for (uint32_t s : c.face_size) t.triangles += s - 2, t.corners += s;
+    t.faces += c.face_size.size();
+  }
+  return t;
+}
+
+// One face's triangles appended to the mesh, and its polygon where the mesh keeps them
+// (faces of more than three corners are kept as polygons, mesh.h, MeshPolygons; a mesh of
+// triangles keeps none).
+void add_face(const std::vector<uint32_t>& corners, uint32_t material, bool keep_polygons, Mesh& mesh) {
+  const size_t before = mesh.triangles.size();
+  if (corners.size() == 3)  // the common case, as triangulate() does it
+    mesh.triangles.push_back({{corners[0], corners[1], corners[2]}});
+  else
+    triangulate(corners, mesh.positions, mesh.triangles);
+  // triangulate() cuts an n-gon into n - 2 triangles (fewer for a huge face that repeats its corners).
+  const size_t made = mesh.triangles.size() - before;
+  mesh.material_ids.insert(mesh.material_ids.end(), made, material);
+  if (!keep_polygons) return;
+  MeshPolygons& polygons = mesh.polygons;
+  polygons.face_of.insert(polygons.face_of.end(), made, uint32_t(polygons.corner_start.size()));
+  polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
+  polygons.corners.insert(polygons.corners.end(), corners.begin(), corners.end());
+}
+
+// 4. Vertices and triangles, in file order: each face's material and smoothing group
+// from the events before it, its corners as vertices (CornerVertices), its triangles
+// (add_face). Returns whether some face has the default material.
+bool build_faces(const std::vector<Chunk>& chunks, const std::vector<std::vector<uint32_t>>& event_material,
+                 uint32_t default_id, CornerVertices& vertex, Mesh& mesh) {
+  const FaceTotals totals = face_totals(chunks);
+  const bool keep_polygons = totals.triangles != totals.faces;
+  if (keep_polygons) {
+    mesh.polygons.face_of.reserve(totals.triangles);
+    mesh.polygons.corner_start.reserve(totals.faces + 1);
+    mesh.polygons.corners.reserve(totals.corners);
+  }
+  mesh.triangles.reserve(totals.triangles);
+  mesh.material_ids.reserve(totals.triangles);
+  advise_huge(mesh.triangles.data(), totals.triangles * sizeof(Triangle));
+  advise_huge(mesh.material_ids.data(), totals.triangles * sizeof(uint32_t));
+  const auto textured = [&](uint32_t m) { return m < mesh.material_maps.size() && mesh.material_maps[m].any(); };
   // Smoothing groups, per OBJ face, where some `s` line exists; faces before the first
   // are off (0), as the OBJ format's default.
-  uint32_t group = 0;
-  bool smoothing = false;
-  for (const Chunk& c : chunks) smoothing = smoothing || !c.smoothing.empty();
-  if (smoothing) mesh.face_groups.reserve(face_total);
-  std::vector<uint32_t> poly;
-  for (size_t i = 0; i < nc; ++i) {
-    Chunk& c = chunks[i];
+  const bool smoothing = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return !c.smoothing.empty(); });
+  if (smoothing) mesh.face_groups.reserve(totals.faces);
+  uint32_t material = default_id, group = 0;
+  bool uses_default = false;
+  std::vector<uint32_t> corners;
+  for (size_t i = 0; i < chunks.size(); ++i) {
+    const Chunk& c = chunks[i];
     size_t corner = 0, event = 0, s_event = 0;
     for (size_t f = 0; f < c.face_size.size(); ++f) {
       while (event < c.usemtl.size() && c.usemtl[event].face <= f) material = event_material[i][event++];
       while (s_event < c.smoothing.size() && c.smoothing[s_event].face <= f) group = c.smoothing[s_event++].group;
       if (smoothing) mesh.face_groups.push_back(group);
       uses_default = uses_default || material == default_id;
-      const size_t count = c.face_size[f];
-      const bool textured = nt_coords > 0 && textured_material(material);
-      const auto vt_of = [&](size_t k) { return textured && k < c.corner_vt.size() ? c.corner_vt[k] : none; };
-      if (count == 3) {  // the common case, as triangulate() does it
-        const uint32_t a = vertex(c.corner_v[corner], c.corner_vn[corner], material, vt_of(corner));
-        const uint32_t b = vertex(c.corner_v[corner + 1], c.corner_vn[corner + 1], material, vt_of(corner + 1));
-        const uint32_t d = vertex(c.corner_v[corner + 2], c.corner_vn[corner + 2], material, vt_of(corner + 2));
-        corner += 3;
-        mesh.triangles.push_back({{a, b, d}});
-        mesh.material_ids.push_back(material);
-        if (keep_polygons) {
-          polygons.face_of.push_back(uint32_t(polygons.corner_start.size()));
-          polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
-          polygons.corners.insert(polygons.corners.end(), {a, b, d});
-        }
-        continue;
+      const bool with_vt = textured(material);
+      corners.clear();
+      for (size_t k = 0; k < c.face_size[f]; ++k, ++corner) {
+        const uint32_t vt = with_vt && corner < c.corner_vt.size() ? c.corner_vt[corner] : none;
+        corners.push_back(vertex(c.corner_v[corner], c.corner_vn[corner], material, vt));
       }
-      poly.clear();
-      for (size_t k = 0; k < count; ++k, ++corner)
-        poly.push_back(vertex(c.corner_v[corner], c.corner_vn[corner], material, vt_of(corner)));
-      const size_t before = mesh.triangles.size();
-      triangulate(poly, mesh.positions, mesh.triangles);
-      mesh.material_ids.insert(mesh.material_ids.end(), mesh.triangles.size() - before, material);
-      // triangulate() cuts an n-gon into n - 2 triangles (fewer for a huge face that repeats its corners).
-      polygons.face_of.insert(polygons.face_of.end(), mesh.triangles.size() - before,
-                              uint32_t(polygons.corner_start.size()));
-      polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
-      polygons.corners.insert(polygons.corners.end(), poly.begin(), poly.end());
+      add_face(corners, material, keep_polygons, mesh);
     }
     // The events after the chunk's last face still set the material of the next chunk.
     while (event < c.usemtl.size()) material = event_material[i][event++];
     while (s_event < c.smoothing.size()) group = c.smoothing[s_event++].group;
   }
-  if (keep_polygons) polygons.corner_start.push_back(uint32_t(polygons.corners.size()));
+  if (keep_polygons) mesh.polygons.corner_start.push_back(uint32_t(mesh.polygons.corners.size()));
+  return uses_default;
+}
+
+// The materials as the mesh holds them (texture maps only where some material has one),
+// and the id of the default material that faces without a defined one get.
+uint32_t add_materials(const std::vector<NamedMaterial>& named, Mesh& mesh) {
+  const bool any_maps = std::any_of(named.begin(), named.end(), [](const NamedMaterial& nm) { return nm.maps.any(); });
+  for (const NamedMaterial& nm : named) {
+    mesh.materials.push_back(nm.material);
+    if (any_maps) mesh.material_maps.push_back(nm.maps);
+  }
+  return uint32_t(mesh.materials.size());
+}
+
+// The bytes each parse task takes: the asked size (at most 1 GiB), or enough chunks for
+// eight per thread, between 64 KiB and 4 MiB.
+size_t chunk_size(size_t text_bytes, size_t concurrency, size_t asked) {
+  if (asked > 0) return std::min(asked, size_t(1) << 30);
+  return std::clamp<size_t>(text_bytes / (8 * concurrency), size_t(1) << 16, size_t(1) << 22);
+}
+
+}  // namespace
+
+Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& mtl, const ObjOptions& options,
+              const ChunkDone& chunk_done) {
+  using clock = std::chrono::steady_clock;
+  const auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  auto t0 = clock::now();
+  text = without_byte_order_mark(text, file);
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  const size_t concurrency = size_t(std::max(1, arena.max_concurrency()));
+  tbb::enumerable_thread_specific<ThreadStore> stores;
+  std::vector<Chunk> chunks = parse_chunks(text, chunk_size(text.size(), concurrency, options.chunk_bytes), arena,
+                                           stores, chunk_done, file);
+  if (options.times) *options.times = {since(t0), 0, 0, text.size(), chunks.size()};
+  t0 = clock::now();
+
+  const std::vector<Ranges> ranges = prefix_counts(chunks, file);
+  check_index_ranges(chunks, ranges, file);
+  resolve_relative_indices(chunks, ranges, arena);
+  Mesh mesh;
+  mesh.source = file;
+  const std::vector<NamedMaterial> named = load_material_libraries(chunks, file, mtl, options, mesh);
+  const uint32_t default_id = add_materials(named, mesh);
+  const auto event_material = resolve_usemtl(chunks, named, default_id, file, mesh.warnings);
+  const bool any_maps = !mesh.material_maps.empty();
+  warn_skipped(chunks, any_maps, file, mesh.warnings);
+
+  const bool big = text.size() >= (size_t(8) << 20);
+  Coordinates coordinates;
+  make_coordinates(chunks, ranges, any_maps, big, arena, mesh, coordinates);
+  for (ThreadStore& st : stores) {
+    st.v.release();
+    st.vn.release();
+    st.vt.release();
+  }
+  if (options.times) options.times->resolve = since(t0);
+  t0 = clock::now();
+
+  CornerVertices vertex(coordinates, mesh.position_count, big, mesh);
+  const bool uses_default = build_faces(chunks, event_material, default_id, vertex, mesh);
   stores.clear();
   if (mesh.triangles.empty())
     throw InputError(fmt::format("{}: the mesh has no triangles (no `f` lines with 3 or more vertices)", file));

@@ -1,4 +1,4 @@
-#include "shadecast/scene/polygons.h"
+#include "scene/polygons.h"
 
 #include <cmath>
 #include <numbers>

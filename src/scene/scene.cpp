@@ -1,4 +1,4 @@
-#include "shadecast/scene/scene.h"
+#include "scene/scene.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 
 #include "shadecast/base/error.h"
-#include "shadecast/scene/mesh_loader.h"
-#include "shadecast/scene/normals.h"
-#include "shadecast/scene/polygons.h"
-#include "shadecast/scene/transform.h"
-#include "shadecast/textures/texture_plugin.h"
+#include "scene/mesh_loader.h"
+#include "scene/normals.h"
+#include "scene/polygons.h"
+#include "scene/transform.h"
+#include "scene/texture_plugin.h"
 
 namespace shadecast {
 
@@ -21,7 +21,7 @@ size_t Scene::triangle_count() const {
   return n;
 }
 
-float Scene::size() const {
+float Scene::bounding_diagonal() const {
   Vec3 lo{FLT_MAX, FLT_MAX, FLT_MAX}, hi{-FLT_MAX, -FLT_MAX, -FLT_MAX};
   auto grow = [&](Vec3 p, float r) {
     lo = {std::fmin(lo.x, p.x - r), std::fmin(lo.y, p.y - r), std::fmin(lo.z, p.z - r)};
@@ -176,7 +176,7 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
       scene.warnings.push_back(fmt::format("lights[{}]: exponent {:g} is not used: cutoff_deg 180 means no cone, "
                                            "f_ang = 1 (a point light; the spec, shared/spec/illumination.md)",
                                            i, lights[i].exponent));
-  scene.lights = prepare_lights(lights, scene.size());
+  scene.lights = prepare_lights(lights, scene.bounding_diagonal());
   check_shading_range(scene, desc.path);
   return scene;
 }

@@ -1,8 +1,8 @@
-#include "shadecast/scene/scene_info.h"
+#include "scene/scene_info.h"
 
 #include <fmt/format.h>
 
-#include "shadecast/scene/polygons.h"
+#include "scene/polygons.h"
 
 namespace shadecast {
 

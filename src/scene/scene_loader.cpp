@@ -1,7 +1,7 @@
 // Scene file reader. Strict on purpose: a typo in a key or a wrong type is reported,
 // never silently defaulted, since a renderer that prints trusted numbers must know it
 // rendered the scene the user meant.
-#include "shadecast/scene/scene_loader.h"
+#include "scene/scene_loader.h"
 
 #include <cmath>
 #include <filesystem>
@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shadecast/base/error.h"
-#include "shadecast/base/input_file.h"
+#include "base/input_file.h"
 
 namespace shadecast {
 

@@ -1,4 +1,4 @@
-#include "shadecast/scene/transform.h"
+#include "scene/transform.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "shadecast/shade/features.h"
+#include "shade/features.h"
 
 #include <fmt/format.h>
 
@@ -102,7 +102,7 @@ std::string describe_features(const FeatureSet& f, const KernelChoice& k) {
   line("radial", fmt::format("{} (attenuation other than [1, 0, 0])", yes(f.radial)));
   line("spot cone", yes(f.cone));
   line("specular", fmt::format("{} (ks != 0), model {}", yes(f.specular), to_string(f.specular_model)));
-  line("sums", f.compensated ? "compensated (more than 16 lights)" : "plain");
+  line("sums", f.compensated ? fmt::format("compensated (more than {} lights)", compensate_above) : std::string("plain"));
   line("materials", fmt::format("{} in use", f.materials));
   if (f.textured) line("textured", "yes (texture maps in use)");
   line("shading", fmt::format("{}, {} interpolation, {}", to_string(f.shading), to_string(f.interpolation),

@@ -1,4 +1,4 @@
-#include "shadecast/shade/interpolation.h"
+#include "shade/interpolation.h"
 
 namespace shadecast {
 

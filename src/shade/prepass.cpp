@@ -1,4 +1,4 @@
-#include "shadecast/shade/prepass.h"
+#include "shade/prepass.h"
 
 #include <algorithm>
 #include <atomic>
@@ -6,9 +6,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "shadecast/scene/normals.h"
-#include "shadecast/scene/polygons.h"
-#include "shadecast/shade/interpolation.h"
+#include "scene/normals.h"
+#include "scene/polygons.h"
+#include "shade/interpolation.h"
 
 namespace shadecast {
 namespace {
@@ -32,11 +32,9 @@ void light_items(const LightingSetup& setup, size_t count, std::vector<Rgb>& out
   });
 }
 
-// The two-sided rule's side, decided on the plane of the triangle or its polygon
-// (polygons.h, shading_plane).
-bool faces_away(const PrepassView& view, const FacePlane& plane) {
-  return view.two_sided && faces_away(plane.normal, plane.corner, view.eye);
-}
+// The two-sided rule's side (interpolation.h), decided on the plane of the triangle or
+// its polygon (polygons.h, shading_plane).
+bool faces_away(const PrepassView& view, const FacePlane& plane) { return flipped_for_eye(view.two_sided, plane, view.eye); }
 
 // One value per triangle: its own, or its polygon's, lit once at the polygon's first
 // triangle and copied to the others (one colour per polygon, the lecture's flat).

@@ -1,4 +1,4 @@
-#include "shadecast/shade/scanline.h"
+#include "shade/scanline.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "shadecast/shade/shading_kernel.h"
+#include "shade/shading_kernel.h"
 
 #include <stdexcept>
 

@@ -7,7 +7,7 @@
 // linear, into 32-bit float RGB; the texture system reads that from memory through a
 // small ImageInput and builds its MIP levels and tiles from it (automip), so its
 // filtering works on linear values. The same texels are what OpenGL is given.
-#include "shadecast/textures/texture_plugin.h"
+#include "scene/texture_plugin.h"
 
 #include <atomic>
 #include <cmath>

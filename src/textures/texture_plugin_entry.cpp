@@ -2,7 +2,7 @@
 // opener, built from the same source the tests link directly.
 #include <cstring>
 
-#include "shadecast/textures/texture_plugin.h"
+#include "scene/texture_plugin.h"
 
 extern "C" __attribute__((visibility("default"))) const shadecast::TextureOpener* shadecast_texture_opener(
     const char* abi) {

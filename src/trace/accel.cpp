@@ -1,4 +1,4 @@
-#include "shadecast/trace/accel.h"
+#include "trace/accel.h"
 
 #include <limits>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "shadecast/trace/camera.h"
+#include "trace/camera.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "shadecast/trace/render.h"
+#include "trace/render.h"
 
 #include <atomic>
 #include <chrono>
@@ -9,9 +9,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "shadecast/shade/point_lighting.h"
-#include "shadecast/shade/prepass.h"
-#include "shadecast/trace/surface.h"
+#include "shade/point_lighting.h"
+#include "shade/prepass.h"
+#include "trace/surface.h"
 
 namespace shadecast {
 namespace {
@@ -21,6 +21,9 @@ namespace {
 constexpr int tile_size = 16;
 constexpr int block = 4;
 constexpr int packet = Accel::packet_size;
+// A block is one packet of rays and one batch of points to light (shading_kernel.h).
+static_assert(block * block == packet && packet == batch_width, "a 4x4 block is one Embree packet and one batch");
+static_assert(tile_size % block == 0, "a tile is whole blocks");
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

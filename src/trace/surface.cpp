@@ -1,4 +1,4 @@
-#include "shadecast/trace/surface.h"
+#include "trace/surface.h"
 
 #include <array>
 #include <cmath>

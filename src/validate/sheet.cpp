@@ -1,4 +1,4 @@
-#include "shadecast/validate/sheet.h"
+#include "validate/sheet.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "shadecast/io/image_formats.h"
-#include "shadecast/trace/accel.h"
-#include "shadecast/trace/render.h"
+#include "io/image_formats.h"
+#include "trace/accel.h"
+#include "trace/render.h"
 
 namespace shadecast {
 namespace {

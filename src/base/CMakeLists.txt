@@ -1,0 +1,10 @@
+# base/: value types and the process's plumbing (files, memory, plugins), below every stage.
+shadecast_generated_header(plugin_paths "where the plugins are installed"
+  "#define SHADECAST_PLUGIN_LIBDIR \"${SHADECAST_PLUGIN_LIBDIR}\"\n#define SHADECAST_PLUGIN_RELDIR \"${SHADECAST_PLUGIN_RELDIR}\"\n")
+add_library(shadecast_base STATIC allocator.cpp atomic_file.cpp content_hash.cpp input_file.cpp memory_stats.cpp
+  plugin_loader.cpp)
+# include/: the installed API; src/: every stage's internal headers ("scene/mesh.h").
+target_include_directories(shadecast_base PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src
+  PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(shadecast_base PUBLIC TBB::tbb fmt::fmt ${CMAKE_DL_LIBS} PRIVATE OpenSSL::Crypto)
+set_target_properties(shadecast_base PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,76 @@
+// What made an image, written into every EXR header as named string attributes
+// ("shadecast:..."; `iinfo -v` and `exrheader` list them), so that a farm's parts can be
+// checked before they are used: `render --skip-existing` keeps a finished frame or band
+// only when it was made exactly as it would be made now, and `shadecast assemble`
+// refuses a band made from other inputs (docs/output.md, "Provenance").
+//   shadecast:version           the shadecast version
+//   shadecast:scene_sha256      SHA-256 of the scene file's content
+//   shadecast:meshes_sha256     of each OBJ file, in the scene's object order (space-separated;
+//                               left out when there is none)
+//   shadecast:materials_sha256  of each MTL file those OBJ files read, in the order read (idem)
+//   shadecast:cameras_sha256    of the camera sequence (--cameras only)
+//   shadecast:settings          every render setting that can change a pixel (settings_text)
+//   shadecast:frame             the frame number (--cameras only)
+//   shadecast:tile              i/n (--tile only)
+//   shadecast:bvh               fast or quality: recorded, not compared (see below)
+// Content, not paths: parts rendered where the scene is mounted elsewhere agree.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shadecast/io/image.h"
+#include "shadecast/scene/render_settings.h"
+#include "scene/scene.h"
+
+namespace shadecast {
+
+struct InputHashes {
+  std::string scene;
+  std::vector<std::string> meshes, materials;
+  std::string cameras;  // empty without a camera sequence
+};
+
+// Hashes the scene file, every mesh's OBJ and MTL files (Mesh::source, material_files)
+// and the camera sequence, if any. Throws InputError naming a file it cannot read.
+// `scene_text`: the scene's text where it is no file (read from standard input).
+InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path, const std::string* scene_text = nullptr);
+
+// The settings that decide a pixel's bits, as one line of `key=value` pairs: the
+// camera, shading, specular model, interpolation, two-sided rule, supersampling, AOVs,
+// kernel and sample offset, numbers in their shortest exact form. Not the crop (the
+// tile says it) nor the thread count (the bits do not depend on it).
+std::string settings_text(const RenderSettings& s);
+
+struct Provenance {
+  std::string version;
+  InputHashes inputs;
+  RenderSettings settings;
+  std::optional<std::pair<int, int>> tile;  // i of n
+  std::optional<int> frame;
+  std::string bvh;  // "fast" or "quality"
+};
+
+ImageMetadata provenance_metadata(const Provenance& p);
+
+// The attribute names compared by provenance_difference: all shadecast:... attributes
+// but shadecast:bvh. Embree's two builds find the same nearest hit; they can differ
+// only in which of two triangles at exactly the same distance along a ray is reported.
+// So frames of one sequence rendered in batches of different sizes (and so, under
+// `--bvh auto`, with different builds) are taken as made alike.
+inline constexpr const char* provenance_attribute_prefix = "shadecast:";
+inline constexpr const char* informative_attribute = "shadecast:bvh";
+
+// Empty when `found` (a file's attributes) records the same provenance as `expected`,
+// else the first thing that differs: the first item of a list that differs, e.g.
+// `shadecast:settings: "shading=flat" (expected "shading=phong")`, or
+// "has no shadecast:frame". Attributes named in `ignored` are not compared.
+std::string provenance_difference(const ImageMetadata& expected, const ImageMetadata& found,
+                                  const std::vector<std::string>& ignored = {});
+
+// The value of attribute `name`, or null.
+const std::string* find_attribute(const ImageMetadata& m, const std::string& name);
+
+}  // namespace shadecast

@@ -1,0 +1,48 @@
+// The texture files of a scene, opened as a TextureSampler (scene/texture_sampler.h)
+// through libshadecast-textures.so: OpenImageIO's TextureSystem and its ~260 libraries
+// are loaded only for a scene whose materials have maps, on the first such scene
+// (prepare_scene). The plugin is found as the image plugin is (io/image_plugin.h), at
+// $SHADECAST_TEXTURE_PLUGIN, beside the executable (the build folder), in
+// ../lib/<arch>/shadecast/ from it, or in the configured install folder, and refused
+// when it comes from another build. Tests link the implementation and register it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene/material.h"
+#include "scene/texture_sampler.h"
+
+namespace shadecast {
+
+// What opening the files gave: the sampler (always: a file that failed reads as 1, the
+// constant alone) and, per failed file, one message "MTL:LINE: `map_Kd`: ...".
+struct OpenedTextures {
+  std::unique_ptr<TextureSampler> sampler;
+  std::vector<std::string> failures;
+};
+using TextureOpener = OpenedTextures (*)(const std::vector<TextureFile>& files);
+
+// The OpenImageIO implementation (src/textures/oiio_textures.cpp): each file decoded
+// once, 8/16-bit maps linearised from sRGB, served to a TextureSystem from memory.
+OpenedTextures open_oiio_textures(const std::vector<TextureFile>& files);
+
+// Opens `files` with the registered opener, or the plugin's. A file that cannot be
+// decoded throws InputError naming its MTL and line, or, with MissingTextures::warn,
+// reads as 1 and adds one line to `warnings`.
+std::shared_ptr<const TextureSampler> open_textures(const std::vector<TextureFile>& files, MissingTextures policy,
+                                                    std::vector<std::string>& warnings);
+
+// Uses `opener` instead of loading the plugin (tests and benchmarks, which link
+// open_oiio_textures directly).
+void use_texture_opener(TextureOpener opener);
+
+// The plugin's ABI: the hash CMake computes from the headers crossing its boundary.
+const char* texture_plugin_abi();
+
+}  // namespace shadecast
+
+// The plugin's one exported symbol: where its opener is, or null when `abi` is not its
+// own (a data pointer, as base/plugin_loader.h's entry points all answer).
+extern "C" const shadecast::TextureOpener* shadecast_texture_opener(const char* abi);

@@ -1,0 +1,62 @@
+// The feature set: what a prepared scene and a render's settings actually use, derived
+// per frame (cheaply: its costly inputs, such as the materials in use, are found once at
+// load, Mesh::material_in_use), and the kernel chosen for it. A scene with only directional
+// lights does not pay for radial attenuation, one without a cone does not test one, a
+// diffuse-only scene evaluates no power (docs/kernels.md). `shadecast info` and
+// `render --stats` print both.
+#pragma once
+
+#include <string>
+
+#include "shadecast/scene/render_settings.h"
+#include "shade/lighting.h"
+#include "scene/scene.h"
+
+namespace shadecast {
+
+struct FeatureSet {
+  // Lights.
+  size_t lights = 0;
+  bool directional = false, point = false, spot = false;  // types present
+  bool radial = false;  // a point or spot light with attenuation other than [1, 0, 0]
+  bool cone = false;    // a spot light with a cone (cutoff < 180)
+  bool compensated = false;  // more than compensate_above lights: compensated sums
+  // Materials (of the triangles and spheres there are).
+  bool specular = false;  // some material has ks != 0
+  size_t materials = 0;   // distinct materials in use
+  bool textured = false;  // some material in use has a texture map (the textured tile loop)
+  // Shading.
+  SpecularModel specular_model = SpecularModel::phong;
+  ShadingMode shading = ShadingMode::phong;
+  Interpolation interpolation = Interpolation::perspective;
+  bool two_sided = true;
+  bool spheres = false;
+  int supersample = 1;
+  // Output.
+  AovSet aovs;
+
+  // The per-term and per-light layers need the generic kernel (it reports each light's
+  // share as it adds it); the specialised kernels sum and nothing else.
+  bool layers() const { return aovs.any_term() || aovs.lights; }
+  // The equation's terms this scene needs: what a specialised kernel keeps.
+  EquationTerms terms() const;
+};
+
+FeatureSet derive_features(const Scene& scene, const RenderSettings& settings);
+
+struct KernelChoice {
+  bool generic = false;
+  ShadingMode shading = ShadingMode::phong;
+  EquationTerms terms = all_terms;
+  std::string why;  // one line: why this kernel
+
+  // e.g. "phong<specular=blinn, radial, no cone>" or "generic".
+  std::string name() const;
+};
+
+KernelChoice choose_kernel(const FeatureSet& f, KernelRequest request = KernelRequest::automatic);
+
+// The feature set and the kernel as lines of "key   value" text.
+std::string describe_features(const FeatureSet& f, const KernelChoice& k);
+
+}  // namespace shadecast
