@@ -10,6 +10,7 @@
 #include "helpers.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/scene/mesh_generator.h"
+#include "shadecast/shade/texture_sampler.h"
 #include "shadecast/trace/render.h"
 #include "shadecast/scene/scene_loader.h"
 #include "shadecast/validate/validate.h"
@@ -169,11 +170,31 @@ TEST_CASE("textured scenes agree with OpenGL: the same linear texels, bilinear o
     INFO(name << "\n" << describe(reports) << skipped);
     REQUIRE(reports.size() == 4);  // the fixed-function row is skipped: it binds no textures
     CHECK_THAT(skipped, Catch::Contains("texture maps"));
-    // The quad holds the documented bound. The spider's five maps are magnified where
-    // its legs are close: llvmpipe's snapped vertex positions move a pixel's (u, v) by
-    // up to 1/512 pixel, which a steep texel gradient shows; measured 2.4e-4 at worst
-    // (rmse 5e-6), so its bound here is 5e-4 (docs/validation.md, "Textures").
-    const double b = std::string(name) == "quad.json" ? bound : 5e-4;
-    for (const auto& r : reports) CHECK(r.holds(b));
+    // Both hold the documented bound: both sides take (u, v) at the pixel centre in
+    // double (docs/validation.md, "Textures"); with the rasterizer's float interpolation
+    // the spider's maps, minified to 17 texels a pixel on the base level, showed 2.4e-4.
+    for (const auto& r : reports) CHECK(r.holds(bound));
+
+    // The negative control: every map moved by one texel along s on the ray-cast side
+    // only fails in every mode.
+    Scene wrong = scene;
+    for (Mesh& m : wrong.meshes)
+      for (MaterialMaps& maps : m.material_maps)
+        for (TextureMap* map : {&maps.ka, &maps.kd, &maps.ks})
+          if (map->present()) map->offset[0] += 1.0f / float(scene.texture_sampler->base_level(map->texture).width);
+    const Accel accel(wrong);
+    for (ShadingMode mode : options.modes) {
+      RenderSettings s = scene.settings;
+      s.shading = mode;
+      s.supersample = 1;
+      s.polygons = PolygonMode::triangles;
+      s.texture_filter = TextureFilter::bilinear;
+      s.aovs.id = true;
+      const ModeReport r = compare(scene, render(wrong, accel, s), gl().render(scene, s, RasterPipeline::shaders),
+                                   std::string(to_string(mode)) + ", maps one texel along s");
+      INFO(format_reports({r}));
+      CHECK(r.compared > 0);
+      CHECK_FALSE(r.holds(bound));
+    }
   }
 }

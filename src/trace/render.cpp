@@ -63,15 +63,17 @@ int block_pixels(int bx, int by, int x1, int y1, int* px, int* py) {
   return count;
 }
 
-// The primary rays of those pixels for stratified sample (i, j) of n x n: offsets
-// ((i + 0.5) / n, (j + 0.5) / n), as the spec says, plus the settings' sample offset
-// (0 unless validation asks for another position). Out of line on purpose: on its own
-// GCC vectorises the 16 directions' normalisation; inlined into the tile loop it did not
-// (measured: the tile loop 4% of the frame slower).
+// Stratified sample i of n along one axis: offset (i + 0.5) / n in the pixel, as the
+// spec says, plus the settings' sample offset (0 unless validation asks for another
+// position; + 0 leaves the offset's bits as they are).
+float sample_offset(int i, int n, float shift) { return (float(i) + 0.5f) / float(n) + shift; }
+
+// The primary rays of those pixels for stratified sample (i, j) of n x n. Out of line on
+// purpose: on its own GCC vectorises the 16 directions' normalisation; inlined into the
+// tile loop it did not (measured: the tile loop 4% of the frame slower).
 [[gnu::noinline]] void sample_rays(const Camera& cam, const int* px, const int* py, int count, int i, int j, int n,
                                    float shift_x, float shift_y, Vec3* dirs) {
-  // + 0 (the default shift) leaves the offsets' bits as they are.
-  const float ox = (float(i) + 0.5f) / float(n) + shift_x, oy = (float(j) + 0.5f) / float(n) + shift_y;
+  const float ox = sample_offset(i, n, shift_x), oy = sample_offset(j, n, shift_y);
   for (int k = 0; k < count; ++k) dirs[k] = cam.ray_direction(float(px[k]), float(py[k]), ox, oy);
 }
 
@@ -195,6 +197,10 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
                 continue;
               }
               ++covered[k];
+              if constexpr (Textured) {
+                tex.sample_x = px[k] + double(sample_offset(i, n, f.settings.sample_offset_x));
+                tex.sample_y = py[k] + double(sample_offset(j, n, f.settings.sample_offset_y));
+              }
               const Surface s = surface_at<M, Textured>(f.surfaces, h, dirs[k], aov && fb.aovs.n, aov && fb.aovs.p,
                                                         stride, scratch, &tex);
               if (Textured && tex.maps) {

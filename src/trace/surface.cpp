@@ -91,6 +91,41 @@ namespace {
 
 TexCoord uv_of(const Mesh& mesh, uint32_t v) { return mesh.uvs.empty() ? TexCoord{} : mesh.uvs[v]; }
 
+double ddot(DVec3 a, DVec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+DVec3 operator*(double s, DVec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+
+// The barycentrics of the triangle's point seen through the sample position (x, y) in
+// pixels, in double: the ray of camera.h's formula (unnormalised), met with the
+// triangle's plane (Moller and Trumbore 1997), made screen-space where the frame says so
+// (interpolation.h, to_screen_space). Why not Embree's: on the base level (validate's
+// bilinear) a map minified to 17 texels a pixel turns the float rounding of the ray
+// and of its barycentrics (2e-5 pixel, 1e-6 in v) into 2e-4 of colour; from the sample
+// position in double, the OpenGL validation's fragment shader computes the same (u, v)
+// (validate/raster.cpp, sample_uv) to 1e-15 instead. False where the ray is parallel to
+// the plane (Embree's barycentrics are used then).
+bool sample_barycentrics(const Camera& cam, bool screen_space, const Vec3* p, double x, double y, double* b) {
+  const double w = cam.width, h = cam.height, th = cam.tan_half_fov;
+  const double sx = (2 * x / w - 1) * th * w / h, sy = (1 - 2 * y / h) * th;
+  const DVec3 d = to_double(cam.fwd) + sx * to_double(cam.right) + sy * to_double(cam.up2);
+  const DVec3 p0 = to_double(p[0]), e1 = to_double(p[1]) - p0, e2 = to_double(p[2]) - p0;
+  const DVec3 q = cross(d, e2);
+  const double det = ddot(e1, q);
+  if (!(std::fabs(det) > 0)) return false;
+  const DVec3 s = to_double(cam.eye) - p0;
+  const double b1 = ddot(s, q) / det, b2 = ddot(d, cross(s, e1)) / det;
+  b[0] = 1 - b1 - b2, b[1] = b1, b[2] = b2;
+  if (!screen_space) return std::isfinite(b1) && std::isfinite(b2);
+  double sw[3], sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double depth = ddot(to_double(p[i]) - to_double(cam.eye), to_double(cam.fwd));
+    if (!(depth > 0)) return std::isfinite(b1) && std::isfinite(b2);  // as to_screen_space
+    sw[i] = b[i] * depth;
+    sum += sw[i];
+  }
+  for (int i = 0; i < 3; ++i) b[i] = sw[i] / sum;
+  return std::isfinite(b[0]) && std::isfinite(b[1]) && std::isfinite(b[2]);
+}
+
 // How (u, v) changes over the hit triangle's plane when the point moves by dp (in the
 // plane): with e1 = p1 - p0, e2 = p2 - p0, n = e1 x e2, the barycentrics of the move
 // are b1 = ((dp x e2) . n) / |n|^2, b2 = ((e1 x dp) . n) / |n|^2.
@@ -105,6 +140,7 @@ void texture_coordinates(const SurfaceContext& c, const Mesh& mesh, const Hit& h
   const Triangle& tri = mesh.triangles[h.prim];
   const TexCoord t0 = uv_of(mesh, tri.v[0]), t1 = uv_of(mesh, tri.v[1]), t2 = uv_of(mesh, tri.v[2]);
   const uint32_t polygon = shading_polygon(mesh, h.prim, c.polygons);
+  const Vec3 positions[3] = {mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]};
   CornerWeight weights[4];
   const size_t n = polygon != no_index ? polygon_weights(c, mesh, polygon, dir, weights) : 0;
   if (n > 0) {
@@ -116,6 +152,8 @@ void texture_coordinates(const SurfaceContext& c, const Mesh& mesh, const Hit& h
       uv.v += float(weights[i].weight) * ci.v;
     }
     out.uv = uv;
+  } else if (double w[3]; sample_barycentrics(c.camera, c.screen_space, positions, out.sample_x, out.sample_y, w)) {
+    out.uv = {float(w[0] * t0.u + w[1] * t1.u + w[2] * t2.u), float(w[0] * t0.v + w[1] * t1.v + w[2] * t2.v)};
   } else {
     const Vec3 p0 = mesh.positions[tri.v[0]];
     Barycentrics b = from_hit_uv(h.u, h.v);

@@ -60,9 +60,13 @@ void main() {
 )GLSL";
 
 const char* fragment_main = R"GLSL(
-struct Triangle { vec4 center; vec4 normal; };  // "centroid" is a GLSL keyword
+// "centroid" is a GLSL keyword; corner: xyz and u, corner_v: each corner's v
+struct Triangle { vec4 center; vec4 normal; vec4 corner[3]; vec4 corner_v; };
 layout(std430, binding = 2) readonly buffer Triangles { Triangle triangles[]; };
 uniform vec3 u_eye;
+uniform vec3 u_fwd, u_right, u_up2;  // the ray caster's camera (camera.h)
+uniform float u_tan_half_fov;
+uniform vec2 u_size;
 uniform int u_two_sided;
 uniform uint u_mesh;
 smooth in vec3 v_position;
@@ -76,15 +80,45 @@ INTERP in vec3 v_front_a, v_front_d, v_front_s, v_back_a, v_back_d, v_back_s;
 #endif
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uvec2 o_id;
+// mirrors texture_coordinates on a triangle (surface.cpp, sample_barycentrics): (u, v)
+// at the pixel centre in double, the ray through it met with the triangle's plane, and
+// not the rasterizer's float interpolation, whose rounding (1e-6 in v) a map minified
+// on the base level shows as 2e-4 of colour. Where the two disagree by more than 1/64
+// of a pixel's change the interpolated one stands, so a wrong derivation still shows.
+vec2 sample_uv(Triangle t, vec2 interpolated) {
+  vec2 tolerance = (1.0 / 64.0) * (abs(dFdx(interpolated)) + abs(dFdy(interpolated))) + 1e-6 * (1.0 + abs(interpolated));
+  double w = double(u_size.x), h = double(u_size.y), th = double(u_tan_half_fov);
+  double x = double(gl_FragCoord.x), y = h - double(gl_FragCoord.y);  // row 0 at the top
+  double sx = (2.0 * x / w - 1.0) * th * w / h, sy = (1.0 - 2.0 * y / h) * th;
+  dvec3 d = dvec3(u_fwd) + sx * dvec3(u_right) + sy * dvec3(u_up2);
+  dvec3 p0 = dvec3(t.corner[0].xyz), e1 = dvec3(t.corner[1].xyz) - p0, e2 = dvec3(t.corner[2].xyz) - p0;
+  dvec3 q = cross(d, e2);
+  double det = dot(e1, q);
+  if (!(abs(det) > 0.0)) return interpolated;
+  dvec3 s = dvec3(u_eye) - p0;
+  double b1 = dot(s, q) / det, b2 = dot(d, cross(s, e1)) / det;
+  dvec3 b = dvec3(1.0 - b1 - b2, b1, b2);
+#ifdef SCREEN_SPACE
+  dvec3 depth = dvec3(dot(p0 - dvec3(u_eye), dvec3(u_fwd)), dot(dvec3(t.corner[1].xyz) - dvec3(u_eye), dvec3(u_fwd)),
+                      dot(dvec3(t.corner[2].xyz) - dvec3(u_eye), dvec3(u_fwd)));
+  if (all(greaterThan(depth, dvec3(0.0)))) {
+    dvec3 weighted = b * depth;
+    b = weighted / (weighted.x + weighted.y + weighted.z);
+  }
+#endif
+  vec2 uv = vec2(dot(b, dvec3(t.corner[0].w, t.corner[1].w, t.corner[2].w)), dot(b, dvec3(t.corner_v.xyz)));
+  return all(lessThanEqual(abs(uv - interpolated), tolerance)) ? uv : interpolated;
+}
 void main() {
   Triangle t = triangles[gl_PrimitiveID];
+  vec2 uv = sample_uv(t, v_uv);
   // mirrors the two-sided rule (render.cpp's Shader::shade): gl_FrontFacing is the
   // window-space winding, which is the plane test faces_away() for a pinhole camera
   bool flip = u_two_sided != 0 && !gl_FrontFacing;
   Material m = materials[v_material];
   // the equation with textures (lighting.h): the coefficients at the sample
   bool textured = has_maps(m);
-  Material at = textured ? textured_material(m, v_uv) : m;
+  Material at = textured ? textured_material(m, uv) : m;
   vec3 c;
 #if defined(NONE)
   c = at.kd.rgb;
@@ -161,7 +195,8 @@ GLuint link(const std::string& vs, const std::string& fs) {
 
 std::string shader_program_header(const RenderSettings& settings) {
   std::string h = "#version 450 core\n";
-  h += settings.interpolation == Interpolation::screen ? "#define INTERP noperspective\n" : "#define INTERP smooth\n";
+  h += settings.interpolation == Interpolation::screen ? "#define INTERP noperspective\n#define SCREEN_SPACE\n"
+                                                        : "#define INTERP smooth\n";
   switch (settings.shading) {
     case ShadingMode::none: h += "#define NONE\n"; break;
     case ShadingMode::flat: h += "#define FLAT\n"; break;
@@ -184,7 +219,7 @@ struct GlMaterial {
   GlMap map_ka, map_kd, map_ks;
 };
 struct GlTriangle {
-  float centroid[4], normal[4];
+  float centroid[4], normal[4], corner[3][4], corner_v[4];
 };
 
 GlLight gl_light(const Light& l) {
@@ -278,7 +313,13 @@ struct GlMesh {
       const Triangle& tri = m.triangles[t];
       const Vec3 c = centroid(m.positions[tri.v[0]], m.positions[tri.v[1]], m.positions[tri.v[2]]);
       const Vec3 n = m.face_normals[t];
-      tris[t] = {{c.x, c.y, c.z, 0}, {n.x, n.y, n.z, 0}};
+      tris[t] = {{c.x, c.y, c.z, 0}, {n.x, n.y, n.z, 0}, {}, {}};
+      for (int k = 0; k < 3; ++k) {  // for sample_uv
+        const Vec3 p = m.positions[tri.v[k]];
+        const TexCoord tc = uv[tri.v[k]];
+        tris[t].corner[k][0] = p.x, tris[t].corner[k][1] = p.y, tris[t].corner[k][2] = p.z, tris[t].corner[k][3] = tc.u;
+        tris[t].corner_v[k] = tc.v;
+      }
     }
     triangles = buffer(GL_SHADER_STORAGE_BUFFER, tris.data(), tris.size() * sizeof(GlTriangle));
     std::vector<GlMaterial> mats;
@@ -362,6 +403,12 @@ void set_lights_and_camera(GLuint program, const Scene& scene, const RenderSetti
   glUniformMatrix4fv(glGetUniformLocation(program, "u_view"), 1, GL_FALSE, mx.view);
   const Vec3 e = camera.eye;
   glUniform3f(glGetUniformLocation(program, "u_eye"), e.x, e.y, e.z);
+  auto axis = [&](const char* name, Vec3 a) { glUniform3f(glGetUniformLocation(program, name), a.x, a.y, a.z); };
+  axis("u_fwd", camera.fwd);
+  axis("u_right", camera.right);
+  axis("u_up2", camera.up2);
+  glUniform1f(glGetUniformLocation(program, "u_tan_half_fov"), camera.tan_half_fov);
+  glUniform2f(glGetUniformLocation(program, "u_size"), float(camera.width), float(camera.height));
   glUniform3f(glGetUniformLocation(program, "u_ambient"), scene.ambient.r, scene.ambient.g, scene.ambient.b);
   glUniform1i(glGetUniformLocation(program, "u_blinn"), settings.specular_model == SpecularModel::blinn);
   glUniform1i(glGetUniformLocation(program, "u_two_sided"), settings.two_sided);

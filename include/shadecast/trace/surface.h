@@ -42,12 +42,17 @@ struct TexturedHit {
   const Material* material = nullptr;
   TexCoord uv;
   TextureFootprint footprint;  // d(u, v) per sample step right (x) and down (y)
+  // Where the sample is, in pixels (x + ox, y + oy, camera.h): a triangle's coordinate
+  // is interpolated exactly there (texture_coordinates), so the tile loop sets it.
+  double sample_x = 0, sample_y = 0;
 };
 
 // Fills `out.uv` and `out.footprint` for hit `h` along `dir` on a textured mesh. The
 // coordinate is interpolated as the normals are: the lecture polygon's scanline
 // weights under `polygons: "lecture"`, else the hit triangle's barycentrics,
-// perspective-correct unless `c.screen_space`. The footprint comes from the primary
+// perspective-correct unless `c.screen_space`; on a triangle in double, from the sample
+// position rather than from the float ray (surface.cpp, sample_barycentrics). The
+// footprint comes from the primary
 // ray's differentials: the rays one sample step right and down, met with the hit
 // triangle's plane, and the change of (u, v) across it (Igehy 1999). Out of line: only
 // textured meshes come here.
