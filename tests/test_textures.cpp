@@ -20,6 +20,7 @@
 #include "shadecast/textures/texture_plugin.h"
 #include "shadecast/trace/accel.h"
 #include "shadecast/trace/render.h"
+#include "shadecast/trace/surface.h"
 
 using namespace shadecast;
 using Catch::Contains;
@@ -216,8 +217,9 @@ TEST_CASE("a textured quad's pixels are ka Ia + kd T N.L in every mode", "[textu
           if (u < 0.02 || u > 0.98 || v < 0.02 || v > 0.98) continue;  // near the outline
           const size_t i = fb.index(x, y);
           INFO(to_string(mode) << " " << options << " pixel " << x << " " << y);
-          CHECK(fb.uv[2 * i] == Approx(u).margin(2e-6));
-          CHECK(fb.uv[2 * i + 1] == Approx(v).margin(2e-6));
+          // Taken at the sample position in double: float rounding of the result only.
+          CHECK(fb.uv[2 * i] == Approx(u).margin(2e-7));
+          CHECK(fb.uv[2 * i + 1] == Approx(v).margin(2e-7));
           const auto texel = reference_texel(t, offset + scale * u, 1 - (scale * v), clamp);
           for (int c = 0; c < 3; ++c) {
             // none: kd T; lit: ka Ia + kd T max(N.L, 0) with N.L = 1.
@@ -228,6 +230,40 @@ TEST_CASE("a textured quad's pixels are ka Ia + kd T N.L in every mode", "[textu
         }
       CHECK(checked > 150);
     }
+  }
+}
+
+TEST_CASE("a textured hit's (u, v) and footprint: the change of (u, v) one sample step right and down", "[textures]") {
+  // The quad faces the camera at depth 3, so one pixel moves the ray's hit by
+  // 3 (2 tan 30 deg / 24) in X (right) and in -Y (down), and u = (X + 1) / 2, v = (Y + 1) / 2.
+  testing::TempDir dir;
+  write_png(dir.file("tex.png"), random_texture(4, 4, 3));
+  write_quad(dir, "");
+  const Scene scene = prepare_scene(parse_scene(quad_scene, dir.file("s.json")));
+  const Accel accel(scene);
+  const Camera cam = Camera::from(scene.settings.camera, scene.origin);
+  const Prepass none;
+  const double per_pixel = 3 * std::tan(3.14159265358979323846 / 6) / 24;
+  for (const float spacing : {1.0f, 0.5f}) {  // supersample 1 and 2
+    const SurfaceContext c{scene, none, cam, true, false, accel.sphere_geometry(), PolygonMode::triangles, 1, spacing};
+    for (int y = 6; y < 18; y += 3)  // inside the quad: |X|, |Y| < 1
+      for (int x = 6; x < 18; x += 3) {
+        INFO("spacing " << spacing << " pixel " << x << " " << y);
+        const Vec3 dir = cam.ray_direction(float(x), float(y), 0.5f, 0.5f);
+        Hit h;
+        accel.trace_packet(cam.eye, &dir, 1, &h);
+        REQUIRE(h.geom == 0);
+        TexturedHit tex;
+        tex.sample_x = x + 0.5, tex.sample_y = y + 0.5;
+        texture_coordinates(c, scene.meshes[0], h, dir, tex);
+        const auto [u, v] = quad_uv(x, y, 24, 60);
+        CHECK(tex.uv.u == Approx(u).margin(2e-7));
+        CHECK(tex.uv.v == Approx(v).margin(2e-7));
+        CHECK(tex.footprint.dsdx == Approx(spacing * per_pixel).epsilon(1e-5));
+        CHECK(tex.footprint.dtdx == Approx(0).margin(1e-7));
+        CHECK(tex.footprint.dsdy == Approx(0).margin(1e-7));
+        CHECK(tex.footprint.dtdy == Approx(-spacing * per_pixel).epsilon(1e-5));
+      }
   }
 }
 

@@ -94,53 +94,67 @@ TexCoord uv_of(const Mesh& mesh, uint32_t v) { return mesh.uvs.empty() ? TexCoor
 double ddot(DVec3 a, DVec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 DVec3 operator*(double s, DVec3 a) { return {s * a.x, s * a.y, s * a.z}; }
 
-// The barycentrics of the triangle's point seen through the sample position (x, y) in
-// pixels, in double: the ray of camera.h's formula (unnormalised), met with the
-// triangle's plane (Moller and Trumbore 1997), made screen-space where the frame says so
-// (interpolation.h, to_screen_space). Why not Embree's: on the base level (validate's
-// bilinear) a map minified to 17 texels a pixel turns the float rounding of the ray
-// and of its barycentrics (2e-5 pixel, 1e-6 in v) into 2e-4 of colour; from the sample
-// position in double, the OpenGL validation's fragment shader computes the same (u, v)
-// (validate/raster.cpp, sample_uv) to 1e-15 instead. False where the ray is parallel to
-// the plane (Embree's barycentrics are used then).
-bool sample_barycentrics(const Camera& cam, bool screen_space, const Vec3* p, double x, double y, double* b) {
+// The triangle seen from the eye, in double: the barycentrics of its point along an
+// (unnormalised) ray direction d are ratios of linear functions of d, with e1 = p1 - p0,
+// e2 = p2 - p0, s = eye - p0,
+//     b1 = d.(e2 x s) / d.(e2 x e1),   b2 = d.(s x e1) / d.(e2 x e1)
+// (Moller and Trumbore 1997, their triple products turned around), so the sample's
+// coordinate and its neighbours' (the footprint) cost three dot products each.
+struct SeenTriangle {
+  DVec3 a1, a2, n;
+  SeenTriangle(const Vec3* p, Vec3 eye) {
+    const DVec3 p0 = to_double(p[0]), e1 = to_double(p[1]) - p0, e2 = to_double(p[2]) - p0, s = to_double(eye) - p0;
+    a1 = cross(e2, s), a2 = cross(s, e1), n = cross(e2, e1);
+  }
+  // False for a ray along the plane (within 1e-6 of its angle: a grazing ray has no
+  // useful footprint) or a non-finite result.
+  bool barycentrics(DVec3 d, double* b) const {
+    const double den = ddot(d, n);
+    if (!(den * den > 1e-12 * ddot(d, d) * ddot(n, n))) return false;
+    b[1] = ddot(d, a1) / den, b[2] = ddot(d, a2) / den, b[0] = 1 - b[1] - b[2];
+    return std::isfinite(b[0]);
+  }
+};
+
+// The ray of camera.h's formula through (x, y) in pixels, unnormalised, in double.
+DVec3 sample_direction(const Camera& cam, double x, double y) {
   const double w = cam.width, h = cam.height, th = cam.tan_half_fov;
   const double sx = (2 * x / w - 1) * th * w / h, sy = (1 - 2 * y / h) * th;
-  const DVec3 d = to_double(cam.fwd) + sx * to_double(cam.right) + sy * to_double(cam.up2);
-  const DVec3 p0 = to_double(p[0]), e1 = to_double(p[1]) - p0, e2 = to_double(p[2]) - p0;
-  const DVec3 q = cross(d, e2);
-  const double det = ddot(e1, q);
-  if (!(std::fabs(det) > 0)) return false;
-  const DVec3 s = to_double(cam.eye) - p0;
-  const double b1 = ddot(s, q) / det, b2 = ddot(d, cross(s, e1)) / det;
-  b[0] = 1 - b1 - b2, b[1] = b1, b[2] = b2;
-  if (!screen_space) return std::isfinite(b1) && std::isfinite(b2);
+  return to_double(cam.fwd) + sx * to_double(cam.right) + sy * to_double(cam.up2);
+}
+
+// Screen-space weights of the same point (interpolation.h, to_screen_space), in double.
+void to_screen_space(const Camera& cam, const Vec3* p, double* b) {
   double sw[3], sum = 0;
   for (int i = 0; i < 3; ++i) {
     const double depth = ddot(to_double(p[i]) - to_double(cam.eye), to_double(cam.fwd));
-    if (!(depth > 0)) return std::isfinite(b1) && std::isfinite(b2);  // as to_screen_space
+    if (!(depth > 0)) return;  // as to_screen_space: no projection, the weights unchanged
     sw[i] = b[i] * depth;
     sum += sw[i];
   }
   for (int i = 0; i < 3; ++i) b[i] = sw[i] / sum;
-  return std::isfinite(b[0]) && std::isfinite(b[1]) && std::isfinite(b[2]);
 }
 
-// How (u, v) changes over the hit triangle's plane when the point moves by dp (in the
-// plane): with e1 = p1 - p0, e2 = p2 - p0, n = e1 x e2, the barycentrics of the move
-// are b1 = ((dp x e2) . n) / |n|^2, b2 = ((e1 x dp) . n) / |n|^2.
-std::pair<float, float> uv_change(Vec3 e1, Vec3 e2, Vec3 n, float inv_n2, TexCoord du1, TexCoord du2, Vec3 dp) {
-  const float b1 = dot(cross(dp, e2), n) * inv_n2, b2 = dot(cross(e1, dp), n) * inv_n2;
-  return {b1 * du1.u + b2 * du2.u, b1 * du1.v + b2 * du2.v};
+TexCoord weighted(const double* b, TexCoord t0, TexCoord t1, TexCoord t2) {
+  return {float(b[0] * t0.u + b[1] * t1.u + b[2] * t2.u), float(b[0] * t0.v + b[1] * t1.v + b[2] * t2.v)};
 }
 
 }  // namespace
 
+// The coordinate on a triangle is taken at the sample position itself, in double, not
+// from the float ray and Embree's float barycentrics: on the base level (validate's
+// bilinear) a map minified to 17 texels a pixel turns the float rounding of either
+// (2e-5 pixel, 1e-6 in v) into 2e-4 of colour; the OpenGL validation's fragment shader
+// computes the same (validate/raster.cpp, sample_uv), to 1e-15.
 void texture_coordinates(const SurfaceContext& c, const Mesh& mesh, const Hit& h, Vec3 dir, TexturedHit& out) {
   const Triangle& tri = mesh.triangles[h.prim];
   const TexCoord t0 = uv_of(mesh, tri.v[0]), t1 = uv_of(mesh, tri.v[1]), t2 = uv_of(mesh, tri.v[2]);
   const uint32_t polygon = shading_polygon(mesh, h.prim, c.polygons);
-  const Vec3 positions[3] = {mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]};
+  const Vec3 p[3] = {mesh.positions[tri.v[0]], mesh.positions[tri.v[1]], mesh.positions[tri.v[2]]};
+  const SeenTriangle seen(p, c.camera.eye);
+  const DVec3 d = sample_direction(c.camera, out.sample_x, out.sample_y);
+  double b[3];
+  const bool exact = seen.barycentrics(d, b);
   CornerWeight weights[4];
   const size_t n = polygon != no_index ? polygon_weights(c, mesh, polygon, dir, weights) : 0;
   if (n > 0) {
@@ -152,39 +166,26 @@ void texture_coordinates(const SurfaceContext& c, const Mesh& mesh, const Hit& h
       uv.v += float(weights[i].weight) * ci.v;
     }
     out.uv = uv;
-  } else if (double w[3]; sample_barycentrics(c.camera, c.screen_space, positions, out.sample_x, out.sample_y, w)) {
-    out.uv = {float(w[0] * t0.u + w[1] * t1.u + w[2] * t2.u), float(w[0] * t0.v + w[1] * t1.v + w[2] * t2.v)};
+  } else if (exact) {
+    double w[3] = {b[0], b[1], b[2]};
+    if (c.screen_space) to_screen_space(c.camera, p, w);
+    out.uv = weighted(w, t0, t1, t2);
   } else {
-    const Vec3 p0 = mesh.positions[tri.v[0]];
-    Barycentrics b = from_hit_uv(h.u, h.v);
+    Barycentrics e = from_hit_uv(h.u, h.v);
     if (c.screen_space)
-      b = to_screen_space(b, c.camera.view_depth(p0), c.camera.view_depth(mesh.positions[tri.v[1]]),
-                          c.camera.view_depth(mesh.positions[tri.v[2]]));
-    out.uv = {b.b0 * t0.u + b.b1 * t1.u + b.b2 * t2.u, b.b0 * t0.v + b.b1 * t1.v + b.b2 * t2.v};
+      e = to_screen_space(e, c.camera.view_depth(p[0]), c.camera.view_depth(p[1]), c.camera.view_depth(p[2]));
+    out.uv = {e.b0 * t0.u + e.b1 * t1.u + e.b2 * t2.u, e.b0 * t0.v + e.b1 * t1.v + e.b2 * t2.v};
   }
-  // The footprint: the neighbouring samples' rays, eye + s (D + step), D = dir / (dir .
-  // fwd) the unnormalised direction, met with the plane through the hit P with normal
-  // ng; their (u, v) minus P's. Grazing rays (the plane nearly along them) give no
-  // footprint rather than an infinite one.
-  const Vec3 p0 = mesh.positions[tri.v[0]];
-  const Vec3 e1 = mesh.positions[tri.v[1]] - p0, e2 = mesh.positions[tri.v[2]] - p0;
-  const Vec3 ng = cross(e1, e2);
-  const float n2 = dot(ng, ng);
+  // The footprint (Igehy 1999): the neighbouring samples' rays, one sample step right
+  // and down, met with the triangle's plane; their (u, v), perspective-correct, minus
+  // the sample's. None where a ray grazes the plane.
   out.footprint = {};
-  const float along = dot(dir, c.camera.fwd);
-  if (!(n2 > 0) || !(along > 0)) return;
-  const Vec3 eye = c.camera.eye, d = (1.0f / along) * dir;
-  const Vec3 hit = eye + h.t * dir;
-  const float height = dot(hit - eye, ng);
-  const TexCoord du1{t1.u - t0.u, t1.v - t0.v}, du2{t2.u - t0.u, t2.v - t0.v};
+  if (!exact) return;
   auto change = [&](Vec3 step, float& ds, float& dt) {
-    const Vec3 next = d + c.sample_spacing * step;
-    const float denom = dot(next, ng);
-    const float s = height / denom;
-    const Vec3 dp = (eye + s * next) - hit;
-    if (!(std::fabs(denom) > 1e-6f * std::sqrt(n2) * length(next)) || !std::isfinite(s)) return;
-    const auto [a, b] = uv_change(e1, e2, ng, 1.0f / n2, du1, du2, dp);
-    if (std::isfinite(a) && std::isfinite(b)) ds = a, dt = b;
+    double bn[3];
+    if (!seen.barycentrics(d + double(c.sample_spacing) * to_double(step), bn)) return;
+    for (int i = 0; i < 3; ++i) bn[i] -= b[i];
+    ds = float(bn[0] * t0.u + bn[1] * t1.u + bn[2] * t2.u), dt = float(bn[0] * t0.v + bn[1] * t1.v + bn[2] * t2.v);
   };
   change(c.camera.direction_step_x(), out.footprint.dsdx, out.footprint.dtdx);
   change(c.camera.direction_step_y(), out.footprint.dsdy, out.footprint.dtdy);

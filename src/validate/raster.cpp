@@ -80,11 +80,11 @@ INTERP in vec3 v_front_a, v_front_d, v_front_s, v_back_a, v_back_d, v_back_s;
 #endif
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uvec2 o_id;
-// mirrors texture_coordinates on a triangle (surface.cpp, sample_barycentrics): (u, v)
-// at the pixel centre in double, the ray through it met with the triangle's plane, and
-// not the rasterizer's float interpolation, whose rounding (1e-6 in v) a map minified
-// on the base level shows as 2e-4 of colour. Where the two disagree by more than 1/64
-// of a pixel's change the interpolated one stands, so a wrong derivation still shows.
+// mirrors texture_coordinates on a triangle (surface.cpp, SeenTriangle): (u, v) at the
+// pixel centre in double, the ray through it met with the triangle's plane, and not the
+// rasterizer's float interpolation, whose rounding (1e-6 in v) a map minified on the
+// base level shows as 2e-4 of colour. Where the two disagree by more than 1/64 of a
+// pixel's change the interpolated one stands, so a wrong derivation still shows.
 vec2 sample_uv(Triangle t, vec2 interpolated) {
   vec2 tolerance = (1.0 / 64.0) * (abs(dFdx(interpolated)) + abs(dFdy(interpolated))) + 1e-6 * (1.0 + abs(interpolated));
   double w = double(u_size.x), h = double(u_size.y), th = double(u_tan_half_fov);
@@ -92,11 +92,10 @@ vec2 sample_uv(Triangle t, vec2 interpolated) {
   double sx = (2.0 * x / w - 1.0) * th * w / h, sy = (1.0 - 2.0 * y / h) * th;
   dvec3 d = dvec3(u_fwd) + sx * dvec3(u_right) + sy * dvec3(u_up2);
   dvec3 p0 = dvec3(t.corner[0].xyz), e1 = dvec3(t.corner[1].xyz) - p0, e2 = dvec3(t.corner[2].xyz) - p0;
-  dvec3 q = cross(d, e2);
-  double det = dot(e1, q);
-  if (!(abs(det) > 0.0)) return interpolated;
-  dvec3 s = dvec3(u_eye) - p0;
-  double b1 = dot(s, q) / det, b2 = dot(d, cross(s, e1)) / det;
+  dvec3 s = dvec3(u_eye) - p0, n = cross(e2, e1);
+  double den = dot(d, n);
+  if (!(den * den > 1e-12 * dot(d, d) * dot(n, n))) return interpolated;
+  double b1 = dot(d, cross(e2, s)) / den, b2 = dot(d, cross(s, e1)) / den;
   dvec3 b = dvec3(1.0 - b1 - b2, b1, b2);
 #ifdef SCREEN_SPACE
   dvec3 depth = dvec3(dot(p0 - dvec3(u_eye), dvec3(u_fwd)), dot(dvec3(t.corner[1].xyz) - dvec3(u_eye), dvec3(u_fwd)),

@@ -51,7 +51,7 @@ struct TexturedHit {
 // coordinate is interpolated as the normals are: the lecture polygon's scanline
 // weights under `polygons: "lecture"`, else the hit triangle's barycentrics,
 // perspective-correct unless `c.screen_space`; on a triangle in double, from the sample
-// position rather than from the float ray (surface.cpp, sample_barycentrics). The
+// position rather than from the float ray (surface.cpp, SeenTriangle). The
 // footprint comes from the primary
 // ray's differentials: the rays one sample step right and down, met with the hit
 // triangle's plane, and the change of (u, v) across it (Igehy 1999). Out of line: only
