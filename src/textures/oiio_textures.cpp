@@ -110,6 +110,15 @@ TextureSystem* texture_system() {
   return ts;
 }
 
+// The calling thread's state in the texture system (its tile microcache, its
+// statistics), asked for once per thread: a lookup given none finds it in thread-specific
+// storage each time, 9% of a trilinear lookup's CPU time (measured on OpenImageIO 2.4,
+// bench/RESULTS.md, "Textures"). Valid for the thread's life, as the one texture system is.
+TextureSystem::Perthread* perthread() {
+  thread_local TextureSystem::Perthread* const info = texture_system()->get_perthread_info();
+  return info;
+}
+
 class OiioSampler final : public TextureSampler {
  public:
   explicit OiioSampler(const std::vector<TextureFile>& files, std::vector<std::string>& failures)
@@ -160,7 +169,7 @@ class OiioSampler final : public TextureSampler {
     opt.mipmode = filter == TextureFilter::bilinear ? TextureOpt::MipModeNoMIP : TextureOpt::MipModeTrilinear;
     float rgb[3] = {1, 1, 1};
     const bool bilinear = filter == TextureFilter::bilinear;
-    ts_->texture(h, nullptr, opt, s, t, bilinear ? 0 : f.dsdx, bilinear ? 0 : f.dtdx, bilinear ? 0 : f.dsdy,
+    ts_->texture(h, perthread(), opt, s, t, bilinear ? 0 : f.dsdx, bilinear ? 0 : f.dtdx, bilinear ? 0 : f.dsdy,
                  bilinear ? 0 : f.dtdy, 3, rgb);
     return {rgb[0], rgb[1], rgb[2]};
   }
