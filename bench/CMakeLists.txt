@@ -8,6 +8,9 @@ endforeach()
 # Textured Phong against untextured and the floor (issue 23).
 add_executable(textured textured.cpp)
 target_link_libraries(textured PRIVATE shadecast_images shadecast_textures CLI11::CLI11)
+# One texture lookup's cost: scalar, with the thread's Perthread, batched (issue 23).
+add_executable(texture_lookups texture_lookups.cpp)
+target_link_libraries(texture_lookups PRIVATE shadecast_images shadecast_textures CLI11::CLI11)
 add_executable(parse_only parse_only.cpp)
 target_link_libraries(parse_only PRIVATE tinyobjloader::tinyobjloader_double)
 add_executable(targets targets.cpp)
@@ -21,6 +24,8 @@ if(SHADECAST_BUILD_TESTS)
   add_test(NAME bench_smoke_error_vs_time
            COMMAND error_vs_time --smoke --csv ${CMAKE_CURRENT_BINARY_DIR}/smoke_error_vs_time.csv)
   add_test(NAME bench_smoke_textured COMMAND textured --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_textured.md)
+  add_test(NAME bench_smoke_texture_lookups
+           COMMAND texture_lookups --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_texture_lookups.md)
   add_test(NAME bench_smoke_throughput
            COMMAND throughput --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_RESULTS.md)
 endif()

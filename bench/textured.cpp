@@ -9,6 +9,8 @@
 #include <fstream>
 #include <random>
 
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 
@@ -56,6 +58,30 @@ MeshSource textured_sphere(const std::string& map) {
   };
 }
 
+// The process's CPU time in ms (every thread, user and system).
+double cpu_ms() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return (double(u.ru_utime.tv_sec) + double(u.ru_stime.tv_sec)) * 1e3 +
+         (double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_usec)) * 1e-3;
+}
+
+// A frame's median wall and CPU time over `repeats` runs of f(): on a machine shared
+// with other work the wall time follows their load; the CPU time much less.
+struct FrameCost {
+  double wall, cpu;
+};
+template <class F>
+FrameCost median_cost(int repeats, F&& f) {
+  std::vector<double> cpu;
+  const double wall = bench::median_ms(repeats, [&] {
+    const double c0 = cpu_ms();
+    f();
+    cpu.push_back(cpu_ms() - c0);
+  });
+  return {wall, bench::median(cpu)};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,25 +114,29 @@ int main(int argc, char** argv) {
   RenderSettings s = plain.settings;
   s.shading = ShadingMode::phong;
   render(plain, plain_bvh, s);  // warm up
-  const double floor = bench::median_ms(repeats, [&] { trace_only(plain, plain_bvh, s); });
-  const double untextured = bench::median_ms(repeats, [&] { render(plain, plain_bvh, s); });
+  const FrameCost floor = median_cost(repeats, [&] { trace_only(plain, plain_bvh, s); });
+  const FrameCost untextured = median_cost(repeats, [&] { render(plain, plain_bvh, s); });
   RenderSettings st = s;
   render(textured, tex_bvh, st);  // warm up: the cache reads its tiles
-  const double mip = bench::median_ms(repeats, [&] { render(textured, tex_bvh, st); });
+  const FrameCost mip = median_cost(repeats, [&] { render(textured, tex_bvh, st); });
   st.texture_filter = TextureFilter::bilinear;
-  const double bilinear = bench::median_ms(repeats, [&] { render(textured, tex_bvh, st); });
+  const FrameCost bilinear = median_cost(repeats, [&] { render(textured, tex_bvh, st); });
   const double cache_mb = double(textured.texture_sampler->memory_bytes()) / (1 << 20);
 
-  emit("| frame | ms | / untextured | / floor |\n|---|---|---|---|\n");
-  emit("| floor (Embree only) | {:.1f} | {:.2f} | 1.00 |\n", floor, floor / untextured);
-  emit("| Phong, untextured (the specialised kernel) | {:.1f} | 1.00 | {:.2f} |\n", untextured, untextured / floor);
-  emit("| Phong, map_Kd, MIP-mapped (images) | {:.1f} | {:.2f} | {:.2f} |\n", mip, mip / untextured, mip / floor);
-  emit("| Phong, map_Kd, bilinear base level (validate) | {:.1f} | {:.2f} | {:.2f} |\n\n", bilinear,
-       bilinear / untextured, bilinear / floor);
-  emit("Target: textured at most 2x the untextured frame: {} ({:.2f}x). Texture memory after the frames: {:.0f} MiB "
-       "(the linearised base level, {} x {} x 3 floats = {:.0f} MiB, and the cache's tiles and MIP levels).\n",
-       mip <= 2 * untextured ? "met" : "NOT met", mip / untextured, cache_mb, side, side,
-       double(side) * side * 12 / (1 << 20));
+  emit("| frame | ms | / untextured | / floor | CPU ms | / untextured, CPU |\n|---|---|---|---|---|---|\n");
+  auto row = [&](const char* name, FrameCost c) {
+    emit("| {} | {:.1f} | {:.2f} | {:.2f} | {:.1f} | {:.2f} |\n", name, c.wall, c.wall / untextured.wall,
+         c.wall / floor.wall, c.cpu, c.cpu / untextured.cpu);
+  };
+  row("floor (Embree only)", floor);
+  row("Phong, untextured (the specialised kernel)", untextured);
+  row("Phong, map_Kd, MIP-mapped (images)", mip);
+  row("Phong, map_Kd, bilinear base level (validate)", bilinear);
+  emit("\nTarget: textured at most 2x the untextured frame: {} ({:.2f}x wall, {:.2f}x CPU). Texture memory after the "
+       "frames: {:.0f} MiB (the linearised base level, {} x {} x 3 floats = {:.0f} MiB, and the cache's tiles and MIP "
+       "levels).\n",
+       mip.wall <= 2 * untextured.wall ? "met" : "NOT met", mip.wall / untextured.wall, mip.cpu / untextured.cpu,
+       cache_mb, side, side, double(side) * side * 12 / (1 << 20));
   if (!out_path.empty()) std::ofstream(out_path) << emit.text;
   std::filesystem::remove(map);
   return 0;

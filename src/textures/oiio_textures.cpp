@@ -112,8 +112,9 @@ TextureSystem* texture_system() {
 
 // The calling thread's state in the texture system (its tile microcache, its
 // statistics), asked for once per thread: a lookup given none finds it in thread-specific
-// storage each time, 9% of a trilinear lookup's CPU time (measured on OpenImageIO 2.4,
-// bench/RESULTS.md, "Textures"). Valid for the thread's life, as the one texture system is.
+// storage each time (boost's thread_specific_ptr in OpenImageIO 2.4: 2.5% of a textured
+// frame's CPU time in perf, 0 to 9% of a lookup's in bench/texture_lookups). Valid for
+// the thread's life, as the one texture system is.
 TextureSystem::Perthread* perthread() {
   thread_local TextureSystem::Perthread* const info = texture_system()->get_perthread_info();
   return info;
