@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Renders every scene of scenes/ (and an OBJ of Debian's test models) with two shadecast
+"""Renders every scene of scenes/ with two shadecast
 builds in every shading mode and both polygon modes, with every AOV, and compares the
 EXR channels bit for bit (OpenImageIO reads them; the header's provenance is not compared).
 usage: scripts/bit-identity.py OLD_SHADECAST NEW_SHADECAST scenes OUT_DIR  (Debian's python3: numpy, OpenImageIO)"""
