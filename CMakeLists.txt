@@ -22,16 +22,21 @@ add_compile_options(-Wall -Wextra)
 # vectorise sqrt (it must keep the scalar call that would set errno).
 add_compile_options(-ffp-contract=off -fno-math-errno)
 if(SHADECAST_FUZZ)
-  # Every object coverage-instrumented for libFuzzer and checked by the sanitizers.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Every object (the readers and loaders, not just the harness) coverage-instrumented
+  # for libFuzzer, which guides the mutations; the fuzz targets link the fuzzer's main
+  # (fuzz/CMakeLists.txt). The sanitizers are SHADECAST_SANITIZE's, below.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
-if(SHADECAST_SANITIZE)
+if(SHADECAST_SANITIZE OR SHADECAST_FUZZ)
+  # -fno-sanitize-recover: a UB report aborts, so the suite fails and the fuzzer saves
+  # the input as a crash instead of printing and going on.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 reports a false -Wmaybe-uninitialized inside <regex> (used by CLI11) only
   # when the code is instrumented; the plain build stays fully warning-free.
-  add_compile_options(-Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # Every dependency is a Debian package, found by its own CMake config (scripts/install-deps.sh).

@@ -1,4 +1,8 @@
 # libFuzzer targets for the OBJ and scene loaders (clang only; scripts/fuzz.sh).
+# SHADECAST_FUZZ compiles every object, shadecast_core's readers included, with
+# -fsanitize=fuzzer-no-link and the sanitizers of SHADECAST_SANITIZE (address,
+# undefined, -fno-sanitize-recover=undefined; ../CMakeLists.txt), which also link
+# everywhere; -fsanitize=fuzzer adds libFuzzer's main to the targets alone.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SHADECAST_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ -DSHADECAST_FUZZ=ON")
 endif()

@@ -1,18 +1,31 @@
 #!/usr/bin/env bash
 # Fuzzes the OBJ reader (alone, and against tinyobjloader) and the scene loader with
-# libFuzzer for a bounded time.
+# libFuzzer for a bounded time, under AddressSanitizer and UBSan: build-fuzz/ is built
+# with -DSHADECAST_FUZZ=ON, which compiles every object (the readers and loaders in
+# shadecast_core as well as the harnesses) with -fsanitize=fuzzer-no-link (coverage to
+# guide the fuzzer) and SHADECAST_SANITIZE's -fsanitize=address,undefined
+# -fno-sanitize-recover=undefined (a UB report aborts, so it is saved as a crash), and
+# links the targets with -fsanitize=fuzzer,address,undefined. Leaks are reported too
+# (libFuzzer's -detect_leaks, on by default under ASan).
 # Usage: scripts/fuzz.sh [seconds per target, default 60] [targets, default: all three]
+#   targets: any of "obj obj_differential scene"; one target runs at a time, one job.
 # Needs clang and its runtime (apt-get install clang libclang-rt-14-dev); CI does not.
 # Seeds: the project's scenes and meshes, tests/data/fuzz/ and Debian's
-# assimp-testmodels OBJ files. A crashing input is written to fuzz/crashes/; copy it
-# into tests/data/fuzz/ (the regression test loads every file there).
+# assimp-testmodels OBJ files; the corpus grows in build-fuzz/corpus-*/ across runs.
+# A crashing input (crash, leak, UB, timeout, a harness trap) is written to
+# fuzz/crashes/; minimise it (build-fuzz/fuzz/fuzz_T -minimize_crash=1 -runs=10000 FILE)
+# and copy it into tests/data/fuzz/ (the regression test loads every file there).
+# Each target's whole log is build-fuzz/fuzz_T.log; its last lines (libFuzzer's final
+# stats: execs per second, runs, cov/ft) are printed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 targets=${2:-"obj obj_differential scene"}
 command -v clang++ > /dev/null || { echo "fuzz.sh: needs clang (apt-get install clang libclang-rt-14-dev)"; exit 1; }
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADECAST_FUZZ=ON \
-      -DSHADECAST_BUILD_TESTS=OFF > /dev/null
+      -DSHADECAST_BUILD_TESTS=OFF "${launcher[@]}" > /dev/null
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_obj fuzz_obj_differential fuzz_scene
 mkdir -p fuzz/crashes build-fuzz/corpus-obj build-fuzz/corpus-scene
 cp scenes/meshes/*.obj tests/data/fuzz/*.obj build-fuzz/corpus-obj/ 2>/dev/null || true
@@ -20,10 +33,16 @@ cp /usr/share/assimp/models/OBJ/*.obj build-fuzz/corpus-obj/ 2>/dev/null || true
 cp scenes/*.json tests/data/fuzz/*.json build-fuzz/corpus-scene/ 2>/dev/null || true
 # Big meshes slow the fuzzer down without finding more: keep seeds under 64 KiB.
 find build-fuzz/corpus-obj -type f -size +64k -delete
+status=0
 for t in $targets; do
   corpus=build-fuzz/corpus-obj
   [ "$t" = scene ] && corpus=build-fuzz/corpus-scene
-  echo "fuzz.sh: fuzz_$t for ${seconds}s"
+  echo "fuzz.sh: fuzz_$t for ${seconds}s (log: build-fuzz/fuzz_$t.log)"
+  rc=0
   build-fuzz/fuzz/fuzz_$t -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \
-    -artifact_prefix=fuzz/crashes/ -print_final_stats=1 "$corpus" 2>&1 | tail -12
+    -artifact_prefix=fuzz/crashes/ -print_final_stats=1 "$corpus" > "build-fuzz/fuzz_$t.log" 2>&1 || rc=$?
+  tail -n 12 "build-fuzz/fuzz_$t.log"
+  # A finding stops that target (libFuzzer exits non-zero); the others still run.
+  [ "$rc" -eq 0 ] || { echo "fuzz.sh: fuzz_$t found something (exit $rc): see fuzz/crashes/"; status=1; }
 done
+exit "$status"
