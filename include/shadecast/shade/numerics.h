@@ -137,7 +137,7 @@ struct CompensatedRgb {
 SHADECAST_INLINE float stored_value(float v, bool& nonfinite) {
   const bool finite = std::fabs(v) <= FLT_MAX;  // false for NaN and both infinities
   nonfinite = nonfinite | !finite;
-  return finite & (v > 0) ? v : 0.0f;
+  return (finite & (v > 0)) ? v : 0.0f;
 }
 SHADECAST_INLINE Rgb stored_value(Rgb c, bool& nonfinite) {
   return {stored_value(c.r, nonfinite), stored_value(c.g, nonfinite), stored_value(c.b, nonfinite)};
