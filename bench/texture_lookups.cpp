@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
+  // Kept for the process, as src/textures/ keeps its one (see the end of main).
+  static OIIO::TextureSystem* const ts = OIIO::TextureSystem::create(false);
   ts->attribute("max_memory_MB", 1024.0f);
   OIIO::TextureSystem::TextureHandle* handle = ts->get_texture_handle(OIIO::ustring(map));
   const struct {
@@ -128,7 +129,9 @@ int main(int argc, char** argv) {
   }
   emit("\nThe three give the same values (checksums {:.6g}, {:.6g}, {:.6g}).\n", sums[0], sums[1], sums[2]);
   if (!out_path.empty()) std::ofstream(out_path) << emit.text;
-  OIIO::TextureSystem::destroy(ts);
+  // Not destroyed, as src/textures/ keeps its one: OpenImageIO 2.4's destroy() deletes
+  // the TextureSystemImpl through the base type (AddressSanitizer's new-delete-type-mismatch
+  // inside libOpenImageIO, seen under SHADECAST_SANITIZE); the process ends here anyway.
   std::filesystem::remove(map);
   return sums[0] == sums[1] && sums[1] == sums[2] ? 0 : 1;
 }
