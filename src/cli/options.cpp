@@ -153,10 +153,9 @@ CLI::Validator render_option_check(const RenderOption& option) {
 
 // The values CLI11 collects for `render`, before they are checked into a RenderCommand.
 struct RenderArgs {
-  std::string scene, output, preview, tile, cameras, compression = default_exr_compression, bvh = "auto", normals,
-      missing_textures = "error", frames, stats_json;
-  std::optional<int> frame;
-  bool quiet = false, stats = false, skip_existing = false;
+  RenderArgs() { cmd.compression = default_exr_compression; }
+  RenderCommand cmd;  // the options CLI11 stores as they are (files, flags, --frame, --cameras, the codec)
+  std::string tile, bvh = "auto", normals, missing_textures = "error", frames;
   // The render options of options/render_options.h, as given: name, text.
   std::vector<std::pair<std::string, std::string>> settings;
   std::vector<std::string> setting_text = std::vector<std::string>(render_options().size());
@@ -170,9 +169,9 @@ struct RenderArgs {
 
 void add_render(CLI::App& app, RenderArgs& r) {
   auto* render = app.add_subcommand("render", "Render a scene file to EXR (or a PNG/JPG preview)");
-  render->add_option("scene", r.scene, scene_help)->required();
-  render->add_option("-o,--output", r.output, "Output image: .exr (linear float) or .png/.jpg (sRGB preview)")->required();
-  render->add_option("--preview", r.preview, "Also write an sRGB PNG/JPG preview of the same frame");
+  render->add_option("scene", r.cmd.scene, scene_help)->required();
+  render->add_option("-o,--output", r.cmd.output, "Output image: .exr (linear float) or .png/.jpg (sRGB preview)")->required();
+  render->add_option("--preview", r.cmd.preview, "Also write an sRGB PNG/JPG preview of the same frame");
   for (size_t i = 0; i < render_options().size(); ++i) {
     const RenderOption& o = render_options()[i];
     CLI::Option* option = render->add_option(std::string("--") + o.name, r.setting_text[i], o.help);
@@ -188,19 +187,19 @@ void add_render(CLI::App& app, RenderArgs& r) {
                      "A texture file that cannot be read: error (default), or warn (the material's constant)")
       ->check(CLI::IsMember({"error", "warn"}))
       ->capture_default_str();
-  render->add_flag("--quiet", r.quiet, "No progress bar, warnings or summary");
-  render->add_flag("--stats", r.stats, "Print the feature set, the kernel used and the time of each stage");
-  render->add_option("--stats-json", r.stats_json,
+  render->add_flag("--quiet", r.cmd.quiet, "No progress bar, warnings or summary");
+  render->add_flag("--stats", r.cmd.stats, "Print the feature set, the kernel used and the time of each stage");
+  render->add_option("--stats-json", r.cmd.stats_json,
                      "Write the feature set, the kernel and each stage's time and peak memory as JSON (- for standard output)");
   render->add_option("--tile", r.tile, "Render part i of n (i/n, from 0): a band of rows, written as an EXR data window");
-  render->add_option("--cameras", r.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
+  render->add_option("--cameras", r.cmd.cameras, "A camera sequence (JSON array of cameras): one frame each, one BVH; -o needs '#'s");
   auto* frame_option =
-      render->add_option("--frame", r.frame, "With --cameras: render only this frame (from 0)")->check(integer_in(0, 1 << 30));
+      render->add_option("--frame", r.cmd.frame, "With --cameras: render only this frame (from 0)")->check(integer_in(0, 1 << 30));
   render->add_option("--frames", r.frames, "With --cameras: render frames A to B (inclusive) every S: A:B or A:B:S")
       ->excludes(frame_option);
-  render->add_flag("--skip-existing", r.skip_existing,
+  render->add_flag("--skip-existing", r.cmd.skip_existing,
                    "Do not render a frame or band again whose EXR exists and records the same provenance");
-  render->add_option("--exr-compression", r.compression, "Lossless EXR codec: none (the fastest), rle, zips, zip, piz")
+  render->add_option("--exr-compression", r.cmd.compression, "Lossless EXR codec: none (the fastest), rle, zips, zip, piz")
       ->check(CLI::IsMember(exr_compressions()))->capture_default_str();
   render->add_option("--bvh", r.bvh, "BVH build: auto (fast when this process renders one frame, else quality), fast, quality")
       ->check(CLI::IsMember({"auto", "fast", "quality"}))->capture_default_str();
@@ -234,8 +233,6 @@ void check_render_images(const RenderCommand& c) {
 
 // A camera sequence's --frame / --frames, which need --cameras.
 void set_frames(const RenderArgs& a, RenderCommand& c) {
-  c.cameras = a.cameras;
-  c.frame = a.frame;
   if (c.frame && c.cameras.empty()) throw InputError("--frame: needs --cameras (a camera sequence)");
   if (!a.frames.empty()) {
     c.frames = parse_frames(a.frames);
@@ -244,16 +241,9 @@ void set_frames(const RenderArgs& a, RenderCommand& c) {
 }
 
 Command render_command(RenderArgs& a) {
-  RenderCommand c;
-  c.scene = a.scene;
-  c.output = a.output;
-  c.preview = a.preview;
-  c.quiet = a.quiet;
-  c.stats = a.stats;
-  c.stats_json = a.stats_json;
-  c.skip_existing = a.skip_existing;
+  RenderCommand& c = a.cmd;
   set_render_options(a, c.overrides);
-  c.overrides.threads = capped_threads(c.overrides.threads, a.quiet);
+  c.overrides.threads = capped_threads(c.overrides.threads, c.quiet);
   if (!a.normals.empty()) {
     c.normals = parse_normals_rule(a.normals);
     if (!c.normals)
@@ -273,7 +263,6 @@ Command render_command(RenderArgs& a) {
       warn(c.quiet, fmt::format("--tile {}: {} is a preview without a data window: it holds the band's rows, but "
                                 "not where they go (give -o x.exr to assemble the parts)", a.tile, c.output));
   }
-  c.compression = a.compression;
   c.bvh = a.bvh == "fast" ? BvhChoice::fast : a.bvh == "quality" ? BvhChoice::quality : BvhChoice::automatic;
   return c;
 }

@@ -97,6 +97,14 @@ auto interruptible(F&& work) {
   }
 }
 
+// A validation run without the GIL (it renders, and OpenGL may), as (held, report JSON).
+template <class Judge>
+std::pair<bool, std::string> verdict(Judge&& judge) {
+  py::gil_scoped_release unlocked;
+  const api::Validation v = judge();
+  return {v.held, v.json};
+}
+
 }  // namespace
 
 // The module's one registration list (a function per binding, each a few lines): about
@@ -157,9 +165,7 @@ PYBIND11_MODULE(_shadecast, m) {
   m.def(
       "validate_file",
       [](const api::Scene& scene, const Options& options, const std::string& image, double max_error) {
-        py::gil_scoped_release unlocked;
-        const api::Validation v = api::validate_image(scene, api::with_options(scene.settings(), options), image, max_error);
-        return std::make_pair(v.held, v.json);
+        return verdict([&] { return api::validate_image(scene, api::with_options(scene.settings(), options), image, max_error); });
       },
       py::arg("scene"), py::arg("options"), py::arg("image"), py::arg("max_error"));
   m.def(
@@ -167,17 +173,13 @@ PYBIND11_MODULE(_shadecast, m) {
       [](const api::Scene& scene, const Options& options,
          const py::array_t<float, py::array::c_style | py::array::forcecast>& rgba, double max_error) {
         const Framebuffer fb = framebuffer_of(rgba);
-        py::gil_scoped_release unlocked;
-        const api::Validation v = api::validate_image(scene, api::with_options(scene.settings(), options), fb, max_error);
-        return std::make_pair(v.held, v.json);
+        return verdict([&] { return api::validate_image(scene, api::with_options(scene.settings(), options), fb, max_error); });
       },
       py::arg("scene"), py::arg("options"), py::arg("rgba"), py::arg("max_error"));
   m.def(
       "validate_raster",
       [](const api::Scene& scene, const Options& options, const std::vector<std::string>& modes, double max_error) {
-        py::gil_scoped_release unlocked;
-        const api::Validation v = api::validate_raster(scene, api::with_options(scene.settings(), options), modes, max_error);
-        return std::make_pair(v.held, v.json);
+        return verdict([&] { return api::validate_raster(scene, api::with_options(scene.settings(), options), modes, max_error); });
       },
       py::arg("scene"), py::arg("options"), py::arg("modes"), py::arg("max_error"));
 }

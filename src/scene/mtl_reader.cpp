@@ -142,10 +142,8 @@ class MtlParser {
     while (p_ < end_) {
       ++line_;
       line_start_ = p_;
-      p_ = skip_blanks(p_, end_);
-      const char* const kw = p_;
-      p_ = token_end(p_, end_);
-      statement(kw, std::string_view(kw, size_t(p_ - kw)));
+      const std::string_view key = keyword_at(p_, end_);
+      statement(key.data(), key);
       p_ = next_line(p_, end_);
     }
     add_warnings(warnings);

@@ -311,10 +311,9 @@ class ChunkParser {
     while (p_ < end_) {
       ++line_;
       line_start_ = p_;
-      p_ = skip_blanks(p_, end_);
-      const char* const kw = p_;
-      p_ = token_end(p_, end_);
-      const size_t n = size_t(p_ - kw);
+      const std::string_view keyword = keyword_at(p_, end_);
+      const char* const kw = keyword.data();
+      const size_t n = keyword.size();
       if (n == 0 || kw[0] == '#') {
         p_ = line_end(p_, end_);
       } else if (n == 1 && kw[0] == 'f') {

@@ -32,6 +32,13 @@ inline const char* token_end(const char* p, const char* end) {
   while (p < end && !is_token_end(*p)) ++p;
   return p;
 }
+// A statement's keyword (OBJ and MTL alike): the first token after the line's leading
+// blanks; `p` is left just past it.
+inline std::string_view keyword_at(const char*& p, const char* end) {
+  const char* const kw = skip_blanks(p, end);
+  p = token_end(kw, end);
+  return {kw, size_t(p - kw)};
+}
 inline const char* line_end(const char* p, const char* end) {
   while (p < end && !is_eol(*p)) ++p;
   return p;
