@@ -165,20 +165,12 @@ TEST_CASE("a frame step near INT_MAX renders the first frame instead of wrapping
 namespace {
 
 // The scene's own render as the image to judge (it holds exactly), with `edit` applied.
-ImageCheck judge_own_render(const std::function<void(ImageFile&)>& edit, double max_error = 1e-4) {
+ImageCheck judge_own_render(const std::function<void(ImageFile&)>& edit, double max_error = default_max_error) {
   testing::TempDir dir;
   const Scene scene = prepare_scene(load_scene(quad_scene(dir, 32, 24)));
   const Accel accel(scene);
   const Framebuffer fb = render(scene, accel, scene.settings);
-  ImageFile image;
-  image.width = fb.width;
-  image.height = fb.height;
-  image.channels = 4;
-  image.has_alpha = true;
-  image.rgba = fb.rgba;
-  image.format = "framebuffer";
-  image.bits = 32;
-  image.is_float = true;
+  ImageFile image = image_file_of(fb);
   edit(image);
   ImageCheckOptions o;
   o.max_error = max_error;

@@ -197,16 +197,7 @@ Validation validate_image(const Scene& scene, const RenderSettings& settings, co
                           double max_error) {
   if (image.width != image.full_width || image.height != image.full_height)
     throw InputError("validate_image: the framebuffer is a crop (a whole frame is judged)");
-  ImageFile f;
-  f.width = image.width;
-  f.height = image.height;
-  f.channels = 4;
-  f.has_alpha = true;
-  f.rgba = image.rgba;
-  f.format = "framebuffer";
-  f.bits = 32;
-  f.is_float = true;
-  return judged(scene, settings, f, "framebuffer", max_error);
+  return judged(scene, settings, image_file_of(image), "framebuffer", max_error);
 }
 
 Validation validate_raster(const Scene& scene, const RenderSettings& settings, const std::vector<std::string>& modes,

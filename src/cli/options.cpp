@@ -156,13 +156,14 @@ struct RenderArgs {
   RenderArgs() { cmd.compression = default_exr_compression; }
   RenderCommand cmd;  // the options CLI11 stores as they are (files, flags, --frame, --cameras, the codec)
   std::string tile, bvh = "auto", normals, missing_textures = "error", frames;
-  // The render options of options/render_options.h, as given: name, text.
-  std::vector<std::pair<std::string, std::string>> settings;
+  // The render options of options/render_options.h, in its table's order: each one's
+  // text and its CLI11 option (count() > 0: given).
   std::vector<std::string> setting_text = std::vector<std::string>(render_options().size());
   std::vector<CLI::Option*> setting_option;
-  std::string given(const char* name) const {
-    for (const auto& [n, text] : settings)
-      if (n == name) return text;
+  // The text of render option `name` as given, or empty.
+  std::string given(std::string_view name) const {
+    for (size_t i = 0; i < setting_option.size(); ++i)
+      if (render_options()[i].name == name && setting_option[i]->count() > 0) return setting_text[i];
     return {};
   }
 };
@@ -207,12 +208,9 @@ void add_render(CLI::App& app, RenderArgs& r) {
 
 // The render options given, set as the library sets them by name: a bad name is bad
 // input here (exit 1); the usage errors' checks already ran in the parse.
-void set_render_options(RenderArgs& a, SettingsOverrides& o) {
-  for (size_t i = 0; i < a.setting_option.size(); ++i) {
-    if (a.setting_option[i]->count() == 0) continue;
-    a.settings.emplace_back(render_options()[i].name, a.setting_text[i]);
-    set_render_option(o, render_options()[i].name, a.setting_text[i]);
-  }
+void set_render_options(const RenderArgs& a, SettingsOverrides& o) {
+  for (size_t i = 0; i < a.setting_option.size(); ++i)
+    if (a.setting_option[i]->count() > 0) set_render_option(o, render_options()[i].name, a.setting_text[i]);
 }
 
 // The output images: known formats, and not one file twice (the second would replace the first).

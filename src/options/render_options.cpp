@@ -148,8 +148,9 @@ ValidateModes parse_validate_modes(const std::vector<std::string>& given) {
 }
 
 ValidateModes parse_validate_modes(const std::string& list) {
-  if (!list.empty() && split_list(list).empty()) throw InputError("--mode: names no mode");
-  return parse_validate_modes(split_list(list));
+  const std::vector<std::string> names = split_list(list);
+  if (!list.empty() && names.empty()) throw InputError("--mode: names no mode");
+  return parse_validate_modes(names);
 }
 
 std::span<const RenderOption> render_options() { return option_table; }

@@ -533,6 +533,19 @@ ImageCheck check_image(const Scene& scene, const RenderSettings& given, const Im
   return c;
 }
 
+ImageFile image_file_of(const Framebuffer& frame) {
+  ImageFile f;
+  f.width = frame.width;
+  f.height = frame.height;
+  f.channels = 4;
+  f.has_alpha = true;
+  f.rgba = frame.rgba;
+  f.format = "framebuffer";
+  f.bits = 32;
+  f.is_float = true;
+  return f;
+}
+
 std::string format_image_check(const ImageCheck& c) {
   const Tolerances& t = c.tolerances;
   std::string s = fmt::format("{} against {} ({} x {}, {}): {} {}-bit{}{}\n", c.image, c.scene, c.width, c.height,

@@ -34,6 +34,7 @@
 
 #include "io/image_file.h"
 #include "scene/scene.h"
+#include "shadecast/trace/framebuffer.h"
 #include "shadecast/validate/bounds.h"
 
 namespace shadecast {
@@ -96,6 +97,10 @@ struct ImageCheck {
 
   double coverage_disagreement() const;
 };
+
+// A whole rendered frame as the image to judge: its RGBA in linear float, alpha = coverage
+// (the library's and Python's validate_image of a framebuffer, the tests).
+ImageFile image_file_of(const Framebuffer& frame);
 
 // Throws InputError naming the image for a size other than the scene's camera, fewer
 // than 3 channels, or no alpha where the background colour cannot tell coverage.
