@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_util.h"
+#include "image_error.h"
 #include "trace/accel.h"
 #include "base/allocator.h"
 #include "scene/mesh_generator.h"
@@ -29,55 +30,6 @@
 using namespace shadecast;
 
 namespace {
-
-struct Metrics {
-  double rmse = 0, max = 0, p99 = 0, highlight_rmse = 0;
-  size_t compared = 0, coverage_differs = 0;
-};
-
-// Compares `img` with `truth` over pixels whose 3x3 neighbourhood is fully covered in
-// both; the highlight mask is where the truth's specular layer exceeds 0.05.
-Metrics compare(const Framebuffer& img, const Framebuffer& truth) {
-  Metrics m;
-  const int w = img.width, h = img.height;
-  auto full = [&](const Framebuffer& f, int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h && f.rgba[4 * (size_t(y) * w + x) + 3] == 1.0f;
-  };
-  std::vector<double> errs;
-  double sum2 = 0, hl2 = 0;
-  size_t hl = 0;
-  const size_t k = truth.layer_set.count();
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const size_t i = size_t(y) * w + x;
-      m.coverage_differs += (img.rgba[4 * i + 3] > 0) != (truth.rgba[4 * i + 3] > 0);
-      bool interior = true;
-      for (int dy = -1; dy <= 1 && interior; ++dy)
-        for (int dx = -1; dx <= 1 && interior; ++dx) interior = full(img, x + dx, y + dy) && full(truth, x + dx, y + dy);
-      if (!interior) continue;
-      double e = 0, s2 = 0;
-      for (int c = 0; c < 3; ++c) {
-        const double d = double(img.rgba[4 * i + c]) - truth.rgba[4 * i + c];
-        e = std::max(e, std::fabs(d));
-        s2 += d * d;
-      }
-      sum2 += s2;
-      errs.push_back(e);
-      const Rgb spec = truth.layers[i * k + 2];
-      if (std::max({spec.r, spec.g, spec.b}) > 0.05f) {
-        hl2 += s2;
-        ++hl;
-      }
-    }
-  m.compared = errs.size();
-  if (errs.empty()) return m;
-  std::sort(errs.begin(), errs.end());
-  m.rmse = std::sqrt(sum2 / (3.0 * double(errs.size())));
-  m.max = errs.back();
-  m.p99 = errs[std::min(errs.size() - 1, size_t(0.99 * double(errs.size())))];
-  m.highlight_rmse = hl ? std::sqrt(hl2 / (3.0 * double(hl))) : 0;
-  return m;
-}
 
 SceneDesc spheres_scene(int width, int height) {
   SceneDesc d;
@@ -118,7 +70,7 @@ struct Row {
   std::string scene, mode;
   size_t triangles;
   int ss;
-  Metrics e;
+  bench::ImageError e;
   double frame_ms, prepass_ms, bvh_ms;
   bool pareto = false;
 };
@@ -205,7 +157,7 @@ int main(int argc, char** argv) {
         settings.supersample = ss;
         Framebuffer fb(0, 0, {});
         const Timing t = time_frames(s, accel, settings, repeats, &fb);
-        const Metrics e = compare(fb, truth_of(ss));
+        const bench::ImageError e = bench::compare(fb, truth_of(ss));
         rows.push_back({name, to_string(m), triangles, ss, e, t.frame_ms, t.prepass_ms, bvh_ms});
         std::printf("%-8s %8zu tris %-8s %dx%d  rmse %.5f  max %.4f  p99 %.5f  highlight %.5f  %8.2f ms\n",
                     name.c_str(), triangles, to_string(m), ss, ss, e.rmse, e.max, e.p99, e.highlight_rmse, t.frame_ms);

@@ -1,13 +1,15 @@
 // The cost of texture maps (bench/RESULTS.md, "Textured Phong"): the 1M-triangle
 // sphere at 1920 x 1080 under Phong, untextured and with a 4096 x 4096 8-bit sRGB
-// map_Kd (MIP-mapped lookups with ray-differential footprints, and bilinear on the
-// base level), against the Embree-only floor, and the texture cache's memory.
+// map_Kd under each texture filter (trilinear and one-level MIP lookups with
+// ray-differential footprints, and bilinear on the base level), against the
+// Embree-only floor, on one thread and on all, and the texture cache's memory.
 //
 //   build/bench/textured [--out FILE] [--repeats R] [--smoke]
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <span>
 
 #include <sys/resource.h>
 
@@ -15,6 +17,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "bench_util.h"
+#include "image_error.h"
 #include "scene/mesh_generator.h"
 #include "scene/texture_plugin.h"
 #include "trace/accel.h"
@@ -82,6 +85,41 @@ FrameCost median_cost(int repeats, F&& f) {
   return {wall, bench::median(cpu)};
 }
 
+struct Filter {
+  const char* row;
+  TextureFilter filter;
+};
+
+// How far each filter is from the pixel's mean: the frame at a quarter of the size,
+// where the map is minified to about 7 texels a pixel, against the same frame through
+// the base level at 16 x 16 samples a pixel (the mean of 256 bilinear lookups: the
+// texture's box filter over the pixel, and the light's). The untextured frame against
+// its own 16 x 16 is the part of that error the light alone makes.
+void filter_errors(const Scene& plain, const Accel& plain_bvh, const Scene& textured, const Accel& tex_bvh,
+                   std::span<const Filter> filters, bool smoke, bench::Report& emit) {
+  RenderSettings s = plain.settings;
+  s.shading = ShadingMode::phong;
+  s.camera.width /= 4, s.camera.height /= 4;
+  RenderSettings truth_settings = s;
+  truth_settings.supersample = smoke ? 2 : 16;
+  truth_settings.texture_filter = TextureFilter::no_mip;
+  const Framebuffer plain_truth = render(plain, plain_bvh, truth_settings);
+  const Framebuffer tex_truth = render(textured, tex_bvh, truth_settings);
+  emit("### Error against the pixel's mean ({} x {}, against {} x {} samples a pixel through the base level)\n\n"
+       "| frame | RMSE | max | pixels |\n|---|---|---|---|\n",
+       s.camera.width, s.camera.height, truth_settings.supersample, truth_settings.supersample);
+  auto row = [&](const char* name, const bench::ImageError& e) {
+    emit("| {} | {:.2e} | {:.2e} | {} |\n", name, e.rmse, e.max, e.compared);
+  };
+  row("Phong, untextured (the light's own error at one sample)", bench::compare(render(plain, plain_bvh, s), plain_truth));
+  for (const Filter& f : filters) {
+    RenderSettings st = s;
+    st.texture_filter = f.filter;
+    row(f.row, bench::compare(render(textured, tex_bvh, st), tex_truth));
+  }
+  emit("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,7 +139,7 @@ int main(int argc, char** argv) {
   write_map(map, side);
 
   bench::Report emit;
-  emit("## Textured Phong ({} x {}, {} triangles, a {} x {} map_Kd, all threads)\n\n", w, h, tris, side, side);
+  emit("## Textured Phong ({} x {}, {} triangles, a {} x {} map_Kd)\n\n", w, h, tris, side, side);
   emit("Machine: {}. `build/bench/textured{}`, median of {} frames each.\n\n", bench::machine(),
        smoke ? " --smoke" : "", repeats);
 
@@ -111,32 +149,44 @@ int main(int argc, char** argv) {
   tex_desc.objects[0].material.reset();  // the source's material, with its map
   const Scene textured = prepare_scene(tex_desc, textured_sphere(map));
   const Accel plain_bvh(plain), tex_bvh(textured);
-  RenderSettings s = plain.settings;
-  s.shading = ShadingMode::phong;
-  render(plain, plain_bvh, s);  // warm up
-  const FrameCost floor = median_cost(repeats, [&] { trace_only(plain, plain_bvh, s); });
-  const FrameCost untextured = median_cost(repeats, [&] { render(plain, plain_bvh, s); });
-  RenderSettings st = s;
-  render(textured, tex_bvh, st);  // warm up: the cache reads its tiles
-  const FrameCost mip = median_cost(repeats, [&] { render(textured, tex_bvh, st); });
-  st.texture_filter = TextureFilter::bilinear;
-  const FrameCost bilinear = median_cost(repeats, [&] { render(textured, tex_bvh, st); });
+  // The frames, each on one thread and on all: the texture system's lookups share state
+  // between threads (the file's "recently used" flag, written on every lookup), so the
+  // ratio to the untextured frame can grow with the threads.
+  const Filter filters[] = {{"Phong, map_Kd, trilinear MIP-mapped (images, the default)", TextureFilter::trilinear},
+                            {"Phong, map_Kd, bilinear on one MIP level (`--texture-filter bilinear`)", TextureFilter::bilinear},
+                            {"Phong, map_Kd, bilinear on the base level (`no_mip`: validate)", TextureFilter::no_mip}};
+  bool met = true;
+  for (const int threads : {1, 0}) {
+    RenderSettings s = plain.settings;
+    s.shading = ShadingMode::phong;
+    s.threads = threads;
+    render(plain, plain_bvh, s);  // warm up
+    const FrameCost floor = median_cost(repeats, [&] { trace_only(plain, plain_bvh, s); });
+    const FrameCost untextured = median_cost(repeats, [&] { render(plain, plain_bvh, s); });
+    emit("### {}\n\n| frame | ms | / untextured | / floor | CPU ms | / untextured, CPU |\n|---|---|---|---|---|---|\n",
+         threads == 1 ? "One thread" : "All threads");
+    auto row = [&](const char* name, FrameCost c) {
+      emit("| {} | {:.1f} | {:.2f} | {:.2f} | {:.1f} | {:.2f} |\n", name, c.wall, c.wall / untextured.wall,
+           c.wall / floor.wall, c.cpu, c.cpu / untextured.cpu);
+    };
+    row("floor (Embree only)", floor);
+    row("Phong, untextured (the specialised kernel)", untextured);
+    for (const Filter& f : filters) {
+      RenderSettings st = s;
+      st.texture_filter = f.filter;
+      render(textured, tex_bvh, st);  // warm up: the cache reads its tiles
+      const FrameCost c = median_cost(repeats, [&] { render(textured, tex_bvh, st); });
+      row(f.row, c);
+      if (f.filter == TextureFilter::trilinear) met = met && c.wall <= 2 * untextured.wall;
+    }
+    emit("\n");
+  }
+  filter_errors(plain, plain_bvh, textured, tex_bvh, filters, smoke, emit);
   const double cache_mb = double(textured.texture_sampler->memory_bytes()) / (1 << 20);
-
-  emit("| frame | ms | / untextured | / floor | CPU ms | / untextured, CPU |\n|---|---|---|---|---|---|\n");
-  auto row = [&](const char* name, FrameCost c) {
-    emit("| {} | {:.1f} | {:.2f} | {:.2f} | {:.1f} | {:.2f} |\n", name, c.wall, c.wall / untextured.wall,
-         c.wall / floor.wall, c.cpu, c.cpu / untextured.cpu);
-  };
-  row("floor (Embree only)", floor);
-  row("Phong, untextured (the specialised kernel)", untextured);
-  row("Phong, map_Kd, MIP-mapped (images)", mip);
-  row("Phong, map_Kd, bilinear base level (validate)", bilinear);
-  emit("\nTarget: textured at most 2x the untextured frame: {} ({:.2f}x wall, {:.2f}x CPU). Texture memory after the "
-       "frames: {:.0f} MiB (the linearised base level, {} x {} x 3 floats = {:.0f} MiB, and the cache's tiles and MIP "
+  emit("Target: textured (the default filter) at most 2x the untextured frame: {}. Texture memory after the frames: "
+       "{:.0f} MiB (the linearised base level, {} x {} x 3 floats = {:.0f} MiB, and the cache's tiles and MIP "
        "levels).\n",
-       mip.wall <= 2 * untextured.wall ? "met" : "NOT met", mip.wall / untextured.wall, mip.cpu / untextured.cpu,
-       cache_mb, side, side, double(side) * side * 12 / (1 << 20));
+       met ? "met" : "NOT met", cache_mb, side, side, double(side) * side * 12 / (1 << 20));
   if (!out_path.empty()) std::ofstream(out_path) << emit.text;
   std::filesystem::remove(map);
   return 0;

@@ -50,12 +50,14 @@ TEST_CASE("render options by name: one size alone keeps the aspect ratio", "[ren
 TEST_CASE("render options by name: each sets its setting", "[render_options]") {
   // Each value other than the scene's own, so an option that did nothing shows.
   const RenderSettings s = with({{"shading", "gouraud"}, {"specular", "phong"}, {"polygons", "lecture"},
-                                 {"flat-point", "first_vertex"}, {"supersample", "3"}, {"threads", "2"},
+                                 {"flat-point", "first_vertex"}, {"texture-filter", "bilinear"}, {"supersample", "3"},
+                                 {"threads", "2"},
                                  {"aov", "z,terms,lights,face"}, {"kernel", "auto"}});
   CHECK(s.shading == ShadingMode::gouraud);
   CHECK(s.specular_model == SpecularModel::phong);
   CHECK(s.polygons == PolygonMode::lecture);
   CHECK(s.flat_point == FlatPoint::first_vertex);
+  CHECK(s.texture_filter == TextureFilter::bilinear);
   CHECK(s.aovs.face);
   CHECK(s.supersample == 3);
   CHECK(s.threads == 2);
@@ -72,9 +74,10 @@ TEST_CASE("render options by name: each sets its setting", "[render_options]") {
   CHECK(none.polygons == own.polygons);
   CHECK(none.specular_model == own.specular_model);
   CHECK(none.supersample == own.supersample);
-  CHECK(render_option_names() ==
-        std::vector<std::string>{"shading", "specular", "polygons", "flat-point", "width", "height", "supersample",
-                                 "threads", "aov", "kernel"});
+  CHECK(none.texture_filter == own.texture_filter);
+  CHECK(render_option_names() == std::vector<std::string>{"shading", "specular", "polygons", "flat-point",
+                                                          "texture-filter", "width", "height", "supersample",
+                                                          "threads", "aov", "kernel"});
 }
 
 TEST_CASE("render options by name: the command line's checks and messages", "[render_options]") {

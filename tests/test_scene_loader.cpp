@@ -39,6 +39,7 @@ TEST_CASE("defaults are the spec's", "[scene_loader]") {
   CHECK(s.settings.interpolation == Interpolation::perspective);
   CHECK(s.settings.polygons == PolygonMode::lecture);
   CHECK(s.settings.flat_point == FlatPoint::centroid);
+  CHECK(s.settings.texture_filter == TextureFilter::trilinear);
   CHECK(s.settings.two_sided);
   CHECK(s.settings.supersample == 1);
   CHECK(s.ambient == Rgb{0, 0, 0});
@@ -51,7 +52,7 @@ TEST_CASE("the spec's example scene reads every key", "[scene_loader]") {
     "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0],
                "fov_y": 40, "width": 640, "height": 480},
     "shading": "gouraud", "specular_model": "blinn", "interpolation": "screen",
-    "polygons": "triangles", "flat_point": "first_vertex",
+    "polygons": "triangles", "flat_point": "first_vertex", "texture_filter": "no_mip",
     "two_sided": false, "supersample": 3,
     "ambient": [0.1, 0.2, 0.3], "background": [0.5, 0, 0],
     "objects": [
@@ -72,6 +73,7 @@ TEST_CASE("the spec's example scene reads every key", "[scene_loader]") {
   CHECK(s.settings.interpolation == Interpolation::screen);
   CHECK(s.settings.polygons == PolygonMode::triangles);
   CHECK(s.settings.flat_point == FlatPoint::first_vertex);
+  CHECK(s.settings.texture_filter == TextureFilter::no_mip);
   CHECK_FALSE(s.settings.two_sided);
   CHECK(s.settings.supersample == 3);
   CHECK(s.ambient.b == 0.3f);
@@ -100,6 +102,8 @@ TEST_CASE("bad scene files name the file and the field", "[scene_loader][errors]
       {edit("\"objects\"", "\"object\""), "object: unknown key"},
       {edit("\"objects\"", "\"polygons\": \"quads\", \"objects\""), "polygons: unknown mode \"quads\""},
       {edit("\"objects\"", "\"flat_point\": \"vertex\", \"objects\""), "flat_point: unknown point \"vertex\""},
+      {edit("\"objects\"", "\"texture_filter\": \"mip\", \"objects\""),
+       "texture_filter: unknown filter \"mip\" (expected trilinear, bilinear or no_mip)"},
       {edit("\"width\": 64", "\"width\": \"64\""), "camera.width: must be an integer"},
       {edit("\"width\": 64", "\"width\": 0"), "camera.width: must be in [1"},
       {edit("\"fov_y\": 40", "\"fov_y\": 180"), "camera.fov_y"},

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include <OpenImageIO/imageio.h>
@@ -180,7 +181,7 @@ TEST_CASE("the sampler's bilinear texel is the float64 reference (sRGB decode, p
     const double s = coord(rng), tt = coord(rng);
     for (bool clamp : {false, true}) {
       const auto want = reference_texel(t, s, tt, clamp);
-      const Rgb got = sampler.sample(0, float(s), float(tt), clamp, {}, TextureFilter::bilinear);
+      const Rgb got = sampler.sample(0, float(s), float(tt), clamp, {}, TextureFilter::no_mip);
       INFO("s " << s << " t " << tt << " clamp " << clamp);
       CHECK(got.r == Approx(want[0]).margin(2e-6));
       CHECK(got.g == Approx(want[1]).margin(2e-6));
@@ -191,6 +192,50 @@ TEST_CASE("the sampler's bilinear texel is the float64 reference (sRGB decode, p
   const LinearTexels base = sampler.base_level(0);
   REQUIRE(base.width == 5);
   CHECK(base.rgb[3 * (2 * 5 + 4) + 1] == Approx(decode(t.rgb[3 * (2 * 5 + 4) + 1])).margin(1e-7));
+}
+
+// The three filters on a map whose levels are known without the texture system: an 8 x 8
+// float checker of single texels a and b. Any symmetric separable filter that halves it
+// gives (a + b) / 2 in every texel (the a and b under each coarse texel pair off with
+// equal weights), so every level from 1 on is the mean m. At the centre of an `a` texel,
+// with a footprint w texels wide: the base level reads a; trilinear blends the two
+// levels around the footprint, levels 0 and 1 by 2 (w / 2) - 1 for w in [1, 2]
+// (OpenImageIO's rule, its derivatives the full pixel-to-pixel step), so 1.5 texels give
+// (a + m) / 2; bilinear reads the coarser of the two alone, m.
+TEST_CASE("trilinear blends two MIP levels, bilinear reads one, no_mip the base level", "[textures]") {
+  testing::TempDir dir;
+  const int side = 8;
+  const float a = 0.2f, b = 0.8f, m = (a + b) / 2;
+  std::vector<float> rgb(size_t(side * side * 3));
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x)
+      for (int c = 0; c < 3; ++c) rgb[size_t((y * side + x) * 3 + c)] = (x + y) % 2 == 0 ? a : b;
+  const std::string path = dir.file("checker.exr");
+  auto out = OIIO::ImageOutput::create(path);
+  REQUIRE(out);
+  REQUIRE(out->open(path, OIIO::ImageSpec(side, side, 3, OIIO::TypeDesc::FLOAT)));
+  REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()));
+  out->close();
+  OpenedTextures opened = open_oiio_textures({{path, "m.mtl", 1, "map_Kd"}});
+  REQUIRE(opened.failures.empty());
+  const TextureSampler& sampler = *opened.sampler;
+  const float s = 2.5f / side, t = 4.5f / side;  // texel (2, 4): an `a`
+  auto at = [&](TextureFilter f, double texels) {
+    const float d = float(texels / side);
+    return sampler.sample(0, s, t, false, {d, 0, 0, d}, f).g;
+  };
+  struct Case {
+    TextureFilter filter;
+    double texels;
+    float want;
+  };
+  for (const Case& c : {Case{TextureFilter::trilinear, 1.0, a}, Case{TextureFilter::trilinear, 1.5, (a + m) / 2},
+                        Case{TextureFilter::trilinear, 3.0, m}, Case{TextureFilter::bilinear, 1.0, a},
+                        Case{TextureFilter::bilinear, 1.5, m}, Case{TextureFilter::bilinear, 3.0, m},
+                        Case{TextureFilter::no_mip, 1.5, a}, Case{TextureFilter::no_mip, 3.0, a}}) {
+    INFO(to_string(c.filter) << " over " << c.texels << " texels");
+    CHECK(at(c.filter, c.texels) == Approx(c.want).margin(1e-6));
+  }
 }
 
 TEST_CASE("a textured quad's pixels are ka Ia + kd T N.L in every mode", "[textures]") {
@@ -207,7 +252,7 @@ TEST_CASE("a textured quad's pixels are ka Ia + kd T N.L in every mode", "[textu
     for (ShadingMode mode : {ShadingMode::none, ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
       RenderSettings rs = scene.settings;
       rs.shading = mode;
-      rs.texture_filter = TextureFilter::bilinear;
+      rs.texture_filter = TextureFilter::no_mip;
       rs.aovs.uv = true;
       const Framebuffer fb = render(scene, accel, rs);
       size_t checked = 0;
@@ -231,6 +276,53 @@ TEST_CASE("a textured quad's pixels are ka Ia + kd T N.L in every mode", "[textu
       CHECK(checked > 150);
     }
   }
+}
+
+TEST_CASE("render --texture-filter: one MIP level, two or the base level, said in the EXR", "[textures][cli]") {
+  // A 16 x 16 checker of black and white texels (linear 0 and 1, mean 1/2) on the quad,
+  // which spans about 13.9 of 24 pixels: 1.15 texels a pixel. Every MIP level from 1 on
+  // is 1/2 everywhere (the checker test above), so `bilinear` (the coarser of levels 0
+  // and 1) shows kd / 2 in every pixel; `trilinear` blends in some of level 0's checker,
+  // `no_mip` all of it.
+  testing::TempDir dir;
+  Texture8 checker{16, 16, std::vector<unsigned char>(16 * 16 * 3)};
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      for (int c = 0; c < 3; ++c) checker.rgb[size_t((y * 16 + x) * 3 + c)] = (x + y) % 2 ? 255 : 0;
+  write_png(dir.file("tex.png"), checker);
+  write_quad(dir, "");
+  const std::string scene = dir.write("s.json", quad_scene);
+  auto spread = [&](const std::string& filter) {
+    const std::string out = dir.file("f-" + filter + ".exr");
+    const auto r = testing::run_shadecast(
+        "render " + scene + " -o " + out + " --shading none --quiet" + (filter.empty() ? "" : " --texture-filter " + filter), dir);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    auto in = OIIO::ImageInput::open(out);
+    REQUIRE(in);
+    CHECK_THAT(in->spec().get_string_attribute("shadecast:settings"),
+               Contains("texture_filter=" + (filter.empty() ? std::string("trilinear") : filter)));
+    std::vector<float> px(24 * 24 * 4);
+    REQUIRE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+    double lo = 1, hi = 0;
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 24; ++x) {
+        const auto [u, v] = quad_uv(x, y, 24, 60);
+        if (u < 0.05 || u > 0.95 || v < 0.05 || v > 0.95) continue;  // near the outline
+        lo = std::min(lo, double(px[size_t(4 * (y * 24 + x))])), hi = std::max(hi, double(px[size_t(4 * (y * 24 + x))]));
+      }
+    return std::pair{lo, hi};
+  };
+  const auto one = spread("bilinear"), two = spread("trilinear"), base = spread("no_mip"), given = spread("");
+  CHECK(one.first == Approx(0.4).margin(1e-6));  // kd T = 0.8 x 1/2
+  CHECK(one.second == Approx(0.4).margin(1e-6));
+  CHECK(two.second - two.first > 0.05);
+  CHECK(base.second - base.first > two.second - two.first + 0.05);
+  CHECK(given == two);  // trilinear is the default
+  const auto bad = testing::run_shadecast("render " + scene + " -o " + dir.file("b.exr") + " --texture-filter mip", dir);
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.output, Contains("--texture-filter: unknown filter \"mip\" (expected trilinear, bilinear or no_mip)"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("b.exr")));
 }
 
 TEST_CASE("a textured hit's (u, v) and footprint: the change of (u, v) one sample step right and down", "[textures]") {
@@ -284,7 +376,7 @@ TEST_CASE("flat and Gouraud modulate the light's per-term sums per sample", "[te
   const Accel accel(scene);
   RenderSettings rs = scene.settings;
   rs.shading = ShadingMode::flat;
-  rs.texture_filter = TextureFilter::bilinear;
+  rs.texture_filter = TextureFilter::no_mip;
   const Framebuffer fb = render(scene, accel, rs);
   // At the mean P = 0: L = (0.3, 0.2, 2) / |.|, V = (0, 0, 1), R = 2 (N.L) N - L.
   const double len = std::sqrt(0.09 + 0.04 + 4), nl = 2 / len;

@@ -188,7 +188,7 @@ TEST_CASE("textured scenes agree with OpenGL: the same linear texels, bilinear o
       s.shading = mode;
       s.supersample = 1;
       s.polygons = PolygonMode::triangles;
-      s.texture_filter = TextureFilter::bilinear;
+      s.texture_filter = TextureFilter::no_mip;
       s.aovs.id = true;
       const ModeReport r = compare(scene, render(wrong, accel, s), gl().render(scene, s, RasterPipeline::shaders),
                                    std::string(to_string(mode)) + ", maps one texel along s");

@@ -53,10 +53,10 @@ std::string settings_text(const RenderSettings& s) {
   return fmt::format(
       "camera.position=[{},{},{}] camera.look_at=[{},{},{}] camera.up=[{},{},{}] camera.fov_y={} "
       "camera.width={} camera.height={} shading={} specular_model={} interpolation={} polygons={} "
-      "flat_point={} two_sided={} supersample={} aov={} kernel={} sample_offset=[{},{}]",
+      "flat_point={} texture_filter={} two_sided={} supersample={} aov={} kernel={} sample_offset=[{},{}]",
       c.position.x, c.position.y, c.position.z, c.look_at.x, c.look_at.y, c.look_at.z, c.up.x, c.up.y, c.up.z,
       c.fov_y, c.width, c.height, to_string(s.shading), to_string(s.specular_model), to_string(s.interpolation),
-      to_string(s.polygons), to_string(s.flat_point), s.two_sided, s.supersample, to_string(s.aovs), s.kernel == KernelRequest::generic ? "generic" : "auto",
+      to_string(s.polygons), to_string(s.flat_point), to_string(s.texture_filter), s.two_sided, s.supersample, to_string(s.aovs), s.kernel == KernelRequest::generic ? "generic" : "auto",
       s.sample_offset_x, s.sample_offset_y);
 }
 

@@ -40,6 +40,9 @@ const std::vector<RenderOption> option_table = {
      from_scene, false, [](SettingsOverrides& o, const std::string& v) { o.polygons = parse_polygons_option(v); }},
     {"flat-point", "Override where flat shading lights a polygon: centroid, first_vertex", "centroid|first_vertex",
      from_scene, false, [](SettingsOverrides& o, const std::string& v) { o.flat_point = parse_flat_point_option(v); }},
+    {"texture-filter", "Override how texture maps are filtered: trilinear, bilinear (one MIP level), no_mip",
+     "trilinear|bilinear|no_mip", from_scene, false,
+     [](SettingsOverrides& o, const std::string& v) { o.texture_filter = parse_texture_filter_option(v); }},
     {"width", "Image width (alone: keeps the aspect ratio)", ints(1, max_image_side), from_scene, true,
      [](SettingsOverrides& o, const std::string& v) { o.width = int_option(v, "--width", 1, max_image_side); }},
     {"height", "Image height (alone: keeps the aspect ratio)", ints(1, max_image_side), from_scene, true,
@@ -102,6 +105,9 @@ PolygonMode parse_polygons_option(const std::string& name) {
 }
 FlatPoint parse_flat_point_option(const std::string& name) {
   return named_setting(name, parse_flat_point, "--flat-point", "point", "centroid or first_vertex");
+}
+TextureFilter parse_texture_filter_option(const std::string& name) {
+  return named_setting(name, parse_texture_filter, "--texture-filter", "filter", "trilinear, bilinear or no_mip");
 }
 
 std::vector<ShadingMode> parse_shading_list(const std::string& list, const char* option) {
@@ -192,6 +198,7 @@ RenderSettings SettingsOverrides::applied_to(RenderSettings s) const {
   if (specular_model) s.specular_model = *specular_model;
   if (polygons) s.polygons = *polygons;
   if (flat_point) s.flat_point = *flat_point;
+  if (texture_filter) s.texture_filter = *texture_filter;
   if (supersample) s.supersample = *supersample;
   if (aovs) s.aovs = *aovs;
   if (kernel) s.kernel = *kernel;

@@ -27,6 +27,7 @@ struct SettingsOverrides {
   std::optional<SpecularModel> specular_model;
   std::optional<PolygonMode> polygons;
   std::optional<FlatPoint> flat_point;
+  std::optional<TextureFilter> texture_filter;
   std::optional<int> width, height;  // one alone keeps the camera's aspect ratio
   std::optional<int> supersample;
   int threads = 0;
@@ -51,6 +52,7 @@ ShadingMode parse_shading_option(const std::string& name, const char* option);
 SpecularModel parse_specular_option(const std::string& name);  // --specular
 PolygonMode parse_polygons_option(const std::string& name);     // --polygons
 FlatPoint parse_flat_point_option(const std::string& name);     // --flat-point
+TextureFilter parse_texture_filter_option(const std::string& name);  // --texture-filter
 std::vector<ShadingMode> parse_shading_list(const std::string& list, const char* option);
 // --aov's comma-separated list (z, n, p, id, face, ambient, diffuse, specular, terms, lights).
 AovSet parse_aov_option(const std::string& list);

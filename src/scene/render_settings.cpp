@@ -21,6 +21,14 @@ const char* to_string(Interpolation m) {
 }
 const char* to_string(PolygonMode m) { return m == PolygonMode::lecture ? "lecture" : "triangles"; }
 const char* to_string(FlatPoint m) { return m == FlatPoint::centroid ? "centroid" : "first_vertex"; }
+const char* to_string(TextureFilter f) {
+  switch (f) {
+    case TextureFilter::trilinear: return "trilinear";
+    case TextureFilter::bilinear: return "bilinear";
+    case TextureFilter::no_mip: return "no_mip";
+  }
+  return "?";
+}
 namespace {
 // The value among `values` whose to_string() is `s`.
 template <class E>
@@ -45,6 +53,9 @@ std::optional<PolygonMode> parse_polygon_mode(const std::string& s) {
 }
 std::optional<FlatPoint> parse_flat_point(const std::string& s) {
   return named(s, {FlatPoint::centroid, FlatPoint::first_vertex});
+}
+std::optional<TextureFilter> parse_texture_filter(const std::string& s) {
+  return named(s, {TextureFilter::trilinear, TextureFilter::bilinear, TextureFilter::no_mip});
 }
 
 Crop tile_of(int width, int height, int i, int n) {

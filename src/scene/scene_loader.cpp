@@ -395,7 +395,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
   Reader r(path);
   r.require_object(root, "(top level)");
   r.only_keys(root, "",
-              {"camera", "shading", "specular_model", "interpolation", "polygons", "flat_point", "two_sided",
+              {"camera", "shading", "specular_model", "interpolation", "polygons", "flat_point", "texture_filter", "two_sided",
                "supersample", "ambient", "background", "objects", "lights", "normals"});
 
   SceneDesc s;
@@ -414,6 +414,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path) {
   choice("interpolation", parse_interpolation, "mode", "perspective or screen", s.settings.interpolation);
   choice("polygons", parse_polygon_mode, "mode", "lecture or triangles", s.settings.polygons);
   choice("flat_point", parse_flat_point, "point", "centroid or first_vertex", s.settings.flat_point);
+  choice("texture_filter", parse_texture_filter, "filter", "trilinear, bilinear or no_mip", s.settings.texture_filter);
   if (root.contains("normals")) s.normals = read_normals_rule(r, root["normals"]);
   if (root.contains("two_sided")) s.settings.two_sided = r.boolean(root["two_sided"], "two_sided");
   if (root.contains("supersample"))

@@ -22,9 +22,10 @@ struct TextureFootprint {
   float dsdx = 0, dtdx = 0, dsdy = 0, dtdy = 0;
 };
 
-// TextureFilter (render_settings.h): `mip`, the texture system's MIP-mapped filtering
-// over the footprint (images); `bilinear`, bilinear on the base level, the footprint
-// unused (the OpenGL validation binds the same; the tests' float64 reference computes it).
+// TextureFilter (render_settings.h): `trilinear` and `bilinear`, the texture system's
+// MIP-mapped filtering over the footprint, two levels blended or one; `no_mip`, bilinear
+// on the base level, the footprint unused (the OpenGL validation binds the same; the
+// tests' float64 reference computes it).
 
 // A texture's base level, linearised: RGB float rows from the top (what OpenGL is given).
 struct LinearTexels {

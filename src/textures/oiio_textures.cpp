@@ -120,6 +120,18 @@ TextureSystem::Perthread* perthread() {
   return info;
 }
 
+// The texture system's MIP mode for each filter (render_settings.h). OneLevel reads the
+// coarser of the two levels trilinear would blend (OpenImageIO 2.4's compute_miplevels),
+// so it blurs a little rather than aliases.
+TextureOpt::MipMode mip_mode(TextureFilter filter) {
+  switch (filter) {
+    case TextureFilter::trilinear: return TextureOpt::MipModeTrilinear;
+    case TextureFilter::bilinear: return TextureOpt::MipModeOneLevel;
+    case TextureFilter::no_mip: return TextureOpt::MipModeNoMIP;
+  }
+  return TextureOpt::MipModeTrilinear;
+}
+
 class OiioSampler final : public TextureSampler {
  public:
   explicit OiioSampler(const std::vector<TextureFile>& files, std::vector<std::string>& failures)
@@ -163,15 +175,15 @@ class OiioSampler final : public TextureSampler {
     if (!h) return Rgb{1, 1, 1};
     TextureOpt opt;
     opt.swrap = opt.twrap = clamp ? TextureOpt::WrapClamp : TextureOpt::WrapPeriodic;
-    // Images: trilinear MIP mapping over the footprint, bilinear within a level (the
-    // texture system's default adds anisotropic probes and bicubic magnification, 2.5x
-    // the cost of the frame's lookups for a difference the box filter hides).
+    // Bilinear within a level for every filter (the texture system's default adds
+    // anisotropic probes and bicubic magnification, 2.5x the cost of the frame's lookups
+    // for a difference the box filter hides).
     opt.interpmode = TextureOpt::InterpBilinear;
-    opt.mipmode = filter == TextureFilter::bilinear ? TextureOpt::MipModeNoMIP : TextureOpt::MipModeTrilinear;
+    opt.mipmode = mip_mode(filter);
     float rgb[3] = {1, 1, 1};
-    const bool bilinear = filter == TextureFilter::bilinear;
-    ts_->texture(h, perthread(), opt, s, t, bilinear ? 0 : f.dsdx, bilinear ? 0 : f.dtdx, bilinear ? 0 : f.dsdy,
-                 bilinear ? 0 : f.dtdy, 3, rgb);
+    const bool footprint = filter != TextureFilter::no_mip;
+    ts_->texture(h, perthread(), opt, s, t, footprint ? f.dsdx : 0, footprint ? f.dtdx : 0, footprint ? f.dsdy : 0,
+                 footprint ? f.dtdy : 0, 3, rgb);
     return {rgb[0], rgb[1], rgb[2]};
   }
 

@@ -102,24 +102,29 @@ DVec3 operator*(double s, DVec3 a) { return {s * a.x, s * a.y, s * a.z}; }
 // coordinate and its neighbours' (the footprint) cost three dot products each.
 struct SeenTriangle {
   DVec3 a1, a2, n;
+  double grazing;  // 1e-12 n.n: the test below, less the ray's own length
   SeenTriangle(const Vec3* p, Vec3 eye) {
     const DVec3 p0 = to_double(p[0]), e1 = to_double(p[1]) - p0, e2 = to_double(p[2]) - p0, s = to_double(eye) - p0;
     a1 = cross(e2, s), a2 = cross(s, e1), n = cross(e2, e1);
+    grazing = 1e-12 * ddot(n, n);
   }
   // False for a ray along the plane (within 1e-6 of its angle: a grazing ray has no
-  // useful footprint) or a non-finite result.
+  // useful footprint) or a non-finite result. One division: a texture lookup's
+  // coordinate and footprint take three of these a sample.
   bool barycentrics(DVec3 d, double* b) const {
     const double den = ddot(d, n);
-    if (!(den * den > 1e-12 * ddot(d, d) * ddot(n, n))) return false;
-    b[1] = ddot(d, a1) / den, b[2] = ddot(d, a2) / den, b[0] = 1 - b[1] - b[2];
+    if (!(den * den > grazing * ddot(d, d))) return false;
+    const double inv = 1 / den;
+    b[1] = ddot(d, a1) * inv, b[2] = ddot(d, a2) * inv, b[0] = 1 - b[1] - b[2];
     return std::isfinite(b[0]);
   }
 };
 
-// The ray of camera.h's formula through (x, y) in pixels, unnormalised, in double.
+// The ray of camera.h's formula through (x, y) in pixels, unnormalised, in double:
+// sx = (2 x / w - 1) tan(fov/2) w / h = (2 x - w) tan(fov/2) / h, sy = (h - 2 y) tan(fov/2) / h.
 DVec3 sample_direction(const Camera& cam, double x, double y) {
-  const double w = cam.width, h = cam.height, th = cam.tan_half_fov;
-  const double sx = (2 * x / w - 1) * th * w / h, sy = (1 - 2 * y / h) * th;
+  const double w = cam.width, h = cam.height, per_unit = double(cam.tan_half_fov) / h;
+  const double sx = (2 * x - w) * per_unit, sy = (h - 2 * y) * per_unit;
   return to_double(cam.fwd) + sx * to_double(cam.right) + sy * to_double(cam.up2);
 }
 

@@ -26,21 +26,27 @@ enum class PolygonMode { lecture, triangles };
 // centroide"): the mean of its vertices (the spec's default), or its first vertex in
 // the OBJ's order (OpenGL's provoking vertex for GL_POLYGON; a triangle's corner 0).
 enum class FlatPoint { centroid, first_vertex };
-// How a texture map is looked up (shade/texture_sampler.h): `mip`, filtered over the
-// footprint of the primary ray's differentials (the texture system's MIP mapping; every
-// image), or `bilinear` on the base level (what `validate` binds in OpenGL too).
-enum class TextureFilter { mip, bilinear };
+// How a texture map is looked up (scene/texture_sampler.h, docs/model.md "Filter"). The
+// two MIP filters take their level from the footprint of the primary ray's
+// differentials: `trilinear` blends the two levels around it (OpenGL's
+// GL_LINEAR_MIPMAP_LINEAR), `bilinear` reads the coarser of them alone (pbrt-v4's
+// default filter; one level's reads, so cheaper, with a step where the level changes);
+// `no_mip` is bilinear on the base level, the footprint unused (GL_LINEAR: what
+// `validate` binds in OpenGL too; it aliases where a map is minified).
+enum class TextureFilter { trilinear, bilinear, no_mip };
 
 const char* to_string(ShadingMode m);
 const char* to_string(SpecularModel m);
 const char* to_string(Interpolation m);
 const char* to_string(PolygonMode m);
 const char* to_string(FlatPoint m);
+const char* to_string(TextureFilter f);
 std::optional<PolygonMode> parse_polygon_mode(const std::string& s);
 std::optional<FlatPoint> parse_flat_point(const std::string& s);
 std::optional<ShadingMode> parse_shading_mode(const std::string& s);
 std::optional<SpecularModel> parse_specular_model(const std::string& s);
 std::optional<Interpolation> parse_interpolation(const std::string& s);
+std::optional<TextureFilter> parse_texture_filter(const std::string& s);
 
 // The largest image side, from the scene file or the command line (given or derived
 // from the aspect ratio).
@@ -90,7 +96,7 @@ struct RenderSettings {
   // stratified positions (the pixel centre at one sample). Validation renders with it
   // (a renderer that samples pixel corners; the other triangle at an edge tie-break).
   float sample_offset_x = 0, sample_offset_y = 0;
-  TextureFilter texture_filter = TextureFilter::mip;
+  TextureFilter texture_filter = TextureFilter::trilinear;
 };
 
 }  // namespace shadecast

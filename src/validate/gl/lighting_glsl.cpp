@@ -77,7 +77,7 @@ float specular_blinn(vec3 n, vec3 l, vec3 v, float ns) {
   if (!(dot(n, h) > 0.0)) return 0.0;
   return pow_one_minus(one_minus_cos(n, h), ns);
 }
-// mirrors TextureFilter::bilinear (texture_sampler.h): bilinear on the base level
+// mirrors TextureFilter::no_mip (texture_sampler.h): bilinear on the base level
 // between the four texels around (s w - 0.5, t h - 0.5), wrapped periodically or
 // clamped to the edge; computed here rather than by GL_LINEAR, whose weights a
 // rasterizer may keep to 8 bits

@@ -79,7 +79,7 @@ std::vector<ModeReport> validate(const Scene& scene, Rasterizer& raster, const R
   settings.polygons = PolygonMode::triangles;
   settings.supersample = 1;  // both sample the pixel centres
   // Both look textures up bilinearly on the base level (docs/model.md, "Textures").
-  settings.texture_filter = TextureFilter::bilinear;
+  settings.texture_filter = TextureFilter::no_mip;
   settings.threads = options.threads;
   settings.aovs = AovSet{};
   settings.aovs.id = true;
