@@ -7,6 +7,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <fmt/format.h>
 
 #include "helpers.h"
 #include "io/image_formats.h"
@@ -127,6 +128,29 @@ TEST_CASE("swapped attenuation coefficients are named", "[validate][image]") {
   REQUIRE_FALSE(c.held);
   REQUIRE(c.explanation);
   CHECK_THAT(c.explanation->name, Catch::Matchers::Contains("a1 and a2 swapped"));
+}
+
+TEST_CASE("an image made with another texture filter is named", "[validate][image][textures]") {
+  // Debian's spider, its maps minified: one MIP level, two or the base level give other
+  // pixels, and the diagnosis renders the scene with each filter it was not given.
+  testing::TempDir dir;
+  const Scene scene = small("textured/spider.json", 240);
+  REQUIRE(scene.texture_sampler);
+  const Accel accel(scene);
+  for (const TextureFilter theirs : {TextureFilter::bilinear, TextureFilter::no_mip}) {
+    RenderSettings settings = one_sample(scene);
+    settings.texture_filter = theirs;
+    write_frame(dir.file("other.exr"), render(scene, accel, settings));
+    const ImageCheck c = check_file(scene, one_sample(scene), dir.file("other.exr"));
+    INFO(to_string(theirs));
+    REQUIRE_FALSE(c.held);
+    REQUIRE(c.explanation);
+    CHECK(c.explanation->name == fmt::format("the texture filter {} instead of trilinear", to_string(theirs)));
+    CHECK(c.explanation->rmse < 0.5 * c.fit_as_given);
+  }
+  // The same frame as the scene says passes.
+  write_frame(dir.file("same.exr"), render(scene, accel, one_sample(scene)));
+  CHECK(check_file(scene, one_sample(scene), dir.file("same.exr")).held);
 }
 
 TEST_CASE("flat shading: the facet step at an edge tie-break does not fail a correct image", "[validate][image]") {

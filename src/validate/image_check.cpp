@@ -369,7 +369,13 @@ struct SettingsSlip {
   bool (*applies)(const RenderSettings&);
   std::string (*name)(const RenderSettings&);
   void (*change)(RenderSettings&);
+  bool needs_maps = false;  // only a scene with texture maps can show it
 };
+// The texture filter `k` places after the settings' (of the three, render_settings.h).
+TextureFilter other_filter(const RenderSettings& s, int k) { return TextureFilter((int(s.texture_filter) + k) % 3); }
+std::string filter_slip(const RenderSettings& s, int k) {
+  return fmt::format("the texture filter {} instead of {}", to_string(other_filter(s, k)), to_string(s.texture_filter));
+}
 const SettingsSlip settings_slips[] = {
     {lit,
      [](const RenderSettings& s) -> std::string {
@@ -395,6 +401,10 @@ const SettingsSlip settings_slips[] = {
     {[](const RenderSettings&) { return true; },
      [](const RenderSettings&) -> std::string { return "half-pixel camera shift (+0.5, +0.5)"; },
      [](RenderSettings& s) { s.sample_offset_x = s.sample_offset_y = 0.5f; }},
+    {[](const RenderSettings&) { return true; }, [](const RenderSettings& s) { return filter_slip(s, 1); },
+     [](RenderSettings& s) { s.texture_filter = other_filter(s, 1); }, true},
+    {[](const RenderSettings&) { return true; }, [](const RenderSettings& s) { return filter_slip(s, 2); },
+     [](RenderSettings& s) { s.texture_filter = other_filter(s, 2); }, true},
 };
 
 struct ImageSlip {
@@ -471,7 +481,7 @@ void diagnose(const Scene& scene, const RenderSettings& settings, const Referenc
     c.hypotheses.push_back({fmt::format(fmt::runtime(slip.name), slip.factor), fit(render(copy, accel, settings))});
   }
   for (const SettingsSlip& slip : settings_slips) {
-    if (!slip.applies(settings)) continue;
+    if (!slip.applies(settings) || (slip.needs_maps && !scene.texture_sampler)) continue;
     RenderSettings s = settings;
     slip.change(s);
     c.hypotheses.push_back({slip.name(settings), fit(render(scene, refs.accel, s))});
