@@ -55,7 +55,9 @@ std::optional<FlatPoint> parse_flat_point(const std::string& s) {
   return named(s, {FlatPoint::centroid, FlatPoint::first_vertex});
 }
 std::optional<TextureFilter> parse_texture_filter(const std::string& s) {
-  return named(s, {TextureFilter::trilinear, TextureFilter::bilinear, TextureFilter::no_mip});
+  for (TextureFilter f : texture_filters)
+    if (s == to_string(f)) return f;
+  return std::nullopt;
 }
 
 Crop tile_of(int width, int height, int i, int n) {

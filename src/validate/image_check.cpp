@@ -1,6 +1,7 @@
 #include "validate/image_check.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <numbers>
 
@@ -371,8 +372,12 @@ struct SettingsSlip {
   void (*change)(RenderSettings&);
   bool needs_maps = false;  // only a scene with texture maps can show it
 };
-// The texture filter `k` places after the settings' (of the three, render_settings.h).
-TextureFilter other_filter(const RenderSettings& s, int k) { return TextureFilter((int(s.texture_filter) + k) % 3); }
+// The texture filter `k` places after the settings' in render_settings.h's list.
+TextureFilter other_filter(const RenderSettings& s, int k) {
+  const auto* const first = std::begin(texture_filters);
+  const size_t at = size_t(std::find(first, std::end(texture_filters), s.texture_filter) - first);
+  return texture_filters[(at + size_t(k)) % std::size(texture_filters)];
+}
 std::string filter_slip(const RenderSettings& s, int k) {
   return fmt::format("the texture filter {} instead of {}", to_string(other_filter(s, k)), to_string(s.texture_filter));
 }

@@ -34,6 +34,8 @@ enum class FlatPoint { centroid, first_vertex };
 // `no_mip` is bilinear on the base level, the footprint unused (GL_LINEAR: what
 // `validate` binds in OpenGL too; it aliases where a map is minified).
 enum class TextureFilter { trilinear, bilinear, no_mip };
+inline constexpr TextureFilter texture_filters[] = {TextureFilter::trilinear, TextureFilter::bilinear,
+                                                    TextureFilter::no_mip};
 
 const char* to_string(ShadingMode m);
 const char* to_string(SpecularModel m);
