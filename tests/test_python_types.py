@@ -77,6 +77,17 @@ class TypeHints(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(folder, "__init__.pyi")))
         self.assertTrue(os.path.isfile(os.path.join(folder, "py.typed")))
 
+    def test_the_stubs_keywords_are_the_render_options(self):
+        # The stub writes render()'s, render_with_stats()'s and validate()'s keyword-only
+        # arguments out by hand; they must be the options table's, in its order.
+        import ast
+        with open(os.path.join(os.path.dirname(shadecast.__file__), "__init__.pyi")) as f:
+            stub = ast.parse(f.read())
+        want = [n.replace("-", "_") for n in shadecast.option_names()]
+        functions = {d.name: d for d in stub.body if isinstance(d, ast.FunctionDef)}
+        for name in ("render", "render_with_stats", "validate"):
+            self.assertEqual([a.arg for a in functions[name].args.kwonlyargs], want, name)
+
     def test_an_ordinary_script_type_checks(self):
         with open(os.path.join(SOURCE, "tests/python_typed_example.py")) as f:
             code, out = self.mypy(f.read())

@@ -128,6 +128,9 @@ TEST_CASE("swapped attenuation coefficients are named", "[validate][image]") {
   REQUIRE_FALSE(c.held);
   REQUIRE(c.explanation);
   CHECK_THAT(c.explanation->name, Catch::Matchers::Contains("a1 and a2 swapped"));
+  // A scene without maps is not rendered with other texture filters: they would change nothing.
+  REQUIRE_FALSE(scene.texture_sampler);
+  for (const Hypothesis& h : c.hypotheses) CHECK_THAT(h.name, !Catch::Matchers::Contains("texture filter"));
 }
 
 TEST_CASE("an image made with another texture filter is named", "[validate][image][textures]") {
@@ -137,20 +140,22 @@ TEST_CASE("an image made with another texture filter is named", "[validate][imag
   const Scene scene = small("textured/spider.json", 240);
   REQUIRE(scene.texture_sampler);
   const Accel accel(scene);
-  for (const TextureFilter theirs : {TextureFilter::bilinear, TextureFilter::no_mip}) {
-    RenderSettings settings = one_sample(scene);
-    settings.texture_filter = theirs;
-    write_frame(dir.file("other.exr"), render(scene, accel, settings));
-    const ImageCheck c = check_file(scene, one_sample(scene), dir.file("other.exr"));
-    INFO(to_string(theirs));
-    REQUIRE_FALSE(c.held);
-    REQUIRE(c.explanation);
-    CHECK(c.explanation->name == fmt::format("the texture filter {} instead of trilinear", to_string(theirs)));
-    CHECK(c.explanation->rmse < 0.5 * c.fit_as_given);
-  }
-  // The same frame as the scene says passes.
-  write_frame(dir.file("same.exr"), render(scene, accel, one_sample(scene)));
-  CHECK(check_file(scene, one_sample(scene), dir.file("same.exr")).held);
+  for (const TextureFilter ours : texture_filters)
+    for (const TextureFilter theirs : texture_filters) {
+      RenderSettings given = one_sample(scene), made = given;
+      given.texture_filter = ours, made.texture_filter = theirs;
+      write_frame(dir.file("other.exr"), render(scene, accel, made));
+      const ImageCheck c = check_file(scene, given, dir.file("other.exr"));
+      INFO("given " << to_string(ours) << ", made with " << to_string(theirs));
+      if (ours == theirs) {
+        CHECK(c.held);  // the frame as the scene says passes
+        continue;
+      }
+      REQUIRE_FALSE(c.held);
+      REQUIRE(c.explanation);
+      CHECK(c.explanation->name == fmt::format("the texture filter {} instead of {}", to_string(theirs), to_string(ours)));
+      CHECK(c.explanation->rmse < 1e-6);  // the same renderer, the same settings: the frame itself
+    }
 }
 
 TEST_CASE("flat shading: the facet step at an edge tie-break does not fail a correct image", "[validate][image]") {

@@ -148,7 +148,7 @@ TexCoord weighted(const double* b, TexCoord t0, TexCoord t1, TexCoord t2) {
 
 // The coordinate on a triangle is taken at the sample position itself, in double, not
 // from the float ray and Embree's float barycentrics: on the base level (validate's
-// bilinear) a map minified to 17 texels a pixel turns the float rounding of either
+// no_mip) a map minified to 17 texels a pixel turns the float rounding of either
 // (2e-5 pixel, 1e-6 in v) into 2e-4 of colour; the OpenGL validation's fragment shader
 // computes the same (validate/raster.cpp, sample_uv), to 1e-15.
 void texture_coordinates(const SurfaceContext& c, const Mesh& mesh, const Hit& h, Vec3 dir, TexturedHit& out) {

@@ -29,10 +29,11 @@ enum class FlatPoint { centroid, first_vertex };
 // How a texture map is looked up (scene/texture_sampler.h, docs/model.md "Filter"). The
 // two MIP filters take their level from the footprint of the primary ray's
 // differentials: `trilinear` blends the two levels around it (OpenGL's
-// GL_LINEAR_MIPMAP_LINEAR), `bilinear` reads the coarser of them alone (pbrt-v4's
-// default filter; one level's reads, so cheaper, with a step where the level changes);
-// `no_mip` is bilinear on the base level, the footprint unused (GL_LINEAR: what
-// `validate` binds in OpenGL too; it aliases where a map is minified).
+// GL_LINEAR_MIPMAP_LINEAR); `bilinear` reads the coarser of them alone (one level a
+// lookup, as pbrt-v4's default filter, which takes the finer: cheaper, with a step
+// where the level changes); `no_mip` is bilinear on the base level, the footprint
+// unused (GL_LINEAR: what `validate` binds in OpenGL too; it aliases where a map is
+// minified).
 enum class TextureFilter { trilinear, bilinear, no_mip };
 inline constexpr TextureFilter texture_filters[] = {TextureFilter::trilinear, TextureFilter::bilinear,
                                                     TextureFilter::no_mip};
