@@ -1,5 +1,6 @@
-// Shared by the benchmarks: medians of repeated runs, least-squares slopes on log-log
-// axes, the machine's description, and the scenes both benchmarks use.
+// Shared by the benchmarks: their common options, medians of repeated runs,
+// least-squares slopes on log-log axes, the machine's description, and the scenes both
+// benchmarks use.
 #pragma once
 
 #include <algorithm>
@@ -12,12 +13,23 @@
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "scene/mesh_generator.h"
 #include "scene/scene.h"
 
 namespace bench {
+
+// The options every benchmark shares, with one wording: --out (where the benchmark
+// writes Markdown; none where `out` is null), --repeats and --smoke (tiny sizes: checks
+// the harness, measures nothing).
+inline void add_harness_options(CLI::App& app, std::string* out, int& repeats, bool& smoke,
+                                const char* repeats_help = "Frames per measurement (the median is reported)") {
+  if (out) app.add_option("--out", *out, "Markdown output");
+  app.add_option("--repeats", repeats, repeats_help);
+  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+}
 
 // Median wall time in milliseconds of `repeats` calls of f().
 template <class F>

@@ -112,8 +112,7 @@ int main(int argc, char** argv) {
   bool smoke = false;
   std::string csv_path = "error_vs_time.csv", md_path;
   app.add_option("--width", width, "Image width (height = width * 9 / 16)");
-  app.add_option("--repeats", repeats, "Frames per configuration (the median is reported)");
-  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  bench::add_harness_options(app, nullptr, repeats, smoke, "Frames per configuration (the median is reported)");
   app.add_option("--csv", csv_path, "CSV output");
   app.add_option("--md", md_path, "Markdown table output");
   CLI11_PARSE(app, argc, argv);

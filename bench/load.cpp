@@ -199,12 +199,10 @@ int main(int argc, char** argv) {
   int repeats = 5, threads = 2;
   bool smoke = false, with_gl = true;
   std::vector<std::string> stage_args;
-  app.add_option("--out", out_path, "Markdown output");
+  bench::add_harness_options(app, &out_path, repeats, smoke, "Runs per measurement (medians)");
   app.add_option("--triangles", triangles, "Sphere size of the main measurement");
   app.add_option("--big", big, "Sphere size of the growth measurement (0: none)");
-  app.add_option("--repeats", repeats, "Runs per measurement (medians)");
   app.add_option("--threads", threads, "Threads of the render and the parse");
-  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
   app.add_option("--stages", stage_args, "(child) SCENE.json OUT.exr: run the render stages and print their figures")
       ->expected(2);
   std::string parse_child;

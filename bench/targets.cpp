@@ -130,10 +130,8 @@ int main(int argc, char** argv) {
   std::string out_path = "targets.md", parse_only_exe = SHADECAST_PARSE_ONLY, shadecast_exe = SHADECAST_EXE;
   bool smoke = false;
   std::string profile;
-  app.add_option("--out", out_path, "Markdown output");
+  bench::add_harness_options(app, &out_path, repeats, smoke);
   app.add_option("--profile", profile, "Only render the reference scene in this shading mode, 40 frames, for perf record");
-  app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
-  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
   CLI11_PARSE(app, argc, argv);
   keep_freed_memory();  // the command line's allocation policy (allocator.h)
   if (smoke) repeats = 1;

@@ -76,9 +76,7 @@ int main(int argc, char** argv) {
   std::string out_path;
   int repeats = 5;
   bool smoke = false;
-  app.add_option("--out", out_path, "Markdown output");
-  app.add_option("--repeats", repeats, "Frames per way (the median is reported)");
-  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  bench::add_harness_options(app, &out_path, repeats, smoke, "Frames per way (the median is reported)");
   CLI11_PARSE(app, argc, argv);
   const int side = smoke ? 64 : 4096, w = smoke ? 32 : 1920, h = smoke ? 16 : 1080;
   if (smoke) repeats = 1;

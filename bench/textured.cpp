@@ -127,9 +127,7 @@ int main(int argc, char** argv) {
   std::string out_path;
   int repeats = 5;
   bool smoke = false;
-  app.add_option("--out", out_path, "Markdown output");
-  app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
-  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  bench::add_harness_options(app, &out_path, repeats, smoke);
   CLI11_PARSE(app, argc, argv);
   use_texture_opener(&open_oiio_textures);
   const size_t tris = smoke ? 2000 : 1000000;

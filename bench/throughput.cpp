@@ -69,9 +69,7 @@ int main(int argc, char** argv) {
   CLI::App app{"shadecast throughput benchmarks"};
   std::string out_path = "RESULTS.md";
   bool smoke = false;
-  app.add_option("--out", out_path, "Markdown output");
-  app.add_option("--repeats", repeats, "Frames per measurement (the median is reported)");
-  app.add_flag("--smoke", smoke, "Tiny sizes: checks the harness, measures nothing");
+  bench::add_harness_options(app, &out_path, repeats, smoke);
   CLI11_PARSE(app, argc, argv);
   keep_freed_memory();  // the command line's allocation policy (allocator.h)
   if (smoke) repeats = 1;
