@@ -28,6 +28,7 @@ add_executable(shadecast_tests
   test_polygons.cpp
   test_render.cpp
   test_robustness.cpp
+  test_same_bits.cpp
   test_scene_loader.cpp
   test_scenes.cpp
   test_sheet.cpp
@@ -89,6 +90,10 @@ elseif(SHADECAST_HAVE_PYTHON)
   # shown to fail on a page broken on purpose.
   add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs PROPERTIES TIMEOUT 900 RESOURCE_LOCK "farm;cpack")
+  # The same pages on another kind of CPU: Embree and the kernels pinned one ISA below
+  # this one's (issue 30: the digits a page shows are the same everywhere).
+  add_test(NAME docs_pinned COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_pinned PROPERTIES TIMEOUT 900 RESOURCE_LOCK "farm;cpack" ENVIRONMENT "SHADECAST_DOCS_PIN=below-native")
   # The folders, targets, installed headers and include directions docs/architecture.md draws.
   add_test(NAME layout COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_layout.py ${PROJECT_SOURCE_DIR})
   add_test(NAME docs_drift

@@ -26,8 +26,10 @@ language, so the page renders as before):
 An expected output or table matches when, line by line, after runs of white space are
 made one space: `...` in a line matches any text; a line that is only `...` matches any
 number of lines; a number written `~1.23` is a measurement (a time, a speed, a figure
-from a benchmark) and matches any number. Everything else is compared as text: the
-digits the page shows are the digits the program prints.
+from a benchmark) and matches any number; a number written `≈1.23e-05` comes from
+another program that compiles itself for the host CPU (Mesa's llvmpipe) and matches a
+number within a factor of 2 of it (issue 30). Everything else is compared as text: the
+digits the page shows are the digits the program prints, on every CPU.
 
 Blocks of the languages in NEEDS_MARKER without one of the markers fail the test, so a
 new example cannot be left out by accident. Each page runs in its own copy of the
@@ -47,6 +49,22 @@ BUILD = os.path.abspath(sys.argv[1])
 SOURCE = os.path.abspath(sys.argv[2])
 PAGES = sys.argv[3:] or ["README.md"] + sorted(
     os.path.join("docs", f) for f in os.listdir(os.path.join(SOURCE, "docs")) if f.endswith(".md"))
+
+# SHADECAST_DOCS_PIN=below-native (ctest docs_pinned): every block runs with Embree and
+# the shading kernels pinned one ISA below this CPU's own (SHADECAST_ISA: avx2 on an
+# AVX-512 machine, sse4.2 on an AVX2 one), so that the digits on the pages are shown
+# to be the same on another kind of CPU (issue 30).
+def isa_below_native():
+    with open("/proc/cpuinfo") as f:
+        flags = set(next((l for l in f if l.startswith("flags")), "").split())
+    if {"avx512f", "avx512cd", "avx512dq", "avx512bw", "avx512vl"} <= flags:
+        return "avx2"
+    return "sse4.2" if "avx2" in flags else "sse2"
+
+
+if os.environ.get("SHADECAST_DOCS_PIN") == "below-native":
+    os.environ["SHADECAST_ISA"] = isa_below_native()
+    print(f"SHADECAST_ISA={os.environ['SHADECAST_ISA']}: every block pinned below this CPU's own ISA", flush=True)
 
 NEEDS_MARKER = {"sh", "bash", "python", "cpp", "cmake", "json"}
 MARKERS = {"run", "usage", "skip", "skip:", "output"}
@@ -105,18 +123,33 @@ def normalise(line):
     return " ".join(line.split())
 
 
+TOLERANCE = 2  # a `≈` figure: within this factor of the page's
+
+
 def line_pattern(expected):
-    """A regular expression for one expected line (the rules in the docstring)."""
-    parts = re.split(r"(\.\.\.|~" + NUMBER + ")", normalise(expected))
+    """A regular expression for one expected line (the rules in the docstring); each `≈`
+    figure becomes a group, which within_tolerance() then checks."""
+    parts = re.split(r"(\.\.\.|[~≈]" + NUMBER + ")", normalise(expected))
     out = []
     for p in parts:
         if p == "...":
             out.append(".*?")
         elif p.startswith("~") and re.fullmatch("~" + NUMBER, p):
             out.append(NUMBER)
+        elif p.startswith("≈") and re.fullmatch("≈" + NUMBER, p):
+            out.append("(" + NUMBER + ")")
         else:
             out.append(re.escape(p))
     return "".join(out)
+
+
+def within_tolerance(expected, match):
+    """Whether the numbers a line's `≈` groups caught are within TOLERANCE of the page's."""
+    wanted = [float(w.replace(",", "")) for w in re.findall("≈(" + NUMBER + ")", normalise(expected))]
+    for want, got in zip(wanted, (float(g.replace(",", "")) for g in match.groups())):
+        if not (want / TOLERANCE <= got <= want * TOLERANCE if want > 0 else got == want):
+            return False
+    return True
 
 
 def matches(expected, actual):
@@ -125,7 +158,8 @@ def matches(expected, actual):
     for line in expected.strip("\n").split("\n"):
         pattern.append(r"(?:[^\n]*\n)*?" if normalise(line) == "..." else line_pattern(line) + r"\n")
     got = "".join(normalise(l) + "\n" for l in actual.strip("\n").split("\n"))
-    if re.fullmatch("".join(pattern), got, re.S):
+    m = re.fullmatch("".join(pattern), got, re.S)
+    if m and within_tolerance(expected, m):
         return None
     return f"expected:\n{expected}\ngot:\n{actual}"
 
@@ -140,8 +174,11 @@ def table_mismatch(expected, actual):
     want, got = table_rows(expected), table_rows("\n".join(l for l in actual.split("\n") if l.startswith("|")))
     if len(want) != len(got):
         return f"the page's table has {len(want)} rows, the command printed {len(got)}:\n{actual}"
+    def cell_matches(a, b):
+        m = re.fullmatch(line_pattern(a), normalise(b))
+        return m is not None and within_tolerance(a, m)
     differ = [f"  page:    | {' | '.join(w)} |\n  printed: | {' | '.join(g)} |" for w, g in zip(want, got)
-              if len(w) != len(g) or any(not re.fullmatch(line_pattern(a), normalise(b)) for a, b in zip(w, g))]
+              if len(w) != len(g) or any(not cell_matches(a, b) for a, b in zip(w, g))]
     return "rows differ:\n" + "\n".join(differ) if differ else None
 
 

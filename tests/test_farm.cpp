@@ -17,6 +17,7 @@
 
 #include "helpers.h"
 #include "base/content_hash.h"
+#include "base/cpu_target.h"
 #include "io/band_assembly.h"
 #include "io/exr_file.h"
 #include "io/provenance.h"
@@ -335,6 +336,39 @@ TEST_CASE("assemble: bands give the whole frame's bits in every channel, or are 
   // A band of another split.
   REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("stale/q.exr") + " --tile 1/4" + settings).exit_code == 0);
   refused(part(0) + " " + f.dir.file("stale/q.exr"), "q.exr: band 1/4 is of another split than " + part(0) + " (of 5 bands)");
+}
+
+TEST_CASE("bands rendered at different pinned ISAs assemble to one render's bits", "[farm][assemble][same-bits]") {
+  // A farm of mixed CPU generations (issue 30): each band on another Embree ISA and
+  // kernel clone (SHADECAST_ISA), the lowest also with glibc's FMA and AVX2 variants of
+  // libm turned off (GLIBC_TUNABLES), as on a CPU without them; the whole frame native.
+  Farm f;
+  const std::string settings = " --aov z,n,p,id,uv,terms,lights --supersample 2 --quiet";
+  REQUIRE(f.run("render " + f.scene + " -o " + f.dir.file("whole.exr") + settings).exit_code == 0);
+  std::vector<std::string> pins;
+  for (const IsaName& n : isa_names)
+    if (cpu_supports(n.isa)) pins.push_back(n.name);
+  REQUIRE(pins.size() >= 2);  // every x86-64 CPU has sse2 and sse4.2 (x86-64-v2) at least
+  std::string parts;
+  const int bands = int(pins.size()) + 1;
+  for (int i = 0; i < bands; ++i) {
+    const std::string pin = i < int(pins.size()) ? pins[size_t(i)] : "native";
+    const std::string env = "SHADECAST_ISA=" + pin + (i == 0 ? " GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX512F" : "");
+    const std::string part = f.dir.file("parts/p" + std::to_string(i) + ".exr");
+    const auto r = testing::run_shadecast("render " + f.scene + " -o " + part + " --tile " + std::to_string(i) + "/" +
+                                              std::to_string(bands) + settings,
+                                          f.dir, env);
+    INFO(env << ": " << r.output);
+    REQUIRE(r.exit_code == 0);
+    parts += " " + part;
+  }
+  const auto r = f.run("assemble" + parts + " -o " + f.dir.file("full.exr"));
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const ExrBits whole = read_bits(f.dir.file("whole.exr")), full = read_bits(f.dir.file("full.exr"));
+  CHECK(full.channels == whole.channels);
+  CHECK(full.words == whole.words);
+  CHECK(full.attributes == whole.attributes);  // the ISA is not provenance: it changes no pixel
 }
 
 TEST_CASE("assemble_bands composes rows and keeps 32-bit ids, and write_exr and read_exr keep them", "[farm][assemble]") {

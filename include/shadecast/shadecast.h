@@ -73,6 +73,7 @@ SHADECAST_API std::vector<std::string> option_names();
 struct RenderStats {
   std::string kernel;         // the kernel that shaded the frame
   std::string features;       // the feature set and kernel, as lines of "key   value"
+  std::string isa;            // "embree avx512, kernels avx512 (native)": no pixel depends on it
   double prepass_s = 0, trace_shade_s = 0;
   size_t nonfinite_pixels = 0;  // values computed as NaN or infinity, stored as 0
 };

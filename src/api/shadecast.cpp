@@ -156,6 +156,7 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
   if (stats) {
     stats->kernel = report.kernel.name();
     stats->features = describe_features(report.features, report.kernel);
+    stats->isa = report.target.describe();
     stats->prepass_s = report.prepass_s;
     stats->trace_shade_s = report.trace_shade_s;
     stats->nonfinite_pixels = report.nonfinite_pixels;

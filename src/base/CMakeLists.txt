@@ -1,7 +1,7 @@
 # base/: value types and the process's plumbing (files, memory, plugins), below every stage.
 shadecast_generated_header(plugin_paths "where the plugins are installed"
   "#define SHADECAST_PLUGIN_LIBDIR \"${SHADECAST_PLUGIN_LIBDIR}\"\n#define SHADECAST_PLUGIN_RELDIR \"${SHADECAST_PLUGIN_RELDIR}\"\n")
-add_library(shadecast_base STATIC allocator.cpp atomic_file.cpp content_hash.cpp input_file.cpp memory_stats.cpp
+add_library(shadecast_base STATIC allocator.cpp atomic_file.cpp content_hash.cpp cpu_target.cpp input_file.cpp memory_stats.cpp
   plugin_loader.cpp)
 # include/: the installed API; src/: every stage's internal headers ("scene/mesh.h").
 target_include_directories(shadecast_base PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src

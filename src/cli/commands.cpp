@@ -297,7 +297,8 @@ void print_stats(const FrameJob& job, size_t pixels, const SharedStages& shared,
              "trace + shade {:9.3f} ms  peak {:7.1f} MB  ({:.2f} Mrays/s)\n"
              "write         {:9.3f} ms  peak {:7.1f} MB\n"
              "non-finite    {:9} pixels\n"
-             "image plugin  {}\n",
+             "image plugin  {}\n"
+             "isa           {}\n",
              shared.load_s * 1e3, shared.load_peak_mb, shared.bvh_s * 1e3, shared.bvh_peak_mb,
              shared.fast_bvh ? "fast" : "quality", report.prepass_s * 1e3,
              s.shading == ShadingMode::flat      ? "flat: per face"
@@ -306,7 +307,8 @@ void print_stats(const FrameJob& job, size_t pixels, const SharedStages& shared,
              report.trace_shade_s * 1e3, render_peak_mb, rays / report.trace_shade_s * 1e-6, write_s * 1e3,
              write_peak_mb, report.nonfinite_pixels,
              images.started() ? fmt::format("loaded (OpenImageIO; waited {:.1f} ms)", images.waited_s() * 1e3)
-                              : std::string("not loaded (EXR and PNG are written by the core)"));
+                              : std::string("not loaded (EXR and PNG are written by the core)"),
+             report.target.describe());
 }
 
 // One frame rendered and written (the EXR or preview and the preview beside it), with
@@ -387,7 +389,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     last = report;
   }
   if (!c.stats_json.empty())
-    write_machine_output(c.stats_json, stats_json(in.scene.path, last.features, last.kernel, frame_stats));
+    write_machine_output(c.stats_json, stats_json(in.scene.path, last.features, last.kernel, last.target, frame_stats));
   return exit_ok;
 }
 
@@ -415,13 +417,14 @@ int run_info(const InfoCommand& c) {
   const Scene scene = prepare_scene(load_scene_argument(c.scene));
   const FeatureSet features = derive_features(scene, scene.settings);
   const KernelChoice kernel = choose_kernel(features, scene.settings.kernel);
+  const CpuTarget target = CpuTarget::from_environment();  // what a render here would run
   // What a render would lose is said before rendering: the loader's warnings (in the
   // JSON as "warnings"), as render says them.
   if (c.json) {
-    fmt::print("{}", info_json(scene, features, kernel));
+    fmt::print("{}", info_json(scene, features, kernel, target));
   } else {
     print_warnings(scene);
-    fmt::print("{}{}", describe_scene(scene), describe_features(features, kernel));
+    fmt::print("{}{}{:<16}{}\n", describe_scene(scene), describe_features(features, kernel), "isa", target.describe());
   }
   return exit_ok;
 }

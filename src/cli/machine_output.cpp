@@ -47,9 +47,15 @@ ordered_json kernel_json(const KernelChoice& k) {
   return {{"name", k.name()}, {"generic", k.generic}, {"why", k.why}};
 }
 
+// The ISA Embree runs and the kernels' clone (cpu_target.h): they change no pixel.
+ordered_json isa_json(const CpuTarget& t) {
+  return {{"embree", to_string(t.embree)}, {"kernels", to_string(t.kernels)}, {"pinned", t.pinned}};
+}
+
 }  // namespace
 
-std::string info_json(const Scene& scene, const FeatureSet& features, const KernelChoice& kernel) {
+std::string info_json(const Scene& scene, const FeatureSet& features, const KernelChoice& kernel,
+                      const CpuTarget& target) {
   const SceneCounts c = count_scene(scene);
   const CameraDesc& cam = scene.settings.camera;
   ordered_json j;
@@ -62,16 +68,18 @@ std::string info_json(const Scene& scene, const FeatureSet& features, const Kern
   j["lights"] = {{"total", c.lights}, {"point", c.point}, {"directional", c.directional}, {"spot", c.spot}};
   j["features"] = features_json(features);
   j["kernel"] = kernel_json(kernel);
+  j["isa"] = isa_json(target);
   j["warnings"] = loader_warnings(scene);
   return j.dump(2) + "\n";
 }
 
 std::string stats_json(const std::string& scene, const FeatureSet& features, const KernelChoice& kernel,
-                       const std::vector<FrameStats>& frames) {
+                       const CpuTarget& target, const std::vector<FrameStats>& frames) {
   ordered_json j;
   j["scene"] = scene;
   j["features"] = features_json(features);
   j["kernel"] = kernel_json(kernel);
+  j["isa"] = isa_json(target);
   ordered_json list = ordered_json::array();
   for (const FrameStats& f : frames) {
     ordered_json stages = ordered_json::array();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "base/cpu_target.h"
 #include "shade/features.h"
 
 namespace shadecast::cli {
@@ -27,10 +28,12 @@ struct FrameStats {
 };
 
 // `info --json`: the scene's counts, the feature set and the kernel it selects.
-std::string info_json(const Scene& scene, const FeatureSet& features, const KernelChoice& kernel);
+// "isa": the ISA a render here runs (SHADECAST_ISA, or the CPU's).
+std::string info_json(const Scene& scene, const FeatureSet& features, const KernelChoice& kernel,
+                      const CpuTarget& target);
 // `render --stats-json`: the feature set, the kernel and every frame's stages.
 std::string stats_json(const std::string& scene, const FeatureSet& features, const KernelChoice& kernel,
-                       const std::vector<FrameStats>& frames);
+                       const CpuTarget& target, const std::vector<FrameStats>& frames);
 // Writes `text` to `path` whole or not at all (the parent folder is made).
 void write_text_file(const std::string& path, const std::string& text);
 

@@ -66,6 +66,7 @@ py::dict frame_dict(Framebuffer&& frame) {
 py::dict stats_dict(const api::RenderStats& s) {
   py::dict d;
   d["kernel"] = s.kernel;
+  d["isa"] = s.isa;
   d["features"] = s.features;
   d["prepass_s"] = s.prepass_s;
   d["trace_shade_s"] = s.trace_shade_s;

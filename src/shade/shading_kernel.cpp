@@ -77,14 +77,28 @@ template <EquationTerms F>
   }
 }
 
-// One entry point per combination of terms, each cloned for AVX-512, AVX2 and the
-// baseline (GCC's target_clones: resolved once, when the program loads). The clones
-// round alike: the build forbids FMA contraction (CMakeLists.txt).
-#define SHADECAST_KERNEL(fn, spec, radial, cone)                                                              \
-  __attribute__((target_clones("avx512f", "avx2", "default"))) void fn(                                     \
-      const PointBatch& b, std::span<const Light> lights, BatchSums& sums) {                                 \
-    shade_batch<EquationTerms{SpecularTerm::spec, radial, cone}>(b, lights, sums);                           \
+// One entry point per combination of terms and clone: AVX-512, AVX2 and the baseline,
+// each compiled as a function of its own (GCC's target attribute; the always_inline
+// code above is compiled into each), so that batch_kernel() picks one by name, for
+// SHADECAST_ISA and for the test that runs every clone the CPU has on the same batches
+// (tests/test_kernels.cpp). The clones round alike: the build forbids FMA contraction
+// (CMakeLists.txt), and every operation of the equation is an IEEE one (numerics.h).
+// The x86-64 clones only where their names exist (issue 30: Embree is packaged on arm64).
+#define SHADECAST_KERNEL_AS(fn, attributes, spec, radial, cone)                                 \
+  attributes void fn(const PointBatch& b, std::span<const Light> lights, BatchSums& sums) {    \
+    shade_batch<EquationTerms{SpecularTerm::spec, radial, cone}>(b, lights, sums);             \
   }
+#if defined(__x86_64__)
+#define SHADECAST_KERNEL(fn, spec, radial, cone)                                                    \
+  SHADECAST_KERNEL_AS(fn##_baseline, , spec, radial, cone)                                          \
+  SHADECAST_KERNEL_AS(fn##_avx2, __attribute__((target("avx2"))), spec, radial, cone)               \
+  SHADECAST_KERNEL_AS(fn##_avx512, __attribute__((target("avx512f"))), spec, radial, cone)          \
+  constexpr BatchKernel fn[] = {fn##_baseline, fn##_avx2, fn##_avx512};
+#else
+#define SHADECAST_KERNEL(fn, spec, radial, cone)        \
+  SHADECAST_KERNEL_AS(fn##_baseline, , spec, radial, cone) \
+  constexpr BatchKernel fn[] = {fn##_baseline, fn##_baseline, fn##_baseline};
+#endif
 
 // The four radial x cone combinations of one specular term.
 #define SHADECAST_KERNELS(spec)                             \
@@ -97,14 +111,16 @@ SHADECAST_KERNELS(phong)
 SHADECAST_KERNELS(blinn)
 #undef SHADECAST_KERNELS
 #undef SHADECAST_KERNEL
+#undef SHADECAST_KERNEL_AS
 
 }  // namespace
 
-BatchKernel batch_kernel(EquationTerms t) {
-  // Keyed by the terms themselves, not by the order of an enum's values.
+BatchKernel batch_kernel(EquationTerms t, KernelClone clone) {
+  // Keyed by the terms themselves, not by the order of an enum's values; each entry's
+  // clones in KernelClone's order.
   struct Entry {
     EquationTerms terms;
-    BatchKernel kernel;
+    const BatchKernel* clones;
   };
   using S = SpecularTerm;
   static constexpr Entry table[] = {
@@ -115,8 +131,9 @@ BatchKernel batch_kernel(EquationTerms t) {
       {{S::blinn, false, false}, kernel_blinn_0_0}, {{S::blinn, false, true}, kernel_blinn_0_1},
       {{S::blinn, true, false}, kernel_blinn_1_0},  {{S::blinn, true, true}, kernel_blinn_1_1},
   };
+  static_assert(int(KernelClone::baseline) == 0 && int(KernelClone::avx2) == 1 && int(KernelClone::avx512) == 2);
   for (const Entry& e : table)
-    if (e.terms == t) return e.kernel;
+    if (e.terms == t) return e.clones[int(clone)];
   throw std::logic_error("batch_kernel: no kernel for these terms (the specular model must be fixed)");
 }
 

@@ -10,6 +10,7 @@
 
 #include <span>
 
+#include "base/cpu_target.h"
 #include "shade/lighting.h"
 
 namespace shadecast {
@@ -54,8 +55,10 @@ struct BatchSums {
 
 using BatchKernel = void (*)(const PointBatch& batch, std::span<const Light> lights, BatchSums& sums);
 
-// The kernel for `terms` (which must name phong, blinn or none as its specular term).
-// Built for AVX-512, AVX2 and plain x86-64; the CPU picks at load time.
-BatchKernel batch_kernel(EquationTerms terms);
+// The kernel for `terms` (which must name phong, blinn or none as its specular term),
+// in the clone asked for: built for AVX-512, AVX2 and plain x86-64 (elsewhere every
+// clone is the baseline). The caller asks for a clone the CPU runs (cpu_target.h; the
+// frame's Accel::target()); the clones give the same bits (tests/test_kernels.cpp).
+BatchKernel batch_kernel(EquationTerms terms, KernelClone clone);
 
 }  // namespace shadecast

@@ -1,11 +1,15 @@
 #include "trace/accel.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
+
+#include "trace/exact_hit.h"
 
 namespace shadecast {
 
@@ -33,6 +37,37 @@ void keep_message(void* user, RTCError, const char* message) {
   if (message) *static_cast<std::string*>(user) = message;
 }
 
+// A ray near an edge (edge_band): the triangles around its hit point, each met in double;
+// the one that holds the point deepest wins, whichever Embree reported.
+struct EdgeTie {
+  const Scene& scene;
+  uint32_t sphere_geom;
+  Vec3 origin, dir;
+  double t;  // the reported triangle's, in double
+  // The best so far: the largest RayPlanePoint::inside(), then the lowest (geom, prim).
+  double inside;
+  uint32_t geom, prim;
+};
+
+bool consider_candidate(RTCPointQueryFunctionArguments* args) {
+  EdgeTie& tie = *static_cast<EdgeTie*>(args->userPtr);
+  if (args->geomID == tie.sphere_geom) return false;
+  const Mesh& m = tie.scene.meshes[args->geomID];
+  const Triangle& tri = m.triangles[args->primID];
+  const RayPlanePoint r =
+      ray_plane_point(tie.origin, tie.dir, m.positions[tri.v[0]], m.positions[tri.v[1]], m.positions[tri.v[2]]);
+  // The same surface point (a triangle farther along the ray, or nearer, is not a tie).
+  if (!r.valid || !(std::fabs(r.t - tie.t) <= 1e-5 * tie.t)) return false;
+  const double inside = r.inside();
+  if (inside > tie.inside ||
+      (inside == tie.inside && (args->geomID < tie.geom || (args->geomID == tie.geom && args->primID < tie.prim)))) {
+    tie.inside = inside;
+    tie.geom = args->geomID;
+    tie.prim = args->primID;
+  }
+  return false;  // the query's radius is left as it is
+}
+
 }  // namespace
 
 struct Accel::Impl {
@@ -49,9 +84,13 @@ struct Accel::Impl {
   }
 };
 
-Accel::Accel(const Scene& scene, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
+Accel::Accel(const Scene& scene, BuildQuality quality, CpuTarget target)
+    : impl_(std::make_unique<Impl>()), scene_(scene), target_(target) {
   Impl& d = *impl_;
-  d.device.reset(rtcNewDevice(nullptr));
+  // A pinned ISA is Embree's `isa=` device config (rtcNewDevice(3)); otherwise Embree
+  // picks the highest its build and the CPU have, which cpu_target.h's native_isa() names.
+  const std::string config = target.pinned ? fmt::format("isa={}", to_string(target.embree)) : std::string();
+  d.device.reset(rtcNewDevice(config.empty() ? nullptr : config.c_str()));
   if (!d.device) throw std::runtime_error("Embree: cannot create a device (unsupported CPU?)");
   rtcSetDeviceErrorFunction(d.device.get(), keep_message, &d.last_error);
   d.scene.reset(rtcNewScene(d.device.get()));
@@ -111,7 +150,53 @@ std::string Accel::isa() const {
 
 Accel::~Accel() = default;
 
-void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, RayMode mode) const {
+const Triangle& Accel::corners(const Hit& h, Vec3* p) const {
+  const Mesh& m = scene_.meshes[h.geom];
+  const Triangle& tri = m.triangles[h.prim];
+  for (int k = 0; k < 3; ++k) p[k] = m.positions[tri.v[k]];
+  return tri;
+}
+
+void Accel::settle_edge_tie(Vec3 origin, Vec3 dir, double t, double inside, Hit& h) const {
+  // Every triangle whose bounds reach the hit point is a candidate: those that hold it
+  // (within rounding) always are, whatever Embree's BVH, so the winner is the same on
+  // every ISA. The radius only has to cover the point's float rounding.
+  const Vec3 p = origin + float(t) * dir;
+  const float scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z), float(t)});
+  RTCPointQuery query{p.x, p.y, p.z, 0.0f, 1e-6f * scale + 1e-30f};
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  EdgeTie tie{scene_, sphere_geom_, origin, dir, t, inside, h.geom, h.prim};
+  rtcPointQuery(impl_->scene.get(), &query, &context, consider_candidate, &tie);
+  h.geom = tie.geom, h.prim = tie.prim;
+}
+
+void Accel::recompute(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const {
+  for (int i = 0; i < count; ++i) {
+    Hit& h = hits[i];
+    if (h.geom == no_index) continue;
+    ExactHit e;
+    if (h.geom == sphere_geom_) {
+      const Sphere& s = scene_.spheres[h.prim];
+      e = exact_sphere_hit(origin, dirs[i], s.center, s.radius);
+    } else {
+      Vec3 p[3];
+      corners(h, p);
+      const RayPlanePoint r = ray_plane_point(origin, dirs[i], p[0], p[1], p[2]);
+      // Near an edge Embree's ISAs may disagree on the triangle: the one holding the point in double.
+      if (r.valid && r.inside() < edge_band) {
+        const Hit reported = h;
+        settle_edge_tie(origin, dirs[i], r.t, r.inside(), h);
+        if (h.geom != reported.geom || h.prim != reported.prim) corners(h, p);
+      }
+      e = exact_triangle_hit(origin, dirs[i], p[0], p[1], p[2]);
+    }
+    h.t = e.t, h.u = e.u, h.v = e.v;
+  }
+}
+
+void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, RayMode mode,
+                         HitValues values) const {
   if (mode == RayMode::single) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -132,6 +217,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
                     ? Hit{}
                     : Hit{rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
     }
+    if (values == HitValues::exact) recompute(origin, dirs, count, hits);
     return;
   }
   alignas(64) RTCRayHit16 rh;
@@ -171,6 +257,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
     h.v = rh.hit.v[i];
     h.t = rh.ray.tfar[i];
   }
+  if (values == HitValues::exact) recompute(origin, dirs, count, hits);
 }
 
 }  // namespace shadecast

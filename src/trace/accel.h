@@ -2,13 +2,16 @@
 // one triangle geometry per mesh over the mesh's own buffers (shared, not copied) and
 // one sphere geometry for all exact spheres, committed once, with Embree's robust
 // (watertight) triangle test. Callers trace packets of
-// up to 16 primary rays from a common origin and get plain Hit records back.
+// up to 16 primary rays from a common origin and get plain Hit records back: Embree's
+// choice of primitive, with the distance and barycentrics recomputed from it
+// (exact_hit.h), so that a hit is the same on every instruction set.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
 
+#include "base/cpu_target.h"
 #include "shadecast/base/index.h"
 #include "scene/scene.h"
 
@@ -17,9 +20,15 @@ namespace shadecast {
 struct Hit {
   uint32_t geom = no_index;  // mesh index; meshes.size() means the spheres; no_index: a miss
   uint32_t prim = 0;     // triangle (or sphere) index within it
-  float u = 0, v = 0;    // Embree's barycentrics: P = (1-u-v) p0 + u p1 + v p2
+  float u = 0, v = 0;    // barycentrics in Embree's convention: P = (1-u-v) p0 + u p1 + v p2
   float t = 0;           // hit distance along the unit ray direction
 };
+
+// Where a hit's t, u and v come from. `exact` (the renderer's): recomputed from the
+// primitive Embree chose, in double (exact_hit.h), the same bits on every ISA. `embree`:
+// Embree's own, which its AVX-512, AVX2 and SSE kernels round differently; only the
+// trace-only floor (render.h) and the benchmark that prices the recomputation use it.
+enum class HitValues { exact, embree };
 
 // How the BVH is built: Embree's default SAH build (`quality`, the best traversal) or
 // its Morton build (`fast`: RTC_BUILD_QUALITY_LOW, about 2.5x quicker to build, slower to
@@ -44,7 +53,11 @@ class Accel {
   // std::invalid_argument for a triangle that indexes past its mesh's vertices (Embree
   // would read out of bounds), std::runtime_error with Embree's own message if Embree
   // fails; nothing is leaked either way (every Embree handle is owned).
-  explicit Accel(const Scene& scene, BuildQuality quality = BuildQuality::quality);
+  // `target.embree` is the ISA Embree runs (its `isa=` device config when pinned; the
+  // default follows SHADECAST_ISA, base/cpu_target.h); the frame's kernel clone is read
+  // from target() by render().
+  explicit Accel(const Scene& scene, BuildQuality quality = BuildQuality::quality,
+                 CpuTarget target = CpuTarget::from_environment());
   ~Accel();
   Accel(const Accel&) = delete;
   Accel& operator=(const Accel&) = delete;
@@ -52,17 +65,28 @@ class Accel {
   // Traces `count` (<= 16) coherent primary rays from `origin` along unit `dirs`
   // (rtcIntersect16 with the coherent flag; lanes past `count` are inactive).
   void trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits,
-                    RayMode mode = RayMode::packet16_coherent) const;
+                    RayMode mode = RayMode::packet16_coherent, HitValues values = HitValues::exact) const;
 
   uint32_t sphere_geometry() const { return sphere_geom_; }
 
-  // The ISA class Embree chose on this machine, from the packet widths it supports
-  // natively: "AVX-512 (native 16-wide)", "AVX/AVX2 (native 8-wide)" or "SSE (4-wide)".
+  const CpuTarget& target() const { return target_; }
+  // The ISA class Embree runs, from the packet widths it supports natively:
+  // "AVX-512 (native 16-wide)", "AVX/AVX2 (native 8-wide)" or "SSE (4-wide)".
   std::string isa() const;
 
  private:
+  // Replaces Embree's t, u, v of the hits [0, count) by exact_hit.h's; near an edge,
+  // also Embree's choice of triangle by the one that holds the point (settle_edge_tie).
+  void recompute(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const;
+  // `h` becomes the triangle around the ray's point (at `t`) that holds it deepest in
+  // double, the lowest (geom, prim) on a tie: Embree's point query finds the candidates.
+  void settle_edge_tie(Vec3 origin, Vec3 dir, double t, double inside, Hit& h) const;
+  const Triangle& corners(const Hit& h, Vec3* p) const;  // the hit triangle's, into p[3]
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  const Scene& scene_;
+  CpuTarget target_;
   uint32_t sphere_geom_;
 };
 

@@ -52,6 +52,7 @@ struct Frame {
   Rgb background;
   size_t stride;  // 1 + the layers carried
   RayMode ray_mode = RayMode::packet16_coherent;
+  HitValues hit_values = HitValues::exact;  // Embree's own only for the trace-only floor
 };
 
 // The pixels of the block at (bx, by), clipped to (x1, y1), in packet order.
@@ -190,7 +191,7 @@ size_t render_tile(const Frame& f, const Accel& accel, Crop tile, Framebuffer& f
       for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
           sample_rays(cam, px, py, count, i, j, n, f.settings.sample_offset_x, f.settings.sample_offset_y, dirs);
-          accel.trace_packet(cam.eye, dirs, count, hits, f.ray_mode);
+          accel.trace_packet(cam.eye, dirs, count, hits, f.ray_mode, f.hit_values);
           if constexpr (Lighting::shades) {
             const bool aov = fb.aovs.any_sampled() && i == aov_sample && j == aov_sample;
             for (int k = 0; k < count; ++k) {
@@ -319,10 +320,11 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
   const Camera camera = Camera::from(settings.camera, scene.origin);
   // The generic kernel carries the layers asked for; a specialised one the colour alone.
   const LightingSetup lighting{scene.lights, scene.ambient, settings.specular_model, fb.layer_set,
-                               kernel.generic ? nullptr : batch_kernel(kernel.terms)};
+                               kernel.generic ? nullptr : batch_kernel(kernel.terms, accel.target().kernels)};
   RenderReport r;
   r.features = features;
   r.kernel = kernel;
+  r.target = accel.target();
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     auto t0 = std::chrono::steady_clock::now();
@@ -357,7 +359,9 @@ double trace_only(const Scene& scene, const Accel& accel, const RenderSettings& 
   const SurfaceContext surfaces{scene, none, camera, settings.two_sided, false, accel.sphere_geometry()};
   const LightingSetup lighting{};
   const std::vector<uint32_t> first_id, first_face;
-  const Frame frame{settings, surfaces, lighting, first_id, first_face, scene.origin, scene.background, 1, mode};
+  // Embree alone: its own hit values, not the recomputation (which the frame pays).
+  const Frame frame{settings, surfaces, lighting, first_id, first_face, scene.origin, scene.background, 1, mode,
+                    HitValues::embree};
   Framebuffer unused(0, 0, AovSet{});
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   const auto t0 = std::chrono::steady_clock::now();

@@ -20,6 +20,7 @@ namespace shadecast {
 struct RenderReport {
   FeatureSet features;
   KernelChoice kernel;
+  CpuTarget target;          // the ISA Embree ran and the kernels' clone (accel.target())
   double prepass_s = 0;      // flat face pass / Gouraud vertex pass
   double trace_shade_s = 0;  // primary rays and shading
   // Pixels (of RGBA or a layer) whose value was NaN or infinite and was stored as 0
@@ -36,7 +37,8 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
                    RenderReport* report = nullptr, const TileProgress& on_tile = {});
 
 // The floor a frame cannot beat: the same primary rays (the same tile loop, packets,
-// samples and threads) cast with Embree alone, no surface, shading or storing. Returns
+// samples and threads) cast with Embree alone (its own hit values, HitValues::embree),
+// no recomputed hit, surface, shading or storing. Returns
 // seconds. The benchmarks print every result as a ratio to it.
 double trace_only(const Scene& scene, const Accel& accel, const RenderSettings& settings,
                   RayMode mode = RayMode::packet16_coherent);
