@@ -193,6 +193,34 @@ int main(int argc, char** argv) {
     }
     emit("\n");
   }
+  // The recomputed hit (issue 30): the same frames with Embree's own t, u, v and with
+  // them recomputed in double (trace/exact_hit.h), render by render, both kernels.
+  {
+    const Accel embree_values(base, BuildQuality::quality, CpuTarget::from_environment(), HitValues::embree);
+    emit("### The recomputed hit: trace + shade with it against Embree's own hit values (target <= 1.03)\n\n"
+         "| mode | kernel | Embree's values ms | recomputed ms | recomputed / Embree's |\n|---|---|---|---|---|\n");
+    double worst = 0;
+    for (ShadingMode m : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat, ShadingMode::none})
+      for (KernelRequest k : {KernelRequest::automatic, KernelRequest::generic}) {
+        RenderSettings o = threads_of(base, T);
+        o.shading = m;
+        o.kernel = k;
+        std::vector<double> plain, exact;
+        for (int r = 0; r < 2 * repeats + 1; ++r)  // more repeats: the difference is small
+          for (const Accel* a : {&embree_values, &accel}) {
+            RenderReport t;
+            (void)render(base, *a, o, &t);
+            (a == &accel ? exact : plain).push_back((t.prepass_s + t.trace_shade_s) * 1e3);
+          }
+        const double ratio = checked(bench::median(exact) / bench::median(plain));
+        worst = std::max(worst, ratio);
+        emit("| {} | {} | {:.1f} | {:.1f} | {:.3f} |\n", to_string(m),
+             k == KernelRequest::generic ? "generic" : "specialised", bench::median(plain), bench::median(exact), ratio);
+      }
+    targets.push_back({"recomputed hit / Embree's hit values, trace + shade, worst mode and kernel", "<= 1.03", worst,
+                       worst <= 1.03, fmt::format("{:.3f}", worst)});
+    emit("\n");
+  }
   // Diffuse-only, one directional light.
   {
     SceneDesc d = sphere_scene(tris, W, H);

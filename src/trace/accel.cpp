@@ -84,8 +84,8 @@ struct Accel::Impl {
   }
 };
 
-Accel::Accel(const Scene& scene, BuildQuality quality, CpuTarget target)
-    : impl_(std::make_unique<Impl>()), scene_(scene), target_(target) {
+Accel::Accel(const Scene& scene, BuildQuality quality, CpuTarget target, HitValues values)
+    : impl_(std::make_unique<Impl>()), scene_(scene), target_(target), hit_values_(values) {
   Impl& d = *impl_;
   // A pinned ISA is Embree's `isa=` device config (rtcNewDevice(3)); otherwise Embree
   // picks the highest its build and the CPU have, which cpu_target.h's native_isa() names.

@@ -55,9 +55,10 @@ class Accel {
   // fails; nothing is leaked either way (every Embree handle is owned).
   // `target.embree` is the ISA Embree runs (its `isa=` device config when pinned; the
   // default follows SHADECAST_ISA, base/cpu_target.h); the frame's kernel clone is read
-  // from target() by render().
+  // from target() by render(). `values`: what render()'s hits carry (HitValues::embree
+  // only for the benchmark that prices the recomputation, bench/targets).
   explicit Accel(const Scene& scene, BuildQuality quality = BuildQuality::quality,
-                 CpuTarget target = CpuTarget::from_environment());
+                 CpuTarget target = CpuTarget::from_environment(), HitValues values = HitValues::exact);
   ~Accel();
   Accel(const Accel&) = delete;
   Accel& operator=(const Accel&) = delete;
@@ -70,6 +71,7 @@ class Accel {
   uint32_t sphere_geometry() const { return sphere_geom_; }
 
   const CpuTarget& target() const { return target_; }
+  HitValues hit_values() const { return hit_values_; }
   // The ISA class Embree runs, from the packet widths it supports natively:
   // "AVX-512 (native 16-wide)", "AVX/AVX2 (native 8-wide)" or "SSE (4-wide)".
   std::string isa() const;
@@ -87,6 +89,7 @@ class Accel {
   std::unique_ptr<Impl> impl_;
   const Scene& scene_;
   CpuTarget target_;
+  HitValues hit_values_;
   uint32_t sphere_geom_;
 };
 

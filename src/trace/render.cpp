@@ -337,8 +337,8 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
     const SurfaceContext surfaces{scene, pre, camera, settings.two_sided,
                                   settings.interpolation == Interpolation::screen, accel.sphere_geometry(),
                                   settings.polygons, next_frame_id(), 1.0f / float(settings.supersample)};
-    const Frame frame{settings,     surfaces,         lighting, first_id, first_face, scene.origin,
-                      scene.background, 1 + fb.layer_set.count()};
+    const Frame frame{settings,         surfaces, lighting, first_id, first_face, scene.origin,
+                      scene.background, 1 + fb.layer_set.count(), RayMode::packet16_coherent, accel.hit_values()};
     // A scene with maps: the textured tile loop (features.h), with either kernel.
     r.nonfinite_pixels =
         features.textured
