@@ -71,7 +71,10 @@ if(CMAKE_LIBRARY_ARCHITECTURE AND (NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR} OR "$
 endif()
 include(GNUInstallDirs)
 set(SHADECAST_PLUGIN_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}/shadecast")
-file(RELATIVE_PATH SHADECAST_PLUGIN_RELDIR "${CMAKE_INSTALL_FULL_BINDIR}" "${SHADECAST_PLUGIN_LIBDIR}")
+# The plugins' folder from the program's and from the library's, so that an installed
+# prefix finds its own plugins wherever it was moved (base/plugin_loader.cpp).
+file(RELATIVE_PATH SHADECAST_PLUGIN_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}" "${SHADECAST_PLUGIN_LIBDIR}")
+file(RELATIVE_PATH SHADECAST_PLUGIN_FROM_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}" "${SHADECAST_PLUGIN_LIBDIR}")
 
 # One folder of src/, one target: each stage is a static library that links only the
 # stages below it (docs/architecture.md), each plugin a static library of its folder

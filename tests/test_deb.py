@@ -1,7 +1,8 @@
 """ctest debian_package: `cpack -G DEB` makes a package whose declared dependencies
 cover every shared library its binaries need, and whose files, unpacked into a folder
 (dpkg-deb -x, nothing installed on this machine), render: the command line finding its
-plugin beside it, the Python module its library. Installing it with dpkg -i on a clean
+plugins from beside it, the Python module its library, which finds the same plugins
+from beside itself (the textured spider, issue 32). Installing it with dpkg -i on a clean
 Debian 12 is the manual check of docs/api.md, "The Debian package".
 
 usage: test_deb.py BUILD_DIR SOURCE_DIR"""
@@ -14,6 +15,9 @@ import subprocess
 import sys
 import tempfile
 import unittest
+
+sys.path.insert(0, os.path.dirname(__file__))
+import plugins  # noqa: E402
 
 BUILD, SOURCE = (os.path.abspath(p) for p in sys.argv[1:3])
 CPACK = os.environ.get("CPACK_COMMAND", "cpack")
@@ -45,7 +49,7 @@ class DebianPackage(unittest.TestCase):
         (cls.deb,) = glob.glob(os.path.join(cls.tmp.name, "*.deb"))
         cls.root = os.path.join(cls.tmp.name, "root")
         run("dpkg-deb", "-x", cls.deb, cls.root)
-        cls.env = {k: v for k, v in os.environ.items() if k not in ("SHADECAST_IMAGE_PLUGIN", "PYTHONPATH")}
+        cls.env = plugins.without_variables({k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
 
     @classmethod
     def tearDownClass(cls):
@@ -107,6 +111,15 @@ class DebianPackage(unittest.TestCase):
                   env=env, cwd=self.tmp.name)
         self.assertTrue(out.startswith(self.root), out)
         self.assertIn("(40, 64, 4)", out)
+        # The textured spider: both plugins from the package's lib/<arch>/shadecast/, for both.
+        folder = os.path.join(self.root, "usr/lib", run("gcc", "-print-multiarch").strip(), "shadecast")
+        run(os.path.join(self.root, "usr/bin/shadecast"), "render", plugins.spider(SOURCE), "--width", "64",
+            "-o", os.path.join(self.tmp.name, "spider.exr"), "--preview", os.path.join(self.tmp.name, "spider.jpg"),
+            "--quiet", env=self.env)
+        mapped = plugins.render_in_python(plugins.spider(SOURCE), os.path.join(self.tmp.name, "spider-py.exr"),
+                                          os.path.join(self.tmp.name, "spider-py.jpg"), 64, env, self.tmp.name)
+        for name in plugins.VARIABLES:
+            self.assertEqual(mapped[name], {os.path.realpath(os.path.join(folder, name))}, name)
 
 
 if __name__ == "__main__":

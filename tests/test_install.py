@@ -3,7 +3,8 @@ user would: the installed command line renders (finding its plugin in the prefix
 example program of docs/api.md is configured with find_package(shadecast) and built
 against the installed headers and library alone, and its output is checked against
 the equation computed here and against the installed command line's EXR; the
-installed Python module imports and renders.
+installed Python module imports and renders. The textured spider renders from all
+three, each finding both plugins in the prefix (issue 32).
 
 usage: test_install.py BUILD_DIR SOURCE_DIR"""
 
@@ -18,6 +19,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 import exr  # noqa: E402
+import plugins  # noqa: E402
 
 BUILD, SOURCE = (os.path.abspath(p) for p in sys.argv[1:3])
 CMAKE = os.environ.get("CMAKE_COMMAND", "cmake")
@@ -38,8 +40,10 @@ class InstalledPrefix(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory(prefix="shadecast-install-")
         cls.prefix = os.path.join(cls.tmp.name, "prefix")
         run(CMAKE, "--install", BUILD, "--prefix", cls.prefix)
+        # Debian's multiarch folder for the libraries (lib/x86_64-linux-gnu), under any prefix.
+        cls.libdir = "lib/" + run("gcc", "-print-multiarch").strip()
         # Nothing may come from the build folder: no plugin override, no build tree.
-        cls.env = {k: v for k, v in os.environ.items() if k not in ("SHADECAST_IMAGE_PLUGIN", "PYTHONPATH")}
+        cls.env = plugins.without_variables({k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
         consumer = os.path.join(cls.tmp.name, "consumer")
         run(CMAKE, "-S", os.path.join(SOURCE, "docs/examples/consumer"), "-B", consumer,
             f"-DCMAKE_PREFIX_PATH={cls.prefix}", env=cls.env)
@@ -60,14 +64,44 @@ class InstalledPrefix(unittest.TestCase):
             with open(os.path.join(SOURCE, "docs/examples/consumer", name)) as f:
                 self.assertIn(f"```{fence} file=docs/examples/consumer/{name}\n{f.read()}```", doc, name)
 
+    def plugin_folder(self):
+        return os.path.join(self.prefix, self.libdir, "shadecast")
+
     def test_layout(self):
-        # Debian's multiarch folder for the libraries (lib/x86_64-linux-gnu), under any prefix.
-        libdir = "lib/" + run("gcc", "-print-multiarch").strip()
+        libdir = self.libdir
         for f in ("bin/shadecast", "include/shadecast/shadecast.h", libdir + "/cmake/shadecast/shadecastConfig.cmake",
-                  libdir + "/libshadecast.so", libdir + "/shadecast/libshadecast-images.so",
-                  PYTHON_DIR + "/shadecast/__init__.py", PYTHON_DIR + "/shadecast/__init__.pyi",
-                  PYTHON_DIR + "/shadecast/py.typed"):
+                  libdir + "/libshadecast.so", PYTHON_DIR + "/shadecast/__init__.py",
+                  PYTHON_DIR + "/shadecast/__init__.pyi", PYTHON_DIR + "/shadecast/py.typed"):
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, f)), f)
+        for name in plugins.VARIABLES:
+            self.assertTrue(os.path.isfile(os.path.join(self.plugin_folder(), name)), name)
+
+    def cli_spider(self, name, *args):
+        """The textured spider at width 100 by the installed command line: its channels."""
+        run(os.path.join(self.prefix, "bin/shadecast"), "render", plugins.spider(SOURCE), "--width", "100", *args,
+            "-o", self.out(name), "--quiet", env=self.env)
+        return exr.read_channels(self.out(name))
+
+    def assertSameChannels(self, got, want):
+        self.assertEqual(sorted(got), sorted(want))
+        for name in want:
+            self.assertTrue(exr.same_bits(got[name], want[name]), name)
+
+    def test_example_renders_the_textured_spider(self):
+        # libshadecast.so finds the texture plugin beside itself, in lib/<arch>/shadecast/,
+        # not beside the program that links it (before issue 32: "cannot load the texture system").
+        text = run(self.example, self.out("spider-api.exr"), plugins.spider(SOURCE), "width=100", env=self.env)
+        self.assertIn("validation held", text)
+        self.assertSameChannels(exr.read_channels(self.out("spider-api.exr")),
+                                self.cli_spider("spider-cli-aovs.exr", "--aov", "z,lights"))
+
+    def test_installed_python_renders_the_textured_spider(self):
+        env = dict(self.env, PYTHONPATH=os.path.join(self.prefix, PYTHON_DIR))
+        mapped = plugins.render_in_python(plugins.spider(SOURCE), self.out("spider-py.exr"), self.out("spider-py.jpg"),
+                                          100, env, self.tmp.name)
+        for name in plugins.VARIABLES:
+            self.assertEqual(mapped[name], {os.path.realpath(os.path.join(self.plugin_folder(), name))}, name)
+        self.assertSameChannels(exr.read_channels(self.out("spider-py.exr")), self.cli_spider("spider-cli.exr"))
 
     def test_example_centre_pixel_is_the_equation(self):
         # docs/api.md's sphere, head-on and lit from the eye: N = L = V at the centre

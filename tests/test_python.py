@@ -1,11 +1,13 @@
 """ctest python_module: the Python module from the build tree (PYTHONPATH=build/python)
 against the command line: the same bits as its EXR, every override doing what the
-option does, errors carrying its message, the GIL released while rendering.
+option does, errors carrying its message, the GIL released while rendering, both
+plugins found beside libshadecast.so.
 
 usage: test_python.py SHADECAST_BIN SOURCE_DIR"""
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -18,9 +20,11 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 import exr  # noqa: E402
+import plugins  # noqa: E402
 import shadecast  # noqa: E402
 
 CLI, SOURCE = (os.path.abspath(p) for p in sys.argv[1:3])
+BUILD = os.path.dirname(os.path.realpath(CLI))  # the command line, libshadecast.so and both plugins
 SHOWCASE = os.path.join(SOURCE, "scenes/showcase.json")
 
 
@@ -59,6 +63,48 @@ class ImagePluginOnlyWhenNeeded(unittest.TestCase):
                 self.assertNotIn("libshadecast-images", maps, name)
             maps = self.mapped_after_render(os.path.join(tmp, "x.jpg"))
             self.assertIn("libOpenImageIO", maps)
+
+
+class PluginsFound(unittest.TestCase):
+    """Issue 32: Python from the build tree finds both plugins as the command line does,
+    beside the binary that holds the core (here libshadecast.so, in build/), so the
+    textured spider renders, with the command line's bits; each variable, when set,
+    names the file that is used."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="shadecast-python-")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def render(self, env):
+        t = self.tmp.name
+        env = dict(env, PYTHONPATH=os.path.dirname(os.path.dirname(os.path.abspath(shadecast.__file__))))
+        return plugins.render_in_python(plugins.spider(SOURCE), os.path.join(t, "py.exr"), os.path.join(t, "py.jpg"),
+                                        100, env, t)
+
+    def test_the_textured_spider_beside_the_library(self):
+        mapped = self.render(plugins.without_variables(os.environ))
+        for name in plugins.VARIABLES:
+            self.assertEqual(mapped[name], {os.path.join(BUILD, name)}, name)
+        path = os.path.join(self.tmp.name, "cli.exr")
+        r = subprocess.run([CLI, "render", plugins.spider(SOURCE), "--width", "100", "-o", path, "--quiet"],
+                           capture_output=True, text=True, env=plugins.without_variables(os.environ))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        py, ref = exr.read_channels(os.path.join(self.tmp.name, "py.exr")), exr.read_channels(path)
+        self.assertEqual(sorted(py), sorted(ref))
+        for name in ref:
+            self.assertTrue(exr.same_bits(py[name], ref[name]), name)
+
+    def test_each_variable_names_the_file_used(self):
+        elsewhere = os.path.join(self.tmp.name, "elsewhere")
+        os.mkdir(elsewhere)
+        env = plugins.without_variables(os.environ)
+        for name, variable in plugins.VARIABLES.items():
+            env[variable] = shutil.copy(os.path.join(BUILD, name), elsewhere)
+        mapped = self.render(env)
+        for name, variable in plugins.VARIABLES.items():
+            self.assertEqual(mapped[name], {env[variable]}, variable)
 
 
 class SameBitsAsTheCli(unittest.TestCase):

@@ -6,10 +6,7 @@
 // that renders to EXR never loads OpenImageIO's ~260 libraries.
 #include "shadecast/shadecast.h"
 
-#include <dlfcn.h>
-
 #include <cmath>
-#include <filesystem>
 #include <new>
 #include <optional>
 #include <mutex>
@@ -52,17 +49,9 @@ struct Scene::Impl {
 
 namespace {
 
-// The folder of libshadecast.so itself, where its plugin is (image_plugin.h).
-std::string library_dir() {
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&version), &info) == 0 || !info.dli_fname) return {};
-  std::error_code ec;
-  const auto path = std::filesystem::canonical(info.dli_fname, ec);
-  return ec ? std::string() : path.parent_path().string();
-}
-
+// Found beside libshadecast.so, as the texture plugin is (base/plugin_loader.h).
 ImagePlugin& images() {
-  static ImagePlugin plugin(library_dir());
+  static ImagePlugin plugin;
   return plugin;
 }
 

@@ -1,6 +1,8 @@
 # base/: value types and the process's plumbing (files, memory, plugins), below every stage.
 shadecast_generated_header(plugin_paths "where the plugins are installed"
-  "#define SHADECAST_PLUGIN_LIBDIR \"${SHADECAST_PLUGIN_LIBDIR}\"\n#define SHADECAST_PLUGIN_RELDIR \"${SHADECAST_PLUGIN_RELDIR}\"\n")
+  "#define SHADECAST_PLUGIN_LIBDIR \"${SHADECAST_PLUGIN_LIBDIR}\"\n\
+#define SHADECAST_PLUGIN_FROM_BINDIR \"${SHADECAST_PLUGIN_FROM_BINDIR}\"\n\
+#define SHADECAST_PLUGIN_FROM_LIBDIR \"${SHADECAST_PLUGIN_FROM_LIBDIR}\"\n")
 add_library(shadecast_base STATIC allocator.cpp atomic_file.cpp content_hash.cpp input_file.cpp memory_stats.cpp
   plugin_loader.cpp)
 # include/: the installed API; src/: every stage's internal headers ("scene/mesh.h").

@@ -4,8 +4,6 @@
 // in one order, and never unloaded (the process ends first).
 #pragma once
 
-#include <string>
-
 namespace shadecast {
 
 struct PluginSpec {
@@ -17,13 +15,17 @@ struct PluginSpec {
   const char* purpose;      // for the message when none loads: "the image writers"
 };
 
-// The entry point's answer for `spec.abi`. Looked for, in order: at $env_var (a file);
-// in `library_dir` and its shadecast/ folder, when one is named (libshadecast.so's own
-// folder); beside the executable (the build folder); in ../lib/<arch>/shadecast/ from
-// it (an installed prefix, wherever it is); in the library folder the build was
-// configured to install into. Throws std::runtime_error naming every place tried (and
-// the address-space limit, where one is set: dlopen does not say it), or the file that
-// is not a shadecast plugin or is another build's.
-const void* load_plugin(const PluginSpec& spec, const std::string& library_dir = {});
+// The entry point's answer for `spec.abi`. Looked for, in order, the same for both
+// plugins and every front end: at $env_var (a file); beside the binary this code is
+// linked into, the program that holds the core (the command line) or libshadecast.so
+// (for the programs that link it and the Python module), wherever the running program
+// is (the build folder holds them all); in that binary's installed plugin folder,
+// lib/<arch>/shadecast/ of the prefix it is in, wherever the prefix is
+// (../lib/<arch>/shadecast/ from bin/shadecast, shadecast/ from
+// lib/<arch>/libshadecast.so); in the plugin folder the build was configured to install
+// into. Throws std::runtime_error naming every place tried (and the address-space
+// limit, where one is set: dlopen does not say it), or the file that is not a shadecast
+// plugin or is another build's.
+const void* load_plugin(const PluginSpec& spec);
 
 }  // namespace shadecast

@@ -8,10 +8,10 @@
 namespace shadecast {
 namespace {
 
-const ImageFunctions* load(const std::string& library_dir) {
+const ImageFunctions* load() {
   const PluginSpec spec{"libshadecast-images.so", "SHADECAST_IMAGE_PLUGIN", "shadecast_image_functions",
                         image_plugin_abi(), "image plugin", "the image writers"};
-  return static_cast<const ImageFunctions*>(load_plugin(spec, library_dir));
+  return static_cast<const ImageFunctions*>(load_plugin(spec));
 }
 
 }  // namespace
@@ -25,7 +25,7 @@ ImagePlugin::ImagePlugin(const ImageFunctions& linked) {
 }
 
 void ImagePlugin::start() {
-  if (!loaded_.valid()) loaded_ = std::async(std::launch::async, load, library_dir_).share();
+  if (!loaded_.valid()) loaded_ = std::async(std::launch::async, load).share();
 }
 
 const ImageFunctions& ImagePlugin::get() {

@@ -32,19 +32,12 @@ const char* image_plugin_abi();
 class ImagePlugin {
  public:
   ImagePlugin() = default;
-  // For a shared library that holds the core (libshadecast.so: programs and the Python
-  // module that link it): its own folder, where the plugin is looked for first.
-  explicit ImagePlugin(std::string library_dir) : library_dir_(std::move(library_dir)) {}
   // The plugin's code linked into this program (tests, benchmarks): nothing to load.
   explicit ImagePlugin(const ImageFunctions& linked);
 
   // Starts loading the plugin on a thread (for a command that knows it will need it:
-  // the parse of the scene hides the load). It is looked for, in order: at
-  // $SHADECAST_IMAGE_PLUGIN (a file); beside the library and in its shadecast/
-  // folder, when one was named (the build folder; an installed prefix's lib/ and
-  // lib/shadecast/); beside the executable (the build folder), in
-  // ../lib/<arch>/shadecast/ from the executable (an installed prefix, wherever it
-  // is), then in the library folder the build was configured to install into.
+  // the parse of the scene hides the load). It is looked for as base/plugin_loader.h
+  // says, first at $SHADECAST_IMAGE_PLUGIN (a file).
   void start();
   // Waits for the load (starting it first if need be); throws std::runtime_error naming
   // every place tried if it failed. The time this call waited is added to waited_s().
@@ -54,7 +47,6 @@ class ImagePlugin {
   double waited_s() const { return waited_s_; }
 
  private:
-  std::string library_dir_;
   std::shared_future<const ImageFunctions*> loaded_;
   double waited_s_ = 0;
 };

@@ -1,10 +1,10 @@
 // The texture files of a scene, opened as a TextureSampler (scene/texture_sampler.h)
 // through libshadecast-textures.so: OpenImageIO's TextureSystem and its ~260 libraries
 // are loaded only for a scene whose materials have maps, on the first such scene
-// (prepare_scene). The plugin is found as the image plugin is (io/image_plugin.h), at
-// $SHADECAST_TEXTURE_PLUGIN, beside the executable (the build folder), in
-// ../lib/<arch>/shadecast/ from it, or in the configured install folder, and refused
-// when it comes from another build. Tests link the implementation and register it.
+// (prepare_scene). The plugin is found as the image plugin is, as base/plugin_loader.h
+// says (first at $SHADECAST_TEXTURE_PLUGIN, a file; then beside the command line or
+// libshadecast.so, whichever holds this code), and refused when it comes from another
+// build. Tests link the implementation and register it.
 #pragma once
 
 #include <memory>
