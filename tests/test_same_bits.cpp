@@ -368,3 +368,49 @@ TEST_CASE("a ray through an edge two triangles share gets the same triangle at e
   }
   CHECK(settled == dirs.size());  // every ray here is within the edge band
 }
+
+TEST_CASE("every clone of the recomputed hit's batch gives the scalar function's bits", "[same-bits][exact-hit]") {
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<float> coord(-2, 2);
+  const Vec3 origin{0.25f, -0.5f, 3};
+  size_t lanes = 0, ready = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    RayPlaneBatch b;
+    Vec3 p[RayPlaneBatch::width][3], d[RayPlaneBatch::width];
+    for (int k = 0; k < RayPlaneBatch::width; ++k) {
+      for (Vec3& c : p[k]) c = {coord(rng), coord(rng), coord(rng) - 4};
+      // Rays through the triangle, near an edge, and some in its plane or degenerate.
+      const float u = std::uniform_real_distribution<float>(-0.1f, 1.1f)(rng);
+      const float v = std::uniform_real_distribution<float>(-0.1f, 1.1f)(rng) * (1 - u);
+      d[k] = normalize((1 - u - v) * p[k][0] + u * p[k][1] + v * p[k][2] - origin);
+      if (k == 5 && trial % 10 == 0) p[k][2] = p[k][1];  // degenerate
+      b.dx[k] = d[k].x, b.dy[k] = d[k].y, b.dz[k] = d[k].z;
+      b.ax[k] = p[k][0].x, b.ay[k] = p[k][0].y, b.az[k] = p[k][0].z;
+      b.bx[k] = p[k][1].x, b.by[k] = p[k][1].y, b.bz[k] = p[k][1].z;
+      b.cx[k] = p[k][2].x, b.cy[k] = p[k][2].y, b.cz[k] = p[k][2].z;
+    }
+    for (KernelClone clone : clones_of_this_cpu()) {
+      RayPlaneBatch out = b;
+      ray_plane_kernel(clone)(origin, out);
+      for (int k = 0; k < RayPlaneBatch::width; ++k) {
+        const RayPlanePoint r = ray_plane_point(origin, d[k], p[k][0], p[k][1], p[k][2]);
+        INFO("clone " << to_string(clone) << ", lane " << k);
+        CHECK(std::memcmp(&out.t[k], &r.t, sizeof(double)) == 0);
+        CHECK(std::memcmp(&out.u[k], &r.u, sizeof(double)) == 0);
+        CHECK(std::memcmp(&out.v[k], &r.v, sizeof(double)) == 0);
+        const bool expect_ready = r.valid && r.inside() >= edge_band;
+        CHECK(bool(out.ready[k]) == expect_ready);
+        if (expect_ready) {
+          const ExactHit e = exact_triangle_hit(r, origin, d[k], p[k][0], p[k][1], p[k][2]);
+          CHECK(std::memcmp(&out.hit_t[k], &e.t, sizeof(float)) == 0);
+          CHECK(std::memcmp(&out.hit_u[k], &e.u, sizeof(float)) == 0);
+          CHECK(std::memcmp(&out.hit_v[k], &e.v, sizeof(float)) == 0);
+          ++ready;
+        }
+        ++lanes;
+      }
+    }
+  }
+  CHECK(ready > lanes / 2);
+  CHECK(ready < lanes);  // some lanes near an edge, outside or degenerate: left to the caller
+}

@@ -85,7 +85,11 @@ struct Accel::Impl {
 };
 
 Accel::Accel(const Scene& scene, BuildQuality quality, CpuTarget target, HitValues values)
-    : impl_(std::make_unique<Impl>()), scene_(scene), target_(target), hit_values_(values) {
+    : impl_(std::make_unique<Impl>()),
+      scene_(scene),
+      target_(target),
+      hit_values_(values),
+      ray_plane_(ray_plane_kernel(target.kernels)) {
   Impl& d = *impl_;
   // A pinned ISA is Embree's `isa=` device config (rtcNewDevice(3)); otherwise Embree
   // picks the highest its build and the CPU have, which cpu_target.h's native_isa() names.
@@ -157,42 +161,104 @@ const Triangle& Accel::corners(const Hit& h, Vec3* p) const {
   return tri;
 }
 
-void Accel::settle_edge_tie(Vec3 origin, Vec3 dir, double t, double inside, Hit& h) const {
+void Accel::settle_edge_tie(Vec3 origin, Vec3 dir, double t, Hit& h) const {
   // Every triangle whose bounds reach the hit point is a candidate: those that hold it
   // (within rounding) always are, whatever Embree's BVH, so the winner is the same on
-  // every ISA. The radius only has to cover the point's float rounding.
+  // every ISA. The radius only has to cover the point's float rounding. Each candidate,
+  // the reported one too, is met by the same scalar code (ray_plane_point).
   const Vec3 p = origin + float(t) * dir;
   const float scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z), float(t)});
   RTCPointQuery query{p.x, p.y, p.z, 0.0f, 1e-6f * scale + 1e-30f};
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  EdgeTie tie{scene_, sphere_geom_, origin, dir, t, inside, h.geom, h.prim};
+  EdgeTie tie{scene_, sphere_geom_, origin, dir, t, -std::numeric_limits<double>::infinity(), h.geom, h.prim};
   rtcPointQuery(impl_->scene.get(), &query, &context, consider_candidate, &tie);
   h.geom = tie.geom, h.prim = tie.prim;
 }
 
 void Accel::recompute(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const {
+  // The triangles' hits, all lanes at once (a lane that met no triangle repeats the
+  // first that did); the triangles' corners first, then their positions, so that the
+  // loads of the 16 lanes overlap.
+  alignas(64) RayPlaneBatch batch;
+  const Triangle* tri[RayPlaneBatch::width];
+  const Mesh* mesh[RayPlaneBatch::width];
+  int first = -1;
+  for (int i = 0; i < count; ++i)
+    if (hits[i].geom != no_index && hits[i].geom != sphere_geom_) {
+      first = i;
+      break;
+    }
+  if (first >= 0) {
+    for (int i = 0; i < RayPlaneBatch::width; ++i) {
+      const int k = i < count && hits[i].geom != no_index && hits[i].geom != sphere_geom_ ? i : first;
+      mesh[i] = &scene_.meshes[hits[k].geom];
+      tri[i] = &mesh[i]->triangles[hits[k].prim];
+      batch.dx[i] = dirs[k].x, batch.dy[i] = dirs[k].y, batch.dz[i] = dirs[k].z;
+    }
+    for (int i = 0; i < RayPlaneBatch::width; ++i) {
+      const Vec3 *a = &mesh[i]->positions[tri[i]->v[0]], *b = &mesh[i]->positions[tri[i]->v[1]],
+                 *c = &mesh[i]->positions[tri[i]->v[2]];
+      batch.ax[i] = a->x, batch.ay[i] = a->y, batch.az[i] = a->z;
+      batch.bx[i] = b->x, batch.by[i] = b->y, batch.bz[i] = b->z;
+      batch.cx[i] = c->x, batch.cy[i] = c->y, batch.cz[i] = c->z;
+    }
+    ray_plane_(origin, batch);
+  }
   for (int i = 0; i < count; ++i) {
     Hit& h = hits[i];
     if (h.geom == no_index) continue;
-    ExactHit e;
     if (h.geom == sphere_geom_) {
       const Sphere& s = scene_.spheres[h.prim];
-      e = exact_sphere_hit(origin, dirs[i], s.center, s.radius);
+      const ExactHit e = exact_sphere_hit(origin, dirs[i], s.center, s.radius);
+      h.t = e.t, h.u = e.u, h.v = e.v;
+    } else if (batch.ready[i]) {
+      h.t = batch.hit_t[i], h.u = batch.hit_u[i], h.v = batch.hit_v[i];
     } else {
+      finish_near_edge(origin, dirs[i], batch.lane(i), h);
+    }
+  }
+}
+
+void Accel::settle_choices(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const {
+  // Embree's barycentrics are within about 1e-6 of the exact ones on every ISA, so a ray
+  // that they put farther than edge_band + that from every edge meets that triangle on
+  // every ISA; the rest are settled as recompute() settles them (which keeps a triangle
+  // that holds the point best).
+  constexpr float embree_error = 1e-5f;
+  for (int i = 0; i < count; ++i) {
+    Hit& h = hits[i];
+    if (h.geom == no_index) continue;
+    if (h.geom == sphere_geom_) {
+      const Sphere& s = scene_.spheres[h.prim];
+      const ExactHit e = exact_sphere_hit(origin, dirs[i], s.center, s.radius);
+      h.t = e.t, h.u = e.u, h.v = e.v;
+      continue;
+    }
+    if (std::min({h.u, h.v, 1 - h.u - h.v}) < float(edge_band) + embree_error) {
       Vec3 p[3];
       corners(h, p);
       const RayPlanePoint r = ray_plane_point(origin, dirs[i], p[0], p[1], p[2]);
-      // Near an edge Embree's ISAs may disagree on the triangle: the one holding the point in double.
-      if (r.valid && r.inside() < edge_band) {
-        const Hit reported = h;
-        settle_edge_tie(origin, dirs[i], r.t, r.inside(), h);
-        if (h.geom != reported.geom || h.prim != reported.prim) corners(h, p);
-      }
-      e = exact_triangle_hit(origin, dirs[i], p[0], p[1], p[2]);
+      if (r.valid) settle_edge_tie(origin, dirs[i], r.t, h);
     }
-    h.t = e.t, h.u = e.u, h.v = e.v;
+    h.t = h.u = h.v = 0;
   }
+}
+
+void Accel::finish_near_edge(Vec3 origin, Vec3 dir, RayPlanePoint r, Hit& h) const {
+  Vec3 p[3];
+  corners(h, p);
+  // Near an edge Embree's ISAs may disagree on the triangle: the one holding the point in double.
+  if (r.valid && r.inside() < edge_band) {
+    const Hit reported = h;
+    settle_edge_tie(origin, dir, r.t, h);
+    if (h.geom != reported.geom || h.prim != reported.prim) {
+      corners(h, p);
+      r = ray_plane_point(origin, dir, p[0], p[1], p[2]);
+    }
+  }
+  const ExactHit e = exact_triangle_hit(r, origin, dir, p[0], p[1], p[2]);
+  h.t = e.t, h.u = e.u, h.v = e.v;
 }
 
 void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, RayMode mode,
@@ -218,6 +284,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
                     : Hit{rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
     }
     if (values == HitValues::exact) recompute(origin, dirs, count, hits);
+    if (values == HitValues::choice) settle_choices(origin, dirs, count, hits);
     return;
   }
   alignas(64) RTCRayHit16 rh;
@@ -258,6 +325,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
     h.t = rh.ray.tfar[i];
   }
   if (values == HitValues::exact) recompute(origin, dirs, count, hits);
+  if (values == HitValues::choice) settle_choices(origin, dirs, count, hits);
 }
 
 }  // namespace shadecast

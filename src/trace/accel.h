@@ -17,6 +17,9 @@
 
 namespace shadecast {
 
+struct RayPlaneBatch;  // trace/exact_hit.h
+struct RayPlanePoint;
+
 struct Hit {
   uint32_t geom = no_index;  // mesh index; meshes.size() means the spheres; no_index: a miss
   uint32_t prim = 0;     // triangle (or sphere) index within it
@@ -25,10 +28,14 @@ struct Hit {
 };
 
 // Where a hit's t, u and v come from. `exact` (the renderer's): recomputed from the
-// primitive Embree chose, in double (exact_hit.h), the same bits on every ISA. `embree`:
-// Embree's own, which its AVX-512, AVX2 and SSE kernels round differently; only the
-// trace-only floor (render.h) and the benchmark that prices the recomputation use it.
-enum class HitValues { exact, embree };
+// primitive Embree chose, in double (exact_hit.h), the same bits on every ISA.
+// `choice`: only the choice made the same on every ISA (the triangle settled where the
+// ray is near an edge: settle_edge_tie), t, u, v of triangles left 0, for a frame that
+// reads none of them (flat and none shading without the Z, P AOVs or maps: render.cpp's
+// reads_hit_point); spheres still get their exact t. `embree`: Embree's own, which its
+// AVX-512, AVX2 and SSE kernels round differently; only the trace-only floor
+// (render.h) and the benchmark that prices the recomputation use it.
+enum class HitValues { exact, choice, embree };
 
 // How the BVH is built: Embree's default SAH build (`quality`, the best traversal) or
 // its Morton build (`fast`: RTC_BUILD_QUALITY_LOW, about 2.5x quicker to build, slower to
@@ -80,9 +87,14 @@ class Accel {
   // Replaces Embree's t, u, v of the hits [0, count) by exact_hit.h's; near an edge,
   // also Embree's choice of triangle by the one that holds the point (settle_edge_tie).
   void recompute(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const;
+  // HitValues::choice: the triangles settled where Embree's own barycentrics put the ray
+  // near an edge (within edge_band and the float error of Embree's values), t, u, v 0.
+  void settle_choices(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const;
   // `h` becomes the triangle around the ray's point (at `t`) that holds it deepest in
   // double, the lowest (geom, prim) on a tie: Embree's point query finds the candidates.
-  void settle_edge_tie(Vec3 origin, Vec3 dir, double t, double inside, Hit& h) const;
+  void settle_edge_tie(Vec3 origin, Vec3 dir, double t, Hit& h) const;
+  // A triangle hit the batch left to finish (a ray near an edge, or in the plane).
+  void finish_near_edge(Vec3 origin, Vec3 dir, RayPlanePoint r, Hit& h) const;
   const Triangle& corners(const Hit& h, Vec3* p) const;  // the hit triangle's, into p[3]
 
   struct Impl;
@@ -90,6 +102,7 @@ class Accel {
   const Scene& scene_;
   CpuTarget target_;
   HitValues hit_values_;
+  void (*ray_plane_)(Vec3, RayPlaneBatch&);  // exact_hit.h's kernel, the clone of target_.kernels
   uint32_t sphere_geom_;
 };
 

@@ -298,6 +298,16 @@ std::vector<uint32_t> first_face_ids(const Scene& scene) {
   return first;
 }
 
+// Whether a frame reads a triangle hit's point (t, u, v): Gouraud and Phong interpolate
+// with its barycentrics, the Z and P AOVs store it, maps look up at it. Flat and none
+// read only which triangle was hit (Accel's HitValues::choice, which spares the
+// recomputation: bench/targets).
+namespace {
+bool reads_hit_point(const RenderSettings& s, const FeatureSet& f) {
+  return s.shading == ShadingMode::gouraud || s.shading == ShadingMode::phong || s.aovs.z || s.aovs.p || f.textured;
+}
+}  // namespace
+
 Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings& settings, RenderReport* report,
                    const TileProgress& on_tile) {
   const FeatureSet features = derive_features(scene, settings);
@@ -338,7 +348,10 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
                                   settings.interpolation == Interpolation::screen, accel.sphere_geometry(),
                                   settings.polygons, next_frame_id(), 1.0f / float(settings.supersample)};
     const Frame frame{settings,         surfaces, lighting, first_id, first_face, scene.origin,
-                      scene.background, 1 + fb.layer_set.count(), RayMode::packet16_coherent, accel.hit_values()};
+                      scene.background, 1 + fb.layer_set.count(), RayMode::packet16_coherent,
+                      accel.hit_values() == HitValues::embree ? HitValues::embree
+                      : reads_hit_point(settings, features)   ? HitValues::exact
+                                                              : HitValues::choice};
     // A scene with maps: the textured tile loop (features.h), with either kernel.
     r.nonfinite_pixels =
         features.textured
