@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "helpers.h"
 #include "base/cpu_target.h"
 #include "scene/lights.h"
 #include "scene/scene_loader.h"
@@ -413,4 +415,44 @@ TEST_CASE("every clone of the recomputed hit's batch gives the scalar function's
   }
   CHECK(ready > lanes / 2);
   CHECK(ready < lanes);  // some lanes near an edge, outside or degenerate: left to the caller
+}
+
+TEST_CASE("SHADECAST_ISA pins the ISA; info, --stats and --stats-json say which ran; a bad value is one message",
+          "[same-bits][cli]") {
+  testing::TempDir dir;
+  const std::string scene = std::string(SHADECAST_SOURCE_DIR) + "/scenes/quad-roll.json";
+  // info --json: what a render here would run, pinned or native.
+  auto r = testing::run_shadecast("info " + scene + " --json", dir, "SHADECAST_ISA=sse2");
+  REQUIRE(r.exit_code == 0);
+  const std::string native = to_string(native_isa());
+  CHECK_THAT(r.output, Catch::Matchers::Contains(R"("isa": {)"));
+  CHECK_THAT(r.output, Catch::Matchers::Contains(R"("embree": "sse2",)"));
+  CHECK_THAT(r.output, Catch::Matchers::Contains(R"("kernels": "baseline",)"));
+  CHECK_THAT(r.output, Catch::Matchers::Contains(R"("pinned": true)"));
+  r = testing::run_shadecast("info " + scene, dir, "SHADECAST_ISA=native");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("isa             embree " + native + ", kernels " +
+                                                 to_string(kernel_clone_of(native_isa())) + " (native)"));
+  // render --stats and --stats-json: what did run.
+  r = testing::run_shadecast("render " + scene + " -o " + dir.file("q.exr") + " --width 32 --stats --stats-json " +
+                                 dir.file("stats.json"),
+                             dir, "SHADECAST_ISA=sse4.2");
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Matchers::Contains("isa           embree sse4.2, kernels baseline (pinned by SHADECAST_ISA)"));
+  std::ifstream in(dir.file("stats.json"));
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(json, Catch::Matchers::Contains(R"("embree": "sse4.2")"));
+  // A name not in the table, or a level the CPU cannot run: exit 1, the variable named,
+  // nothing written.
+  r = testing::run_shadecast("render " + scene + " -o " + dir.file("bad.exr"), dir, "SHADECAST_ISA=avx3");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::Matchers::Contains(
+                           "SHADECAST_ISA=avx3: not a level this build knows (expected one of: native, sse2, sse4.2, "
+                           "avx2, avx512)"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad.exr")));
+  if (!cpu_supports(Isa::avx512)) {
+    r = testing::run_shadecast("info " + scene, dir, "SHADECAST_ISA=avx512");
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Catch::Matchers::Contains("SHADECAST_ISA=avx512: this CPU cannot run avx512"));
+  }
 }

@@ -62,7 +62,7 @@ def _options(overrides):
 
 
 def render_with_stats(scene, output=None, preview=None, exr_compression="none", **overrides):
-    """render(), and what `render --stats` says about it (kernel, feature set, times)."""
+    """render(), and what `render --stats` says about it (kernel, feature set, times, isa)."""
     output, preview = (None if p is None else _os.fspath(p) for p in (output, preview))
     outputs = [p for p in (output, preview) if p is not None]
     exr_compression = "none" if exr_compression is None else exr_compression

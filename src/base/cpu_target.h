@@ -3,7 +3,7 @@
 // it (docs/numerics.md, "The same bits on every CPU"): Embree chooses the primitive and
 // the hit is recomputed from it (trace/exact_hit.h), and the kernel clones round alike.
 // Pinning is for tests that prove that, and for farms that want one code path on every
-// node: SHADECAST_ISA=native|sse2|sse4.2|avx2|avx512 (docs/cli.md, "Environment").
+// node: SHADECAST_ISA=native|sse2|sse4.2|avx2|avx512 (docs/numerics.md, "Pinning the ISA").
 #pragma once
 
 #include <string>
