@@ -167,17 +167,18 @@ class PinnedIsa(unittest.TestCase):
     def test_pinned_render_says_so_and_gives_the_native_bits(self):
         code = ("import sys, shadecast, numpy as np; f, s = shadecast.render_with_stats(sys.argv[1], width=160, "
                 "aov='z,n,id'); print(s['isa']); np.save(sys.argv[2], np.concatenate([f['rgba'].ravel(), "
-                "f['Z'].ravel(), f['N'].ravel(), f['id'].ravel().view(np.float32)]))")
+                "f['Z'].ravel(), f['N'].ravel(), f['id'].ravel().view(np.float32)]).view(np.uint32))")
         with tempfile.TemporaryDirectory() as d:
-            out = os.path.join(d, "pinned.npy")
-            env = dict(os.environ, SHADECAST_ISA="sse2")
-            p = subprocess.run([sys.executable, "-c", code, SHOWCASE, out], capture_output=True, text=True, env=env)
-            self.assertEqual(p.returncode, 0, p.stderr)
-            self.assertEqual(p.stdout.strip(), "embree sse2, kernels baseline (pinned by SHADECAST_ISA)")
-            f, s = shadecast.render_with_stats(SHOWCASE, width=160, aov="z,n,id")
-            self.assertIn("(native)", s["isa"])
-            native = np.concatenate([f["rgba"].ravel(), f["Z"].ravel(), f["N"].ravel(), f["id"].ravel().view(np.float32)])
-            self.assertTrue(np.array_equal(np.load(out).view(np.uint32), native.view(np.uint32)))
+            bits, said = {}, {}
+            for isa in ("sse2", "native"):  # each in a fresh interpreter, whatever this one's pin
+                out = os.path.join(d, isa + ".npy")
+                p = subprocess.run([sys.executable, "-c", code, SHOWCASE, out], capture_output=True, text=True,
+                                   env=dict(os.environ, SHADECAST_ISA=isa))
+                self.assertEqual(p.returncode, 0, p.stderr)
+                said[isa], bits[isa] = p.stdout.strip(), np.load(out)
+            self.assertEqual(said["sse2"], "embree sse2, kernels baseline (pinned by SHADECAST_ISA)")
+            self.assertTrue(said["native"].endswith("(native)"), said["native"])
+            self.assertTrue(np.array_equal(bits["sse2"], bits["native"]))
 
 
 class Overrides(unittest.TestCase):
