@@ -209,15 +209,19 @@ void Accel::recompute(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const
     Hit& h = hits[i];
     if (h.geom == no_index) continue;
     if (h.geom == sphere_geom_) {
-      const Sphere& s = scene_.spheres[h.prim];
-      const ExactHit e = exact_sphere_hit(origin, dirs[i], s.center, s.radius);
-      h.t = e.t, h.u = e.u, h.v = e.v;
+      place_on_sphere(origin, dirs[i], h);
     } else if (batch.ready[i]) {
       h.t = batch.hit_t[i], h.u = batch.hit_u[i], h.v = batch.hit_v[i];
     } else {
       finish_near_edge(origin, dirs[i], batch.lane(i), h);
     }
   }
+}
+
+void Accel::place_on_sphere(Vec3 origin, Vec3 dir, Hit& h) const {
+  const Sphere& s = scene_.spheres[h.prim];
+  const ExactHit e = exact_sphere_hit(origin, dir, s.center, s.radius);
+  h.t = e.t, h.u = e.u, h.v = e.v;
 }
 
 void Accel::settle_choices(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const {
@@ -230,9 +234,7 @@ void Accel::settle_choices(Vec3 origin, const Vec3* dirs, int count, Hit* hits) 
     Hit& h = hits[i];
     if (h.geom == no_index) continue;
     if (h.geom == sphere_geom_) {
-      const Sphere& s = scene_.spheres[h.prim];
-      const ExactHit e = exact_sphere_hit(origin, dirs[i], s.center, s.radius);
-      h.t = e.t, h.u = e.u, h.v = e.v;
+      place_on_sphere(origin, dirs[i], h);
       continue;
     }
     if (std::min({h.u, h.v, 1 - h.u - h.v}) < float(edge_band) + embree_error) {

@@ -93,6 +93,7 @@ class Accel {
   // `h` becomes the triangle around the ray's point (at `t`) that holds it deepest in
   // double, the lowest (geom, prim) on a tie: Embree's point query finds the candidates.
   void settle_edge_tie(Vec3 origin, Vec3 dir, double t, Hit& h) const;
+  void place_on_sphere(Vec3 origin, Vec3 dir, Hit& h) const;  // exact_sphere_hit's t
   // A triangle hit the batch left to finish (a ray near an edge, or in the plane).
   void finish_near_edge(Vec3 origin, Vec3 dir, RayPlanePoint r, Hit& h) const;
   const Triangle& corners(const Hit& h, Vec3* p) const;  // the hit triangle's, into p[3]
