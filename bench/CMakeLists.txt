@@ -13,6 +13,12 @@ add_executable(texture_lookups texture_lookups.cpp)
 target_link_libraries(texture_lookups PRIVATE shadecast_images shadecast_textures CLI11::CLI11)
 add_executable(parse_only parse_only.cpp)
 target_link_libraries(parse_only PRIVATE tinyobjloader::tinyobjloader_double)
+# The EXR write against one checked write of its bytes, before and after issue 34.
+add_executable(writes writes.cpp)
+target_link_libraries(writes PRIVATE shadecast_images CLI11::CLI11 OpenEXR::OpenEXR)
+if(SHADECAST_BUILD_TESTS)
+  add_test(NAME bench_smoke_writes COMMAND writes --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_writes.md)
+endif()
 add_executable(targets targets.cpp)
 target_link_libraries(targets PRIVATE shadecast_images CLI11::CLI11)
 target_compile_definitions(targets PRIVATE SHADECAST_EXE="$<TARGET_FILE:shadecast>"

@@ -320,3 +320,46 @@ TEST_CASE("check_outputs: each output against the inputs and against each other"
                     Catch::Contains("is the input file"));
   CHECK_NOTHROW(sc::check_outputs({{"/dev/null", "-o"}, {"/dev/null", "--stats-json"}}, {scene}));
 }
+
+TEST_CASE("CheckedFile gathers pieces that follow one another into large writes, a seek back at its place",
+          "[atomic_file][writes]") {
+  testing::TempDir dir;
+  const std::string target = dir.file("out.bin");
+  // 10 MB in 70-byte pieces (a scanline chunk's size order), then a table written back
+  // at offset 8, as OpenEXR's line offset table is.
+  const size_t piece = 70, pieces = 150000;
+  std::string expected(piece * pieces, '\0');
+  for (size_t i = 0; i < expected.size(); ++i) expected[i] = char(i * 7 + i / 977);
+  const std::string table(640, 't');
+  expected.replace(8, table.size(), table);
+  const size_t before = sc::checked_file_system_writes();
+  sc::write_atomically(target, [&](const std::string& tmp) {
+    sc::CheckedFile file(tmp, target);
+    std::string original = expected;
+    for (size_t i = 0; i < 8 + table.size(); ++i) original[i] = char(i * 7 + i / 977);
+    for (size_t i = 0; i < pieces; ++i) file.write_at(original.data() + i * piece, piece, i * piece);
+    file.write_at(table.data(), table.size(), 8);
+    file.close_or_throw();
+  });
+  const size_t writes = sc::checked_file_system_writes() - before;
+  // ceil(10.5 MB / 4 MiB) = 3 gathered writes, then the table: 4 (a piece a call was 150,001).
+  CHECK(writes == expected.size() / sc::CheckedFile::write_piece + 2);
+  std::ifstream in(target, std::ios::binary);
+  CHECK(std::string(std::istreambuf_iterator<char>(in), {}) == expected);
+
+  // A piece as large as the buffer goes straight through: one call.
+  const size_t before_large = sc::checked_file_system_writes();
+  sc::write_bytes_atomically(target, expected.data(), expected.size());
+  CHECK(sc::checked_file_system_writes() - before_large == 1);
+
+  // A stream still refuses a piece out of order, gathered bytes or not.
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  const std::string pipe_path = "/proc/self/fd/" + std::to_string(fds[1]);
+  sc::CheckedFile stream(pipe_path, "pipe");
+  stream.write_at("abcd", 4, 0);
+  stream.write_at("ef", 2, 2);
+  CHECK_THROWS_WITH(stream.close_or_throw(), Catch::Contains("seek failed"));
+  ::close(fds[0]);
+  ::close(fds[1]);
+}

@@ -6,15 +6,21 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
 
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "helpers.h"
+#include "base/atomic_file.h"
 #include "shadecast/base/error.h"
 #include "io/band_assembly.h"
 #include "io/exr_file.h"
@@ -407,4 +413,95 @@ TEST_CASE("assemble refuses a forged band split before allocating from it", "[im
   part.attributes = {{"shadecast:tile", "0/2147483647"}};
   CHECK_THROWS_WITH(check_bands({part}, {"p0.exr"}),
                     Contains("p0.exr") && Contains("more bands than the frame's 4 rows"));
+}
+
+namespace {
+// A frame-like image written whole: float R, G, B, A with smooth gradients and noise in
+// the low bits (so zip and piz have work to do) and a uint32 id channel, 5 MB.
+Image large_image(const std::string& compression) {
+  Image im;
+  im.full_width = im.width = 640;
+  im.full_height = im.height = 400;
+  im.compression = compression;
+  im.channels = {{"A", ChannelType::float32}, {"B", ChannelType::float32}, {"G", ChannelType::float32},
+                 {"R", ChannelType::float32}, {"id", ChannelType::uint32}};
+  im.attributes = {{"shadecast:version", "0.1.0"}};
+  uint32_t noise = 12345;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      for (size_t c = 0; c < im.channels.size(); ++c) {
+        noise = noise * 1664525u + 1013904223u;
+        float v = float(x + 2 * y + int(c)) / 1440.0f;
+        uint32_t w;
+        std::memcpy(&w, &v, 4);
+        im.words.push_back(c == 4 ? uint32_t(x / 8 + y / 8 * 80) : (w & ~0xffu) | (noise >> 24));
+      }
+  return im;
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+}  // namespace
+
+TEST_CASE("the EXR writer hands the checked file a few large pieces, the bytes OpenEXR's own file writer gives",
+          "[image][exr][writes]") {
+  testing::TempDir dir;
+  for (const std::string& compression : exr_compressions()) {
+    INFO(compression);
+    const Image image = large_image(compression);
+    const std::string ours = dir.file("ours-" + compression + ".exr"), ref = dir.file("ref-" + compression + ".exr");
+    const size_t before = checked_file_system_writes();
+    write_exr(ours, image);
+    const size_t writes = checked_file_system_writes() - before;
+    const size_t size = std::filesystem::file_size(ours);
+    // One write a CheckedFile::write_piece, the line offset table written back, and the
+    // piece the table's write cut: OpenEXR itself made about 1,200 pieces (3 a chunk).
+    CHECK(writes <= size / CheckedFile::write_piece + 3);
+
+    // OpenEXR's own writer (its std::ofstream, every piece at its place) on the same
+    // header and pixels: the same bytes, so gathering changed nothing on disk.
+    const Imf::Header header = Imf::InputFile(ours.c_str()).header();
+    {
+      Imf::OutputFile out(ref.c_str(), header);
+      Imf::FrameBuffer fb;
+      const size_t stride = image.channels.size() * 4;
+      for (size_t c = 0; c < image.channels.size(); ++c)
+        fb.insert(image.channels[c].name,
+                  Imf::Slice(image.channels[c].type == ChannelType::uint32 ? Imf::UINT : Imf::FLOAT,
+                             reinterpret_cast<char*>(const_cast<uint32_t*>(image.words.data() + c)), stride,
+                             stride * size_t(image.width)));
+      out.setFrameBuffer(fb);
+      out.writePixels(image.height);
+    }
+    CHECK(file_bytes(ours) == file_bytes(ref));
+
+    // And OpenEXR reads every channel back bit for bit.
+    Imf::InputFile in(ours.c_str());
+    std::vector<uint32_t> back(image.words.size(), 0xdeadbeef);
+    Imf::FrameBuffer fb;
+    const size_t stride = image.channels.size() * 4;
+    for (size_t c = 0; c < image.channels.size(); ++c)
+      fb.insert(image.channels[c].name,
+                Imf::Slice(image.channels[c].type == ChannelType::uint32 ? Imf::UINT : Imf::FLOAT,
+                           reinterpret_cast<char*>(back.data() + c), stride, stride * size_t(image.width)));
+    in.setFrameBuffer(fb);
+    in.readPixels(0, image.height - 1);
+    CHECK(std::memcmp(back.data(), image.words.data(), back.size() * 4) == 0);
+  }
+}
+
+TEST_CASE("the PNG writer hands the checked file the whole preview in one piece", "[image][png][writes]") {
+  testing::TempDir dir;
+  PreviewImage p;
+  p.width = 640;
+  p.height = 400;
+  uint32_t noise = 1;
+  for (int i = 0; i < p.width * p.height * 3; ++i) p.rgb.push_back(uint8_t((noise = noise * 1664525u + 1013904223u) >> 24));
+  const size_t before = checked_file_system_writes();
+  write_png(dir.file("p.png"), p);
+  const size_t writes = checked_file_system_writes() - before;
+  REQUIRE(std::filesystem::file_size(dir.file("p.png")) > 700000);  // noise: libpng made ~95 IDAT chunks
+  CHECK(writes == 1);
 }

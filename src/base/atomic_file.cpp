@@ -93,6 +93,9 @@ void unlink_temporary_files(int sig, siginfo_t* info, void* context) {
   std::raise(sig);
 }
 
+// Every CheckedFile's write(2) and pwrite(2) calls (checked_file_system_writes).
+std::atomic<size_t> system_writes{0};
+
 // Keeps the errno of a failed call for the message built after the cleanup.
 std::string reason(int error) { return std::strerror(error); }
 
@@ -196,12 +199,30 @@ void CheckedFile::write_at(const void* data, size_t size, size_t offset) {
     error_ = EINTR;  // a signal whose handler let the process go on (Python's): stop here
     return;
   }
-  if (!failed() && stream_ && offset != streamed_) {
+  if (!failed() && stream_ && offset != streamed_ + gathered_.size()) {
     failed_step_ = "seek";  // the format goes back to fill in a table: a stream cannot
     error_ = ESPIPE;
     return;
   }
+  if (failed()) return;
+  if (!gathered_.empty() && offset != gathered_at_ + gathered_.size()) write_out();  // a seek
+  if (gathered_.size() + size > write_piece) write_out();
+  if (size >= write_piece) return write_through(p, size, offset);
+  if (gathered_.empty()) {
+    gathered_at_ = offset;
+    gathered_.reserve(write_piece);  // once: the pages are touched only as they fill
+  }
+  gathered_.insert(gathered_.end(), p, p + size);
+}
+
+void CheckedFile::write_out() {
+  if (!gathered_.empty()) write_through(gathered_.data(), gathered_.size(), gathered_at_);
+  gathered_.clear();
+}
+
+void CheckedFile::write_through(const char* p, size_t size, size_t offset) {
   while (size > 0 && !failed()) {
+    system_writes.fetch_add(1, std::memory_order_relaxed);
     const ssize_t n = stream_ ? ::write(fd_, p, size) : ::pwrite(fd_, p, size, off_t(offset));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
@@ -217,6 +238,8 @@ void CheckedFile::write_at(const void* data, size_t size, size_t offset) {
 }
 
 void CheckedFile::close_or_throw() {
+  if (fd_ >= 0 && !failed()) write_out();
+  gathered_ = {};
   // close reports what a network or quota-limited file system found only now.
   if (fd_ >= 0 && ::close(fd_) != 0 && !failed()) {
     failed_step_ = "close";
@@ -227,6 +250,8 @@ void CheckedFile::close_or_throw() {
     throw std::runtime_error(fmt::format("{}: cannot write the file: {} failed ({}{})", path_, failed_step_,
                                          std::strerror(error_), error_ == EFBIG ? file_size_limit() : ""));
 }
+
+size_t checked_file_system_writes() { return system_writes.load(std::memory_order_relaxed); }
 
 void write_bytes_atomically(const std::string& path, const void* data, size_t size) {
   write_atomically(path, [&](const std::string& tmp) {

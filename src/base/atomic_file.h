@@ -28,10 +28,26 @@ void write_atomically(const std::string& path, const std::function<void(const st
 // reason). A writer handed a CheckedFile never sees the failure itself: libjpeg's
 // default error_exit ends the process on a failed write, and OpenImageIO's PNG writer
 // ignores one.
+//
+// The writers hand over a scanline, a chunk header or a 4-byte count at a time (OpenEXR
+// made ~20,000 write_at calls for a 1080p frame, each a pwrite); so write_at gathers
+// pieces that follow one another into one buffer of write_piece bytes and the system
+// sees one write(2) per buffer. A piece that does not follow (OpenEXR going back to fill
+// in its line offset table) writes the buffer out first, so the bytes and their order
+// on disk are the writer's; a piece as large as the buffer goes straight through.
+// close_or_throw writes what is left before the close. A signal is still seen by the
+// next write_at, a failure still kept and thrown by close_or_throw.
 class CheckedFile {
  public:
+  // The most bytes gathered before one write(2): large enough that the calls cost
+  // nothing beside the copy into the page cache, small enough to stay in the cache
+  // between the writer's copy and the kernel's.
+  static constexpr size_t write_piece = size_t(4) << 20;
+
   // Opens `tmp` (write_atomically's temporary path) for writing; `path` is for messages.
   CheckedFile(const std::string& tmp, const std::string& path);
+  // Without close_or_throw (a writer threw): the bytes still gathered are dropped, as
+  // write_atomically removes the file.
   ~CheckedFile();
   CheckedFile(const CheckedFile&) = delete;
   CheckedFile& operator=(const CheckedFile&) = delete;
@@ -41,6 +57,9 @@ class CheckedFile {
   void close_or_throw();
 
  private:
+  void write_out();                                            // the gathered bytes, if any
+  void write_through(const char* p, size_t size, size_t offset);  // the checked system calls
+
   int fd_ = -1;
   std::string path_;
   const char* failed_step_ = nullptr;
@@ -48,7 +67,13 @@ class CheckedFile {
   unsigned signals_before_ = 0;
   bool stream_ = false;  // a pipe or terminal: written in order, never at an offset
   size_t streamed_ = 0;
+  std::vector<char> gathered_;  // bytes for [gathered_at_, gathered_at_ + size), not yet written
+  size_t gathered_at_ = 0;
 };
+
+// The write(2) and pwrite(2) calls every CheckedFile in this process has made (what the
+// tests bound: a frame goes to disk in a few large pieces, not a call a scanline).
+size_t checked_file_system_writes();
 
 // Writes `size` bytes to `path` the same way, through a CheckedFile, so a short file
 // never replaces a good one.

@@ -71,9 +71,22 @@ class CheckedStream final : public Imf::OStream {
   uint64_t pos_ = 0;
 };
 
-// OpenEXR's threads compress the chunks; with no compression there is nothing to share.
+// OpenEXR's threads compress (or decompress) the chunks while the calling thread hands
+// them to the file; with no compression there is nothing to share. OpenEXR's pool has
+// no threads until setGlobalThreadCount (a file's own count only sizes its line
+// buffers: before, zip and piz ran on the calling thread alone), so it is started here,
+// once, on the first compressed file or pixel read: a process that writes `none` or
+// reads only headers (`--skip-existing`) starts no thread for it. One per core: the
+// write follows the frame, so TBB's threads are idle by then, and the calling thread
+// only copies finished chunks into the CheckedFile.
 int exr_threads(const std::string& compression) {
-  return compression == "none" ? 0 : int(std::max(1u, std::thread::hardware_concurrency()));
+  if (compression == "none") return 0;
+  static const int threads = [] {
+    const int n = int(std::max(1u, std::thread::hardware_concurrency()));
+    if (Imf::globalThreadCount() < n) Imf::setGlobalThreadCount(n);
+    return n;
+  }();
+  return threads;
 }
 
 Imf::FrameBuffer slices(const Image& image, const Imath::Box2i& window, uint32_t* words) {
@@ -159,7 +172,7 @@ void write_exr(const std::string& path, const Image& image) {
 
 Image read_exr(const std::string& path, bool pixels) {
   return read_checked(path, [&] {
-    Imf::InputFile in(path.c_str(), exr_threads("zip"));
+    Imf::InputFile in(path.c_str(), pixels ? exr_threads("zip") : 0);
     const Imf::Header& h = in.header();
     check_header(h, path);
     Image image;

@@ -15,7 +15,8 @@ namespace shadecast {
 // Written under a temporary name through base/atomic_file's CheckedFile (every write
 // and the close checked) and renamed into place: scanlines in increasing y, the image's
 // channels and attributes, its compression (none, rle, zips, zip or piz), compressed
-// on OpenEXR's threads (one per core).
+// on OpenEXR's threads (one per core, started on the first compressed file), handed to
+// the CheckedFile in OpenEXR's pieces, which it gathers into a few large writes.
 void write_exr(const std::string& path, const Image& image);
 
 // One of shadecast's own EXR files: the header, and the pixels when `pixels` is set.
