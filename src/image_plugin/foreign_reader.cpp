@@ -8,6 +8,8 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include "base/image_budget.h"
+#include "base/muted_stderr.h"
 #include "io/image_formats.h"
 
 namespace shadecast {
@@ -38,6 +40,15 @@ const char* format_by_magic(const std::string& path) {
   return nullptr;
 }
 
+// What the decoder recorded, on one line.
+std::string decoder_error(OIIO::ImageInput& in) {
+  std::string e = in.geterror();
+  while (!e.empty() && e.back() == '\n') e.pop_back();
+  for (char& c : e)
+    if (c == '\n') c = ';';
+  return e.empty() ? std::string("the decoder stopped short of the pixels its header claims") : e;
+}
+
 }  // namespace
 
 ImageFile read_image(const std::string& path) {
@@ -45,6 +56,11 @@ ImageFile read_image(const std::string& path) {
   if (!format)
     throw std::runtime_error(
         fmt::format("{}: not an image shadecast reads (no EXR, PNG, JPEG or TIFF magic number at its start)", path));
+  // OpenImageIO's "OIIO DEBUG:" lines and libpng's own "libpng error:" lines stay
+  // quiet: the decoder's error is thrown once, naming the file.
+  static const bool quiet = OIIO::attribute("debug", 0);
+  (void)quiet;
+  const MutedStderr muted;
   auto in = OIIO::ImageInput::create(format);
   OIIO::ImageSpec opened;
   if (!in || !in->open(path, opened))
@@ -73,10 +89,19 @@ ImageFile read_image(const std::string& path) {
   }
   if (index[3] < 0 && spec.alpha_channel >= 0) index[3] = spec.alpha_channel;
   f.has_alpha = index[3] >= 0;
+  // Sized before it is decoded (base/image_budget.h): the float channels and the RGBA
+  // are held at once. A forged JPEG header claiming 65500 x 65500 was "out of memory".
+  const std::string too_large = image_budget_refusal(
+      {uint64_t(f.width), uint64_t(f.height), uint64_t(std::max(spec.depth, 1)), uint64_t(f.channels),
+       (uint64_t(f.channels) + 4) * sizeof(float)});
+  if (!too_large.empty()) throw std::runtime_error(fmt::format("{}: {}", path, too_large));
+  if (spec.depth != 1) throw std::runtime_error(fmt::format("{}: a volume image ({} slices)", path, spec.depth));
   const size_t nc = size_t(f.channels);
   std::vector<float> px(size_t(f.width) * size_t(f.height) * nc);
-  const bool ok = in->read_image(0, 0, 0, f.channels, OIIO::TypeDesc::FLOAT, px.data());
-  const std::string err = ok ? "" : in->geterror();
+  // Any error the decoder records refuses the image: its JPEG reader fills a truncated
+  // file's missing rows, records the error and still answers true.
+  const bool ok = in->read_image(0, 0, 0, f.channels, OIIO::TypeDesc::FLOAT, px.data()) && !in->has_error();
+  const std::string err = ok ? "" : decoder_error(*in);
   in->close();
   if (!ok) throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, err));
   f.rgba.assign(size_t(f.width) * size_t(f.height) * 4, 1.0f);

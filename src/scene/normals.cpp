@@ -1,6 +1,11 @@
 #include "scene/normals.h"
 
+#include <array>
+#include <atomic>
+#include <bit>
 #include <charconv>
+#include <map>
+#include <tuple>
 #include <span>
 #include <cmath>
 #include <unordered_map>
@@ -96,6 +101,8 @@ struct Faces {
   uint32_t group(size_t f) const { return m.face_groups.empty() ? 1 : m.face_groups[f]; }
 };
 
+std::atomic<uint64_t> work_done{0};  // normals_work()
+
 // Items (faces or triangles) per OBJ position, in item order: a compressed table.
 struct ByPosition {
   std::vector<uint32_t> start, items;
@@ -141,6 +148,131 @@ Vec3 selected_average(std::span<const uint32_t> items, Counts&& counts, NormalOf
   }
   return normalize_or(sum, first == Vec3{0, 0, 0} ? Vec3{0, 0, 1} : first, cancelled_length2);
 }
+
+// The per-face rules in linear time at any valence. A corner's N_v is the sum, in item
+// order, of the normals of the faces at its position it shares a normal with; scanning
+// every face there for every corner was quadratic in the valence (a 100k-triangle fan:
+// 37 s). Corners whose counted faces are the same set get the same bits, so at a busy
+// position the sum is computed once per set and reused: one set per smoothing group
+// (`obj`), one per distinct face normal (crease: whether g counts depends on f only
+// through f's normal, when f counts itself by the test), one for the whole position when
+// every pair of its normals is provably within the crease, and a face's own corners alone
+// (`faces`, group 0). Nothing is summed differently, so every bit is as before; a small
+// valence is still scanned (cheaper than a lookup).
+class CornerNormals {
+ public:
+  static constexpr size_t busy = 32;  // faces at a position from which sets are shared
+
+  CornerNormals(const Faces& faces, NormalsRule rule, const ByPosition& face_at, const ByPosition& triangle_at)
+      : faces_(faces),
+        rule_(rule),
+        cos_crease_(std::cos(double(rule.crease_deg) * 3.14159265358979323846 / 180.0)),
+        face_at_(face_at),
+        triangle_at_(triangle_at) {}
+
+  // The normals (polygons counted, triangles counted) of face f's corner at position p.
+  std::pair<Vec3, Vec3> at(size_t f, uint32_t p) {
+    const Vec3 n = faces_.normal(f);
+    using K = NormalsRule::Kind;
+    const bool own = rule_.kind == K::faces || (rule_.kind == K::obj && faces_.group(f) == 0) ||
+                     (rule_.kind == K::crease && n == Vec3{0, 0, 0} && cos_crease_ > 0);
+    if (own) return own_average(f, p);
+    if (face_at_.at(p).size() < busy) return scan(f, p);
+    std::array<uint32_t, 5> key{p, 0, 0, 0, 0};
+    if (rule_.kind == K::obj) {
+      key[1] = 1, key[2] = faces_.group(f);
+    } else if (n != Vec3{0, 0, 0} && all_within_crease(p)) {
+      key[1] = 2;
+    } else if (dot(n, n) >= cos_crease_) {
+      key[1] = 3, key[2] = std::bit_cast<uint32_t>(n.x), key[3] = std::bit_cast<uint32_t>(n.y),
+      key[4] = std::bit_cast<uint32_t>(n.z);
+    } else {
+      return scan(f, p);  // a crease so small a face fails its own test: its set is its own
+    }
+    const auto [it, fresh] = shared_.try_emplace(key);
+    if (fresh) it->second = scan(f, p);
+    return it->second;
+  }
+
+  // Items the sums and checks visited: linear in the corners at any valence.
+  uint64_t items_visited() const { return visited_; }
+
+ private:
+  static double dot(Vec3 a, Vec3 b) { return double(a.x) * b.x + double(a.y) * b.y + double(a.z) * b.z; }
+
+  template <class Counts>
+  std::pair<Vec3, Vec3> sums(uint32_t p, Counts&& counts_face) {
+    const Mesh& m = faces_.m;
+    visited_ += face_at_.at(p).size();
+    const Vec3 normal =
+        selected_average(face_at_.at(p), counts_face, [&](uint32_t g) { return faces_.normal(g); });
+    if (!faces_.polygons) return {normal, normal};
+    visited_ += triangle_at_.at(p).size();
+    const Vec3 triangle = selected_average(
+        triangle_at_.at(p), [&](uint32_t t) { return counts_face(m.polygons.face_of[t]); },
+        [&](uint32_t t) { return m.face_normals[t]; });
+    return {normal, triangle};
+  }
+
+  std::pair<Vec3, Vec3> scan(size_t f, uint32_t p) {
+    return sums(p, [&](uint32_t g) { return shares_normal(faces_, rule_, cos_crease_, f, g); });
+  }
+
+  // Only f counts: its entries at p in item order are its own corners (and triangles)
+  // there, so they are found among them rather than among every face at p.
+  std::pair<Vec3, Vec3> own_average(size_t f, uint32_t p) {
+    const Mesh& m = faces_.m;
+    own_faces_.clear();
+    own_triangles_.clear();
+    for (uint32_t i = 0; i < faces_.corner_count(f); ++i)
+      if (m.position_id[faces_.corners(f)[i]] == p) own_faces_.push_back(uint32_t(f));
+    if (faces_.polygons)
+      for (uint32_t t = faces_.first_triangle[f]; t < faces_.first_triangle[f + 1]; ++t)
+        for (uint32_t v : m.triangles[t].v)
+          if (m.position_id[v] == p) own_triangles_.push_back(t);
+    visited_ += own_faces_.size() + own_triangles_.size();
+    const auto all = [](uint32_t) { return true; };
+    const Vec3 normal = selected_average(own_faces_, all, [&](uint32_t g) { return faces_.normal(g); });
+    if (!faces_.polygons) return {normal, normal};
+    return {normal, selected_average(own_triangles_, all, [&](uint32_t t) { return m.face_normals[t]; })};
+  }
+
+  // Whether every two non-zero face normals at p pass the crease test, proved from each
+  // one's angle to the first (at most twice the largest, by the triangle inequality),
+  // with margins for the rounding of the test itself; false when unsure. Once per position.
+  bool all_within_crease(uint32_t p) {
+    const auto [it, fresh] = within_.try_emplace(p, false);
+    if (!fresh) return it->second;
+    visited_ += face_at_.at(p).size();
+    DVec3 ref{0, 0, 0};
+    double widest = 0, min2 = 2, max2 = 0;
+    for (uint32_t g : face_at_.at(p)) {
+      const Vec3 n = faces_.normal(g);
+      if (n == Vec3{0, 0, 0}) continue;
+      const double len2 = dot(n, n), len = std::sqrt(len2);
+      min2 = std::min(min2, len2), max2 = std::max(max2, len2);
+      const DVec3 u{n.x / len, n.y / len, n.z / len};
+      if (ref.x == 0 && ref.y == 0 && ref.z == 0) ref = u;
+      const double chord = std::sqrt((u.x - ref.x) * (u.x - ref.x) + (u.y - ref.y) * (u.y - ref.y) +
+                                     (u.z - ref.z) * (u.z - ref.z));
+      widest = std::max(widest, 2 * std::asin(std::min(1.0, chord / 2)));
+    }
+    const double pair = std::min(3.14159265358979323846, 2 * widest + 1e-6);
+    const double c = std::cos(pair);
+    it->second = (c >= 0 ? min2 * c : max2 * c) - 1e-12 >= cos_crease_;
+    return it->second;
+  }
+
+  const Faces& faces_;
+  NormalsRule rule_;
+  double cos_crease_;
+  const ByPosition& face_at_;
+  const ByPosition& triangle_at_;
+  std::map<std::array<uint32_t, 5>, std::pair<Vec3, Vec3>> shared_;
+  std::unordered_map<uint32_t, bool> within_;
+  std::vector<uint32_t> own_faces_, own_triangles_;
+  uint64_t visited_ = 0;
+};
 
 // A vertex as the per-face rules make it: an old vertex with the normals one face gives
 // it (polygons counted, triangles counted).
@@ -197,7 +329,6 @@ class VertexSplit {
 // they share a normal with, and vertices are split where faces disagree.
 void per_face_normals(Mesh& m, NormalsRule rule) {
   const Faces faces(m);
-  const double cos_crease = std::cos(double(rule.crease_deg) * 3.14159265358979323846 / 180.0);
   const ByPosition face_at = by_position(m.position_count, faces.count(), [&](size_t f, auto&& add) {
     for (uint32_t i = 0; i < faces.corner_count(f); ++i) add(m.position_id[faces.corners(f)[i]]);
   });
@@ -207,6 +338,7 @@ void per_face_normals(Mesh& m, NormalsRule rule) {
       for (uint32_t v : m.triangles[t].v) add(m.position_id[v]);
     });
   const std::vector<Vec3> given = m.normals;  // a zero entry: no `vn`
+  CornerNormals corner(faces, rule, face_at, triangle_at);
   VertexSplit split(m);
   std::vector<uint32_t> made, corners;  // per corner of the face at hand
   std::unordered_map<uint32_t, uint32_t> made_of;  // a large face's corners: old vertex -> new
@@ -217,16 +349,7 @@ void per_face_normals(Mesh& m, NormalsRule rule) {
     for (uint32_t i = 0; i < n; ++i) {
       const uint32_t v = old[i];
       SplitVertex sv{v, given[v], given[v]};
-      if (given[v] == Vec3{0, 0, 0}) {
-        const uint32_t p = m.position_id[v];
-        auto counts_face = [&](uint32_t g) { return shares_normal(faces, rule, cos_crease, f, g); };
-        sv.normal = selected_average(face_at.at(p), counts_face, [&](uint32_t g) { return faces.normal(g); });
-        sv.triangle_normal =
-            faces.polygons ? selected_average(
-                                 triangle_at.at(p), [&](uint32_t t) { return counts_face(m.polygons.face_of[t]); },
-                                 [&](uint32_t t) { return m.face_normals[t]; })
-                           : sv.normal;
-      }
+      if (given[v] == Vec3{0, 0, 0}) std::tie(sv.normal, sv.triangle_normal) = corner.at(f, m.position_id[v]);
       made[i] = split.vertex(sv);
     }
     // The face's triangles use its corners: each triangle vertex is the new vertex of
@@ -250,6 +373,7 @@ void per_face_normals(Mesh& m, NormalsRule rule) {
     if (faces.polygons) std::copy(made.begin(), made.end(), m.polygons.corners.begin() + m.polygons.corner_start[f]);
   }
   split.apply(faces.polygons);
+  work_done += corner.items_visited();
 }
 
 bool rule_reads_faces(const Mesh& m, NormalsRule rule) {
@@ -258,6 +382,8 @@ bool rule_reads_faces(const Mesh& m, NormalsRule rule) {
 }
 
 }  // namespace
+
+uint64_t normals_work() { return work_done.load(); }
 
 // Face, polygon and vertex normals; the vertex materials follow (prepare_mesh).
 static void prepare_normals(Mesh& mesh, bool vertex_normals, NormalsRule rule);

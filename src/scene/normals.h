@@ -43,6 +43,11 @@ inline const std::vector<Vec3>& vertex_normals(const Mesh& mesh, PolygonMode mod
   return mode == PolygonMode::triangles && !mesh.triangle_normals.empty() ? mesh.triangle_normals : mesh.normals;
 }
 
+// The face entries the per-face rules (`faces`, `obj` with `s` lines, a crease) have
+// visited in this process, summed over every mesh prepared: linear in the corners at
+// any valence (tests/test_normals_rule.cpp checks it on fans; it was quadratic).
+uint64_t normals_work();
+
 // The material of each vertex: the loader splits vertices per material
 // (mesh_loader.h), so every triangle that uses a vertex has the same one; vertices no
 // triangle uses get no_index (index.h). Computed once per load, read by the Gouraud pass.

@@ -15,10 +15,13 @@
 #include <map>
 #include <mutex>
 
-#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
 #include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/texture.h>
 #include <fmt/format.h>
+
+#include "base/image_budget.h"
+#include "base/muted_stderr.h"
 
 namespace shadecast {
 namespace {
@@ -63,15 +66,37 @@ class LinearInput final : public OIIO::ImageInput {
 };
 OIIO::ImageInput* create_linear_input() { return new LinearInput; }
 
-// Decodes `path` into linear RGB float, or says why it cannot.
+// OpenImageIO's own messages (its "OIIO DEBUG:" lines), off: a decoder's error is
+// reported once, through `failures`.
+void quiet_openimageio() {
+  static const bool quiet = [] { return OIIO::attribute("debug", 0); }();
+  (void)quiet;
+}
+
+// What a decoder recorded, on one line.
+std::string decoder_error(OIIO::ImageInput& in) {
+  std::string e = in.geterror();
+  while (!e.empty() && e.back() == '\n') e.pop_back();
+  for (char& c : e)
+    if (c == '\n') c = ';';
+  return e.empty() ? std::string("the decoder stopped short of the pixels its header claims") : e;
+}
+
+// Decodes `path` into linear RGB float, or says why it cannot. The header is read and
+// the decode sized before any pixel (base/image_budget.h): a forged header claiming
+// 65500 x 65500 crashed OpenImageIO's ImageBuf::read. Any error the decoder records is
+// a refusal: its JPEG reader fills a truncated file's missing rows, records the error
+// and still answers true, and that fill was rendered.
 std::shared_ptr<LinearTexels> decode(const std::string& path, std::string& error) {
-  OIIO::ImageBuf buf(path);
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-    error = buf.geterror();
+  quiet_openimageio();
+  const MutedStderr muted;  // libpng's own "libpng error:" lines
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+  if (!in) {
+    error = OIIO::geterror();
     return nullptr;
   }
-  const OIIO::ImageSpec& spec = buf.spec();
-  const OIIO::TypeDesc stored = buf.nativespec().format;
+  const OIIO::ImageSpec spec = in->spec();
+  const OIIO::TypeDesc stored = spec.format;
   const bool encoded = stored.basetype == OIIO::TypeDesc::UINT8 || stored.basetype == OIIO::TypeDesc::UINT16 ||
                        stored.basetype == OIIO::TypeDesc::INT8 || stored.basetype == OIIO::TypeDesc::INT16;
   const int nc = spec.nchannels;
@@ -79,12 +104,24 @@ std::shared_ptr<LinearTexels> decode(const std::string& path, std::string& error
     error = "no pixels";
     return nullptr;
   }
+  if (spec.depth != 1) {
+    error = fmt::format("a volume image ({} slices); a map is one plane", spec.depth);
+    return nullptr;
+  }
+  // Held at once while decoding: every channel in float, and the linear RGB.
+  error = image_budget_refusal({uint64_t(spec.width), uint64_t(spec.height), 1, uint64_t(nc),
+                                (uint64_t(nc) + 3) * sizeof(float)});
+  if (!error.empty()) return nullptr;
+  std::vector<float> pixels(size_t(spec.width) * size_t(spec.height) * size_t(nc));
+  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data()) || in->has_error()) {
+    error = decoder_error(*in);
+    return nullptr;
+  }
+  in->close();
   auto out = std::make_shared<LinearTexels>();
   out->width = spec.width;
   out->height = spec.height;
   out->rgb.resize(size_t(spec.width) * size_t(spec.height) * 3);
-  std::vector<float> pixels(size_t(spec.width) * size_t(spec.height) * size_t(nc));
-  buf.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
   // Grey (1 or 2 channels: grey, alpha) is grey in all three; alpha is not used.
   const int take[3] = {0, nc >= 3 ? 1 : 0, nc >= 3 ? 2 : 0};
   for (size_t p = 0; p < size_t(spec.width) * size_t(spec.height); ++p)
