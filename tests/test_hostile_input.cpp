@@ -3,10 +3,13 @@
 // rendered wrong.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
+#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <sys/stat.h>
 
@@ -293,4 +296,97 @@ TEST_CASE("running out of memory is one message and exit 1, with no file left", 
   CHECK_THAT(r.output, !Contains("std::bad_alloc"));
   CHECK_FALSE(std::filesystem::exists(dir.file("big.obj")));
 #endif
+}
+
+// Issue 33, family 1: every image is sized before it is decoded. A 16 x 16 JPEG or TIFF
+// whose header is patched to claim 65500 x 65500 (60000 x 60000) made OpenImageIO try a
+// 51 GB allocation and crash (SIGSEGV) in render, with --missing-textures warn and in
+// Python; a JPEG claiming 4000 x 4000 over 16 x 16 of data rendered the decoder's fill.
+namespace {
+
+std::string small_image(const testing::TempDir& dir, const std::string& name) {
+  std::vector<unsigned char> px(16 * 16 * 3);
+  for (size_t i = 0; i < px.size(); ++i) px[i] = (unsigned char)(i % 251);
+  auto out = OIIO::ImageOutput::create(dir.file(name));
+  REQUIRE(out);
+  REQUIRE(out->open(dir.file(name), OIIO::ImageSpec(16, 16, 3, OIIO::TypeDesc::UINT8)));
+  REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+  out->close();
+  std::ifstream in(dir.file(name), std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The JPEG's baseline frame header (SOF0) set to width x height.
+std::string forged_jpeg(std::string jpeg, unsigned width, unsigned height) {
+  const size_t sof = jpeg.find("\xff\xc0");
+  REQUIRE(sof != std::string::npos);
+  jpeg[sof + 5] = char(height >> 8), jpeg[sof + 6] = char(height & 255);
+  jpeg[sof + 7] = char(width >> 8), jpeg[sof + 8] = char(width & 255);
+  return jpeg;
+}
+
+// The little-endian TIFF's ImageWidth (256) and ImageLength (257) set in its first IFD.
+std::string forged_tiff(std::string tiff, unsigned width, unsigned height) {
+  REQUIRE(tiff.compare(0, 4, std::string("II*\0", 4)) == 0);
+  auto u16 = [&](size_t at) { return unsigned((unsigned char)tiff[at]) | unsigned((unsigned char)tiff[at + 1]) << 8; };
+  auto put = [&](size_t at, unsigned v, int bytes) {
+    for (int b = 0; b < bytes; ++b) tiff[at + size_t(b)] = char((v >> (8 * b)) & 255);
+  };
+  const size_t ifd = u16(4) | size_t(u16(6)) << 16;
+  for (unsigned e = 0; e < u16(ifd); ++e) {
+    const size_t at = ifd + 2 + 12 * e;
+    const unsigned tag = u16(at), type = u16(at + 2);
+    if (tag == 256 || tag == 257) put(at + 8, tag == 256 ? width : height, type == 3 ? 2 : 4);
+  }
+  return tiff;
+}
+
+}  // namespace
+
+TEST_CASE("every image is sized before it is decoded: a forged or truncated header is one error naming the file",
+          "[hostile][cli][textures]") {
+  testing::TempDir dir;
+  const std::string jpeg = small_image(dir, "small.jpg"), tiff = small_image(dir, "small.tif");
+  dir.write("big.jpg", forged_jpeg(jpeg, 65500, 65500));
+  dir.write("big.tif", forged_tiff(tiff, 60000, 60000));
+  dir.write("short.jpg", forged_jpeg(jpeg, 4000, 4000));
+  dir.write("scene.json", R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0],
+    "fov_y": 60, "width": 16, "height": 16}, "objects": [{"mesh": "quad.obj"}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})");
+  dir.write("quad.obj", "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                        "usemtl tex\nf 1/1 2/2 3/3 4/4\n");
+  struct Case {
+    const char* file;
+    const char* says;   // besides the file's name
+    const char* bytes;  // what the map's decode needs (float channels and linear RGB)
+  };
+  for (const Case c : {Case{"big.jpg", "its header claims 65500 x 65500 pixels of 3 channels; decoding it needs",
+                            "102966000000 bytes"},
+                       Case{"big.tif", "its header claims 60000 x 60000 pixels of 3 channels; decoding it needs",
+                            "86400000000 bytes"},
+                       Case{"short.jpg", "premature end of data segment", "\"short.jpg\""}}) {
+    INFO(c.file);
+    dir.write("quad.mtl", fmt::format("newmtl tex\nKd 0.8 0.8 0.8\nmap_Kd {}\n", c.file));
+    const std::string out = dir.file("x.exr");
+    const auto r = testing::run_shadecast("render " + dir.file("scene.json") + " -o " + out + " --quiet", dir);
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Contains(std::string("\"") + c.file + "\" cannot be decoded") && Contains(c.says) &&
+                             Contains(c.bytes));
+    CHECK_THAT(r.output, !Contains("OIIO DEBUG") && !Contains("libpng") && !Contains("Premature"));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(out));
+    // Under --missing-textures warn the map is one warning and the constant is rendered.
+    const auto w = testing::run_shadecast(
+        "render " + dir.file("scene.json") + " -o " + out + " --quiet --missing-textures warn", dir);
+    INFO(w.output);
+    CHECK(w.exit_code == 0);
+    CHECK_THAT(w.output, Contains(c.says) && Contains("--missing-textures warn"));
+    std::filesystem::remove(out);
+    // The same file judged by validate --image: refused before it is decoded, naming it.
+    const auto v = testing::run_shadecast("validate " + dir.file("scene.json") + " --image " + dir.file(c.file), dir);
+    INFO(v.output);
+    CHECK(v.exit_code == 1);
+    CHECK_THAT(v.output, Contains(dir.file(c.file)) && Contains(c.says) && !Contains("OIIO DEBUG"));
+  }
 }

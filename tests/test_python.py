@@ -262,6 +262,41 @@ class Errors(unittest.TestCase):
             shadecast.render(42)
 
 
+class ForgedMaps(unittest.TestCase):
+    """Issue 33: a map whose JPEG header is patched to claim 65500 x 65500 killed the
+    interpreter inside OpenImageIO; now shadecast.Error naming the file, its claimed size
+    and the bytes it needs, and no output (in a fresh interpreter, so a crash is seen)."""
+
+    def test_forged_map_header_is_an_error_not_a_crash(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            small = os.path.join(tmp, "small.jpg")
+            self.assertEqual(cli("render", SHOWCASE, "--width", "16", "--height", "16", "-o", small, "--quiet")
+                             .returncode, 0)
+            data = bytearray(open(small, "rb").read())
+            sof = data.find(b"\xff\xc0")
+            self.assertGreater(sof, 0)
+            data[sof + 5:sof + 9] = (65500).to_bytes(2, "big") * 2
+            with open(os.path.join(tmp, "big.jpg"), "wb") as f:
+                f.write(data)
+            with open(os.path.join(tmp, "quad.obj"), "w") as f:
+                f.write("mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+                        "vt 0 1\nusemtl tex\nf 1/1 2/2 3/3 4/4\n")
+            with open(os.path.join(tmp, "quad.mtl"), "w") as f:
+                f.write("newmtl tex\nKd 0.8 0.8 0.8\nmap_Kd big.jpg\n")
+            scene = dict(SPHERE, objects=[{"mesh": "quad.obj"}])
+            path, out = os.path.join(tmp, "scene.json"), os.path.join(tmp, "x.exr")
+            with open(path, "w") as f:
+                json.dump(scene, f)
+            code = ("import sys, shadecast\ntry:\n    shadecast.render(sys.argv[1], output=sys.argv[2])\n"
+                    "except shadecast.Error as e:\n    print(e)\n    sys.exit(1)\n")
+            r = subprocess.run([sys.executable, "-c", code, path, out], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+            self.assertIn('"big.jpg" cannot be decoded: its header claims 65500 x 65500 pixels', r.stdout)
+            self.assertIn("bytes", r.stdout)
+            self.assertNotIn("OIIO DEBUG", r.stdout + r.stderr)
+            self.assertFalse(os.path.exists(out))
+
+
 class Validate(unittest.TestCase):
     def test_own_pixels_hold_and_another_mode_does_not(self):
         scene = os.path.join(SOURCE, "scenes/shading-phong.json")

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -300,4 +301,82 @@ TEST_CASE("Phong on the box with `faces` is flat shading (a directional light, n
   double most = 0;
   for (size_t i = 0; i < c.rgba.size(); ++i) most = std::max(most, std::fabs(double(c.rgba[i]) - b.rgba[i]));
   CHECK(most > 0.05);
+}
+
+// Issue 33: the per-face rules at a high-valence vertex. A fan of n triangles around
+// one apex (a shallow cone, so every face normal differs and all are within 30 degrees
+// of each other): each rule's normals against an independent double computation, and
+// the work of the rules (normals_work(), the face entries visited) linear in n. Scanning
+// every face at the position for every corner visited n^2 at the apex: doubling the fan
+// quadrupled it (37 s for 100k triangles under --normals 30; bench/normals_fan times it).
+namespace {
+
+std::string fan_obj(int n, const std::string& smoothing) {
+  std::string obj = fmt::format("{}v 0 0 0.05\n", smoothing);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / n;
+    obj += fmt::format("v {:.9g} {:.9g} 0\n", std::cos(a), std::sin(a));
+  }
+  for (int i = 0; i < n; ++i) obj += fmt::format("f 1 {} {}\n", 2 + i, 2 + (i + 1) % n);
+  return obj;
+}
+
+DVec3 unit_normal(const Mesh& m, const Triangle& t) {
+  const Vec3 a = m.positions[t.v[0]], b = m.positions[t.v[1]], c = m.positions[t.v[2]];
+  const DVec3 e1{double(b.x) - a.x, double(b.y) - a.y, double(b.z) - a.z};
+  const DVec3 e2{double(c.x) - a.x, double(c.y) - a.y, double(c.z) - a.z};
+  const DVec3 n{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x};
+  const double l = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+  return {n.x / l, n.y / l, n.z / l};
+}
+
+// Every corner's normal against the double average of the faces at its position (all of
+// them: `smooth`) or its own face's.
+void check_fan(const Mesh& m, bool smooth) {
+  std::map<std::tuple<float, float, float>, DVec3> sum;
+  for (const Triangle& t : m.triangles)
+    for (uint32_t v : t.v) {
+      DVec3& s = sum[{m.positions[v].x, m.positions[v].y, m.positions[v].z}];
+      const DVec3 n = unit_normal(m, t);
+      s = {s.x + n.x, s.y + n.y, s.z + n.z};
+    }
+  for (const Triangle& t : m.triangles)
+    for (uint32_t v : t.v) {
+      DVec3 e = smooth ? sum[{m.positions[v].x, m.positions[v].y, m.positions[v].z}] : unit_normal(m, t);
+      const double l = std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
+      const Vec3 got = m.normals[v];
+      REQUIRE(std::abs(got.x - e.x / l) < 1e-5);
+      REQUIRE(std::abs(got.y - e.y / l) < 1e-5);
+      REQUIRE(std::abs(got.z - e.z / l) < 1e-5);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("every per-face rule is linear in the corners at a high-valence vertex, with the right normals",
+          "[smoothing][normals]") {
+  struct Case {
+    const char* name;
+    std::string smoothing;
+    NormalsRule rule;
+    bool smooth;
+  };
+  const Case cases[] = {{"30 degrees", "", {NormalsRule::Kind::crease, 30}, true},
+                        {"faces", "", {NormalsRule::Kind::faces, 0}, false},
+                        {"s 1", "s 1\n", {NormalsRule::Kind::obj, 0}, true}};
+  for (const Case& c : cases) {
+    INFO(c.name);
+    uint64_t work[2];
+    for (int k = 0; k < 2; ++k) {
+      const int n = 2000 << k;
+      Mesh m = parse_obj(fan_obj(n, c.smoothing), "", "fan.obj");
+      const uint64_t before = normals_work();
+      prepare_mesh(m, true, c.rule);
+      work[k] = normals_work() - before;
+      check_fan(m, c.smooth);
+    }
+    // Linear: twice the fan, twice the work (and a little); quadratic was four times.
+    CHECK(work[1] <= work[0] * 2 + 64);
+    CHECK(work[1] <= uint64_t(3 * 4000 * 4));
+  }
 }
