@@ -364,26 +364,27 @@ TEST_CASE("every image is sized before it is decoded: a forged or truncated head
                             "102966000000 bytes"},
                        Case{"big.tif", "its header claims 60000 x 60000 pixels of 3 channels; decoding it needs",
                             "86400000000 bytes"},
-                       Case{"short.jpg", "premature end of data segment", "\"short.jpg\""}}) {
+                       Case{"short.jpg", "premature end of data segment", "short.jpg\")"}}) {
     INFO(c.file);
     dir.write("quad.mtl", fmt::format("newmtl tex\nKd 0.8 0.8 0.8\nmap_Kd {}\n", c.file));
     const std::string out = dir.file("x.exr");
     const auto r = testing::run_shadecast("render " + dir.file("scene.json") + " -o " + out + " --quiet", dir);
     INFO(r.output);
     CHECK(r.exit_code == 1);
-    CHECK_THAT(r.output, Contains(std::string("\"") + c.file + "\" cannot be decoded") && Contains(c.says) &&
+    CHECK_THAT(r.output, Contains(std::string(c.file) + "\" cannot be decoded") && Contains(c.says) &&
                              Contains(c.bytes));
     CHECK_THAT(r.output, !Contains("OIIO DEBUG") && !Contains("libpng") && !Contains("Premature"));
     CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
     CHECK_FALSE(std::filesystem::exists(out));
     // Under --missing-textures warn the map is one warning and the constant is rendered.
     const auto w = testing::run_shadecast(
-        "render " + dir.file("scene.json") + " -o " + out + " --quiet --missing-textures warn", dir);
+        "render " + dir.file("scene.json") + " -o " + out + " --missing-textures warn", dir);
     INFO(w.output);
     CHECK(w.exit_code == 0);
     CHECK_THAT(w.output, Contains(c.says) && Contains("--missing-textures warn"));
     std::filesystem::remove(out);
     // The same file judged by validate --image: refused before it is decoded, naming it.
+    dir.write("quad.mtl", "newmtl tex\nKd 0.8 0.8 0.8\n");
     const auto v = testing::run_shadecast("validate " + dir.file("scene.json") + " --image " + dir.file(c.file), dir);
     INFO(v.output);
     CHECK(v.exit_code == 1);

@@ -44,8 +44,7 @@ const char* format_by_magic(const std::string& path) {
 std::string decoder_error(OIIO::ImageInput& in) {
   std::string e = in.geterror();
   while (!e.empty() && e.back() == '\n') e.pop_back();
-  for (char& c : e)
-    if (c == '\n') c = ';';
+  for (size_t at = e.find('\n'); at != std::string::npos; at = e.find('\n', at)) e.replace(at, 1, "; ");
   return e.empty() ? std::string("the decoder stopped short of the pixels its header claims") : e;
 }
 

@@ -282,20 +282,20 @@ struct SplitVertex {
 };
 
 // The mesh's vertices renumbered so that each is one (old vertex, normals) pair, in the
-// order the faces first use them; triangles and polygon corners follow.
+// order the faces first use them; triangles and polygon corners follow. Pairs are found
+// by hash, with float equality as before (+0 and -0 alike, NaN never equal): walking
+// every pair made for the old vertex was quadratic where the normals all differ (the
+// apex of a fan under `faces`: 18 s for 100k triangles).
 class VertexSplit {
  public:
-  explicit VertexSplit(Mesh& m) : m_(m), first_(m.positions.size(), no_index) {}
+  explicit VertexSplit(Mesh& m) : m_(m) {}
 
   uint32_t vertex(const SplitVertex& v) {
-    uint32_t* link = &first_[v.old];
-    for (; *link != no_index; link = &next_[*link])
-      if (made_[*link].normal == v.normal && made_[*link].triangle_normal == v.triangle_normal) return *link;
-    const uint32_t id = uint32_t(made_.size());
-    *link = id;  // before next_ grows: `link` may point into it
-    made_.push_back(v);
-    next_.push_back(no_index);
-    return id;
+    const auto nan = [](Vec3 a) { return a.x != a.x || a.y != a.y || a.z != a.z; };
+    if (nan(v.normal) || nan(v.triangle_normal)) return make(v);
+    const auto [it, fresh] = ids_.try_emplace(v, uint32_t(made_.size()));
+    if (fresh) made_.push_back(v);
+    return it->second;
   }
 
   // Replaces the mesh's per-vertex arrays with the split ones.
@@ -320,8 +320,27 @@ class VertexSplit {
   }
 
  private:
+  uint32_t make(const SplitVertex& v) {
+    made_.push_back(v);
+    return uint32_t(made_.size() - 1);
+  }
+  struct Hash {
+    static size_t bits(float f) { return std::bit_cast<uint32_t>(f == 0 ? 0.0f : f); }  // -0 as +0
+    size_t operator()(const SplitVertex& v) const {
+      size_t h = v.old;
+      for (float f : {v.normal.x, v.normal.y, v.normal.z, v.triangle_normal.x, v.triangle_normal.y,
+                      v.triangle_normal.z})
+        h = h * 0x9E3779B97F4A7C15ull + bits(f);
+      return h ^ (h >> 29);
+    }
+  };
+  struct Same {
+    bool operator()(const SplitVertex& a, const SplitVertex& b) const {
+      return a.old == b.old && a.normal == b.normal && a.triangle_normal == b.triangle_normal;
+    }
+  };
   Mesh& m_;
-  std::vector<uint32_t> first_, next_;
+  std::unordered_map<SplitVertex, uint32_t, Hash, Same> ids_;
   std::vector<SplitVertex> made_;
 };
 
