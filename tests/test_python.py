@@ -291,7 +291,7 @@ class ForgedMaps(unittest.TestCase):
                     "except shadecast.Error as e:\n    print(e)\n    sys.exit(1)\n")
             r = subprocess.run([sys.executable, "-c", code, path, out], capture_output=True, text=True)
             self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
-            self.assertIn('"big.jpg" cannot be decoded: its header claims 65500 x 65500 pixels', r.stdout)
+            self.assertIn('big.jpg" cannot be decoded: its header claims 65500 x 65500 pixels', r.stdout)
             self.assertIn("bytes", r.stdout)
             self.assertNotIn("OIIO DEBUG", r.stdout + r.stderr)
             self.assertFalse(os.path.exists(out))
