@@ -76,11 +76,6 @@ Isa parse_isa(std::string_view value) {
       fmt::format("{}={}: not a level this build knows (expected one of: {})", isa_environment_variable, value, names));
 }
 
-Isa isa_from_environment() {
-  const char* value = std::getenv(isa_environment_variable);
-  return parse_isa(value ? value : "");
-}
-
 CpuTarget CpuTarget::from_environment() {
   const char* value = std::getenv(isa_environment_variable);
   const bool pinned = value && *value && std::string_view(value) != "native";

@@ -41,11 +41,9 @@ KernelClone kernel_clone_of(Isa isa);
 Isa native_isa();
 bool cpu_supports(Isa isa);
 
-// What a process computes with: SHADECAST_ISA's level, or the native one where it is
-// unset or "native". Throws std::invalid_argument naming the variable, its value and the
-// names it takes, for a name not in the table or a level this CPU cannot run.
-Isa isa_from_environment();
-// The same for a given value (the variable's text), for tests.
+// The level SHADECAST_ISA's text names: the native one for "" or "native". Throws
+// std::invalid_argument naming the variable, its value and the names it takes, for a name
+// not in the table or a level this CPU cannot run.
 Isa parse_isa(std::string_view value);
 
 // Where one frame runs: Embree's level and the kernels' clone. One ISA sets both; the
@@ -56,6 +54,7 @@ struct CpuTarget {
   bool pinned = false;  // from SHADECAST_ISA (or a test), not the CPU's own choice
 
   static CpuTarget of(Isa isa, bool pinned) { return {isa, kernel_clone_of(isa), pinned}; }
+  // What a process computes with: SHADECAST_ISA's level (parse_isa), or the native one.
   static CpuTarget from_environment();
   // "embree avx512, kernels avx512 (native)": what --stats and info print.
   std::string describe() const;

@@ -154,11 +154,10 @@ std::string Accel::isa() const {
 
 Accel::~Accel() = default;
 
-const Triangle& Accel::corners(const Hit& h, Vec3* p) const {
+void Accel::corners(const Hit& h, Vec3* p) const {
   const Mesh& m = scene_.meshes[h.geom];
   const Triangle& tri = m.triangles[h.prim];
   for (int k = 0; k < 3; ++k) p[k] = m.positions[tri.v[k]];
-  return tri;
 }
 
 void Accel::settle_edge_tie(Vec3 origin, Vec3 dir, double t, Hit& h) const {
@@ -183,15 +182,12 @@ void Accel::recompute(Vec3 origin, const Vec3* dirs, int count, Hit* hits) const
   alignas(64) RayPlaneBatch batch;
   const Triangle* tri[RayPlaneBatch::width];
   const Mesh* mesh[RayPlaneBatch::width];
-  int first = -1;
-  for (int i = 0; i < count; ++i)
-    if (hits[i].geom != no_index && hits[i].geom != sphere_geom_) {
-      first = i;
-      break;
-    }
-  if (first >= 0) {
+  auto on_triangle = [&](int i) { return i < count && hits[i].geom != no_index && hits[i].geom != sphere_geom_; };
+  int first = 0;
+  while (first < count && !on_triangle(first)) ++first;
+  if (first < count) {
     for (int i = 0; i < RayPlaneBatch::width; ++i) {
-      const int k = i < count && hits[i].geom != no_index && hits[i].geom != sphere_geom_ ? i : first;
+      const int k = on_triangle(i) ? i : first;
       mesh[i] = &scene_.meshes[hits[k].geom];
       tri[i] = &mesh[i]->triangles[hits[k].prim];
       batch.dx[i] = dirs[k].x, batch.dy[i] = dirs[k].y, batch.dz[i] = dirs[k].z;
@@ -263,6 +259,14 @@ void Accel::finish_near_edge(Vec3 origin, Vec3 dir, RayPlanePoint r, Hit& h) con
   h.t = e.t, h.u = e.u, h.v = e.v;
 }
 
+void Accel::finish_hits(Vec3 origin, const Vec3* dirs, int count, Hit* hits, HitValues values) const {
+  switch (values) {
+    case HitValues::exact: recompute(origin, dirs, count, hits); break;
+    case HitValues::choice: settle_choices(origin, dirs, count, hits); break;
+    case HitValues::embree: break;
+  }
+}
+
 void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, RayMode mode,
                          HitValues values) const {
   if (mode == RayMode::single) {
@@ -285,8 +289,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
                     ? Hit{}
                     : Hit{rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
     }
-    if (values == HitValues::exact) recompute(origin, dirs, count, hits);
-    if (values == HitValues::choice) settle_choices(origin, dirs, count, hits);
+    finish_hits(origin, dirs, count, hits, values);
     return;
   }
   alignas(64) RTCRayHit16 rh;
@@ -326,8 +329,7 @@ void Accel::trace_packet(Vec3 origin, const Vec3* dirs, int count, Hit* hits, Ra
     h.v = rh.hit.v[i];
     h.t = rh.ray.tfar[i];
   }
-  if (values == HitValues::exact) recompute(origin, dirs, count, hits);
-  if (values == HitValues::choice) settle_choices(origin, dirs, count, hits);
+  finish_hits(origin, dirs, count, hits, values);
 }
 
 }  // namespace shadecast

@@ -96,7 +96,9 @@ class Accel {
   void place_on_sphere(Vec3 origin, Vec3 dir, Hit& h) const;  // exact_sphere_hit's t
   // A triangle hit the batch left to finish (a ray near an edge, or in the plane).
   void finish_near_edge(Vec3 origin, Vec3 dir, RayPlanePoint r, Hit& h) const;
-  const Triangle& corners(const Hit& h, Vec3* p) const;  // the hit triangle's, into p[3]
+  void corners(const Hit& h, Vec3* p) const;  // the hit triangle's, into p[3]
+  // Embree's hits [0, count) made as `values` asks (recompute, settle_choices or as they are).
+  void finish_hits(Vec3 origin, const Vec3* dirs, int count, Hit* hits, HitValues values) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
