@@ -7,8 +7,6 @@ namespace shadecast {
 
 namespace {
 
-double ddot(DVec3 a, DVec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
 // One lane of the plane point, written once for the scalar function and the batch
 // kernels: plain double arithmetic without branches (so that it vectorises), every
 // operation an IEEE one (the build forbids FMA contraction), so every form gives the
@@ -104,14 +102,14 @@ ExactHit exact_triangle_hit(const RayPlanePoint& r, Vec3 origin, Vec3 dir, Vec3 
   const DVec3 d = to_double(dir);
   const DVec3 centroid{(double(p0.x) + p1.x + p2.x) / 3, (double(p0.y) + p1.y + p2.y) / 3,
                        (double(p0.z) + p1.z + p2.z) / 3};
-  const double t = ddot(centroid - to_double(origin), d) / ddot(d, d);
+  const double t = dot(centroid - to_double(origin), d) / dot(d, d);
   return {t > 0 ? float(t) : 0.0f, float(1.0 / 3), float(1.0 / 3)};  // !(t > 0): also NaN
 }
 
 ExactHit exact_sphere_hit(Vec3 origin, Vec3 dir, Vec3 center, float radius) {
   const DVec3 d = to_double(dir), oc = to_double(center) - to_double(origin);
   const double r = radius;
-  const double a = ddot(d, d), b = ddot(d, oc), c = ddot(oc, oc) - r * r;
+  const double a = dot(d, d), b = dot(d, oc), c = dot(oc, oc) - r * r;
   const double root = std::sqrt(std::max(b * b - a * c, 0.0));
   // q = b + sign(b) root has no cancellation; the roots are q / a and c / q.
   const double q = b + std::copysign(root, b);

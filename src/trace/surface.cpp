@@ -91,7 +91,6 @@ namespace {
 
 TexCoord uv_of(const Mesh& mesh, uint32_t v) { return mesh.uvs.empty() ? TexCoord{} : mesh.uvs[v]; }
 
-double ddot(DVec3 a, DVec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 DVec3 operator*(double s, DVec3 a) { return {s * a.x, s * a.y, s * a.z}; }
 
 // The triangle seen from the eye, in double: the barycentrics of its point along an
@@ -106,16 +105,16 @@ struct SeenTriangle {
   SeenTriangle(const Vec3* p, Vec3 eye) {
     const DVec3 p0 = to_double(p[0]), e1 = to_double(p[1]) - p0, e2 = to_double(p[2]) - p0, s = to_double(eye) - p0;
     a1 = cross(e2, s), a2 = cross(s, e1), n = cross(e2, e1);
-    grazing = 1e-12 * ddot(n, n);
+    grazing = 1e-12 * dot(n, n);
   }
   // False for a ray along the plane (within 1e-6 of its angle: a grazing ray has no
   // useful footprint) or a non-finite result. One division: a texture lookup's
   // coordinate and footprint take three of these a sample.
   bool barycentrics(DVec3 d, double* b) const {
-    const double den = ddot(d, n);
-    if (!(den * den > grazing * ddot(d, d))) return false;
+    const double den = dot(d, n);
+    if (!(den * den > grazing * dot(d, d))) return false;
     const double inv = 1 / den;
-    b[1] = ddot(d, a1) * inv, b[2] = ddot(d, a2) * inv, b[0] = 1 - b[1] - b[2];
+    b[1] = dot(d, a1) * inv, b[2] = dot(d, a2) * inv, b[0] = 1 - b[1] - b[2];
     return std::isfinite(b[0]);
   }
 };
@@ -132,7 +131,7 @@ DVec3 sample_direction(const Camera& cam, double x, double y) {
 void to_screen_space(const Camera& cam, const Vec3* p, double* b) {
   double sw[3], sum = 0;
   for (int i = 0; i < 3; ++i) {
-    const double depth = ddot(to_double(p[i]) - to_double(cam.eye), to_double(cam.fwd));
+    const double depth = dot(to_double(p[i]) - to_double(cam.eye), to_double(cam.fwd));
     if (!(depth > 0)) return;  // as to_screen_space: no projection, the weights unchanged
     sw[i] = b[i] * depth;
     sum += sw[i];
