@@ -186,8 +186,9 @@ class ValidateJson(unittest.TestCase):
 
 class Progress(unittest.TestCase):
     # Long enough to pass the bar's one-second threshold on any machine: one thread,
-    # 36 samples a pixel.
-    ARGS = ["render", os.path.join(SCENES, "showcase.json"), "--threads", "1", "--supersample", "6"]
+    # 144 samples a pixel (about 4 s on this project's AVX-512 machine; 36 took 1.0 s,
+    # on the threshold itself, and the test failed whenever the machine was quiet).
+    ARGS = ["render", os.path.join(SCENES, "showcase.json"), "--threads", "1", "--supersample", "12"]
 
     def test_on_a_terminal_the_bar_shows_elapsed_time_and_eta(self):
         with tempfile.TemporaryDirectory() as tmp:
