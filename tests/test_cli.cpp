@@ -4,6 +4,8 @@
 // output file.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <fstream>
@@ -349,4 +351,61 @@ TEST_CASE("validate --image: exit 0 held, 3 exceeded, 1 bad input; the JSON repo
   CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("good.exr") + " --mode flat,phong", dir)
             .exit_code == 1);
   CHECK(testing::run_shadecast("validate " + scene + " --image " + dir.file("good.bmp"), dir).exit_code == 1);
+}
+
+namespace {
+
+// The sRGB code of a linear value at `ev` stops, in double: IEC 61966-2-1's curve on
+// v * 2^ev clamped to [0, 1], times 255, rounded half away from zero.
+double exposed_code(double v, double ev) {
+  const double x = std::clamp(v * std::exp2(ev), 0.0, 1.0);
+  return 255 * (x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055);
+}
+
+std::vector<float> read_pixels(const std::string& path, int channels, OIIO::TypeDesc type = OIIO::TypeDesc::FLOAT) {
+  auto in = OIIO::ImageInput::open(path);
+  REQUIRE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> px(size_t(spec.width) * spec.height * channels);
+  if (type == OIIO::TypeDesc::UINT8) {
+    std::vector<uint8_t> codes(px.size());
+    REQUIRE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, codes.data()));
+    std::copy(codes.begin(), codes.end(), px.begin());
+  } else {
+    REQUIRE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, px.data()));
+  }
+  return px;
+}
+
+}  // namespace
+
+TEST_CASE("render --exposure scales the preview's linear values by 2^EV before the sRGB curve; the EXR is untouched",
+          "[cli][exposure]") {
+  testing::TempDir dir;
+  dir.write("tri.obj", tri_obj);
+  const std::string scene = dir.write("s.json", good_scene);
+  REQUIRE(testing::run_shadecast("render " + scene + " -o " + dir.file("plain.exr") + " --quiet", dir).exit_code == 0);
+  const std::vector<float> plain = read_pixels(dir.file("plain.exr"), 3);
+  for (const double ev : {1.5, -2.0, 3.0}) {
+    INFO("EV " << ev);
+    const std::string exr = dir.file("e.exr"), png = dir.file("e.png");
+    const auto r = testing::run_shadecast(
+        "render " + scene + " -o " + exr + " --preview " + png + " --exposure " + std::to_string(ev) + " --quiet", dir);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const std::vector<float> linear = read_pixels(exr, 3), codes = read_pixels(png, 3, OIIO::TypeDesc::UINT8);
+    CHECK(std::memcmp(linear.data(), plain.data(), plain.size() * sizeof(float)) == 0);  // the EXR as rendered
+    REQUIRE(codes.size() == linear.size());
+    size_t compared = 0, changed = 0;
+    for (size_t i = 0; i < linear.size(); ++i) {
+      const double want = exposed_code(linear[i], ev);
+      // A value within float's rounding of a half code may round either way.
+      if (std::abs(want - std::floor(want) - 0.5) < 1e-3) continue;
+      ++compared;
+      CHECK(codes[i] == std::floor(want + 0.5));
+      changed += std::floor(want + 0.5) != std::floor(exposed_code(linear[i], 0) + 0.5);
+    }
+    CHECK(compared > linear.size() * 9 / 10);
+    CHECK(changed > 0);  // the exposure moved some code: this scene's pixels are not all clamped
+  }
 }

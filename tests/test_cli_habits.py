@@ -190,7 +190,7 @@ class StandardStreams(unittest.TestCase):
     def test_info_shows_the_loaders_warnings_once_each_naming_the_file_once(self):
         obj = os.path.join(self.dir, "tri.obj")
         with open(obj, "w") as f:
-            f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nf 1 2 3\n")
+            f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\ns 1\nf 1 2 3\n")  # s: no smoothing hint
         scene = os.path.join(self.dir, "s.json")
         with open(scene, "w") as f:
             json.dump({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40,
@@ -285,6 +285,201 @@ class UnusedInput(unittest.TestCase):
             # A horn torus (the tube reaching the axis) is still a torus.
             self.assertEqual(shadecast("mesh", "torus", "-n", "80", "--radius", "0.5", "--minor-radius", "0.5",
                                        "-o", out).returncode, 0)
+
+
+TRI_SCENE = """{"camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 40,
+                       "width": 16, "height": 12},
+            "shading": "phong", "objects": [{"mesh": "tri.obj"}],
+            "lights": [{"type": "point", "position": [2, 2, 4], "color": [1, 1, 1]}]}"""
+
+
+def scene_folder(tmp, scene=TRI_SCENE, obj="v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n"):
+    with open(os.path.join(tmp, "tri.obj"), "w") as f:
+        f.write(obj)
+    with open(os.path.join(tmp, "s.json"), "w") as f:
+        f.write(scene)
+    return os.path.join(tmp, "s.json")
+
+
+COMMANDS = "the commands are render, info, mesh, sheet, validate, assemble, scene"
+
+
+class Suggestions(ErrorStyle):
+    """Issue 32 item 8: --version's typos and other tools' spellings of it, `help`, and
+    value typos, each with its likely meaning."""
+
+    def test_version_typos_and_habits(self):
+        for typed in ("--verison", "--versoin", "-V", "-v"):
+            with self.subTest(typed=typed):
+                self.assertUsageError(shadecast(typed), f"shadecast: error: unknown option {typed} "
+                                      f"(did you mean --version?); {COMMANDS}")
+        self.assertUsageError(shadecast("version"), 'shadecast: error: unknown command "version" '
+                              f"(did you mean --version?); {COMMANDS}")
+        self.assertUsageError(shadecast("--hlep"), f"shadecast: error: unknown option --hlep "
+                              f"(did you mean --help?); {COMMANDS}")
+
+    def test_help_as_a_command_prints_the_help(self):
+        for args, same_as in ((["help"], ["--help"]), (["help", "render"], ["render", "--help"]),
+                              (["help", "validate"], ["validate", "--help"])):
+            with self.subTest(args=args):
+                p, q = shadecast(*args), shadecast(*same_as)
+                self.assertEqual((p.returncode, p.stderr), (0, ""))
+                self.assertEqual(p.stdout, q.stdout)
+                self.assertIn("Usage:", p.stdout)
+
+    def test_a_mistyped_value_is_named_with_the_nearest(self):
+        # The tables' one message (named_values.h), from the options after the parse (exit 1) ...
+        p = shadecast("render", "s.json", "-o", "a.exr", "--shading", "phnog")
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(p.stderr.splitlines()[0], 'shadecast: error: --shading: unknown mode "phnog" '
+                         '(expected none, flat, gouraud or phong); did you mean "phong"?')
+        p = shadecast("render", "s.json", "-o", "a.exr", "--texture-filter", "bilinaer")
+        self.assertIn('did you mean "bilinear"?', p.stderr)
+        # ... from CLI11's checks (exit 2) ...
+        p = shadecast("render", "s.json", "-o", "a.exr", "--bvh", "fsat")
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn('unknown build "fsat" (expected auto, fast or quality); did you mean "fast"?', p.stderr)
+        # ... and the scene file's keys; nothing near enough: no guess.
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = scene_folder(tmp, TRI_SCENE.replace('"phong"', '"gourad"'))
+            p = shadecast("info", scene)
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertIn('shading: unknown mode "gourad" (expected none, flat, gouraud or phong); '
+                          'did you mean "gouraud"?', p.stderr)
+        p = shadecast("render", "s.json", "-o", "a.exr", "--shading", "smooth")
+        self.assertTrue(p.stderr.splitlines()[0].endswith("(expected none, flat, gouraud or phong)"), p.stderr)
+
+
+class Refusals(ErrorStyle):
+    def test_an_empty_value_is_refused_naming_the_option(self):
+        # CLI11 takes '' as a value; it was read as "not given" (issue 33 family 4).
+        for option in ("--normals", "--frames", "--tile", "--stats-json", "--preview", "--aov", "--exposure"):
+            with self.subTest(option=option):
+                self.assertUsageError(shadecast("render", "s.json", "-o", "a.exr", option, ""),
+                                      f"shadecast: error: render: {option}: an empty value "
+                                      "(give one, or leave the option out)")
+        self.assertUsageError(shadecast("validate", "s.json", "--diff", ""),
+                              "shadecast: error: validate: --diff: an empty value (give one, or leave the option out)")
+
+    def test_a_width_beyond_64_bits_is_out_of_range(self):
+        for width in ("18446744073709551616", "18446744073709551615", "9223372036854775808"):
+            with self.subTest(width=width):
+                p = shadecast("render", "s.json", "-o", "a.exr", "--width", width)
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertIn(f"{width}: must be an integer in [1, 65536]", p.stderr)
+        with tempfile.TemporaryDirectory() as tmp:
+            for width, shown in (("18446744073709551616", "1.8446744073709552e+19"),
+                                 ("18446744073709551615", "18446744073709551615"), ("1e300", "1e+300")):
+                with self.subTest(scene_width=width):
+                    scene = scene_folder(tmp, TRI_SCENE.replace('"width": 16', f'"width": {width}'))
+                    p = shadecast("info", scene)
+                    self.assertEqual(p.returncode, 1, p.stderr)
+                    self.assertIn(f"camera.width: must be in [1, 65536] (got {shown})", p.stderr)
+            # A whole number written as a float is still not an integer.
+            p = shadecast("info", scene_folder(tmp, TRI_SCENE.replace('"width": 16', '"width": 16.0')))
+            self.assertIn("camera.width: must be an integer, not number", p.stderr)
+
+    def test_help_and_version_into_a_full_device_fail(self):
+        if not os.path.exists("/dev/full"):
+            self.skipTest("no /dev/full")
+        for args in (["--version"], ["--help"], ["render", "--help"], ["help"]):
+            with self.subTest(args=args), open("/dev/full", "w") as full:
+                p = subprocess.run([BIN, *args], stdout=full, stderr=subprocess.PIPE, text=True, timeout=60)
+                self.assertEqual(p.returncode, 1, p.stderr)
+                self.assertEqual(p.stderr, "shadecast: error: cannot write to standard output (No space left on device)\n")
+
+
+class MissingTexturesEverywhere(unittest.TestCase):
+    """The loader's refusal of a missing map suggests --missing-textures warn: every
+    command that loads maps takes it (issue 33 family 10)."""
+
+    def test_info_sheet_and_validate_take_what_the_refusal_suggests(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            with open(os.path.join(tmp, "m.mtl"), "w") as f:
+                f.write("newmtl a\nKd 0.5 0.5 0.5\nmap_Kd gone.png\n")
+            obj = "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl a\nf 1/1 2/2 3/3\n"
+            scene = scene_folder(tmp, obj=obj)
+            refused = shadecast("info", scene)
+            self.assertEqual(refused.returncode, 1, refused.stderr)
+            self.assertIn("(--missing-textures warn renders with the material's constant instead)", refused.stderr)
+            for args in (["info", scene], ["sheet", scene, "-o", os.path.join(tmp, "sheet.png")],
+                         ["validate", scene, "--mode", "flat"]):
+                with self.subTest(command=args[0]):
+                    p = shadecast(*args, "--missing-textures", "warn")
+                    if args[0] == "validate":  # it says the loader's warnings nowhere; held or exceeded, not refused
+                        self.assertIn(p.returncode, (0, 3), p.stderr)
+                        self.assertNotIn("gone.png", p.stderr)
+                        continue
+                    self.assertEqual(p.returncode, 0, p.stderr)
+                    self.assertIn("rendered with the material's constant alone (--missing-textures warn)", p.stderr)
+
+
+class SmoothingHint(unittest.TestCase):
+    BOX = "".join(f"v {x} {y} {z}\n" for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)) + \
+        "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n"
+    HINT = ("no smoothing groups and no normals: Gouraud and Phong average across every edge "
+            "(--normals DEGREES keeps edges)")
+
+    def info(self, obj, *args):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "box.obj")
+            with open(path, "w") as f:
+                f.write(obj)
+            p = shadecast("info", path, *args)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            return p, path  # the folder is gone: the path is only compared
+
+    def test_said_for_an_obj_with_neither_s_nor_vn(self):
+        p, path = self.info(self.BOX)
+        self.assertEqual(p.stderr.count(self.HINT), 1, p.stderr)
+        self.assertIn(f"shadecast: warning: {path}: {self.HINT}", p.stderr)
+        p, path = self.info(self.BOX, "--json")
+        self.assertIn(f"{path}: {self.HINT}", json.loads(p.stdout)["warnings"])
+
+    def test_not_said_where_the_file_or_the_rule_keeps_edges(self):
+        for obj, args in ((self.BOX.replace("f 1 3", "s 1\nf 1 3"), ()),
+                          ("vn 0 0 1\n" + self.BOX, ()),
+                          (self.BOX, ("--set", "normals=30")), (self.BOX, ("--set", "normals=faces"))):
+            with self.subTest(obj=obj[:12], args=args):
+                p, _ = self.info(obj, *args)
+                self.assertNotIn("no smoothing groups", p.stderr)
+
+
+class UnusedSettings(unittest.TestCase):
+    """Accepted and not used: said once, naming the option and why, by one table
+    (cli/unused_options.cpp); nothing said where it is used, or under --quiet."""
+
+    def render(self, *args):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = scene_folder(tmp)
+            p = shadecast("render", scene, *args, cwd=tmp)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            return p.stderr
+
+    def test_each_unused_setting_is_said_once(self):
+        cases = [
+            (["--flat-point", "first_vertex"], "--flat-point first_vertex: only flat shading uses it; this render is phong"),
+            (["--shading", "flat", "--normals", "30"],
+             "--normals 30: only Gouraud and Phong shading read vertex normals; this render is flat"),
+            (["--shading", "none", "--specular", "blinn"], "--specular blinn: unlit shading (none) has no specular term"),
+            (["--missing-textures", "warn"], "--missing-textures warn: no material of the scene names a texture file"),
+            (["--texture-filter", "no_mip"], "--texture-filter no_mip: no material of the scene has a texture map"),
+            (["--exposure", "1"], "--exposure 1: only a PNG or JPEG preview is exposed, and none is written; the EXR "
+             "keeps the linear values (give --preview x.png)"),
+        ]
+        for args, warning in cases:
+            with self.subTest(args=args):
+                err = self.render("-o", "a.exr", *args)
+                self.assertEqual(err.count("shadecast: warning: "), 1, err)
+                self.assertIn(f"shadecast: warning: {warning}\n", err)
+                self.assertNotIn("warning", self.render("-o", "a.exr", "--quiet", *args))
+
+    def test_nothing_said_where_used(self):
+        for args in (["--shading", "flat", "--flat-point", "first_vertex"], ["--normals", "30"],
+                     ["--exposure", "1", "--preview", "p.png"], ["-o", "b.png", "--exposure", "-1"]):
+            with self.subTest(args=args):
+                out = [] if "-o" in args else ["-o", "a.exr"]
+                self.assertNotIn("warning", self.render(*out, *args))
 
 
 if __name__ == "__main__":

@@ -201,7 +201,7 @@ TEST_CASE("the command line's numbers are parsed strictly and derived sizes chec
       {"render " + tall + " -o " + out + " --width 99999999999999999999", "must be an integer in [1, 65536]"},
       {"mesh sphere --radius nan -o " + dir.file("m.obj"), "nan: must be a finite number > 0"},
       {"validate " + tall + " --max-error nan", "nan: must be a finite number >= 0"},
-      {"validate " + tall + " --mode \"\"", "names no mode"},
+      {"validate " + tall + " --mode \"\"", "--mode: an empty value"},
       {"validate " + tall + " --mode ,", "names no mode"},
   };
   for (const Case& c : cases) {

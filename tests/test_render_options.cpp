@@ -89,7 +89,7 @@ TEST_CASE("render options by name: the command line's checks and messages", "[re
   CHECK_THROWS_WITH(with({{"width", "0x10"}}), "--width 0x10: not an integer (decimal digits expected)");
   CHECK_THROWS_WITH(with({{"polygons", "quads"}}), "--polygons: unknown mode \"quads\" (expected lecture or triangles)");
   CHECK_THROWS_WITH(with({{"shading", "gourad"}}),
-                    "--shading: unknown mode \"gourad\" (expected none, flat, gouraud or phong)");
+                    "--shading: unknown mode \"gourad\" (expected none, flat, gouraud or phong); did you mean \"gouraud\"?");
   CHECK_THROWS_WITH(with({{"aov", "z,q"}}), Catch::StartsWith("--aov: unknown channel \"q\""));
   CHECK_THROWS_WITH(with({{"colour", "red"}}), Catch::Contains("unknown render option"));
   CHECK_THROWS_AS(with({{"kernel", "fast"}}), InputError);

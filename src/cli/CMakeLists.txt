@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 add_executable(shadecast main.cpp options.cpp option_checks.cpp render_arguments.cpp usage_errors.cpp
   command_output.cpp render_command.cpp validate_command.cpp info_command.cpp sheet_command.cpp mesh_command.cpp
-  assemble_command.cpp scene_command.cpp plugin_need.cpp progress.cpp
+  assemble_command.cpp scene_command.cpp plugin_need.cpp progress.cpp unused_options.cpp
   machine_output.cpp)
 target_link_libraries(shadecast PRIVATE shadecast_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(shadecast PRIVATE SHADECAST_VERSION="${PROJECT_VERSION}")

@@ -35,16 +35,19 @@ std::string describe_bare_obj(const Scene& scene) {
 }  // namespace
 
 int run_info(const InfoCommand& c) {
-  const Scene scene = prepare_scene_argument(load_scene_argument(c.scene, scene_overrides(c.sets)));
+  SceneArgument argument = load_scene_argument(c.scene, scene_overrides(c.sets), c.missing_textures);
+  const NormalsRule rule = argument.desc.normals;
+  const Scene scene = prepare_scene_argument(std::move(argument));
   const FeatureSet features = derive_features(scene, scene.settings);
   const KernelChoice kernel = choose_kernel(features, scene.settings.kernel);
   const CpuTarget target = CpuTarget::from_environment();  // what a render here would run
   // What a render would lose is said before rendering: the loader's warnings (in the
   // JSON as "warnings"), as render says them.
   if (c.json) {
-    fmt::print("{}", info_json(scene, features, kernel, target));
+    fmt::print("{}", info_json(scene, features, kernel, target, smoothing_hints(scene, rule)));
   } else {
     print_warnings(scene);
+    for (const std::string& hint : smoothing_hints(scene, rule)) print_warning(hint);
     fmt::print("{}{}{}{:<16}{}\n", describe_scene(scene), is_obj_path(c.scene) ? describe_bare_obj(scene) : "",
                describe_features(features, kernel), "isa", target.describe());
   }

@@ -56,7 +56,7 @@ ordered_json isa_json(const CpuTarget& t) {
 }  // namespace
 
 std::string info_json(const Scene& scene, const FeatureSet& features, const KernelChoice& kernel,
-                      const CpuTarget& target) {
+                      const CpuTarget& target, const std::vector<std::string>& hints) {
   const SceneCounts c = count_scene(scene);
   const CameraDesc& cam = scene.settings.camera;
   ordered_json j;
@@ -70,7 +70,9 @@ std::string info_json(const Scene& scene, const FeatureSet& features, const Kern
   j["features"] = features_json(features);
   j["kernel"] = kernel_json(kernel);
   j["isa"] = isa_json(target);
-  j["warnings"] = loader_warnings(scene);
+  std::vector<std::string> warnings = loader_warnings(scene);
+  warnings.insert(warnings.end(), hints.begin(), hints.end());
+  j["warnings"] = warnings;
   return j.dump(2) + "\n";
 }
 

@@ -29,9 +29,10 @@ struct FrameStats {
 };
 
 // `info --json`: the scene's counts, the feature set and the kernel it selects.
-// "isa": the ISA a render here runs (SHADECAST_ISA, or the CPU's).
+// "isa": the ISA a render here runs (SHADECAST_ISA, or the CPU's). "warnings": the
+// loader's, then `hints` (scene_info.h, smoothing_hints).
 std::string info_json(const Scene& scene, const FeatureSet& features, const KernelChoice& kernel,
-                      const CpuTarget& target);
+                      const CpuTarget& target, const std::vector<std::string>& hints = {});
 // `render --stats-json`: the feature set, the kernel and every frame's stages.
 std::string stats_json(const std::string& scene, const FeatureSet& features, const KernelChoice& kernel,
                        const CpuTarget& target, const std::vector<FrameStats>& frames);

@@ -3,9 +3,7 @@
 // image plugin when the command needs it (it overlaps the scene's parse), run the one subcommand asked for, and
 // turn any error into one message and a non-zero exit. The subcommands are in
 // commands.cpp; no part of the equation is here.
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <new>
 #include <variant>
 
@@ -13,6 +11,7 @@
 
 #include "base/allocator.h"
 #include "base/atomic_file.h"
+#include "cli/command_output.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 
@@ -44,11 +43,7 @@ int main(int argc, char** argv) {
         command);
     // What a command printed (info's description, validate's table) must have reached
     // stdout: a full disk or a closed pipe is an error, not exit 0.
-    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-      fmt::print(stderr, "shadecast: error: cannot write to standard output ({})\n", std::strerror(errno));
-      return sc::cli::exit_bad_input;
-    }
-    return code;
+    return sc::cli::flushed_stdout(code);
   } catch (const std::bad_alloc&) {
     // What the up-front estimate (commands.cpp) did not foresee: a limit below what
     // the machine reports, or another process taking the memory meanwhile.

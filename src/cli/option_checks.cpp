@@ -103,6 +103,15 @@ void add_scene_argument(CLI::App& sub, std::string& scene, std::vector<std::stri
           "", ""));
 }
 
+CLI::Option* add_missing_textures(CLI::App& sub, MissingTextures& value) {
+  return sub
+      .add_option_function<std::string>(
+          "--missing-textures", [&value](const std::string& name) { value = *value_named<MissingTextures>(name); },
+          "A texture file that cannot be read: " + described<MissingTextures>())
+      ->check(one_of<MissingTextures>())
+      ->default_str(name_of(MissingTextures::error));
+}
+
 std::vector<SceneOverride> scene_overrides(const std::vector<std::string>& sets) {
   std::vector<SceneOverride> out;
   for (const std::string& s : sets) out.push_back(parse_override(s));

@@ -48,13 +48,13 @@ CLI::Option* add_render_option(CLI::App& sub, std::string_view name, T& value, c
   return option;
 }
 
-// CLI11's check that a value is one of E's names (shadecast/base/named_values.h); --help
-// shows them as ":{a,b}".
+// CLI11's check that a value is one of E's names (shadecast/base/named_values.h), with
+// the tables' one message and its did-you-mean (unknown_name); --help shows them as ":{a,b}".
 template <class E>
 CLI::Validator one_of() {
-  std::vector<std::string> names;
-  for (const NamedValue<E>& n : table_of<E>()) names.push_back(n.name);
-  return CLI::IsMember(names);
+  return CLI::Validator(
+      [](const std::string& text) -> std::string { return value_named<E>(text) ? "" : unknown_name<E>(text); },
+      "{" + names_of<E>(",", ",") + "}");
 }
 
 // TBB runs at most one thread per CPU this process may use (its affinity mask) and
@@ -67,5 +67,8 @@ void add_scene_argument(CLI::App& sub, std::string& scene, std::vector<std::stri
 // The --set texts as overrides (their form already checked).
 std::vector<SceneOverride> scene_overrides(const std::vector<std::string>& sets);
 void check_image_path(const std::string& path, const char* option);
+// --missing-textures, for every command that loads a scene's maps (render, info, sheet,
+// validate): the loader's refusal of a missing map suggests it, so each takes it.
+CLI::Option* add_missing_textures(CLI::App& sub, MissingTextures& value);
 
 }  // namespace shadecast::cli

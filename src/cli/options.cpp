@@ -12,6 +12,7 @@
 #include <fmt/ranges.h>
 
 #include "shadecast/base/error.h"
+#include "cli/command_output.h"
 #include "cli/exit_codes.h"
 #include "cli/option_checks.h"
 #include "cli/render_arguments.h"
@@ -85,6 +86,7 @@ void add_sheet(CLI::App& app, SheetArgs& s) {
                               mode_list(polygons_sheet_modes)))
       ->excludes(terms_flag)
       ->excludes(error_flag);
+  add_missing_textures(*sheet, s.cmd.missing_textures);
   add_render_option(*sheet, "width", s.cmd.width);  // each panel's
   add_render_option(*sheet, "threads", s.cmd.threads);
 }
@@ -122,6 +124,7 @@ void add_validate(CLI::App& app, ValidateArgs& v) {
   validate->add_option("--diff", v.cmd.diff, "Write a false-colour heat map of |ray - raster| (PNG; one per mode, suffixed)");
   validate->add_option("--max-error", v.cmd.max_error, "Bound on the max abs error over compared pixels (exit 3 above it)")
       ->check(finite_number(false))->capture_default_str();
+  add_missing_textures(*validate, v.cmd.missing_textures);
   add_render_option(*validate, "threads", v.cmd.threads);
 }
 Command validate_command(ValidateArgs& v) {
@@ -171,6 +174,7 @@ void add_info(CLI::App& app, InfoCommand& c) {
   auto* info = app.add_subcommand("info", "Describe a scene: counts and what it uses");
   add_scene_argument(*info, c.scene, c.sets);
   info->add_flag("--json", c.json, "Print it as JSON");
+  add_missing_textures(*info, c.missing_textures);
 }
 
 void add_scene(CLI::App& app, SceneCommand& c) {
@@ -178,6 +182,33 @@ void add_scene(CLI::App& app, SceneCommand& c) {
   add_scene_argument(*scene, c.obj, c.sets);
   scene->add_option("-o,--output", c.output, "Output scene file (.json); its mesh path relative to its folder")
       ->required();
+}
+
+// An option of a known command given an empty value (`--normals ''`, `--tile=`) is
+// refused before CLI11 parses: it took "" as a value and the commands as "not given",
+// and each option's own check would call it a bad value instead.
+void refuse_empty_values(CLI::App& app, int argc, char** argv) {
+  const std::vector<std::string> commands = subcommand_names(app);
+  if (argc < 2 || std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) return;
+  const CLI::App* sub = app.get_subcommand(argv[1]);
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") return;
+    const size_t eq = arg.find('=');
+    const bool empty = eq != std::string::npos ? eq + 1 == arg.size() : i + 1 < argc && argv[i + 1][0] == '\0';
+    const CLI::Option* o = arg.starts_with("-") && empty ? sub->get_option_no_throw(arg.substr(0, eq)) : nullptr;
+    if (o && o->get_type_size() != 0)
+      throw CLI::ValidationError(arg.substr(0, eq), "an empty value (give one, or leave the option out)");
+  }
+}
+
+// The options given to `sub`, by long name, with their text.
+std::vector<GivenOption> given_options(const CLI::App& sub) {
+  std::vector<GivenOption> out;
+  for (const CLI::Option* o : sub.get_options())
+    if (o->count() > 0 && o->nonpositional() && !o->get_lnames().empty())
+      out.push_back({o->get_lnames()[0], fmt::format("{}", fmt::join(o->results(), ","))});
+  return out;
 }
 
 }  // namespace
@@ -201,10 +232,22 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
   add_validate(app, validate);
   add_assemble(app, assemble);
   add_scene(app, scene);
+  // `shadecast help [COMMAND]`, as git and cargo take it: that command's --help.
+  std::vector<char*> args(argv, argv + argc);
+  static char help_flag[] = "--help";
+  if (argc >= 2 && argc <= 3 && std::string_view(argv[1]) == "help") {
+    args.erase(args.begin() + 1);
+    args.push_back(help_flag);
+  }
+  argc = int(args.size());
+  argv = args.data();
+  std::vector<GivenOption> given;
   try {
+    refuse_empty_values(app, argc, argv);
     app.parse(argc, argv);
+    given = given_options(*app.get_subcommands()[0]);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == int(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version: 0
+    if (e.get_exit_code() == int(CLI::ExitCodes::Success)) return flushed_stdout(app.exit(e));  // --help, --version: 0, once written
     // CLI11's own codes (105 for a value out of range, 106 for a missing argument, ...)
     // are all one usage error to a script, said as every other error is.
     const std::vector<std::string> commands = subcommand_names(app);
@@ -214,6 +257,7 @@ std::variant<Command, int> parse_command_line(int argc, char** argv) {
     return exit_usage;
   }
   const std::string chosen = app.get_subcommands()[0]->get_name();
+  render.cmd.given = std::move(given);
   if (chosen == "render") return render_command(render);
   if (chosen == "info") return info;
   if (chosen == "mesh") return mesh_command(mesh);

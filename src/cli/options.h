@@ -31,6 +31,12 @@ inline constexpr NamedValue<BvhChoice> bvh_choice_names[] = {
 };
 constexpr ValueTable<BvhChoice> value_table(BvhChoice) { return {"build", bvh_choice_names}; }
 
+// An option as given on the command line: its long name without "--" and its text
+// (a repeated option's values joined by commas), for the messages that name it.
+struct GivenOption {
+  std::string name, text;
+};
+
 // --frames A:B[:S]: frames A, A + S, ... up to B (inclusive) of a camera sequence.
 struct FrameRange {
   int first = 0, last = 0, step = 1;
@@ -53,6 +59,8 @@ struct RenderCommand {
   std::string stats_json;  // --stats-json FILE: the stats as JSON (machine_output.h)
   std::optional<NormalsRule> normals;  // --normals: replaces the scene's `normals` rule
   MissingTextures missing_textures = MissingTextures::error;  // --missing-textures error|warn
+  double exposure = 0;  // --exposure EV: the PNG/JPEG previews' values times 2^EV
+  std::vector<GivenOption> given;  // every option given, for the unused ones' warnings (unused_options.h)
 };
 
 // shadecast assemble: the whole frame from its bands (io/band_assembly.h).
@@ -66,12 +74,14 @@ struct AssembleCommand {
 struct InfoCommand {
   std::string scene;
   std::vector<std::string> sets;
+  MissingTextures missing_textures = MissingTextures::error;
   bool json = false;  // --json
 };
 
 struct SheetCommand {
   std::string scene, output;
   std::vector<std::string> sets;
+  MissingTextures missing_textures = MissingTextures::error;
   SheetOptions options;
   std::optional<int> width;  // panel width, keeping the aspect ratio
   int threads = 0;
@@ -80,6 +90,7 @@ struct SheetCommand {
 struct ValidateCommand {
   std::string scene, diff;
   std::vector<std::string> sets;
+  MissingTextures missing_textures = MissingTextures::error;
   // --image: judge this file (another renderer's image) instead of rendering OpenGL's;
   // then `mode` is the one mode checked (unset: the scene's own) and --json may be given.
   std::string image, json;

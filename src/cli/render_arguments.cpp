@@ -2,6 +2,7 @@
 #include "cli/render_arguments.h"
 
 #include <climits>
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -11,6 +12,10 @@
 
 namespace shadecast::cli {
 namespace {
+
+// --exposure's bound in stops: 2^64 takes the least positive float past 1 and 2^-64 the
+// largest finite one below one code, so a larger |EV| changes no preview.
+constexpr int max_exposure = 64;
 
 // "--tile i/n": part i (0-based) of n bands of rows. That n is at most the image
 // height is checked once the scene is loaded.
@@ -63,9 +68,18 @@ void add_render(CLI::App& app, RenderArgs& r) {
                      "Override where vertex normals average (no vn): " + described<NormalsRule::Kind>() +
                          ", or a crease angle in degrees")
       ->default_str(from_scene);
-  render->add_option("--missing-textures", r.missing_textures,
-                     "A texture file that cannot be read: " + described<MissingTextures>())
-      ->check(one_of<MissingTextures>())
+  add_missing_textures(*render, r.cmd.missing_textures);
+  render->add_option("--exposure", r.cmd.exposure,
+                     "Scale the PNG/JPEG preview's linear values by 2^EV before the sRGB curve (the EXR is unchanged)")
+      ->type_name("EV")
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || std::abs(v) > max_exposure)
+              return fmt::format("{}: must be a number of stops in [-{}, {}]", text, max_exposure, max_exposure);
+            return {};
+          },
+          ""))
       ->capture_default_str();
   render->add_flag("--quiet", r.cmd.quiet, "No progress bar, warnings or summary");
   render->add_flag("--stats", r.cmd.stats, "Print the feature set, the kernel used and the time of each stage");
@@ -129,19 +143,9 @@ Command render_command(RenderArgs& a) {
     if (!c.normals)
       throw InputError(fmt::format("--normals {}: expected {}", a.normals, normals_rule_expected()));
   }
-  c.missing_textures = *value_named<MissingTextures>(a.missing_textures);  // CLI11 checked the name
   if (!a.tile.empty()) c.tile = parse_tile(a.tile);
   set_frames(a, c);
   check_render_images(c);
-  // Accepted, and not used: said, naming the option.
-  if (!ends_with_exr(c.output)) {
-    if (!a.given("aov").empty())
-      warn(c.quiet, fmt::format("--aov {}: {} is an RGB preview; the AOVs go only into an EXR (give -o x.exr)",
-                                a.given("aov"), c.output));
-    if (c.tile)
-      warn(c.quiet, fmt::format("--tile {}: {} is a preview without a data window: it holds the band's rows, but "
-                                "not where they go (give -o x.exr to assemble the parts)", a.tile, c.output));
-  }
   c.bvh = *value_named<BvhChoice>(a.bvh);
   return c;
 }

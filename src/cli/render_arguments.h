@@ -20,17 +20,10 @@ struct RenderArgs {
   RenderArgs() { cmd.compression = default_exr_compression; }
   RenderCommand cmd;  // the options CLI11 stores as they are (files, flags, --frame, --cameras, the codec)
   std::string tile, bvh = name_of(BvhChoice::automatic), normals, frames;
-  std::string missing_textures = name_of(MissingTextures::error);
   // The render options of options/render_options.h, in its table's order: each one's
   // text and its CLI11 option (count() > 0: given).
   std::vector<std::string> setting_text = std::vector<std::string>(render_options().size());
   std::vector<CLI::Option*> setting_option;
-  // The text of render option `name` as given, or empty.
-  std::string given(std::string_view name) const {
-    for (size_t i = 0; i < setting_option.size(); ++i)
-      if (render_options()[i].name == name && setting_option[i]->count() > 0) return setting_text[i];
-    return {};
-  }
 };
 
 void add_render(CLI::App& app, RenderArgs& r);

@@ -13,6 +13,7 @@
 #include "cli/option_checks.h"
 #include "cli/machine_output.h"
 #include "cli/progress.h"
+#include "cli/unused_options.h"
 #include "io/image_files.h"
 #include "job/frame_output.h"
 #include "job/skip_existing.h"
@@ -107,7 +108,7 @@ FrameStats render_one(const RenderCommand& c, const RenderJob& job, const Accel&
   FrameStages own;
   own.render_peak_mb = peak_mb();
   const auto t0 = Clock::now();
-  write_frame(f, fb, job.provenance(f, shared.fast_bvh), c.compression, images);
+  write_frame(f, fb, job.provenance(f, shared.fast_bvh), c.compression, images, c.exposure);
   own.write_s = since(t0);
   own.write_peak_mb = peak_mb();
   report_nonfinite(report, f.output);
@@ -130,6 +131,8 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
   SharedStages shared;
   auto t0 = Clock::now();
   RenderJob job = load_render_job(request_of(c));
+  if (!c.quiet)
+    for (const std::string& w : unused_options(c, job)) print_warning(w);  // after the loader's, each once
   // A JPEG needs the image plugin: a missing one is said before any rendering, and the
   // wait for it counts in the load stage.
   if (plugin_writes(c.output) || plugin_writes(c.preview)) images.get();

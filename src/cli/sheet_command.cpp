@@ -15,7 +15,7 @@
 namespace shadecast::cli {
 
 int run_sheet(const SheetCommand& c, ImagePlugin& images) {
-  const Scene scene = prepare_scene_argument(load_scene_argument(c.scene, scene_overrides(c.sets)));
+  const Scene scene = prepare_scene_argument(load_scene_argument(c.scene, scene_overrides(c.sets), c.missing_textures));
   check_job_outputs({{c.output, "-o"}}, scene);
   print_warnings(scene);
   RenderSettings settings = scene.settings;

@@ -10,20 +10,6 @@
 namespace shadecast::cli {
 namespace {
 
-// Optimal string alignment distance (Damerau-Levenshtein without repeated edits): a
-// typo's swapped pair of letters counts once, as a reader sees it ("--widht").
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (size_t i = 1; i <= a.size(); ++i)
-    for (size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
-}
-
 std::vector<std::string> option_names(const CLI::App& sub) {
   std::vector<std::string> out;
   for (const CLI::Option* o : sub.get_options()) {
@@ -38,17 +24,21 @@ std::string did_you_mean(const std::string& typed, const std::vector<std::string
   return best.empty() ? "" : fmt::format(" (did you mean {}?)", best);
 }
 
-}  // namespace
+// What users of other tools type for shadecast's two top-level options: `-V` and `-v`
+// (pbrt's and POV-Ray's version), `version` as git has it. Typos of the options
+// themselves ("--verison") are found by their spelling.
+constexpr std::pair<std::string_view, std::string_view> top_level_habits[] = {
+    {"-V", "--version"}, {"-v", "--version"}, {"version", "--version"}, {"-help", "--help"}};
 
-std::string closest_name(const std::string& typed, const std::vector<std::string>& names) {
-  std::string best;
-  size_t best_distance = std::max<size_t>(2, typed.size() / 3) + 1;  // beyond that a guess misleads
-  for (const std::string& n : names) {
-    const size_t d = edit_distance(typed, n);
-    if (d < best_distance) best = n, best_distance = d;
-  }
-  return best;
+// The suggestion for `typed` in front of any command: a habit of another tool, or the
+// nearest of `names` (the commands, or the top-level options).
+std::string top_level_hint(const std::string& typed, const std::vector<std::string>& names) {
+  for (const auto& [habit, meant] : top_level_habits)
+    if (typed == habit) return fmt::format(" (did you mean {}?)", meant);
+  return did_you_mean(typed, names);
 }
+
+}  // namespace
 
 std::vector<std::string> subcommand_names(const CLI::App& app) {
   std::vector<std::string> out;
@@ -64,8 +54,14 @@ std::string usage_error(const CLI::App& app, const CLI::ParseError& e, int argc,
   if (argc < 2) return fmt::format("no command given; {}", listed);
   const std::string first = argv[1];
   if (first[0] != '-' && std::find(commands.begin(), commands.end(), first) == commands.end())
-    return fmt::format("unknown command \"{}\"{}; {}", first, did_you_mean(first, commands), listed);
-  if (first[0] == '-') return fmt::format("{}; {}", e.what(), listed);
+    return fmt::format("unknown command \"{}\"{}; {}", first, top_level_hint(first, commands), listed);
+  if (first[0] == '-') {
+    const std::vector<std::string> known = option_names(app);
+    const std::string name = first.substr(0, first.find('='));
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      return fmt::format("unknown option {}{}; {}", name, top_level_hint(name, known), listed);
+    return fmt::format("{}; {}", e.what(), listed);
+  }
   const CLI::App& sub = *app.get_subcommand(first);
   const std::vector<std::string> known = option_names(sub);
   for (int i = 2; i < argc; ++i) {

@@ -8,11 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
-namespace shadecast::cli {
+#include "shadecast/base/named_values.h"
 
-// The name in `names` nearest to `typed` (a typo: at most two edits, or a third of its
-// length), or "" when none is near enough to suggest: "rendr" -> "render".
-std::string closest_name(const std::string& typed, const std::vector<std::string>& names);
+namespace shadecast::cli {
 
 // The subcommands' names, in the order they were registered.
 std::vector<std::string> subcommand_names(const CLI::App& app);

@@ -38,7 +38,7 @@ void add_json_output(const ValidateCommand& c, std::vector<OutputPath>& out) {
 
 // validate --image: another renderer's image against the ray caster; no OpenGL needed.
 int run_validate_image(const ValidateCommand& c, ImagePlugin& images) {
-  const Scene scene = prepare_scene_argument(load_scene_argument(c.scene, scene_overrides(c.sets)));
+  const Scene scene = prepare_scene_argument(load_scene_argument(c.scene, scene_overrides(c.sets), c.missing_textures));
   std::vector<OutputPath> outputs;
   if (!c.diff.empty()) outputs.push_back({c.diff, "--diff"});
   add_json_output(c, outputs);
@@ -93,7 +93,7 @@ std::vector<OutputPath> validate_outputs(const ValidateCommand& c) {
 int run_validate(const ValidateCommand& c, ImagePlugin& images) {
   if (!c.image.empty()) return run_validate_image(c, images);
 #ifdef SHADECAST_HAVE_GL
-  const Scene scene = prepare_scene_argument(load_scene_argument(c.scene, scene_overrides(c.sets)));
+  const Scene scene = prepare_scene_argument(load_scene_argument(c.scene, scene_overrides(c.sets), c.missing_textures));
   check_job_outputs(validate_outputs(c), scene);
   require_triangles(scene);  // before the plugin is waited for
   std::FILE* text = c.json == stdin_path ? stderr : stdout;  // stdout is the JSON's then

@@ -114,7 +114,7 @@ uint8_t srgb8(float linear) {
   return uint8_t(std::clamp(code, 0.0f, 255.0f));
 }
 
-PreviewImage preview_image(const Image& image) {
+PreviewImage preview_image(const Image& image, double exposure) {
   int rgb[3];
   for (int c = 0; c < 3; ++c) {
     rgb[c] = image.channel_index(std::string(1, "RGB"[c]));
@@ -123,11 +123,14 @@ PreviewImage preview_image(const Image& image) {
   }
   PreviewImage p{image.width, image.height, std::vector<uint8_t>(image.pixels() * 3)};
   const size_t nc = image.channels.size();
+  // 2^EV is exact in float for whole stops; the scaled value is rounded once, before
+  // the transfer curve (the EXR keeps the unscaled one).
+  const float scale = float(std::exp2(exposure));
   for (size_t i = 0; i < image.pixels(); ++i)
     for (size_t c = 0; c < 3; ++c) {
       float v;
       std::memcpy(&v, &image.words[i * nc + size_t(rgb[c])], sizeof v);
-      p.rgb[3 * i + c] = srgb8(v);
+      p.rgb[3 * i + c] = srgb8(exposure == 0 ? v : v * scale);
     }
   return p;
 }

@@ -25,10 +25,11 @@ Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes = {},
 // order, from aov_table alone (what --skip-existing expects an existing frame to hold).
 std::vector<ImageChannel> frame_channels(const AovSet& aovs, const std::vector<std::string>& light_names);
 
-// The preview of an image: its R, G and B channels clamped to [0, 1], sRGB-encoded
-// (image_formats.h, srgb_encode) and rounded to 8 bits (srgb8). Throws
-// std::invalid_argument for an image without float R, G and B.
-PreviewImage preview_image(const Image& image);
+// The preview of an image: its R, G and B channels times 2^exposure (`--exposure EV`,
+// a photographer's stops; 0 leaves the values as they are, bit for bit), clamped to
+// [0, 1], sRGB-encoded (image_formats.h, srgb_encode) and rounded to 8 bits (srgb8).
+// Throws std::invalid_argument for an image without float R, G and B.
+PreviewImage preview_image(const Image& image, double exposure = 0);
 
 // One linear value as an 8-bit sRGB code: round(255 * srgb_encode(v)), to nearest with
 // halves away from zero, as OpenImageIO's float-to-uint8 conversion rounds (so the

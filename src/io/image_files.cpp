@@ -16,11 +16,11 @@ namespace shadecast {
 bool plugin_writes(const std::string& path) { return image_kind(path) == ImageKind::jpeg; }
 bool plugin_reads(const std::string& path) { return !has_exr_magic(path); }
 
-void write_image(const std::string& path, const Image& image, ImagePlugin& plugin) {
+void write_image(const std::string& path, const Image& image, ImagePlugin& plugin, double exposure) {
   switch (image_kind(path)) {
     case ImageKind::exr: return write_exr(path, image);
-    case ImageKind::png: return write_png(path, preview_image(image));
-    case ImageKind::jpeg: return plugin.get().write_jpeg(path, preview_image(image));
+    case ImageKind::png: return write_png(path, preview_image(image, exposure));
+    case ImageKind::jpeg: return plugin.get().write_jpeg(path, preview_image(image, exposure));
     case ImageKind::unknown: break;
   }
   throw std::runtime_error(fmt::format("{}: unknown image format (use .exr, .png or .jpg)", path));

@@ -20,9 +20,9 @@ bool plugin_writes(const std::string& path);
 bool plugin_reads(const std::string& path);
 
 // `.exr`: the image as it is (channels, attributes, compression); `.png`, `.jpg`: its
-// 8-bit sRGB preview (frame_image.h, preview_image; no attributes). Written whole or
-// not at all.
-void write_image(const std::string& path, const Image& image, ImagePlugin& plugin);
+// 8-bit sRGB preview at `exposure` stops (frame_image.h, preview_image; no attributes).
+// Written whole or not at all.
+void write_image(const std::string& path, const Image& image, ImagePlugin& plugin, double exposure = 0);
 
 // Another renderer's image for validate --image: an EXR read by the core, anything
 // else by the plugin.

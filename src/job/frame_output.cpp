@@ -14,13 +14,13 @@ void make_parent(const std::string& path) {
 }
 
 void write_frame(const FrameJob& f, const Framebuffer& fb, const ImageMetadata& provenance,
-                 const std::string& compression, ImagePlugin& images) {
+                 const std::string& compression, ImagePlugin& images, double exposure) {
   const Image image = frame_image(fb, provenance, compression);
   make_parent(f.output);
-  write_image(f.output, image, images);
+  write_image(f.output, image, images, exposure);
   if (!f.preview.empty()) {
     make_parent(f.preview);
-    write_image(f.preview, image, images);
+    write_image(f.preview, image, images, exposure);
   }
 }
 

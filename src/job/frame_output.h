@@ -11,9 +11,10 @@
 
 namespace shadecast {
 
-// The frame's image, with `provenance` in its header, to f.output and f.preview.
+// The frame's image, with `provenance` in its header, to f.output and f.preview; a PNG
+// or JPEG among them at `exposure` stops (io/image_files.h), an EXR as rendered.
 void write_frame(const FrameJob& f, const Framebuffer& fb, const ImageMetadata& provenance,
-                 const std::string& compression, ImagePlugin& images);
+                 const std::string& compression, ImagePlugin& images, double exposure = 0);
 
 // Makes the folder `path` goes in, if it has one.
 void make_parent(const std::string& path);

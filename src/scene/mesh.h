@@ -67,6 +67,7 @@ struct Mesh {
   // one averaged normal even when their `vn` differ.
   std::vector<uint32_t> position_id;
   uint32_t position_count = 0;  // number of OBJ `v` entries
+  uint32_t normal_count = 0;    // number of OBJ `vn` entries (info's hint: scene_info.h)
   // Per vertex, its `vt` (0 0 where a corner names none), only where some material in
   // use has a texture map (material_maps): a mesh without maps carries none, and then
   // a vertex is not split by `vt` either.

@@ -321,6 +321,7 @@ void make_coordinates(const std::vector<Chunk>& chunks, const std::vector<Ranges
   mesh.offset = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
   const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
   mesh.position_count = uint32_t(nv);
+  mesh.normal_count = uint32_t(nn);
   out.position.use_huge_pages(big);
   out.normal.use_huge_pages(big);
   out.position.resize_for_overwrite(nv);

@@ -35,6 +35,17 @@ std::vector<std::string> loader_warnings(const Scene& scene) {
   return out;
 }
 
+std::vector<std::string> smoothing_hints(const Scene& scene, const NormalsRule& rule) {
+  std::vector<std::string> out;
+  if (rule.kind != NormalsRule::Kind::obj && rule.kind != NormalsRule::Kind::all) return out;
+  for (const Mesh& m : scene.meshes)
+    if (m.normal_count == 0 && m.face_groups.empty() && !m.triangles.empty())
+      out.push_back(fmt::format("{}: no smoothing groups and no normals: Gouraud and Phong average across every edge "
+                                "(--normals DEGREES keeps edges)",
+                                m.source));
+  return out;
+}
+
 std::string describe_scene(const Scene& scene) {
   const RenderSettings& d = scene.settings;
   const SceneCounts c = count_scene(scene);

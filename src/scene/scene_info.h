@@ -25,4 +25,10 @@ std::string describe_scene(const Scene& scene);
 // info, carried by `info --json` as "warnings".
 std::vector<std::string> loader_warnings(const Scene& scene);
 
+// What `info` adds to them about how the scene will look: an OBJ with neither `s` lines
+// nor `vn`, read under `rule` obj or all, is averaged across every edge (the lecture's
+// rule), so a boxy model renders as a pillow under Gouraud and Phong; said with the
+// option that keeps its edges.
+std::vector<std::string> smoothing_hints(const Scene& scene, const NormalsRule& rule);
+
 }  // namespace shadecast

@@ -92,8 +92,12 @@ class Reader {
   }
 
   int positive_int(const json& j, const std::string& field, int max) const {
-    if (!j.is_number_integer())
-      fail(field, fmt::format("must be an integer, not {}", j.type_name()));
+    // A whole number beyond 64 bits (2^64) is stored as a double, and one over 2^63 as
+    // unsigned: both are out of range, not "not an integer", and never wrapped.
+    const bool huge = (j.is_number_float() && std::abs(j.get<double>()) >= 0x1p63) ||
+                      (j.is_number_unsigned() && j.get<unsigned long long>() > unsigned(max));
+    if (huge) fail(field, fmt::format("must be in [1, {}] (got {})", max, j.dump()));
+    if (!j.is_number_integer()) fail(field, fmt::format("must be an integer, not {}", j.type_name()));
     const auto v = j.get<long long>();
     if (v < 1 || v > max) fail(field, fmt::format("must be in [1, {}] (got {})", max, v));
     return static_cast<int>(v);

@@ -8,12 +8,14 @@
 // which also gives the noun the messages call a value ("unknown mode ...").
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace shadecast {
 
@@ -76,12 +78,44 @@ std::string described() {
   return out;
 }
 
-// The one message for a name not in the table, after its field or option:
-// `unknown mode "gourad" (expected none, flat, gouraud or phong)`.
+// Optimal string alignment distance (Damerau-Levenshtein without repeated edits): a
+// typo's swapped pair of letters counts once, as a reader sees it ("phnog", "--widht").
+inline size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// The name among `names` nearest to `typed`, or "" when none is near enough to suggest
+// (at most two edits, or a third of its length: beyond that a guess misleads). The one
+// did-you-mean rule of commands, options and values alike.
+template <class Names>
+std::string closest_name(std::string_view typed, const Names& names) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, typed.size() / 3) + 1;
+  for (const auto& n : names) {
+    const size_t d = edit_distance(typed, n);
+    if (d < best_distance) best = n, best_distance = d;
+  }
+  return best;
+}
+
+// The one message for a name not in the table, after its field or option, with the
+// nearest name where there is one: `unknown mode "gourad" (expected none, flat,
+// gouraud or phong); did you mean "gouraud"?`.
 template <class E>
 std::string unknown_name(std::string_view given) {
+  std::vector<std::string_view> names;
+  for (const NamedValue<E>& n : table_of<E>()) names.push_back(n.name);
+  const std::string nearest = closest_name(given, names);
   return std::string("unknown ") + value_table(E{}).noun + " \"" + std::string(given) + "\" (expected " + names_of<E>() +
-         ")";
+         ")" + (nearest.empty() ? "" : "; did you mean \"" + nearest + "\"?");
 }
 
 // The table's values in its order, as an array (for loops over every value).
