@@ -35,7 +35,10 @@ digits the page shows are the digits the program prints, on every CPU.
 Blocks of the languages in NEEDS_MARKER without one of the markers fail the test, so a
 new example cannot be left out by accident. Each page runs in its own copy of the
 source tree (outputs never land in the checkout) with `build` the built tree and HOME a
-fresh folder; Python runs with PYTHONPATH=build/python, as docs/python.md says."""
+fresh folder; Python runs with PYTHONPATH=build/python, as docs/python.md says. What the
+commands write goes under out/ (so a reader following the docs can delete one folder):
+anything else new in the copy fails the page, as does docs/showcase.png differing from a
+fresh render of scenes/showcase.json (ShowcaseImage)."""
 
 import json
 import os
@@ -330,8 +333,31 @@ def check_block(block, root, python_results, python_index):
     return None
 
 
+def tree_files(root):
+    """Every file and folder under root, relative to it (the build link not followed)."""
+    out = set()
+    for folder, dirs, files in os.walk(root):
+        rel = os.path.relpath(folder, root)
+        dirs[:] = [d for d in dirs if not (rel == "." and d in ("build", "home"))]
+        out.update(os.path.normpath(os.path.join(rel, n)) for n in dirs + files)
+    return out
+
+
+# Where following the docs may write (issue 32 item 8): the examples' own folder. The
+# scenes a page asks to be saved (```json run path=P) are its files too.
+OUTPUT_FOLDER = "out"
+
+
+def strays(before, after, blocks):
+    """What the page's commands made outside OUTPUT_FOLDER."""
+    saved = {os.path.normpath(b.options["path"]) for b in blocks if b.lang == "json" and "path" in b.options}
+    return sorted(p for p in after - before
+                  if p != OUTPUT_FOLDER and not p.startswith(OUTPUT_FOLDER + os.sep) and p not in saved)
+
+
 def check_page(page):
-    """(blocks checked, problems) of one page, run in its own copy of the tree."""
+    """(blocks checked, problems) of one page, run in its own copy of the tree: each block
+    where the page says, and nothing written outside out/."""
     blocks = read_blocks(page)
     problems = []
     for b in blocks:
@@ -343,6 +369,7 @@ def check_page(page):
     with tempfile.TemporaryDirectory(prefix="shadecast-docs-") as tmp:
         root = os.path.join(tmp, "tree")
         copy_tree(root)
+        before = tree_files(root)
         python_blocks = [b for b in blocks if b.lang == "python" and b.has("run")]
         python_index = {b: i for i, b in enumerate(python_blocks)}
         python_results = run_python(python_blocks, root) if python_blocks else {}
@@ -352,6 +379,10 @@ def check_page(page):
             checked += b.has("run") or b.has("usage") or "file" in b.options
             if why:
                 problems.append(f"{b.where()}: ```{b.lang} {' '.join(b.words)}\n{b.text}--> {why}")
+        left = strays(before, tree_files(root), blocks)
+        if left:
+            problems.append(f"{page}: its commands wrote outside {OUTPUT_FOLDER}/ (the examples' folder): "
+                            + ", ".join(left))
     return checked, problems
 
 
@@ -365,6 +396,34 @@ class Docs(unittest.TestCase):
                 print(f"{page}: {checked} blocks checked", flush=True)
                 self.assertEqual(problems, [], "\n\n".join(problems))
         self.assertGreater(total, 0)
+
+
+class ShowcaseImage(unittest.TestCase):
+    """The README's picture is what the README's command makes: docs/showcase.png has the
+    codes of a fresh `render scenes/showcase.json` preview, every pixel exactly (it had
+    drifted by one code on 9 pixels). After a change that moves the picture on purpose,
+    regenerate it with the command in the failure message."""
+
+    def test_docs_showcase_png_is_a_fresh_render(self):
+        import numpy as np
+        import OpenImageIO as oiio
+
+        def codes(path):
+            image = oiio.ImageBuf(path)
+            self.assertFalse(image.has_error, image.geterror())
+            return np.asarray(image.get_pixels(oiio.UINT8))[:, :, :3].astype(int)
+
+        with tempfile.TemporaryDirectory() as tmp:
+            fresh = os.path.join(tmp, "showcase.png")
+            p = subprocess.run([os.path.join(BUILD, "shadecast"), "render", "scenes/showcase.json", "-o", fresh,
+                                "--quiet"], cwd=SOURCE, capture_output=True, text=True, timeout=600)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            want, got = codes(os.path.join(SOURCE, "docs", "showcase.png")), codes(fresh)
+        self.assertEqual(want.shape, got.shape)
+        differ = np.argwhere(np.abs(want - got).max(axis=2) > 0)
+        self.assertEqual(len(differ), 0, f"docs/showcase.png differs from a fresh render at {len(differ)} pixels "
+                         f"(first at row, column {differ[:3].tolist()}); regenerate it with: build/shadecast render "
+                         "scenes/showcase.json -o docs/showcase.png")
 
 
 if __name__ == "__main__":
