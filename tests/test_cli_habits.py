@@ -315,6 +315,8 @@ class Suggestions(ErrorStyle):
                                       f"(did you mean --version?); {COMMANDS}")
         self.assertUsageError(shadecast("version"), 'shadecast: error: unknown command "version" '
                               f"(did you mean --version?); {COMMANDS}")
+        self.assertUsageError(shadecast("help", "render", "sheet"), 'shadecast: error: unknown command "help" '
+                              f"(did you mean --help?); {COMMANDS}")
         self.assertUsageError(shadecast("--hlep"), f"shadecast: error: unknown option --hlep "
                               f"(did you mean --help?); {COMMANDS}")
 

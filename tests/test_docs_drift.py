@@ -18,7 +18,7 @@ DOCS_TEST = os.path.join(SOURCE, "tests", "test_docs.py")
 
 # A command whose words are known without the program: a plane of 8 triangles is a
 # 2 x 2 grid of squares, each cut in two, on 3 x 3 vertices.
-MESH = "```sh run\nbuild/shadecast mesh plane -n 8 -o plane.obj\n```\n"
+MESH = "```sh run\nbuild/shadecast mesh plane -n 8 -o out/plane.obj\n```\n"  # out/: the examples' folder
 
 
 def page(body):
@@ -28,20 +28,24 @@ def page(body):
 # (name, the page as the program behaves, the page broken, what the failure must say)
 CASES = [
     ("an output that drifts",
-     page(MESH + "```text output\nwrote plane.obj (8 triangles, 9 vertices)\n```\n"),
-     page(MESH + "```text output\nwrote plane.obj (18 triangles, 9 vertices)\n```\n"),
-     r"expected:\nwrote plane.obj \(18 triangles"),
+     page(MESH + "```text output\nwrote out/plane.obj (8 triangles, 9 vertices)\n```\n"),
+     page(MESH + "```text output\nwrote out/plane.obj (18 triangles, 9 vertices)\n```\n"),
+     r"expected:\nwrote out/plane.obj \(18 triangles"),
     ("a wildcard and a measured number",
      page(MESH + "```text output\nwrote ... (~8 triangles, ~9 vertices)\n```\n"),
      page(MESH + "```text output\nwrote ... (~8 squares, ~9 vertices)\n```\n"),
-     r"got:\nwrote plane.obj"),
+     r"got:\nwrote out/plane.obj"),
+    ("a command that writes outside the examples' folder",
+     page(MESH),
+     page(MESH.replace("out/plane.obj", "plane.obj")),
+     r"its commands wrote outside out/ \(the examples' folder\): plane.obj"),
     ("an exit status that drifts",
      page("```sh run exit=1\nbuild/shadecast info no-such-scene.json\n```\n"),
      page("```sh run\nbuild/shadecast info no-such-scene.json\n```\n"),
      r"exit status 1, the page says 0"),
     ("a synopsis that leaves an option out",
-     page("```sh usage\nbuild/shadecast info SCENE.json [--set KEY=VALUE] [--json]\n```\n"),
-     page("```sh usage\nbuild/shadecast info SCENE.json [--set KEY=VALUE]\n```\n"),
+     page("```sh usage\nbuild/shadecast info SCENE.json [--set KEY=VALUE] [--json] [--missing-textures error|warn]\n```\n"),
+     page("```sh usage\nbuild/shadecast info SCENE.json [--set KEY=VALUE] [--missing-textures error|warn]\n```\n"),
      r"shadecast info: --json is in --help, not in the synopsis"),
     ("a synopsis with an option the program lacks",
      page("```sh usage\nbuild/shadecast mesh sphere|torus|plane -n N [--radius R] [--minor-radius r] [--no-normals] "

@@ -25,10 +25,11 @@ std::string did_you_mean(const std::string& typed, const std::vector<std::string
 }
 
 // What users of other tools type for shadecast's two top-level options: `-V` and `-v`
-// (pbrt's and POV-Ray's version), `version` as git has it. Typos of the options
-// themselves ("--verison") are found by their spelling.
+// (many tools' short version flag), `version` as git has it, and `help` followed by
+// more than one command (`help COMMAND` itself is answered by options.cpp). Typos of
+// the options themselves ("--verison") are found by their spelling.
 constexpr std::pair<std::string_view, std::string_view> top_level_habits[] = {
-    {"-V", "--version"}, {"-v", "--version"}, {"version", "--version"}, {"-help", "--help"}};
+    {"-V", "--version"}, {"-v", "--version"}, {"version", "--version"}, {"-help", "--help"}, {"help", "--help"}};
 
 // The suggestion for `typed` in front of any command: a habit of another tool, or the
 // nearest of `names` (the commands, or the top-level options).
