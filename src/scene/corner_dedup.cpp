@@ -203,13 +203,10 @@ void add_face(const std::vector<uint32_t>& corners, uint32_t material, Mesh& mes
   polygons.corners.insert(polygons.corners.end(), corners.begin(), corners.end());
 }
 
-// `v` resized to n, its memory advised for huge pages before the resize first touches it
-// (a first touch of a 4 KiB page costs about 10 us on this project's machines: thp_buffer.h).
+// `v` resized to n on the arena's threads (thp_buffer.h, resize_faulted_in).
 template <class Vector>
-void sized(Vector& v, size_t n) {
-  v.reserve(n);
-  advise_huge(v.data(), n * sizeof(v[0]));
-  v.resize(n);
+void sized(Vector& v, size_t n, tbb::task_arena& arena) {
+  arena.execute([&] { resize_faulted_in(v, n); });
 }
 
 // The vertices made: numbered per chunk from the prefix of the first corners before it.
@@ -220,10 +217,10 @@ void make_vertices(Dedup& dedup, size_t chunk_count, bool keep_coords, tbb::task
   });
   for (size_t i = 0; i < chunk_count; ++i) first[i + 1] = first[i] + dedup.first_corners(i);
   const size_t vertices = first[chunk_count];
-  sized(mesh.positions, vertices);
-  sized(mesh.normals, vertices);
-  sized(mesh.position_id, vertices);
-  if (keep_coords) sized(mesh.uvs, vertices);
+  sized(mesh.positions, vertices, arena);
+  sized(mesh.normals, vertices, arena);
+  sized(mesh.position_id, vertices, arena);
+  if (keep_coords) sized(mesh.uvs, vertices, arena);
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunk_count, [&](size_t i) { dedup.number_chunk(i, uint32_t(first[i]), mesh); });
     tbb::parallel_for(size_t(0), chunk_count, [&](size_t i) { dedup.resolve_chunk(i); });
@@ -235,8 +232,8 @@ void make_vertices(Dedup& dedup, size_t chunk_count, bool keep_coords, tbb::task
 bool triangles_in_parallel(const std::vector<Chunk>& chunks, const std::vector<std::vector<uint32_t>>& event_material,
                            const std::vector<ChunkStart>& starts, uint32_t default_id,
                            bool smoothing, size_t triangles, tbb::task_arena& arena, Mesh& mesh) {
-  sized(mesh.material_ids, triangles);
-  if (smoothing) sized(mesh.face_groups, triangles);
+  sized(mesh.material_ids, triangles, arena);
+  if (smoothing) sized(mesh.face_groups, triangles, arena);
   std::atomic<bool> uses_default{false};
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
@@ -290,7 +287,7 @@ bool build_faces(const std::vector<Chunk>& chunks, const std::vector<std::vector
     throw InputError(fmt::format("{}: more than {} face corners", mesh.source, first_corner - 1));
   const bool triangles_only = totals.triangles == totals.faces;
   static_assert(sizeof(Triangle) == 3 * sizeof(uint32_t));
-  if (triangles_only) sized(mesh.triangles, totals.triangles);
+  if (triangles_only) sized(mesh.triangles, totals.triangles, arena);
   Dedup dedup(chunks, event_material, starts, coordinates, totals.corners,
               size_t(std::max(1, arena.max_concurrency())), big,
               // No member access through data() of an empty array (UBSan: a file with no faces).

@@ -18,6 +18,7 @@
 #include <tbb/parallel_for.h>
 
 #include "scene/polygons.h"
+#include "scene/thp_buffer.h"
 
 namespace shadecast {
 
@@ -599,7 +600,7 @@ static void prepare_normals(Mesh& mesh, bool vertex_normals, NormalsRule rule) {
   mesh.material_in_use.assign(mesh.materials.size(), false);
   for (uint32_t id : mesh.material_ids) mesh.material_in_use[id] = true;
   const size_t nt = mesh.triangles.size();
-  mesh.face_normals.resize(nt);
+  obj::resize_faulted_in(mesh.face_normals, nt);  // then written in parallel
   tbb::parallel_for(size_t(0), nt, [&](size_t t) {
     const Triangle& tri = mesh.triangles[t];
     mesh.face_normals[t] =

@@ -10,6 +10,8 @@
 
 #include <sys/mman.h>
 
+#include <tbb/parallel_for.h>
+
 namespace shadecast::obj {
 
 // A growable array in its own anonymous mapping, advised for transparent huge pages.
@@ -116,6 +118,31 @@ inline void advise_huge(const void* p, size_t bytes) {
   constexpr uintptr_t huge = uintptr_t(2) << 20;
   const uintptr_t lo = (uintptr_t(p) + huge - 1) & ~(huge - 1), hi = (uintptr_t(p) + bytes) & ~(huge - 1);
   if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+}
+
+// Faults the whole pages of [p, p + bytes) in for writing (MADV_POPULATE_WRITE, Linux
+// 5.14; on an older kernel the call fails and the first write faults them as before).
+inline void populate(const void* p, size_t bytes) {
+  constexpr uintptr_t page = 4096;
+  const uintptr_t lo = (uintptr_t(p) + page - 1) & ~(page - 1), hi = (uintptr_t(p) + bytes) & ~(page - 1);
+  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE);
+}
+
+// A Mesh array resized to n, its memory advised for huge pages and faulted in, a 2 MiB
+// slice a task on the threads of the caller's arena, before std::vector's serial
+// value-initialisation touches it: the kernel's page clearing, most of a fresh array's
+// first touch on this project's machines (a 4 KiB fault about 10 us, above), then runs
+// on every core (bench/RESULTS.md, "Issue 34 item 2").
+template <class Vector>
+void resize_faulted_in(Vector& v, size_t n) {
+  v.reserve(n);
+  const size_t bytes = n * sizeof(v[0]);
+  advise_huge(v.data(), bytes);
+  constexpr size_t slice = size_t(2) << 20;
+  char* const base = reinterpret_cast<char*>(v.data());
+  tbb::parallel_for(size_t(0), (bytes + slice - 1) / slice,
+                    [&](size_t s) { populate(base + s * slice, std::min(slice, bytes - s * slice)); });
+  v.resize(n);
 }
 
 }  // namespace shadecast::obj

@@ -54,8 +54,9 @@ void apply_transform(const TransformDesc& desc, Mesh& mesh, DVec3 origin) {
     if (!identity) mesh.normals[i] = t.normal(mesh.normals[i]);
   });
   mesh.offset = origin;
-  if (t.mirrors)
-    for (Triangle& tri : mesh.triangles) std::swap(tri.v[1], tri.v[2]);
+  if (t.mirrors)  // each triangle on its own: in parallel, as the positions
+    tbb::parallel_for(size_t(0), mesh.triangles.size(),
+                      [&](size_t i) { std::swap(mesh.triangles[i].v[1], mesh.triangles[i].v[2]); });
 }
 
 }  // namespace shadecast
