@@ -236,6 +236,18 @@ size_t render_tiles(const FramePlan& f, const Prepass<M>& pre, const Accel& acce
   return nonfinite;
 }
 
+// The threads of a frame's arena: its settings' (0: all), or the calling thread alone for
+// a frame of at most `serial_samples` samples, where waking the pool costs more than it
+// saves (a 64 x 36 frame is 9 tiles; issue 34 item 5, bench/RESULTS.md). The bits are the
+// same on any number of threads.
+constexpr size_t serial_samples = 64 * 64;
+int frame_threads(const FramePlan& f) {
+  const size_t samples = size_t(f.window.x1 - f.window.x0) * size_t(f.window.y1 - f.window.y0) *
+                         size_t(f.sampling.n) * size_t(f.sampling.n);
+  if (samples <= serial_samples) return 1;
+  return f.threads > 0 ? f.threads : tbb::task_arena::automatic;
+}
+
 // A frame in shading mode M: its pre-pass (the mode's own values), then the tile loop
 // of its kernel, textured where the scene has maps (features.h).
 template <ShadingMode M>
@@ -272,7 +284,7 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
   r.features = f.features;
   r.kernel = f.kernel;
   r.target = accel.target();
-  tbb::task_arena arena(f.threads > 0 ? f.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena(frame_threads(f));
   arena.execute([&] {
     // The one switch on the shading mode.
     switch (settings.shading) {
@@ -294,7 +306,7 @@ double trace_only(const Scene& scene, const Accel& accel, const RenderSettings& 
   f.hit_values = HitValues::embree;
   Framebuffer unused(0, 0, AovSet{});
   const Prepass<ShadingMode::phong> none;
-  tbb::task_arena arena(f.threads > 0 ? f.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena(frame_threads(f));
   const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] { render_tiles<ShadingMode::phong, NoLighting>(f, none, accel, unused, {}); });
   return seconds_since(t0);
