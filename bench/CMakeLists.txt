@@ -21,7 +21,7 @@ if(SHADECAST_BUILD_TESTS)
   add_test(NAME bench_smoke_writes COMMAND writes --smoke --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_writes.md)
 endif()
 add_executable(targets targets.cpp)
-target_link_libraries(targets PRIVATE shadecast_images CLI11::CLI11)
+target_link_libraries(targets PRIVATE shadecast_images CLI11::CLI11 embree)  # embree: --bvh, Embree's own build
 target_compile_definitions(targets PRIVATE SHADECAST_EXE="$<TARGET_FILE:shadecast>"
                                            SHADECAST_PARSE_ONLY="$<TARGET_FILE:parse_only>")
 add_dependencies(targets shadecast parse_only)

@@ -11,6 +11,7 @@
 //     stages, the BVH build quality and the EXR compression measured.
 //
 //   build/bench/targets [--out FILE] [--repeats R] [--smoke]
+//   build/bench/targets --bvh [--repeats R]     (Accel's builds against Embree's own)
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -20,10 +21,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <embree3/rtcore.h>
+#include <tbb/global_control.h>
 
 #include "bench_util.h"
 #include "trace/accel.h"
@@ -124,6 +128,68 @@ double parse_only_ms(const std::string& exe, const std::string& obj) {
   return pclose(p) == 0 ? ms : -1;
 }
 
+// Embree's own build of the mesh's triangles, none of shadecast around it: a device,
+// a scene, one triangle geometry over the same shared buffers, committed (item 3 of
+// issue 34: Accel's fast build against this). `flags`, `quality` and `config` as
+// rtcSetSceneFlags, rtcSetSceneBuildQuality and rtcNewDevice take them.
+double embree_build_ms(const Mesh& m, RTCSceneFlags flags, RTCBuildQuality quality, const char* config) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RTCDevice device = rtcNewDevice(config);
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, flags);
+  rtcSetSceneBuildQuality(scene, quality);
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(g, quality);
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.positions.data(), 0, sizeof(Vec3),
+                             m.positions.size());
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0, sizeof(Triangle),
+                             m.triangles.size());
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(scene);
+  const double ms = ms_since(t0);
+  rtcReleaseScene(scene);
+  rtcReleaseDevice(device);
+  return ms;
+}
+
+// --bvh: Accel's builds against Embree's own, interleaved, medians of `repeats` x 3.
+void compare_builds(const Scene& s, int threads, int repeats) {
+  struct Row {
+    const char* name;
+    std::function<double()> build;
+    std::vector<double> ms;
+  };
+  const Mesh& m = s.meshes.at(0);
+  const auto accel_ms = [&](BuildQuality q) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Accel a(s, q);
+    return ms_since(t0);
+  };
+  std::vector<Row> rows = {
+      {"Accel, fast (RTC_BUILD_QUALITY_LOW, robust)", [&] { return accel_ms(BuildQuality::fast); }, {}},
+      {"Embree alone, LOW, robust", [&] { return embree_build_ms(m, RTC_SCENE_FLAG_ROBUST, RTC_BUILD_QUALITY_LOW, nullptr); }, {}},
+      {"Embree alone, LOW, no flags", [&] { return embree_build_ms(m, RTC_SCENE_FLAG_NONE, RTC_BUILD_QUALITY_LOW, nullptr); }, {}},
+      {"Embree alone, LOW, robust + compact",
+       [&] { return embree_build_ms(m, RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT), RTC_BUILD_QUALITY_LOW, nullptr); }, {}},
+      {"Embree alone, LOW, robust, device hugepages=1",
+       [&] { return embree_build_ms(m, RTC_SCENE_FLAG_ROBUST, RTC_BUILD_QUALITY_LOW, "hugepages=1"); }, {}},
+      {"Accel, quality (RTC_BUILD_QUALITY_MEDIUM, robust)", [&] { return accel_ms(BuildQuality::quality); }, {}},
+      {"Embree alone, MEDIUM, robust", [&] { return embree_build_ms(m, RTC_SCENE_FLAG_ROBUST, RTC_BUILD_QUALITY_MEDIUM, nullptr); }, {}},
+  };
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  for (int r = 0; r < 3 * repeats; ++r)
+    for (Row& row : rows) row.ms.push_back(row.build());
+  std::printf("| build (%zu triangles, %d threads, medians of %d, interleaved) | ms | / Embree alone, same quality |\n|---|---|---|\n",
+              m.triangles.size(), threads, 3 * repeats);
+  for (Row& row : rows) {
+    const bool fast = std::string(row.name).find("MEDIUM") == std::string::npos;
+    const double own = bench::median(rows[fast ? 1 : 6].ms);
+    std::printf("| %s | %.1f | %.2f |\n", row.name, bench::median(row.ms), bench::median(row.ms) / own);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -132,6 +198,8 @@ int main(int argc, char** argv) {
   bool smoke = false;
   std::string profile;
   bench::add_harness_options(app, &out_path, repeats, smoke);
+  bool bvh = false;
+  app.add_flag("--bvh", bvh, "Only: Accel's BVH builds against Embree's own build of the same triangles");
   app.add_option("--profile", profile, "Only render the reference scene in this shading mode, 40 frames, for perf record");
   CLI11_PARSE(app, argc, argv);
   keep_freed_memory();  // the command line's allocation policy (allocator.h)
@@ -141,6 +209,10 @@ int main(int argc, char** argv) {
   const MeshSource source = bench::uv_sphere_source();
 
   const Scene base = prepare_scene(sphere_scene(tris, W, H), source);
+  if (bvh) {
+    compare_builds(base, T, repeats);
+    return 0;
+  }
   const Accel accel(base);
   if (!profile.empty()) {  // perf record -g build/bench/targets --profile phong
     RenderSettings o = base.settings;

@@ -9,6 +9,8 @@
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include "trace/exact_hit.h"
 
@@ -85,6 +87,22 @@ struct Accel::Impl {
   }
 };
 
+// The first triangle (in order) that indexes past the mesh's vertices, or the triangle
+// count: checked in parallel, as Embree's build runs (a serial pass over a 1M-triangle
+// mesh's 12 MB of indices is a few percent of its fast build: bench/targets --bvh).
+static size_t first_bad_triangle(const Mesh& m) {
+  const size_t n = m.triangles.size(), vertices = m.positions.size();
+  return tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, n), n,
+      [&](const tbb::blocked_range<size_t>& r, size_t first) {
+        for (size_t t = r.begin(); t < r.end() && t < first; ++t)
+          for (uint32_t v : m.triangles[t].v)
+            if (v >= vertices) return t;
+        return first;
+      },
+      [](size_t a, size_t b) { return std::min(a, b); });
+}
+
 Accel::Accel(const Scene& scene, BuildQuality quality, CpuTarget target, HitValues values)
     : impl_(std::make_unique<Impl>()),
       scene_(scene),
@@ -112,7 +130,8 @@ Accel::Accel(const Scene& scene, BuildQuality quality, CpuTarget target, HitValu
 
   unsigned id = 0;
   for (const Mesh& m : scene.meshes) {
-    for (size_t t = 0; t < m.triangles.size(); ++t)
+    const size_t t = first_bad_triangle(m);
+    if (t < m.triangles.size())
       for (uint32_t v : m.triangles[t].v)
         if (v >= m.positions.size())
           throw std::invalid_argument(fmt::format("Accel: {}: triangle {} uses vertex {} of {}", m.source, t, v,
