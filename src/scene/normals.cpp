@@ -28,6 +28,12 @@ Vec3 face_normal(Vec3 p0, Vec3 p1, Vec3 p2) {
 
 std::vector<uint32_t> vertex_material_ids(const Mesh& mesh) {
   std::vector<uint32_t> material_of(mesh.positions.size(), no_index);
+  if (mesh.materials.size() == 1) {  // every triangle's is 0: the same result, in parallel
+    tbb::parallel_for(size_t(0), mesh.triangles.size(), [&](size_t t) {
+      for (uint32_t v : mesh.triangles[t].v) std::atomic_ref<uint32_t>(material_of[v]).store(0, std::memory_order_relaxed);
+    });
+    return material_of;
+  }
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
     for (uint32_t v : mesh.triangles[t].v)
       if (material_of[v] == no_index) material_of[v] = mesh.material_ids[t];
