@@ -8,6 +8,7 @@
 
 #include "io/camera_header.h"
 #include "io/image_formats.h"
+#include "scene/thp_buffer.h"
 
 namespace shadecast {
 namespace {
@@ -100,7 +101,7 @@ Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes, const 
   });
 
   const size_t nc = sources.size(), n = fb.pixels();
-  image.words.resize(n * nc);
+  obj::resize_faulted_in(image.words, n * nc);  // in huge pages, on every thread (scene/thp_buffer.h)
   for (size_t c = 0; c < nc; ++c) {
     const ChannelSource& s = sources[c];
     uint32_t* out = image.words.data() + c;

@@ -273,7 +273,10 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
                    const TileProgress& on_tile) {
   const FramePlan f = plan_frame(scene, accel, settings);
   const Crop window = f.window;
-  Framebuffer fb(window.x1 - window.x0, window.y1 - window.y0, f.aovs, scene.light_names());
+  tbb::task_arena arena(frame_threads(f));
+  // Made on the frame's threads: its arrays are faulted in by them (framebuffer.cpp).
+  Framebuffer fb = arena.execute(
+      [&] { return Framebuffer(window.x1 - window.x0, window.y1 - window.y0, f.aovs, scene.light_names()); });
   fb.x0 = window.x0;
   fb.y0 = window.y0;
   fb.full_width = f.full_width;
@@ -284,7 +287,6 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
   r.features = f.features;
   r.kernel = f.kernel;
   r.target = accel.target();
-  tbb::task_arena arena(frame_threads(f));
   arena.execute([&] {
     // The one switch on the shading mode.
     switch (settings.shading) {
