@@ -128,7 +128,7 @@ inline void populate(const void* p, size_t bytes) {
   if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE);
 }
 
-// A Mesh array resized to n, its memory advised for huge pages and faulted in, a 2 MiB
+// An array (the Mesh's, the framebuffer's) resized to n, its memory advised for huge pages and faulted in, a 2 MiB
 // slice a task on the threads of the caller's arena, before std::vector's serial
 // value-initialisation touches it: the kernel's page clearing, most of a fresh array's
 // first touch on this project's machines (a 4 KiB fault about 10 us, above), then runs

@@ -238,7 +238,7 @@ size_t render_tiles(const FramePlan& f, const Prepass<M>& pre, const Accel& acce
 
 // The threads of a frame's arena: its settings' (0: all), or the calling thread alone for
 // a frame of at most `serial_samples` samples, where waking the pool costs more than it
-// saves (a 64 x 36 frame is 9 tiles; issue 34 item 5, bench/RESULTS.md). The bits are the
+// saves (a 64 x 36 frame is 12 tiles; issue 34 item 5, bench/RESULTS.md). The bits are the
 // same on any number of threads.
 constexpr size_t serial_samples = 64 * 64;
 int frame_threads(const FramePlan& f) {
