@@ -6,7 +6,7 @@ against `info` of the same scene (wall and user+sys CPU, medians of R alternatin
 usage: bench/short_processes.py OLD_SHADECAST NEW_SHADECAST [R]   (makes its scenes in a temporary folder)"""
 import json, math, os, resource, statistics, subprocess, sys, tempfile, time
 
-old, new = sys.argv[1:3]
+old, new = (os.path.abspath(p) for p in sys.argv[1:3])
 repeats = int(sys.argv[3]) if len(sys.argv) > 3 else 40
 work = tempfile.mkdtemp()
 os.chdir(work)
