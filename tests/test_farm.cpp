@@ -22,6 +22,7 @@
 #include "io/band_assembly.h"
 #include "io/exr_file.h"
 #include "io/provenance.h"
+#include "trace/accel.h"
 
 using namespace shadecast;
 using Catch::Matchers::Contains;
@@ -145,6 +146,31 @@ TEST_CASE("render --frames renders exactly frames A, A+S, ... <= B, each as --fr
     CHECK(a.attributes.at("shadecast:bvh") == "quality");
     CHECK(c.attributes.at("shadecast:bvh") == "fast");
   }
+}
+
+// --bvh auto: the SAH build only when the job's primary rays pay its extra build time
+// back (100 rays a primitive, bench/RESULTS.md), whatever the number of frames.
+TEST_CASE("render --bvh auto weighs the rays of the frames against the primitives", "[farm][frames][bvh]") {
+  CHECK(cheapest_build(99, 1) == BuildQuality::fast);
+  CHECK(cheapest_build(100, 1) == BuildQuality::quality);
+  // 1M triangles at 1080p (2,073,600 rays a frame): 48 frames pay it back, 47 do not.
+  CHECK(cheapest_build(47 * 2073600.0, 1e6) == BuildQuality::fast);
+  CHECK(cheapest_build(49 * 2073600.0, 1e6) == BuildQuality::quality);
+
+  // The quad and the sphere are 3 primitives; one 16x12 frame is 192 rays (fast), the same
+  // frame supersampled 2x2 is 768 (quality); the farm test above has 3 frames (quality).
+  Farm f;
+  const auto bvh_of = [&](const std::string& args) {
+    const auto r = f.run("render " + f.scene + " --cameras " + f.cams + " " + args + " -o " + f.dir.file("bvh_#.exr") +
+                         " --quiet");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    return read_bits(f.dir.file("bvh_0.exr")).attributes.at("shadecast:bvh");
+  };
+  CHECK(bvh_of("--frame 0") == "fast");
+  CHECK(bvh_of("--frame 0 --supersample 2") == "quality");
+  CHECK(bvh_of("--frame 0 --supersample 2 --bvh fast") == "fast");
+  CHECK(bvh_of("--frame 0 --bvh quality") == "quality");
 }
 
 TEST_CASE("render --frames is checked strictly: one message, exit 1, nothing written", "[farm][frames][errors]") {

@@ -25,7 +25,7 @@ using shadecast::SettingsOverrides;
 // How the BVH is built (trace/accel.h: Embree's low or medium build quality).
 enum class BvhChoice { automatic, fast, quality };
 inline constexpr NamedValue<BvhChoice> bvh_choice_names[] = {
-    {BvhChoice::automatic, "auto", "fast when this process renders one frame, else quality"},
+    {BvhChoice::automatic, "auto", "the cheaper over the rays of this process's frames: quality from 100 primary rays a primitive, else fast"},
     {BvhChoice::fast, "fast", "a quicker build, slower rays"},
     {BvhChoice::quality, "quality", "a slower build, faster rays"},
 };

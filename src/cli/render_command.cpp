@@ -97,6 +97,18 @@ void print_stats(const FrameJob& f, size_t pixels, const SharedStages& shared, c
              report.target.describe());
 }
 
+// The primary rays of the frames this process renders, and what they can hit: the
+// terms of the BVH choice.
+double primary_rays(const RenderJob& job) {
+  double rays = 0;
+  for (const FrameJob& f : job.frames) {
+    const RenderSettings& s = f.settings;
+    rays += double(s.camera.width) * s.camera.height * s.supersample * s.supersample;
+  }
+  return rays;
+}
+double primitives(const Scene& scene) { return double(scene.triangle_count()) + double(scene.spheres.size()); }
+
 // One frame rendered and written (the image and the preview beside it), with its stages
 // for --stats-json.
 FrameStats render_one(const RenderCommand& c, const RenderJob& job, const Accel& accel, const FrameJob& f,
@@ -143,10 +155,10 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     std::erase_if(job.frames, [&](const FrameJob& f) { return already_made(job, f, c.quiet); });
     if (job.frames.empty()) return exit_ok;
   }
-  // One frame: Embree's fast (Morton) build, 4 to 5 times quicker on a 1M-triangle mesh
-  // for a floor about 8% slower; several frames amortise the SAH build (bench/RESULTS.md).
-  // Counted over the frames this process renders, after --skip-existing.
-  shared.fast_bvh = c.bvh == BvhChoice::fast || (c.bvh == BvhChoice::automatic && job.frames.size() == 1);
+  // auto: the build that costs least over the rays of the frames this process renders,
+  // after --skip-existing (trace/accel.h's cheapest_build).
+  shared.fast_bvh = c.bvh == BvhChoice::fast ||
+                    (c.bvh == BvhChoice::automatic && cheapest_build(primary_rays(job), primitives(job.scene)) == BuildQuality::fast);
   t0 = Clock::now();
   const Accel accel(job.scene, shared.fast_bvh ? BuildQuality::fast : BuildQuality::quality);
   shared.bvh_s = since(t0);

@@ -39,10 +39,19 @@ struct Hit {
 enum class HitValues { exact, choice, embree };
 
 // How the BVH is built: Embree's default SAH build (`quality`, the best traversal) or
-// its Morton build (`fast`: RTC_BUILD_QUALITY_LOW, about 2.5x quicker to build, slower to
-// trace). `shadecast render` picks fast when it renders one frame, quality for more
-// (bench/RESULTS.md measures both).
+// its Morton build (`fast`: RTC_BUILD_QUALITY_LOW, about 3x quicker to build, slower to
+// trace). Both give the same hits (exact_hit.h), so the choice moves time, never bits.
 enum class BuildQuality { quality, fast };
+
+// The build that costs least for a job of `primary_rays` over `primitives` triangles and
+// spheres. The SAH build's extra time grows with the primitives and its saving with the
+// rays: at 1M triangles it costs 183 ms more and saves 3.8 ms a 1080p frame of 2 M rays,
+// so it pays back after about 100 primary rays a primitive (bench/RESULTS.md, issue 34
+// item 3). `shadecast render --bvh auto` asks this over the frames it renders.
+inline constexpr double quality_build_rays_per_primitive = 100;
+constexpr BuildQuality cheapest_build(double primary_rays, double primitives) {
+  return primary_rays >= quality_build_rays_per_primitive * primitives ? BuildQuality::quality : BuildQuality::fast;
+}
 
 // How trace_packet casts its rays. The renderer uses packet16_coherent, the fastest on
 // the project's machine; the others are kept for the benchmark that shows why.
