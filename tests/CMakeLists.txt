@@ -97,6 +97,11 @@ elseif(SHADECAST_HAVE_PYTHON)
   add_test(NAME python_module
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+  # Keywords from the options table, TypeError and FileNotFoundError, Scene.camera and
+  # .lights without a reload, to_srgb (issue 32 item 7, issue 33 families 4 and 10).
+  add_test(NAME python_idioms
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_idioms.py $<TARGET_FILE:shadecast> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_idioms PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
   # Every runnable block of README.md and docs/*.md (issue 24), and the same test
   # shown to fail on a page broken on purpose.
   add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_docs.py ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -303,9 +303,9 @@ class Errors(unittest.TestCase):
         with self.assertRaises(shadecast.Error) as e:
             shadecast.render(SHOWCASE, width=0)
         self.assertIn("--width", str(e.exception))
-        with self.assertRaises(shadecast.Error) as e:
+        with self.assertRaises(TypeError) as e:  # Python's error for an unknown keyword (test_python_idioms)
             shadecast.render(SHOWCASE, colour="red")
-        self.assertIn("unknown render option", str(e.exception))
+        self.assertIn("'colour'", str(e.exception))
 
     def test_bad_scenes(self):
         self.same_message(lambda: shadecast.render("no/such.json"), ["render", "no/such.json", "-o", "x.exr"])

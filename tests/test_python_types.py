@@ -25,10 +25,10 @@ SCENE = os.path.join(SOURCE, "scenes/polygons.json")  # quads and n-gons: flat_p
 class Keywords(unittest.TestCase):
     def test_flat_point_with_an_underscore_is_the_command_lines_flat_point(self):
         a = shadecast.render(SCENE, shading="flat", width=96, flat_point="first_vertex")["rgba"]
-        b = shadecast.render(SCENE, shading="flat", width=96, **{"flat-point": "first_vertex"})["rgba"]
         c = shadecast.render(SCENE, shading="flat", width=96, flat_point="centroid")["rgba"]
-        self.assertTrue(np.array_equal(a, b))
         self.assertFalse(np.array_equal(a, c))  # the option is applied, not dropped
+        with self.assertRaisesRegex(TypeError, "did you mean 'flat_point'"):  # Python's spelling only
+            shadecast.render(SCENE, shading="flat", width=96, **{"flat-point": "first_vertex"})
 
     def test_none_is_the_default(self):
         with open(SCENE) as f:
@@ -38,8 +38,8 @@ class Keywords(unittest.TestCase):
         b = shadecast.render(SCENE)
         self.assertTrue(np.array_equal(a["rgba"], b["rgba"]))
 
-    def test_a_misspelt_keyword_is_refused_with_the_names(self):
-        with self.assertRaisesRegex(shadecast.Error, "unknown render option.*flat-point"):
+    def test_a_misspelt_keyword_is_refused_with_the_nearest_name(self):
+        with self.assertRaisesRegex(TypeError, "unexpected keyword argument 'flat_pont'; did you mean 'flat_point'"):
             shadecast.render(SCENE, flat_pont="centroid")
 
 
@@ -84,7 +84,7 @@ class TypeHints(unittest.TestCase):
         import ast
         with open(os.path.join(os.path.dirname(shadecast.__file__), "__init__.pyi")) as f:
             stub = ast.parse(f.read())
-        want = [n.replace("-", "_") for n in shadecast.option_names()]
+        want = ["overrides", *shadecast.option_names()]
         functions = {d.name: d for d in stub.body if isinstance(d, ast.FunctionDef)}
         for name in ("render", "render_with_stats", "validate"):
             self.assertEqual([a.arg for a in functions[name].args.kwonlyargs], want, name)

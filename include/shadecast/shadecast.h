@@ -46,6 +46,20 @@ class SHADECAST_API Scene {
   // phong shading, phong specular, 800 x 500, supersample 2"): Python's repr(Scene).
   std::string summary() const;
 
+  // The camera and the lights, as the scene format writes them (JSON text: the camera's
+  // object, the lights' array; every number in its shortest exact form).
+  std::string camera_json() const;
+  std::string lights_json() const;
+  // The scene with another camera or other lights, given as that JSON and checked with
+  // the file's keys and messages (a camera as --cameras checks each of its cameras): a
+  // new value that shares this one's prepared geometry and BVH, so nothing is read or
+  // built again (a turntable loads once). This scene is not changed; positions stay
+  // relative to the loaded camera's (docs/numerics.md), as a --cameras sequence's
+  // frames stay relative to its first camera. Other lights copy the prepared meshes in
+  // memory (their lights live beside them); another camera copies nothing.
+  Scene with_camera(const std::string& camera_json) const;
+  Scene with_lights(const std::string& lights_json) const;
+
   // The library's side (load_scene and parse_scene make one).
   struct Impl;
   explicit Scene(std::shared_ptr<const Impl> impl);
@@ -55,11 +69,33 @@ class SHADECAST_API Scene {
   std::shared_ptr<const Impl> impl_;
 };
 
+// How a scene is read and prepared, as `shadecast render`'s options for it say.
+struct LoadOptions {
+  // Scene keys set before the scene is read, as --set KEY=VALUE: ("camera.fov_y", "30"),
+  // ("lights[0].color", "[1,0,0]"); the value JSON text or a bare word.
+  std::vector<std::pair<std::string, std::string>> sets;
+  std::string normals;           // as --normals (faces, all, or degrees); "": the scene's
+  std::string missing_textures;  // as --missing-textures; "": its default (error)
+};
 // A scene file (docs/scene-format.md); mesh paths are resolved against its folder.
-SHADECAST_API Scene load_scene(const std::string& path);
+SHADECAST_API Scene load_scene(const std::string& path, const LoadOptions& options = {});
 // A scene given as JSON text; `path` names it in messages and its folder resolves mesh
 // paths ("" or a bare name: the current folder).
-SHADECAST_API Scene parse_scene(const std::string& json, const std::string& path = "scene.json");
+SHADECAST_API Scene parse_scene(const std::string& json, const std::string& path = "scene.json",
+                                const LoadOptions& options = {});
+
+// One option of render() or of load_scene, as `shadecast render --help` shows it: its
+// long name without "--", its help, its value's form and its default ("" none shown).
+struct OptionInfo {
+  std::string name, help, value_form, default_text;
+  bool load = false;  // an option of load_scene (LoadOptions), not of with_options
+};
+// The render options (with_options's, in the command line's order), then LoadOptions'.
+SHADECAST_API std::vector<OptionInfo> option_table();
+
+// Linear values as the 8-bit sRGB codes a PNG or JPEG preview holds (clamped to
+// [0, 1], IEC 61966-2-1, rounded to nearest): `count` floats from `linear` to `codes`.
+SHADECAST_API void to_srgb8(const float* linear, size_t count, uint8_t* codes);
 
 // `settings` changed by the command line's render options, by their long names without
 // "--" and as text: {"shading", "gouraud"}, {"width", "320"}, {"aov", "z,n,lights"},
@@ -75,6 +111,7 @@ SHADECAST_API std::vector<std::string> option_names();
 struct RenderStats {
   std::string kernel;         // the kernel that shaded the frame
   std::string features;       // the feature set and kernel, as lines of "key   value"
+  std::string features_json;  // the feature set as a JSON object (`render --stats-json`'s "features")
   std::string isa;            // "embree avx512, kernels avx512 (native)": no pixel depends on it
   double prepass_s = 0, trace_shade_s = 0;
   size_t nonfinite_pixels = 0;  // values computed as NaN or infinity, stored as 0

@@ -16,6 +16,10 @@ DEFAULT_EXR_COMPRESSION: str
 __all__: List[str]
 
 class Error(RuntimeError): ...
+class FileNotFound(Error, FileNotFoundError): ...
+
+Camera = Dict[str, Any]  # position, look_at, up, fov_y, width, height (docs/scene-format.md)
+Light = Dict[str, Any]   # type, name, position, direction, color, attenuation, cutoff_deg, exponent
 
 class Scene:
     """A loaded, prepared scene: render it many ways."""
@@ -23,6 +27,14 @@ class Scene:
     def path(self) -> str: ...
     @property
     def light_names(self) -> List[str]: ...
+    @property
+    def camera(self) -> Camera: ...
+    @camera.setter
+    def camera(self, camera: Camera) -> None: ...
+    @property
+    def lights(self) -> List[Light]: ...
+    @lights.setter
+    def lights(self, lights: List[Light]) -> None: ...
     def describe(self) -> str: ...
     def summary(self) -> str: ...
 
@@ -37,13 +49,22 @@ Frame = Dict[str, Any]
 Compression = Literal["none", "rle", "zips", "zip", "piz"]
 
 def option_names() -> List[str]: ...
-def load(scene: SceneLike, path: Optional[str] = ...) -> Scene: ...
+def load(
+    scene: SceneLike,
+    path: Optional[PathLike] = ...,
+    *,
+    normals: Union[None, Literal["obj", "all", "faces"], float] = ...,
+    missing_textures: Optional[Literal["error", "warn"]] = ...,
+    overrides: Optional[Dict[str, Any]] = ...,
+) -> Scene: ...
+def to_srgb(rgba: Union[Frame, npt.NDArray[Any]]) -> npt.NDArray[np.uint8]: ...
 def render(
     scene: SceneLike,
     output: Optional[PathLike] = ...,
     preview: Optional[PathLike] = ...,
     exr_compression: Optional[Compression] = ...,
     *,
+    overrides: Optional[Dict[str, Any]] = ...,
     shading: Optional[Literal["none", "flat", "gouraud", "phong"]] = ...,
     specular: Optional[Literal["phong", "blinn"]] = ...,
     polygons: Optional[Literal["lecture", "triangles"]] = ...,
@@ -55,6 +76,8 @@ def render(
     threads: Optional[int] = ...,
     aov: Optional[Names] = ...,
     kernel: Optional[Literal["auto", "generic"]] = ...,
+    normals: Union[None, Literal["obj", "all", "faces"], float] = ...,
+    missing_textures: Optional[Literal["error", "warn"]] = ...,
 ) -> Frame: ...
 def render_with_stats(
     scene: SceneLike,
@@ -62,6 +85,7 @@ def render_with_stats(
     preview: Optional[PathLike] = ...,
     exr_compression: Optional[Compression] = ...,
     *,
+    overrides: Optional[Dict[str, Any]] = ...,
     shading: Optional[Literal["none", "flat", "gouraud", "phong"]] = ...,
     specular: Optional[Literal["phong", "blinn"]] = ...,
     polygons: Optional[Literal["lecture", "triangles"]] = ...,
@@ -73,6 +97,8 @@ def render_with_stats(
     threads: Optional[int] = ...,
     aov: Optional[Names] = ...,
     kernel: Optional[Literal["auto", "generic"]] = ...,
+    normals: Union[None, Literal["obj", "all", "faces"], float] = ...,
+    missing_textures: Optional[Literal["error", "warn"]] = ...,
 ) -> Tuple[Frame, Dict[str, Any]]: ...
 def validate(
     scene: SceneLike,
@@ -80,6 +106,7 @@ def validate(
     max_error: Optional[float] = ...,
     mode: Optional[Names] = ...,
     *,
+    overrides: Optional[Dict[str, Any]] = ...,
     shading: Optional[Literal["none", "flat", "gouraud", "phong"]] = ...,
     specular: Optional[Literal["phong", "blinn"]] = ...,
     polygons: Optional[Literal["lecture", "triangles"]] = ...,
@@ -91,4 +118,6 @@ def validate(
     threads: Optional[int] = ...,
     aov: Optional[Names] = ...,
     kernel: Optional[Literal["auto", "generic"]] = ...,
+    normals: Union[None, Literal["obj", "all", "faces"], float] = ...,
+    missing_textures: Optional[Literal["error", "warn"]] = ...,
 ) -> Dict[str, Any]: ...

@@ -26,8 +26,11 @@
 #include "job/no_opengl.h"
 #include "options/render_options.h"
 #include "scene/scene.h"
+#include "shade/features.h"
 #include "scene/scene_info.h"
+#include "scene/normals_rule.h"
 #include "scene/scene_loader.h"
+#include "scene/scene_overrides.h"
 #include "scene/texture_sampler.h"
 #include "trace/accel.h"
 #include "trace/render.h"
@@ -38,19 +41,35 @@
 
 namespace shadecast::api {
 
-struct Scene::Impl {
-  shadecast::Scene scene;
-  // Built on the first render, once: renders in several threads share it.
-  mutable std::once_flag accel_once;
-  mutable std::unique_ptr<Accel> accel;
+// The prepared geometry and its BVH, built on the first render, once: renders in
+// several threads share it, and so does every scene made from it with another camera or
+// other lights (Scene::with_camera, with_lights).
+struct Geometry {
+  std::shared_ptr<const shadecast::Scene> scene;  // the one the BVH was built over
+  std::once_flag accel_once;
+  std::unique_ptr<Accel> accel;
 
-  explicit Impl(SceneDesc desc) : scene(prepare_scene(std::move(desc))) {}
-  explicit Impl(SceneArgument a) : scene(prepare_scene_argument(std::move(a))) {}
-  const Accel& bvh() const {
+  const Accel& bvh() {
     // Embree's fast build, as the command line's single frame (render --bvh auto).
-    std::call_once(accel_once, [&] { accel = std::make_unique<Accel>(scene, BuildQuality::fast); });
+    std::call_once(accel_once, [&] { accel = std::make_unique<Accel>(*scene, BuildQuality::fast); });
     return *accel;
   }
+};
+
+struct Scene::Impl {
+  std::shared_ptr<Geometry> geometry;
+  std::shared_ptr<const shadecast::Scene> prepared;  // the geometry's, or a copy of it with other lights
+  RenderSettings settings;                           // the prepared scene's, or with another camera
+  std::vector<LightDesc> lights;                     // as the scene gave them (lights_json)
+
+  explicit Impl(SceneArgument a) : settings(a.desc.settings), lights(a.desc.lights) {
+    prepared = std::make_shared<const shadecast::Scene>(prepare_scene_argument(std::move(a)));
+    geometry = std::make_shared<Geometry>();
+    geometry->scene = prepared;
+  }
+  Impl(const Impl&) = default;
+  const shadecast::Scene& scene() const { return *prepared; }
+  const Accel& bvh() const { return geometry->bvh(); }
 };
 
 namespace {
@@ -66,19 +85,19 @@ ImagePlugin& images() {
 const char* version() { return SHADECAST_VERSION; }
 
 Scene::Scene(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
-const RenderSettings& Scene::settings() const { return impl_->scene.settings; }
-const std::string& Scene::path() const { return impl_->scene.path; }
-std::vector<std::string> Scene::light_names() const { return impl_->scene.light_names(); }
+const RenderSettings& Scene::settings() const { return impl_->settings; }
+const std::string& Scene::path() const { return impl_->scene().path; }
+std::vector<std::string> Scene::light_names() const { return impl_->scene().light_names(); }
 std::string Scene::describe() const {
-  const shadecast::Scene& s = impl_->scene;
-  const FeatureSet features = derive_features(s, s.settings);
-  return describe_scene(s) + describe_features(features, choose_kernel(features, s.settings.kernel));
+  const shadecast::Scene& s = impl_->scene();
+  const FeatureSet features = derive_features(s, settings());
+  return describe_scene(s) + describe_features(features, choose_kernel(features, settings().kernel));
 }
 
 std::string Scene::summary() const {
-  const shadecast::Scene& s = impl_->scene;
+  const shadecast::Scene& s = impl_->scene();
   const SceneCounts c = count_scene(s);
-  const RenderSettings& r = s.settings;
+  const RenderSettings& r = settings();
   return fmt::format("{}: {} object{} ({} mesh{}, {} sphere{}), {} triangles, {} light{}; {} shading, {} specular, "
                      "{} x {}, supersample {}",
                      s.path, c.objects, c.objects == 1 ? "" : "s", c.meshes, c.meshes == 1 ? "" : "es", c.spheres,
@@ -86,13 +105,95 @@ std::string Scene::summary() const {
                      to_string(r.specular_model), r.camera.width, r.camera.height, r.supersample);
 }
 
+namespace {
+
+// Numbers in their shortest exact form (fmt's "{}"), so the text reads back bit for bit.
+std::string json_vec(DVec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+std::string json_vec(Vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+std::string json_rgb(Rgb c) { return fmt::format("[{}, {}, {}]", c.r, c.g, c.b); }
+
+std::string camera_text(const CameraDesc& c) {
+  return fmt::format(R"({{"position": {}, "look_at": {}, "up": {}, "fov_y": {}, "width": {}, "height": {}}})",
+                     json_vec(c.position), json_vec(c.look_at), json_vec(c.up), c.fov_y, c.width, c.height);
+}
+
+// A light with the keys its type takes (scene_loader.cpp's read_light refuses others),
+// its name where the scene gave one (else its layer is named by its index).
+std::string light_text(const LightDesc& l) {
+  std::string keys = fmt::format(R"("type": "{}")", to_string(l.type));
+  if (!l.name.empty()) keys += fmt::format(R"(, "name": {})", nlohmann::json(l.name).dump());
+  if (l.type != LightType::directional)
+    keys += fmt::format(R"(, "position": {}, "attenuation": [{}, {}, {}])", json_vec(l.position), l.attenuation[0],
+                        l.attenuation[1], l.attenuation[2]);
+  if (l.type != LightType::point) keys += fmt::format(R"(, "direction": {})", json_vec(l.direction));
+  if (l.type == LightType::spot) keys += fmt::format(R"(, "cutoff_deg": {}, "exponent": {})", l.cutoff_deg, l.exponent);
+  return fmt::format(R"({{{}, "color": {}}})", keys, json_rgb(l.color));
+}
+
+std::vector<SceneOverride> overrides_of(const LoadOptions& o) {
+  std::vector<SceneOverride> out;
+  // Through --set's parser: the same checks of the key, and the same messages.
+  for (const auto& [key, value] : o.sets) out.push_back(parse_override(key + "=" + value, "overrides"));
+  return out;
+}
+
+MissingTextures missing_textures_of(const LoadOptions& o) {
+  return o.missing_textures.empty() ? MissingTextures{} : parse_named<MissingTextures>(o.missing_textures, "--missing-textures");
+}
+
+// --normals over the scene's `normals` key, as the command line's render job sets it.
+SceneArgument with_normals(SceneArgument a, const LoadOptions& o) {
+  if (o.normals.empty()) return a;
+  const std::optional<NormalsRule> rule = parse_normals_rule(o.normals);
+  if (!rule) throw InputError(fmt::format("--normals {}: expected {}", o.normals, normals_rule_expected()));
+  a.desc.normals = *rule;
+  return a;
+}
+
+}  // namespace
+
+std::string Scene::camera_json() const { return camera_text(settings().camera); }
+
+std::string Scene::lights_json() const {
+  std::string out;
+  for (const LightDesc& l : impl_->lights) out += (out.empty() ? "" : ", ") + light_text(l);
+  return "[" + out + "]";
+}
+
+Scene Scene::with_camera(const std::string& camera_json) const {
+  // Checked as a camera of a --cameras sequence is: the same keys and messages.
+  const std::vector<CameraDesc> cameras = parse_cameras("[" + camera_json + "]", path() + ": camera");
+  auto impl = std::make_shared<Impl>(*impl_);
+  impl->settings.camera = cameras.at(0);
+  return Scene(std::move(impl));
+}
+
+Scene Scene::with_lights(const std::string& lights_json) const {
+  // Read as the lights of a scene file (its keys, checks and messages), around this
+  // camera; the file format needs an object, which is read and never prepared.
+  const SceneDesc desc = shadecast::parse_scene(
+      fmt::format(R"({{"camera": {}, "objects": [{{"sphere": {{"center": [0, 0, 0], "radius": 1}}}}], "lights": {}}})",
+                  camera_json(), lights_json),
+      path());
+  auto impl = std::make_shared<Impl>(*impl_);
+  auto relit = std::make_shared<shadecast::Scene>(impl_->scene());
+  place_lights(*relit, desc.lights);
+  impl->prepared = std::move(relit);
+  impl->lights = desc.lights;
+  return Scene(std::move(impl));
+}
+
 // A scene file or a bare OBJ (its camera and lights by the rule), as the command line
 // reads its argument; "-" stays a file of that name here (the library reads no standard input).
-Scene load_scene(const std::string& path) {
-  return Scene(std::make_shared<Scene::Impl>(load_scene_argument(path == "-" ? "./-" : path)));
+Scene load_scene(const std::string& path, const LoadOptions& options) {
+  SceneArgument a = load_scene_argument(path == "-" ? "./-" : path, overrides_of(options), missing_textures_of(options));
+  return Scene(std::make_shared<Scene::Impl>(with_normals(std::move(a), options)));
 }
-Scene parse_scene(const std::string& json, const std::string& path) {
-  return Scene(std::make_shared<Scene::Impl>(shadecast::parse_scene(json, path)));
+Scene parse_scene(const std::string& json, const std::string& path, const LoadOptions& options) {
+  SceneArgument a;
+  a.desc = shadecast::parse_scene(apply_overrides(json, path, overrides_of(options)), path);
+  a.desc.missing_textures = missing_textures_of(options);
+  return Scene(std::make_shared<Scene::Impl>(with_normals(std::move(a), options)));
 }
 
 RenderSettings with_options(RenderSettings settings, const std::vector<std::pair<std::string, std::string>>& options) {
@@ -103,6 +204,23 @@ RenderSettings with_options(RenderSettings settings, const std::vector<std::pair
 }
 
 std::vector<std::string> option_names() { return render_option_names(); }
+
+std::vector<OptionInfo> option_table() {
+  std::vector<OptionInfo> out;
+  for (const RenderOption& o : render_options()) out.push_back({o.name, o.help, o.value_form, o.default_text});
+  // What `render` sets about reading the scene (LoadOptions), with the names of their tables.
+  out.push_back({"normals",
+                 "Override where vertex normals average (no vn): " + described<NormalsRule::Kind>() +
+                     ", or a crease angle in degrees",
+                 normals_rule_expected(), "the scene's", true});
+  out.push_back({"missing-textures", "A texture file that cannot be read: " + described<MissingTextures>(),
+                 names_of<MissingTextures>("|", "|"), name_of(MissingTextures{}), true});
+  return out;
+}
+
+void to_srgb8(const float* linear, size_t count, uint8_t* codes) {
+  for (size_t i = 0; i < count; ++i) codes[i] = srgb8(linear[i]);
+}
 
 void watch_signals() { remove_temporary_files_on_signals(); }
 
@@ -115,7 +233,7 @@ bool interrupt_unless_committed(const std::function<bool()>& check, unsigned sin
 void check_outputs(const Scene& scene, const std::vector<std::pair<std::string, std::string>>& outputs) {
   std::vector<OutputPath> list;
   for (const auto& [path, name] : outputs) list.push_back({path, name.c_str()});
-  check_job_outputs(list, scene.impl().scene);
+  check_job_outputs(list, scene.impl().scene());
 }
 
 Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderStats* stats) {
@@ -128,12 +246,12 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
   };
   // As the command line does before rendering: a frame that cannot fit is said with its
   // size (a 65536-wide frame was a bare std::bad_alloc, or the OOM killer).
-  const size_t lights = scene.impl().scene.lights.size();
-  const auto& maps = scene.impl().scene.texture_sampler;
+  const size_t lights = scene.impl().scene().lights.size();
+  const auto& maps = scene.impl().scene().texture_sampler;
   check_frame_memory(settings, lights, false, "render", maps ? maps->memory_bytes() : 0);
   std::optional<Framebuffer> frame;
   try {
-    frame.emplace(shadecast::render(scene.impl().scene, scene.impl().bvh(), settings, &report, stop_on_signal));
+    frame.emplace(shadecast::render(scene.impl().scene(), scene.impl().bvh(), settings, &report, stop_on_signal));
   } catch (const std::bad_alloc&) {
     const CameraDesc& c = settings.camera;
     throw InputError(fmt::format("render: out of memory for a {} x {} frame (about {:.2f} GiB with its AOVs); render it "
@@ -144,6 +262,7 @@ Framebuffer render(const Scene& scene, const RenderSettings& settings, RenderSta
   if (stats) {
     stats->kernel = report.kernel.name();
     stats->features = describe_features(report.features, report.kernel);
+    stats->features_json = feature_set_json(report.features);
     stats->isa = report.target.describe();
     stats->prepass_s = report.prepass_s;
     stats->trace_shade_s = report.trace_shade_s;
@@ -171,7 +290,7 @@ Validation judged(const Scene& scene, const RenderSettings& settings, const Imag
   ImageCheckOptions o;
   o.max_error = max_error;
   o.threads = settings.threads;
-  const ImageCheck check = check_image(scene.impl().scene, settings, image, name, o);
+  const ImageCheck check = check_image(scene.impl().scene(), settings, image, name, o);
   return {check.held, format_image_check(check), image_check_json(check)};
 }
 
@@ -195,7 +314,7 @@ Validation validate_raster(const Scene& scene, const RenderSettings& settings, c
   if (!std::isfinite(max_error) || !(max_error >= 0))  // NaN held anything, as check_image refuses
     throw InputError(fmt::format("max_error: must be a finite number >= 0 (got {})", max_error));
   const ValidateModes parsed = parse_validate_modes(modes);
-  const RasterValidation v = validate_against_gl(scene.impl().scene, settings,
+  const RasterValidation v = validate_against_gl(scene.impl().scene(), settings,
                                                  {parsed.modes, parsed.fixed_function, settings.threads}, max_error);
   const std::string json = reports_json(scene.path(), v.rasterizer, max_error, v.reports, v.skipped);
   return {v.held, format_reports(v.reports) + (v.skipped.empty() ? "" : v.skipped + "\n"), json};

@@ -16,33 +16,8 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json aov_list(const AovSet& a) {
-  ordered_json out = ordered_json::array();
-  for (const AovInfo& info : aov_table)
-    if (a.*info.flag) out.push_back(info.name);
-  return out;
-}
-
-// The feature set's fields by name (features.h), and the kernel.
-ordered_json features_json(const FeatureSet& f) {
-  ordered_json light_types = ordered_json::array();
-  for (auto [on, name] : {std::pair{f.directional, "directional"}, {f.point, "point"}, {f.spot, "spot"}})
-    if (on) light_types.push_back(name);
-  return {{"lights", f.lights},
-          {"light_types", light_types},
-          {"radial", f.radial},
-          {"cone", f.cone},
-          {"compensated_sums", f.compensated},
-          {"specular", f.specular},
-          {"specular_model", to_string(f.specular_model)},
-          {"materials", f.materials},
-          {"shading", to_string(f.shading)},
-          {"interpolation", to_string(f.interpolation)},
-          {"two_sided", f.two_sided},
-          {"spheres", f.spheres},
-          {"supersample", f.supersample},
-          {"aovs", aov_list(f.aovs)}};
-}
+// The feature set's fields by name (shade/features.h, also the library's RenderStats).
+ordered_json features_json(const FeatureSet& f) { return ordered_json::parse(feature_set_json(f)); }
 
 ordered_json kernel_json(const KernelChoice& k) {
   return {{"name", k.name()}, {"generic", k.generic}, {"why", k.why}};

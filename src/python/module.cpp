@@ -4,7 +4,9 @@
 // (shadecast.h) is used. A render's pixels are handed to numpy without a copy: the
 // Framebuffer is moved into a capsule that every array of the result keeps alive, and
 // each AOV and layer is a view (layers are interleaved per pixel: strided views).
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <future>
 #include <thread>
 
@@ -70,7 +72,7 @@ py::dict frame_dict(Framebuffer&& frame) {
 
 py::dict stats_dict(const api::RenderStats& s) {
   using py::literals::operator""_a;
-  return py::dict("kernel"_a = s.kernel, "isa"_a = s.isa, "features"_a = s.features, "prepass_s"_a = s.prepass_s,
+  return py::dict("kernel"_a = s.kernel, "isa"_a = s.isa, "features"_a = s.features_json, "prepass_s"_a = s.prepass_s,
                   "trace_shade_s"_a = s.trace_shade_s, "nonfinite_pixels"_a = s.nonfinite_pixels);
 }
 
@@ -81,6 +83,39 @@ Framebuffer framebuffer_of(const py::array_t<float, py::array::c_style | py::arr
   Framebuffer fb(int(rgba.shape(1)), int(rgba.shape(0)), shadecast::AovSet{});
   std::copy(rgba.data(), rgba.data() + rgba.size(), fb.rgba.begin());
   return fb;
+}
+
+// The package's exception for a file that does not exist (shadecast.FileNotFound: a
+// shadecast.Error and a FileNotFoundError), which __init__.py defines and hands over.
+py::object& file_not_found() {
+  static py::object* cls = new py::object();  // never destroyed: Python may outlive static destructors
+  return *cls;
+}
+
+// "scene.json: cannot open the OBJ file: No such file or directory" (base/input_file.h's
+// message, the command line's): that file does not exist. Raised as file_not_found()
+// with the message unchanged and the file as .filename; false for any other message.
+bool raise_file_not_found(const std::string& what) {
+  static const std::string missing = std::string(": ") + std::strerror(ENOENT);
+  const size_t open = what.find(": cannot open ");
+  if (!file_not_found() || open == std::string::npos || !what.ends_with(missing)) return false;
+  py::object e = file_not_found()(what);
+  e.attr("errno") = ENOENT;
+  e.attr("filename") = what.substr(0, open);
+  PyErr_SetObject(file_not_found().ptr(), e.ptr());
+  return true;
+}
+
+// A LoadOptions from the package's arguments (load_scene's and parse_scene's).
+api::LoadOptions load_options(const Options& sets, const std::string& normals, const std::string& missing_textures) {
+  return {sets, normals, missing_textures};
+}
+
+py::object json_module() { return py::module_::import("json"); }
+// A dict or list as JSON text for the library (NaN refused: the scene format takes none).
+std::string json_text(const py::object& value) {
+  using py::literals::operator""_a;
+  return py::str(json_module().attr("dumps")(value, "allow_nan"_a = false));
 }
 
 // Runs `work` (which releases the GIL); a failure that a pending signal caused (Ctrl-C:
@@ -136,6 +171,7 @@ std::pair<bool, std::string> verdict(Judge&& judge) {
 // The module's one registration list (a function per binding, each a few lines): about
 // 80 lines because it is a list, read top to bottom, not a procedure to split.
 PYBIND11_MODULE(_shadecast, m) {
+  using py::literals::operator""_a;
   m.doc() = "shadecast's binding (use the package: import shadecast)";
   // Python survives SIGINT (KeyboardInterrupt): the library's handler, chained before
   // Python's, removes half-written files and stops a render between tiles.
@@ -155,27 +191,82 @@ PYBIND11_MODULE(_shadecast, m) {
     } catch (const py::error_already_set&) {
       throw;
     } catch (const std::runtime_error& e) {  // InputError, and files that cannot be read or written
-      PyErr_SetString(error.ptr(), e.what());
+      if (!raise_file_not_found(e.what())) PyErr_SetString(error.ptr(), e.what());
     } catch (const std::invalid_argument& e) {
       PyErr_SetString(error.ptr(), e.what());
     }
   });
 
+  m.def("set_file_not_found", [](py::object cls) { file_not_found() = std::move(cls); });
+
+  // The camera and lights as the scene format's dicts; assigning one replaces this
+  // object's scene with a new value sharing the geometry and BVH (api::Scene::with_camera):
+  // the scene a render in another thread holds is not changed (render takes a copy).
   py::class_<api::Scene>(m, "Scene", "A loaded, prepared scene: render it many ways")
       .def_property_readonly("path", &api::Scene::path)
       .def_property_readonly("light_names", &api::Scene::light_names)
+      .def_property(
+          "camera", [](const api::Scene& s) { return json_module().attr("loads")(s.camera_json()); },
+          [](api::Scene& s, const py::object& camera) {
+            s = s.with_camera(json_text(camera));
+          },
+          "The camera as the scene format's dict (position, look_at, up, fov_y, width, height); assign one "
+          "to move it without reloading")
+      .def_property(
+          "lights", [](const api::Scene& s) { return json_module().attr("loads")(s.lights_json()); },
+          [](api::Scene& s, const py::object& lights) {
+            s = s.with_lights(json_text(lights));
+          },
+          "The lights as the scene format's list of dicts; assign a list to relight without reloading")
+      .def(
+          "with_camera",
+          [](const api::Scene& s, const py::object& camera) {
+            return s.with_camera(json_text(camera));
+          },
+          py::arg("camera"), "A new Scene with this camera, sharing this one's geometry and BVH")
+      .def(
+          "with_lights",
+          [](const api::Scene& s, const py::object& lights) {
+            return s.with_lights(json_text(lights));
+          },
+          py::arg("lights"), "A new Scene with these lights, sharing this one's geometry and BVH")
       .def("describe", &api::Scene::describe, "What `shadecast info` prints")
       .def("summary", &api::Scene::summary, "One line: the path, the counts and the settings")
       .def("__repr__", [](const api::Scene& s) { return "<shadecast.Scene " + s.summary() + ">"; });
 
-  m.def("load_scene", &api::load_scene, py::arg("path"), py::call_guard<py::gil_scoped_release>());
-  m.def("parse_scene", &api::parse_scene, py::arg("json"), py::arg("path"), py::call_guard<py::gil_scoped_release>());
-  m.def("option_names", &api::option_names);
+  m.def(
+      "load_scene",
+      [](const std::string& path, const Options& sets, const std::string& normals, const std::string& missing) {
+        return api::load_scene(path, load_options(sets, normals, missing));
+      },
+      py::arg("path"), py::arg("sets"), py::arg("normals"), py::arg("missing_textures"),
+      py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "parse_scene",
+      [](const std::string& json, const std::string& path, const Options& sets, const std::string& normals,
+         const std::string& missing) { return api::parse_scene(json, path, load_options(sets, normals, missing)); },
+      py::arg("json"), py::arg("path"), py::arg("sets"), py::arg("normals"), py::arg("missing_textures"),
+      py::call_guard<py::gil_scoped_release>());
+  m.def("option_table", [] {
+    py::list out;
+    for (const api::OptionInfo& o : api::option_table())
+      out.append(py::dict("name"_a = o.name, "help"_a = o.help, "value_form"_a = o.value_form,
+                          "default"_a = o.default_text, "load"_a = o.load));
+    return out;
+  });
   m.def("check_outputs", &api::check_outputs, py::arg("scene"), py::arg("outputs"));
+  m.def(
+      "to_srgb8",
+      [](const py::array_t<float, py::array::c_style | py::array::forcecast>& linear) {
+        py::array_t<uint8_t> codes(std::vector<ssize_t>(linear.shape(), linear.shape() + linear.ndim()));
+        api::to_srgb8(linear.data(), size_t(linear.size()), codes.mutable_data());
+        return codes;
+      },
+      py::arg("linear"));
 
   m.def(
       "render",
-      [](const api::Scene& scene, const Options& options, const std::vector<std::string>& outputs,
+      [](api::Scene scene, const Options& options, const std::vector<std::string>& outputs,
          const std::string& compression) {
         api::RenderStats stats;
         Framebuffer fb = interruptible([&] {
@@ -192,13 +283,13 @@ PYBIND11_MODULE(_shadecast, m) {
 
   m.def(
       "validate_file",
-      [](const api::Scene& scene, const Options& options, const std::string& image, double max_error) {
+      [](api::Scene scene, const Options& options, const std::string& image, double max_error) {
         return verdict([&] { return api::validate_image(scene, api::with_options(scene.settings(), options), image, max_error); });
       },
       py::arg("scene"), py::arg("options"), py::arg("image"), py::arg("max_error"));
   m.def(
       "validate_pixels",
-      [](const api::Scene& scene, const Options& options,
+      [](api::Scene scene, const Options& options,
          const py::array_t<float, py::array::c_style | py::array::forcecast>& rgba, double max_error) {
         const Framebuffer fb = framebuffer_of(rgba);
         return verdict([&] { return api::validate_image(scene, api::with_options(scene.settings(), options), fb, max_error); });
@@ -206,7 +297,7 @@ PYBIND11_MODULE(_shadecast, m) {
       py::arg("scene"), py::arg("options"), py::arg("rgba"), py::arg("max_error"));
   m.def(
       "validate_raster",
-      [](const api::Scene& scene, const Options& options, const std::vector<std::string>& modes, double max_error) {
+      [](api::Scene scene, const Options& options, const std::vector<std::string>& modes, double max_error) {
         return verdict([&] { return api::validate_raster(scene, api::with_options(scene.settings(), options), modes, max_error); });
       },
       py::arg("scene"), py::arg("options"), py::arg("modes"), py::arg("max_error"));

@@ -138,6 +138,20 @@ void check_trace_range(double far, const std::string& path, const std::string& f
 
 }  // namespace
 
+void place_lights(Scene& scene, const std::vector<LightDesc>& descs) {
+  std::vector<LightDesc> lights = descs;
+  for (LightDesc& l : lights) l.position = l.position - scene.origin;
+  for (size_t i = 0; i < lights.size(); ++i)
+    // The spec: "180 means no cone: f_ang = 1, a point light" (OpenGL's GL_SPOT_CUTOFF
+    // 180 too), so its exponent has nothing to act on; said, since 179.9999 uses it.
+    if (lights[i].type == LightType::spot && lights[i].cutoff_deg == 180 && lights[i].exponent != 0)
+      scene.warnings.push_back(fmt::format("lights[{}]: exponent {:g} is not used: cutoff_deg 180 means no cone, "
+                                           "f_ang = 1 (a point light; docs/spec.md, section 2)",
+                                           i, lights[i].exponent));
+  scene.lights = prepare_lights(lights, scene.bounding_diagonal());
+  check_shading_range(scene, scene.path);
+}
+
 Scene prepare_scene(SceneDesc desc, VertexNormals vertex_normals) {
   ObjOptions options;
   options.missing_textures = desc.missing_textures;
@@ -197,17 +211,7 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
   }
   if (first_textured)
     scene.texture_sampler = open_textures(scene.textures, desc.missing_textures, first_textured->warnings);
-  std::vector<LightDesc> lights = desc.lights;
-  for (LightDesc& l : lights) l.position = l.position - scene.origin;
-  for (size_t i = 0; i < lights.size(); ++i)
-    // The spec: "180 means no cone: f_ang = 1, a point light" (OpenGL's GL_SPOT_CUTOFF
-    // 180 too), so its exponent has nothing to act on; said, since 179.9999 uses it.
-    if (lights[i].type == LightType::spot && lights[i].cutoff_deg == 180 && lights[i].exponent != 0)
-      scene.warnings.push_back(fmt::format("lights[{}]: exponent {:g} is not used: cutoff_deg 180 means no cone, "
-                                           "f_ang = 1 (a point light; docs/spec.md, section 2)",
-                                           i, lights[i].exponent));
-  scene.lights = prepare_lights(lights, scene.bounding_diagonal());
-  check_shading_range(scene, desc.path);
+  place_lights(scene, desc.lights);
   return scene;
 }
 

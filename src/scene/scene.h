@@ -85,4 +85,9 @@ using MeshSource = std::function<Mesh(const ObjectDesc&)>;
 Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh,
                     VertexNormals vertex_normals = VertexNormals::always);
 
+// The scene's lights from their descriptions (positions made relative to its origin,
+// checked against max_shading_value with its meshes' materials): prepare_scene's last
+// step, and how a prepared scene is given other lights (the library's Scene::with_lights).
+void place_lights(Scene& scene, const std::vector<LightDesc>& descs);
+
 }  // namespace shadecast

@@ -2,6 +2,7 @@
 #include "shade/features.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 namespace shadecast {
 namespace {
@@ -120,6 +121,39 @@ std::string describe_features(const FeatureSet& f, const KernelChoice& k) {
   line("aovs", to_string(f.aovs));
   line("kernel", fmt::format("{} ({})", k.name(), k.why));
   return out;
+}
+
+namespace {
+
+nlohmann::ordered_json aov_names(const AovSet& a) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const AovInfo& info : aov_table)
+    if (a.*info.flag) out.push_back(info.name);
+  return out;
+}
+
+}  // namespace
+
+// The feature set's fields by name (features.h), and the kernel.
+std::string feature_set_json(const FeatureSet& f) {
+  nlohmann::ordered_json light_types = nlohmann::ordered_json::array();
+  for (auto [on, name] : {std::pair{f.directional, "directional"}, {f.point, "point"}, {f.spot, "spot"}})
+    if (on) light_types.push_back(name);
+  return nlohmann::ordered_json{{"lights", f.lights},
+          {"light_types", light_types},
+          {"radial", f.radial},
+          {"cone", f.cone},
+          {"compensated_sums", f.compensated},
+          {"specular", f.specular},
+          {"specular_model", to_string(f.specular_model)},
+          {"materials", f.materials},
+          {"shading", to_string(f.shading)},
+          {"interpolation", to_string(f.interpolation)},
+          {"two_sided", f.two_sided},
+          {"spheres", f.spheres},
+          {"supersample", f.supersample},
+          {"aovs", aov_names(f.aovs)}}
+      .dump();
 }
 
 }  // namespace shadecast

@@ -73,5 +73,8 @@ KernelChoice choose_kernel(const FeatureSet& f, KernelRequest request = KernelRe
 
 // The feature set and the kernel as lines of "key   value" text.
 std::string describe_features(const FeatureSet& f, const KernelChoice& k);
+// The same fields by name as a JSON object (`render --stats-json`'s "features", Python's
+// render_with_stats()[1]["features"]).
+std::string feature_set_json(const FeatureSet& f);
 
 }  // namespace shadecast
