@@ -115,6 +115,7 @@ class Refusals(unittest.TestCase):
     def test_a_typo_is_a_type_error_with_the_python_spelling(self):
         with self.assertRaises(TypeError) as e:
             shadecast.render(PHONG, shadin="flat")
+        self.assertTrue(str(e.exception).startswith("render() got an unexpected keyword argument"), str(e.exception))
         self.assertIn("did you mean 'shading'?", str(e.exception))
         self.assertIn("'shadin'", str(e.exception))
         self.assertNotIn("--", str(e.exception))
@@ -138,6 +139,9 @@ class Refusals(unittest.TestCase):
             for output in (None, os.path.join(tmp, "x.png")):
                 with self.assertWarnsRegex(UserWarning, "exr_compression='zip' is not used"):
                     shadecast.render(PHONG, output=output, width=8, exr_compression="zip")
+            with self.assertWarns(UserWarning) as w:
+                shadecast.render(PHONG, width=8, exr_compression="zip")
+            self.assertEqual(w.filename, __file__)  # said at the caller's line
             with warnings.catch_warnings():
                 warnings.simplefilter("error")
                 shadecast.render(PHONG, output=os.path.join(tmp, "x.exr"), width=8, exr_compression="zip")

@@ -16,6 +16,7 @@ import json as _json
 import numbers as _numbers
 import os as _os
 import re as _re
+import sys as _sys
 import warnings as _warnings
 
 from . import _shadecast
@@ -88,6 +89,14 @@ def _check_keywords(function, given, allowed):
             raise TypeError(f"{function}() got an unexpected keyword argument '{name}'{hint}")
 
 
+def _warn(text):
+    # A UserWarning at the caller's line, the first frame outside this module.
+    level, frame = 2, _sys._getframe(1)  # stacklevel 1 is this function, 2 its caller
+    while frame is not None and frame.f_globals.get("__name__") == __name__:
+        level, frame = level + 1, frame.f_back
+    _warnings.warn(text, UserWarning, stacklevel=level)
+
+
 def _cpus():
     try:
         return len(_os.sched_getaffinity(0))
@@ -109,7 +118,7 @@ def _split(function, options, allowed):
     # More threads than CPUs: as the command line does, the CPUs, said (TBB's own warning
     # would say it in its words, on stderr).
     if isinstance(threads, int) and cpus and cpus < threads <= int(bound.group(2)):
-        _warnings.warn(f"threads={threads}: this process may use {cpus} CPUs; using {cpus} threads", stacklevel=3)
+        _warn(f"threads={threads}: this process may use {cpus} CPUs; using {cpus} threads")
         render["threads"] = cpus
     return render, load
 
@@ -209,20 +218,23 @@ def _scene_of(function, scene, load_options, overrides):
 def render_with_stats(scene, output=None, preview=None, exr_compression=None, *, overrides=None, **options):
     """render(), and what `render --stats` says about it: kernel, features (a dict, as
     `render --stats-json` writes them), times and isa."""
-    render_options, load_options = _split("render_with_stats", options, _KEYWORDS)
+    return _render("render_with_stats", scene, output, preview, exr_compression, overrides, options)
+
+
+def _render(function, scene, output, preview, exr_compression, overrides, options):
+    render_options, load_options = _split(function, options, _KEYWORDS)
     for name, value in (("output", output), ("preview", preview)):
         if value is not None and not isinstance(value, (str, _os.PathLike)):
-            raise TypeError(f"render(): {name}: expected a str or os.PathLike, not {type(value).__name__}")
+            raise TypeError(f"{function}(): {name}: expected a str or os.PathLike, not {type(value).__name__}")
     if exr_compression is not None and not isinstance(exr_compression, str):
-        raise TypeError(f"render(): exr_compression: expected a str, not {type(exr_compression).__name__}")
+        raise TypeError(f"{function}(): exr_compression: expected a str, not {type(exr_compression).__name__}")
     output, preview = (None if p is None else _os.fspath(p) for p in (output, preview))
     if exr_compression is not None and not (output or "").lower().endswith(".exr"):
         # Accepted and not used, said (as the command line says of its unused options).
-        _warnings.warn(f"exr_compression={exr_compression!r} is not used: only an EXR output= is compressed "
-                       f"(output={output!r})", stacklevel=3)
+        _warn(f"exr_compression={exr_compression!r} is not used: only an EXR output= is compressed (output={output!r})")
     outputs = [p for p in (output, preview) if p is not None]
     exr_compression = DEFAULT_EXR_COMPRESSION if exr_compression is None else exr_compression
-    scene = _scene_of("render", scene, load_options, overrides)
+    scene = _scene_of(function, scene, load_options, overrides)
     # Before any work: not an input of the scene, not each other (as the command line).
     _shadecast.check_outputs(scene, [(p, n) for p, n in ((output, "output"), (preview, "preview")) if p is not None])
     created = []  # the folders this call makes, outermost first: removed again if it fails
@@ -262,7 +274,7 @@ def render(scene, output=None, preview=None, exr_compression=None, *, overrides=
     (x0, y0, full_width, full_height). Raises shadecast.Error with the command line's
     message on bad input, TypeError for an unknown keyword or a value of the wrong type.
     """
-    return render_with_stats(scene, output, preview, exr_compression, overrides=overrides, **options)[0]
+    return _render("render", scene, output, preview, exr_compression, overrides, options)[0]
 
 
 def validate(scene, image=None, max_error=None, mode=None, *, overrides=None, **options):
