@@ -47,6 +47,15 @@ def cli_rgba(tmp, *args, frame=None):
     return np.dstack([c[k] for k in "RGBA"])
 
 
+def provenance(path):
+    """The shadecast:* attributes of an EXR's header, as OpenImageIO reads them."""
+    import OpenImageIO as oiio
+    inp = oiio.ImageInput.open(path)
+    spec = inp.spec()
+    inp.close()
+    return {a.name: a.value for a in spec.extra_attribs if a.name.startswith("shadecast:")}
+
+
 def cli_render_options():
     """The long options `shadecast render --help` lists, as Python spells them."""
     text = cli("render", "--help").stdout
@@ -102,6 +111,24 @@ class Keywords(unittest.TestCase):
             shadecast.load(PHONG, overrides={"lights[5].color": [1, 0, 0]})
         self.assertIn(str(e.exception).split("lights[5].color")[-1], r.stderr)
         self.assertIn("lights has 2 items", str(e.exception))
+
+    def test_an_output_records_the_command_lines_provenance(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            mine, theirs = os.path.join(tmp, "py.exr"), os.path.join(tmp, "cli.exr")
+            shadecast.render(PHONG, output=mine, width=W, normals=30,
+                             overrides={"camera.fov_y": 30, "lights[0].color": [1, 0, 0]})
+            r = cli("render", PHONG, "-o", theirs, "--width", str(W), "--normals", "30", "--set", "camera.fov_y=30",
+                    "--set", "lights[0].color=[1,0,0]", "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            want = provenance(theirs)
+            self.assertIn("set:camera.fov_y=30", want["shadecast:settings"])
+            self.assertEqual(provenance(mine), want)
+            # Other lights are recorded as --set lights=[...] would record them.
+            scene = shadecast.load(PHONG)
+            scene.lights = [dict(scene.lights[0], color=[0, 1, 0])]
+            shadecast.render(scene, output=mine, width=W)
+            self.assertIn('set:lights=[{"attenuation":[1,0,0],"color":[0,1,0],"position":[3,3,4],"type":"point"}]',
+                          provenance(mine)["shadecast:settings"])
 
     def test_load_options_need_a_scene_that_is_read(self):
         scene = shadecast.load(PHONG)

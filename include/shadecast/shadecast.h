@@ -153,6 +153,11 @@ inline Framebuffer render(const Scene& scene, RenderStats* stats = nullptr) {
 // `shadecast render` names them (docs/output.md), the framebuffer's bits unchanged.
 // `compression`: none, rle, zips, zip or piz, for when it is written as an EXR.
 SHADECAST_API Image to_image(const Framebuffer& fb, const std::string& compression = default_exr_compression);
+// The same with the provenance `shadecast render` records in its EXR header (docs/output.md:
+// the inputs' hashes, the settings, how the scene was read), for the frame that
+// render(scene, settings) made.
+SHADECAST_API Image to_image(const Framebuffer& fb, const Scene& scene, const RenderSettings& settings,
+                             const std::string& compression = default_exr_compression);
 // Writes an image as `shadecast render -o path` does: `.exr` with its channels,
 // attributes and compression, `.png`/`.jpg` an 8-bit sRGB preview of its R, G, B;
 // written whole or not at all. EXR and PNG are written by the library itself; the first

@@ -20,10 +20,12 @@
 #include "io/frame_image.h"
 #include "io/image_files.h"
 #include "io/image_plugin.h"
+#include "io/provenance.h"
 #include "job/frame_memory.h"
 #include "job/scene_source.h"
 #include "job/job_inputs.h"
 #include "job/no_opengl.h"
+#include "job/render_job.h"
 #include "options/render_options.h"
 #include "scene/scene.h"
 #include "shade/features.h"
@@ -61,11 +63,18 @@ struct Scene::Impl {
   std::shared_ptr<const shadecast::Scene> prepared;  // the geometry's, or a copy of it with other lights
   RenderSettings settings;                           // the prepared scene's, or with another camera
   std::vector<LightDesc> lights;                     // as the scene gave them (lights_json)
+  // What an image of it records of how it was made, as `shadecast render` records it
+  // (io/provenance.h): the inputs' hashes and how the scene was read (its --set keys).
+  InputHashes hashes;
+  std::string preparation;
 
-  explicit Impl(SceneArgument a) : settings(a.desc.settings), lights(a.desc.lights) {
+  // `sets` were applied to the scene's text; `text`: the scene's, where it is no file.
+  Impl(SceneArgument a, const std::vector<SceneOverride>& sets, const std::string* text)
+      : settings(a.desc.settings), lights(a.desc.lights), preparation(preparation_text(a.desc, sets)) {
     prepared = std::make_shared<const shadecast::Scene>(prepare_scene_argument(std::move(a)));
     geometry = std::make_shared<Geometry>();
     geometry->scene = prepared;
+    hashes = hash_inputs(*prepared, "", text);
   }
   Impl(const Impl&) = default;
   const shadecast::Scene& scene() const { return *prepared; }
@@ -130,6 +139,12 @@ std::string light_text(const LightDesc& l) {
   return fmt::format(R"({{{}, "color": {}}})", keys, json_rgb(l.color));
 }
 
+std::string lights_text(const std::vector<LightDesc>& lights) {
+  std::string out;
+  for (const LightDesc& l : lights) out += (out.empty() ? "" : ", ") + light_text(l);
+  return "[" + out + "]";
+}
+
 std::vector<SceneOverride> overrides_of(const LoadOptions& o) {
   std::vector<SceneOverride> out;
   // Through --set's parser: the same checks of the key, and the same messages.
@@ -154,11 +169,7 @@ SceneArgument with_normals(SceneArgument a, const LoadOptions& o) {
 
 std::string Scene::camera_json() const { return camera_text(settings().camera); }
 
-std::string Scene::lights_json() const {
-  std::string out;
-  for (const LightDesc& l : impl_->lights) out += (out.empty() ? "" : ", ") + light_text(l);
-  return "[" + out + "]";
-}
+std::string Scene::lights_json() const { return lights_text(impl_->lights); }
 
 Scene Scene::with_camera(const std::string& camera_json) const {
   // Checked as a camera of a --cameras sequence is: the same keys and messages.
@@ -180,20 +191,24 @@ Scene Scene::with_lights(const std::string& lights_json) const {
   place_lights(*relit, desc.lights);
   impl->prepared = std::move(relit);
   impl->lights = desc.lights;
+  // Recorded as `--set lights=[...]` would be: the file's hash no longer says them.
+  impl->preparation += " set:" + describe_overrides({{"lights", lights_text(desc.lights)}});
   return Scene(std::move(impl));
 }
 
 // A scene file or a bare OBJ (its camera and lights by the rule), as the command line
 // reads its argument; "-" stays a file of that name here (the library reads no standard input).
 Scene load_scene(const std::string& path, const LoadOptions& options) {
-  SceneArgument a = load_scene_argument(path == "-" ? "./-" : path, overrides_of(options), missing_textures_of(options));
-  return Scene(std::make_shared<Scene::Impl>(with_normals(std::move(a), options)));
+  const std::vector<SceneOverride> sets = overrides_of(options);
+  SceneArgument a = load_scene_argument(path == "-" ? "./-" : path, sets, missing_textures_of(options));
+  return Scene(std::make_shared<Scene::Impl>(with_normals(std::move(a), options), sets, nullptr));
 }
 Scene parse_scene(const std::string& json, const std::string& path, const LoadOptions& options) {
+  const std::vector<SceneOverride> sets = overrides_of(options);
   SceneArgument a;
-  a.desc = shadecast::parse_scene(apply_overrides(json, path, overrides_of(options)), path);
+  a.desc = shadecast::parse_scene(apply_overrides(json, path, sets), path);
   a.desc.missing_textures = missing_textures_of(options);
-  return Scene(std::make_shared<Scene::Impl>(with_normals(std::move(a), options)));
+  return Scene(std::make_shared<Scene::Impl>(with_normals(std::move(a), options), sets, &json));
 }
 
 RenderSettings with_options(RenderSettings settings, const std::vector<std::pair<std::string, std::string>>& options) {
@@ -275,6 +290,13 @@ Image to_image(const Framebuffer& fb, const std::string& compression) {
   // No provenance: a bare framebuffer does not say which scene and settings made it
   // (docs/api.md); `shadecast render` records it.
   return frame_image(fb, {}, compression);
+}
+
+Image to_image(const Framebuffer& fb, const Scene& scene, const RenderSettings& settings, const std::string& compression) {
+  // A single frame, as `shadecast render` records one (its BVH: the library's fast build).
+  const Scene::Impl& s = scene.impl();
+  return frame_image(fb, provenance_metadata({SHADECAST_VERSION, s.hashes, settings, s.preparation, {}, {}, "fast"}),
+                     compression);
 }
 
 void write_image(const std::string& path, const Image& image) { shadecast::write_image(path, image, images()); }

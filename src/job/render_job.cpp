@@ -71,6 +71,8 @@ std::vector<OutputPath> job_outputs(const RenderRequest& r, const std::vector<Fr
   return out;
 }
 
+}  // namespace
+
 // How the scene is prepared, as far as it changes pixels: the normals rule (a crease
 // angle in its shortest exact form, not to_string's rounded one) and what a missing map
 // does (the maps' hashes say which were missing).
@@ -82,8 +84,6 @@ std::string preparation_text(const SceneDesc& d, const std::vector<SceneOverride
   for (const SceneOverride& o : sets) text += " set:" + describe_overrides({o});
   return text;
 }
-
-}  // namespace
 
 std::string frame_path(const std::string& pattern, int frame) {
   const size_t a = pattern.find('#'), b = pattern.find_first_not_of('#', a);

@@ -74,6 +74,10 @@ struct RenderJob {
 // and every frame's memory. Throws InputError naming the file, option or frame.
 RenderJob load_render_job(const RenderRequest& request);
 
+// How the scene is prepared, as far as it changes pixels ("normals=... missing_textures=...
+// set:KEY=VALUE ...": Provenance::preparation), for every front end that records it.
+std::string preparation_text(const SceneDesc& d, const std::vector<SceneOverride>& sets);
+
 // "out/frame_####.exr" with frame 7: the run of '#' replaced by the zero-padded number.
 std::string frame_path(const std::string& pattern, int frame);
 

@@ -271,8 +271,13 @@ PYBIND11_MODULE(_shadecast, m) {
         api::RenderStats stats;
         Framebuffer fb = interruptible([&] {
           return with_python_signals([&] {  // the render runs on TBB's threads, not Python's
-            Framebuffer f = api::render(scene, api::with_options(scene.settings(), options), &stats);
-            for (const std::string& path : outputs) api::write_image(path, f, compression);
+            const shadecast::RenderSettings settings = api::with_options(scene.settings(), options);
+            Framebuffer f = api::render(scene, settings, &stats);
+            // With the provenance the command line records (the scene's --set keys included).
+            if (!outputs.empty()) {
+              const shadecast::Image image = api::to_image(f, scene, settings, compression);
+              for (const std::string& path : outputs) api::write_image(path, image);
+            }
             return f;
           });
         });
