@@ -160,19 +160,27 @@ TEST_CASE("the Python stub's keywords are the render options' table", "[value_ta
   const std::string stub = source_text("python/shadecast/__init__.pyi");
   for (const char* function : {"render", "render_with_stats", "validate"}) {
     INFO(function);
+    // overrides= (scene keys, --set), the table's options, then how the scene is read
+    // (--normals, --missing-textures: load options, api::option_table's last rows).
     const auto keywords = keywords_of(stub, function);
-    REQUIRE(keywords.size() == render_options().size());
-    for (size_t i = 0; i < keywords.size(); ++i) {
+    const size_t n = render_options().size();
+    REQUIRE(keywords.size() == n + 3);
+    CHECK(keywords[0] == std::pair<std::string, std::string>{"overrides", "Optional[Dict[str, Any]]"});
+    CHECK(keywords[n + 1] == std::pair<std::string, std::string>{
+                                 "normals", "Union[None, " + literal_of(names_of<NormalsRule::Kind>("|", "|")) + ", float]"});
+    CHECK(keywords[n + 2] == std::pair<std::string, std::string>{
+                                 "missing_textures", "Optional[" + literal_of(names_of<MissingTextures>("|", "|")) + "]"});
+    for (size_t i = 0; i < n; ++i) {
       const RenderOption& o = render_options()[i];
       std::string python_name = o.name;
       std::replace(python_name.begin(), python_name.end(), '-', '_');
       INFO(o.name);
-      CHECK(keywords[i].first == python_name);
+      CHECK(keywords[i + 1].first == python_name);
       const std::string form = o.value_form;
       const std::string type = form.find('|') != std::string::npos ? literal_of(form)
                                : form.starts_with("INT")          ? "int"
                                                                   : "Names";
-      CHECK(keywords[i].second == "Optional[" + type + "]");
+      CHECK(keywords[i + 1].second == "Optional[" + type + "]");
     }
   }
   // The codecs (render's exr_compression=).

@@ -31,8 +31,9 @@ __all__ = ["Error", "FileNotFound", "Scene", "load", "render", "render_with_stat
 
 
 class FileNotFound(Error, FileNotFoundError):
-    """A scene, OBJ, MTL or texture file that does not exist: both a shadecast.Error
-    (the command line's message) and a FileNotFoundError (.errno ENOENT, .filename)."""
+    """A scene file, or an OBJ it names, that does not exist: both a shadecast.Error
+    (the command line's message) and a FileNotFoundError (.errno ENOENT, .filename).
+    A missing texture map is the MTL's error (missing_textures="warn" renders without it)."""
 
     def __str__(self):
         return str(self.args[0]) if self.args else ""
@@ -327,7 +328,7 @@ def _keyword_help():
     for name, o in _OPTIONS.items():
         default = f" (default: {o['default']})" if o["default"] else ""
         lines.append(f"    {name}: {o['value_form']}{default}. {o['help']}")
-    return "\n".join(lines)
+    return "\n".join("    " + l if l else l for l in lines)  # the docstrings' own indent, for inspect.cleandoc
 
 
 def _signed(function):
