@@ -20,7 +20,21 @@ def report(path: str) -> Dict[str, Any]:
     return shadecast.validate(path, image=frame, max_error=None, mode="phong")
 
 
+def turntable(path: str, frames: int = 4) -> List[Any]:
+    scene = shadecast.load(path, normals=30, missing_textures="warn", overrides={"camera.fov_y": 30})
+    camera = scene.camera
+    out = []
+    for k in range(frames):
+        scene.camera = dict(camera, fov_y=30 + k)
+        out.append(shadecast.to_srgb(shadecast.render(scene, normals=None, width=32)))
+    scene.lights = [dict(light, color=[1, 0, 0]) for light in scene.lights]
+    return out
+
+
 try:
+    print(len(turntable("scenes/shading-phong.json")))
     print(gouraud_against_phong("scenes/shading-phong.json", 64), report("scenes/shading-phong.json")["held"])
+except FileNotFoundError as e:
+    print("no such file:", e.filename)
 except shadecast.Error as e:
     print("shadecast:", e)
