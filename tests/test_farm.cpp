@@ -21,6 +21,7 @@
 #include "base/cpu_target.h"
 #include "io/band_assembly.h"
 #include "io/exr_file.h"
+#include "io/png_file.h"
 #include "io/provenance.h"
 
 using namespace shadecast;
@@ -278,6 +279,41 @@ TEST_CASE("render --skip-existing renders only what is missing or was made other
   const auto other = f.run("render " + f.scene + " -o " + f.dir.file("band.exr") + " --tile 1/2 --skip-existing");
   CHECK_THAT(other.output, Contains("shadecast:tile: \"0/2\" (expected \"1/2\")"));
   CHECK(attribute(f.dir.file("band.exr"), "shadecast:tile") == "1/2");
+}
+
+TEST_CASE("a frame or band made while a map was missing is made again once it is there", "[farm][skip][assemble]") {
+  // Two materials, each with its own map, of the same content: which one was missing
+  // is all that tells the two renders apart (their maps' hashes agree).
+  Farm f;
+  f.dir.write("quad.obj", "mtllib maps.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                          "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 4/4\n");
+  f.dir.write("maps.mtl", "newmtl a\nKd 1 1 1\nmap_Kd a.png\nnewmtl b\nKd 1 1 1\nmap_Kd b.png\n");
+  const PreviewImage texels{2, 2, std::vector<uint8_t>(12, 40)};
+  const std::string frame = f.dir.file("f.exr");
+  const std::string render = "render " + f.scene + " --missing-textures warn ";
+  write_png(f.dir.file("b.png"), texels);  // a.png missing
+  REQUIRE(f.run(render + "-o " + frame + " --quiet").exit_code == 0);
+  CHECK(attribute(frame, "shadecast:maps_missing") == "a.png");
+  REQUIRE(f.run(render + "-o " + f.dir.file("p0.exr") + " --tile 0/2 --quiet").exit_code == 0);
+  write_png(f.dir.file("a.png"), texels);  // a.png there, b.png missing: the same hashes
+  std::filesystem::remove(f.dir.file("b.png"));
+  const auto again = f.run(render + "-o " + frame + " --skip-existing");
+  INFO(again.output);
+  CHECK_THAT(again.output, Contains("rendering " + frame + " again: shadecast:maps_missing: \"a.png\" (expected \"b.png\")"));
+  CHECK(attribute(frame, "shadecast:maps_missing") == "b.png");
+  REQUIRE(f.run(render + "-o " + f.dir.file("p1.exr") + " --tile 1/2 --quiet").exit_code == 0);
+  const auto mixed = f.run("assemble " + f.dir.file("p0.exr") + " " + f.dir.file("p1.exr") + " -o " + f.dir.file("x.exr"));
+  INFO(mixed.output);
+  CHECK(mixed.exit_code == 1);
+  CHECK_THAT(mixed.output, Contains("shadecast:maps_missing"));
+  CHECK_FALSE(std::filesystem::exists(f.dir.file("x.exr")));
+  // Both maps there: none missing (and one hash more), so made again once more.
+  write_png(f.dir.file("b.png"), texels);
+  const auto whole = f.run(render + "-o " + frame + " --skip-existing");
+  INFO(whole.output);
+  CHECK_THAT(whole.output, Contains("rendering " + frame + " again: shadecast:maps_sha256"));
+  CHECK(attribute(frame, "shadecast:maps_missing") == "(none)");
+  CHECK(f.run(render + "-o " + frame + " --skip-existing").output.find("skipped " + frame) != std::string::npos);
 }
 
 TEST_CASE("assemble: bands give the whole frame's bits in every channel, or are refused by name", "[farm][assemble]") {

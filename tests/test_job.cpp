@@ -241,3 +241,51 @@ TEST_CASE("every render setting, the scene's preparation and each map's content 
   std::filesystem::remove(dir.file("tex.png"));  // not found, under warn: no map, none recorded
   CHECK(settings_of(warn).second == "(none)");
 }
+
+TEST_CASE("each option of the render options table changes the provenance, but --threads", "[job]") {
+  // Driven by the table (options/render_options.h), so that a new option is checked as it
+  // is added: each value its --help offers (each name, each AOV, the two least integers of
+  // its range) is tried alone; one must change the recorded provenance of the job.
+  testing::TempDir dir;
+  RenderRequest r;
+  r.scene = write_scene(dir);
+  r.output = dir.file("x.exr");
+  const auto provenance_of = [](const RenderRequest& q) {
+    const RenderJob job = load_render_job(q);
+    return job.provenance(job.frames[0], false);
+  };
+  const ImageMetadata base = provenance_of(r);
+  const auto values_of = [](const RenderOption& o) {
+    std::vector<std::string> values;
+    const std::string& form = o.value_form;
+    if (form.find('|') != std::string::npos) {
+      for (size_t b = 0; b <= form.size();) {
+        const size_t e = std::min(form.find('|', b), form.size());
+        values.push_back(form.substr(b, e - b));
+        b = e + 1;
+      }
+    } else if (form.starts_with("INT in [")) {
+      const int lo = std::stoi(form.substr(8));
+      values = {std::to_string(lo), std::to_string(lo + 1), std::to_string(lo + 2)};
+    } else if (form == "LIST") {
+      for (const AovInfo& i : aov_table) values.push_back(i.name);
+    }
+    return values;
+  };
+  size_t checked = 0;
+  for (const RenderOption& o : render_options()) {
+    INFO("--" << o.name << " " << o.value_form);
+    const std::vector<std::string> values = values_of(o);
+    REQUIRE_FALSE(values.empty());  // a value form this test does not know: teach it
+    std::vector<std::string> changed;
+    for (const std::string& v : values) {
+      RenderRequest q = r;
+      set_render_option(q.overrides, o.name, v);
+      if (!provenance_difference(base, provenance_of(q)).empty()) changed.push_back(v);
+    }
+    if (std::string(o.name) == "threads") CHECK(changed.empty());  // no bit depends on it
+    else CHECK_FALSE(changed.empty());
+    ++checked;
+  }
+  CHECK(checked == render_options().size());
+}

@@ -2,6 +2,7 @@
 #include "io/provenance.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -44,9 +45,13 @@ InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path, con
     h.meshes.push_back(sha256_of_file(m.source));
     for (const std::string& mtl : m.material_files) h.materials.push_back(sha256_of_file(mtl));
   }
-  // A map not found under --missing-textures warn is no map of the scene: a frame made
-  // without it records none, so it is made again once the map is there.
   for (const TextureFile& t : scene.textures) h.maps.push_back(sha256_of_file(t.path));
+  // A map not found has no content to hash: its name, relative to its MTL as the MTL
+  // writes it, so that the record does not depend on where the scene is mounted.
+  for (const TextureFile& t : scene.missing_textures) {
+    const std::filesystem::path map(t.path), relative = map.lexically_relative(std::filesystem::path(t.mtl).parent_path());
+    h.missing_maps.push_back((relative.empty() ? map : relative).generic_string());
+  }
   if (!cameras_path.empty()) h.cameras = sha256_of_file(cameras_path);
   return h;
 }
@@ -71,6 +76,7 @@ ImageMetadata provenance_metadata(const Provenance& p) {
   if (!p.inputs.materials.empty()) m.push_back({"shadecast:materials_sha256", joined(p.inputs.materials, " ")});
   if (!p.inputs.cameras.empty()) m.push_back({"shadecast:cameras_sha256", p.inputs.cameras});
   if (!p.inputs.maps.empty()) m.push_back({"shadecast:maps_sha256", joined(p.inputs.maps, " ")});
+  if (!p.inputs.missing_maps.empty()) m.push_back({"shadecast:maps_missing", joined(p.inputs.missing_maps, " ")});
   m.push_back({"shadecast:settings", settings_text(p.settings) + (p.preparation.empty() ? "" : " " + p.preparation)});
   if (p.frame) m.push_back({"shadecast:frame", std::to_string(*p.frame)});
   if (p.tile) m.push_back({"shadecast:tile", fmt::format("{}/{}", p.tile->first, p.tile->second)});

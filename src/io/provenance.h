@@ -11,8 +11,11 @@
 //   shadecast:materials_sha256  of each MTL file those OBJ files read, in the order read (idem)
 //   shadecast:cameras_sha256    of the camera sequence (--cameras only)
 //   shadecast:maps_sha256       of each texture map, in Scene::textures' order (left out when
-//                               there is none; a map not found under --missing-textures warn
-//                               is none, so a frame made without it differs once it is there)
+//                               there is none)
+//   shadecast:maps_missing      the maps not found under --missing-textures warn, each as its
+//                               MTL names it (relative to the MTL's folder), in the order
+//                               named: a frame made without a map is made again once it is
+//                               there, even where another map's hashes alone would agree
 //   shadecast:settings          every render setting that can change a pixel (settings_text),
 //                               then how the scene was prepared (normals, missing_textures)
 //   shadecast:frame             the frame number (--cameras only)
@@ -36,6 +39,7 @@ struct InputHashes {
   std::string scene;
   std::vector<std::string> meshes, materials;
   std::vector<std::string> maps;
+  std::vector<std::string> missing_maps;  // Scene::missing_textures, as their MTL names them
   std::string cameras;  // empty without a camera sequence
 };
 

@@ -86,6 +86,9 @@ struct Mesh {
   // `textures` (each file once), checked readable by the loader.
   std::vector<MaterialMaps> material_maps;
   std::vector<TextureFile> textures;
+  // The maps not found under MissingTextures::warn (each file once): rendered without,
+  // and recorded in the provenance so a frame made without one is made again.
+  std::vector<TextureFile> missing_textures;
 
   // Derived by prepare_mesh() (normals.h): unit geometric normal per triangle (from the
   // winding, counter-clockwise = front), zero for a zero-area triangle.

@@ -37,11 +37,6 @@ constexpr Skipped skipped_kinds[] = {
     {"anisor", "PBR anisotropy rotation"},
 };
 
-std::string unquoted(const std::string& s) {
-  const std::string q = quote(s.data(), s.data() + s.size());
-  return q.substr(1, q.size() - 2);
-}
-
 struct SkipCount {
   std::string kind, why;
   size_t count;
@@ -174,7 +169,7 @@ class MtlParser {
     std::string name(b, e);
     // A name defined again is dropped (the first wins, as in tinyobjloader), and said.
     if (!names_.insert(name).second && duplicates_++ == 0) first_duplicate_ = name, first_duplicate_line_ = line_;
-    out_.push_back({std::move(name), Material{}, MaterialMaps{}});
+    out_.push_back({std::move(name), Material{}, MaterialMaps{}, line_});
     Material& m = out_.back().material;
     m.ka = m.kd = m.ks = Rgb{0, 0, 0};
     m.ns = 1;
@@ -234,6 +229,10 @@ class MtlParser {
     if (key == "map_Kd" && !has_kd_) out_.back().material.kd = Rgb{0.6f, 0.6f, 0.6f};
     MaterialMaps& maps = out_.back().maps;
     TextureMap& map = key == "map_Ka" ? maps.ka : key == "map_Kd" ? maps.kd : maps.ks;
+    // Given again: the last statement is the map (as tinyobjloader reads it), said once.
+    if (map.present() && repeated_maps_++ == 0)
+      first_repeated_map_ = fmt::format("{}:{}: material \"{}\" gives `{}` again (first at line {}); the last one is used",
+                                        file_, line_, unquoted(out_.back().name), key, textures_[map.texture].line);
     map = TextureMap{};
     MapStatement statement(p_, end_, fail_);
     const std::string name = statement.read(key, map, unused_options_);
@@ -280,6 +279,9 @@ class MtlParser {
       warnings.push_back(fmt::format("{}: skipped {} line{} that start with no MTL keyword", file_, not_statements_,
                                      not_statements_ == 1 ? "" : "s"));
     blown_out_warning(warnings);
+    if (repeated_maps_ > 0)
+      warnings.push_back(first_repeated_map_ + (repeated_maps_ == 1 ? std::string()
+                                                : fmt::format(" ({} such repeated map statements in all)", repeated_maps_)));
     if (duplicates_ > 0)
       warnings.push_back(fmt::format(
           "{}:{}: material \"{}\" is defined again{}; the first definition of a name is used, the later ones are "
@@ -327,6 +329,8 @@ class MtlParser {
   std::unordered_set<std::string> names_;
   std::vector<size_t> ns_line_;  // per material: the line of its `Ns` (0: none; a material without one has ns 1)
   size_t duplicates_ = 0, first_duplicate_line_ = 0;
+  size_t repeated_maps_ = 0;
+  std::string first_repeated_map_;  // the warning's text for the first one
   std::string first_duplicate_;
   size_t statements_ = 0, not_statements_ = 0;  // MTL statements, and lines that start with no keyword
 };

@@ -27,12 +27,15 @@ struct NamedMaterial {
   std::string name;
   Material material;
   MaterialMaps maps;  // texture indices into the `textures` parse_mtl appended to
+  size_t line = 0;    // of its `newmtl`
 };
 
 // Materials in file order. Defaults where a material leaves a coefficient out are
 // tinyobjloader's (Ka = Kd = Ks = 0, Ns = 1; Kd 0.6 where `map_Kd` is given without
 // `Kd`), so that files read as they always have. `Kd r` alone means grey (r, r, r), as
-// the MTL format says. Warnings are appended to `warnings`.
+// the MTL format says. Warnings are appended to `warnings`: among them, once per file,
+// a name defined again (the first definition is used, as tinyobjloader does) and a map
+// statement given again in one material (the last one is used, as tinyobjloader does).
 // Each map's file is appended to `textures` (one entry per statement), which the maps'
 // indices refer to.
 std::vector<NamedMaterial> parse_mtl(std::string_view text, const std::string& file,

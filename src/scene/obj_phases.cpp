@@ -50,11 +50,6 @@ constexpr Skipped skipped_kinds[] = {
     {"vw", "skin weights (a tinyobjloader extension) are not used"},
 };
 
-std::string unquoted(const std::string& s) {
-  const std::string q = quote(s.data(), s.data() + s.size());
-  return q.substr(1, q.size() - 2);
-}
-
 std::string why_skipped(const std::string& kind) {
   for (const Skipped& s : skipped_kinds)
     if (kind == s.kind) return s.why;
@@ -73,7 +68,7 @@ uint32_t texture_index(Mesh& mesh, const TextureFile& t, const ObjOptions& optio
   if (!readable) {
     struct stat st {};
     const bool loop = ::stat(t.path.c_str(), &st) != 0 && errno == ELOOP;  // exists() says "not found" for a loop
-    const std::string what = fmt::format("{}:{}: `{}`: texture file \"{}\" {}", t.mtl, t.line, t.statement, t.path,
+    const std::string what = fmt::format("{}:{}: `{}`: texture file \"{}\" {}", t.mtl, t.line, t.statement, escaped(t.path),
                                          loop ? "is a loop of symbolic links"
                                          : !std::filesystem::exists(t.path, ec) ? "not found"
                                          : !regular                        ? "is not a regular file"
@@ -81,6 +76,8 @@ uint32_t texture_index(Mesh& mesh, const TextureFile& t, const ObjOptions& optio
     if (options.missing_textures == MissingTextures::error)
       throw InputError(what + " (--missing-textures warn renders with the material's constant instead)");
     missing.push_back(what);
+    const auto same = [&](const TextureFile& m) { return m.path == t.path; };
+    if (std::none_of(mesh.missing_textures.begin(), mesh.missing_textures.end(), same)) mesh.missing_textures.push_back(t);
     return no_index;
   }
   mesh.textures.push_back(t);
@@ -198,6 +195,11 @@ std::vector<NamedMaterial> load_material_libraries(const std::vector<Chunk>& chu
   std::vector<NamedMaterial> named;
   std::vector<std::string> missing;  // texture files not found, under MissingTextures::warn
   std::unordered_set<std::string> loaded;
+  // Each name's first definition (MTL file, line): one in an earlier MTL file wins (the first
+  // of a name is used, resolve_usemtl), so a later file's is said, once for all of them.
+  std::unordered_map<std::string, std::pair<std::string, size_t>> defined_at;
+  std::string first_redefined;
+  size_t redefined = 0;
   for_each_chunk(chunks, [&](size_t i, size_t first_line) {
     for (const Mtllib& lib : chunks[i].mtllib) {
       const size_t line = first_line + lib.line - 1;
@@ -219,6 +221,11 @@ std::vector<NamedMaterial> load_material_libraries(const std::vector<Chunk>& chu
           throw InputError(fmt::format("{}:{}: in the material library it names: {}", file, line, e.what()));
         }
         for (NamedMaterial& nm : more) {
+          const auto [first, fresh] = defined_at.try_emplace(nm.name, m->file, nm.line);
+          if (!fresh && first->second.first != m->file && redefined++ == 0)  // within one file: parse_mtl says it
+            first_redefined = fmt::format("{}:{}: material \"{}\" is defined again (first at {}:{}); the first "
+                                          "definition is used", m->file, nm.line, unquoted(nm.name),
+                                          first->second.first, first->second.second);
           for (TextureMap* map : {&nm.maps.ka, &nm.maps.kd, &nm.maps.ks})
             if (map->present()) map->texture = texture_index(mesh, files[map->texture], options, missing);
           named.push_back(std::move(nm));
@@ -226,6 +233,9 @@ std::vector<NamedMaterial> load_material_libraries(const std::vector<Chunk>& chu
       }
     }
   });
+  if (redefined > 0)
+    mesh.warnings.push_back(first_redefined + (redefined == 1 ? std::string()
+                                               : fmt::format(" ({} such materials in all)", redefined)));
   if (!missing.empty())
     mesh.warnings.push_back(fmt::format(
         "{}{}; {} rendered with the material's constant alone (--missing-textures warn)", missing[0],
@@ -264,6 +274,52 @@ std::vector<std::vector<uint32_t>> resolve_usemtl(const std::vector<Chunk>& chun
                                    "their faces get the default material",
                                    file, first_unknown_line, unknown.size(), unquoted(first_unknown)));
   return event_material;
+}
+
+namespace {
+
+// The file line of chunk-local face `face` (the chunk's `f` lines counted from its first
+// line): found again for a warning, since faces keep no line.
+size_t face_line(const Chunk& c, size_t first_line, size_t face) {
+  size_t line = first_line, faces = 0;
+  for (const char* p = c.begin; p < c.end; p = next_line(line_end(p, c.end), c.end), ++line) {
+    const char* q = p;
+    if (keyword_at(q, c.end) == "f" && faces++ == face) return line;
+  }
+  return first_line;
+}
+
+}  // namespace
+
+// 2g. Faces under a material with a map whose corners do not all name a `vt`: their
+// corners have no texture coordinate, so the whole face is looked up at (0, 0), one
+// texel of each map. Said once, at the first such face, with the count.
+void warn_faces_without_coordinates(const std::vector<Chunk>& chunks,
+                                    const std::vector<std::vector<uint32_t>>& event_material, uint32_t default_id,
+                                    const std::vector<NamedMaterial>& named, const std::string& file,
+                                    std::vector<std::string>& warnings) {
+  uint32_t material = default_id;
+  size_t count = 0, line = 0;
+  uint32_t first_material = 0;
+  for_each_chunk(chunks, [&](size_t i, size_t first_line) {
+    const Chunk& c = chunks[i];
+    size_t corner = 0, event = 0;
+    for (size_t face = 0; face < c.face_size.size(); corner += c.face_size[face], ++face) {
+      while (event < c.usemtl.size() && c.usemtl[event].face <= face) material = event_material[i][event++];
+      if (material >= named.size() || !named[material].maps.any()) continue;
+      bool all = corner + c.face_size[face] <= c.corner_vt.size();
+      for (size_t k = corner; all && k < corner + c.face_size[face]; ++k) all = c.corner_vt[k] != none;
+      if (all || count++ > 0) continue;
+      line = face_line(c, first_line, face);
+      first_material = material;
+    }
+  });
+  if (count == 0) return;
+  warnings.push_back(fmt::format(
+      "{}:{}: a face of material \"{}\", which has a texture map, gives no `vt` for its corners{}; such a face is "
+      "looked up at texture coordinate (0, 0), one texel of the map, all over (give each corner a `vt`: f v/vt ...)",
+      file, line, unquoted(named[first_material].name),
+      count == 1 ? std::string() : fmt::format(" ({} such faces in all)", count)));
 }
 
 // 2f. One warning per kind of skipped statement, in order of first appearance (the first

@@ -31,6 +31,10 @@ std::vector<std::vector<uint32_t>> resolve_usemtl(const std::vector<Chunk>& chun
                                                   const std::string& file, std::vector<std::string>& warnings);
 void warn_skipped(std::vector<Chunk>& chunks, bool any_maps, const std::string& file,
                   std::vector<std::string>& warnings);
+void warn_faces_without_coordinates(const std::vector<Chunk>& chunks,
+                                    const std::vector<std::vector<uint32_t>>& event_material, uint32_t default_id,
+                                    const std::vector<NamedMaterial>& named, const std::string& file,
+                                    std::vector<std::string>& warnings);
 
 // The file's coordinates, made once the chunks are parsed (phase 3).
 struct Coordinates {

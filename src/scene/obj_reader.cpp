@@ -10,7 +10,8 @@
 // 2. Prefix counts over the chunks give every chunk its global `v`/`vn`/`vt` offsets;
 //    index ranges are checked against them (the chunk of the first bad index is parsed
 //    again, sequentially, to name its line), relative indices are resolved, the MTL files
-//    loaded and `usemtl` names resolved.
+//    loaded, `usemtl` names resolved, and the faces of a mapped material without `vt`
+//    counted for a warning.
 // 3. The bounding-box centre (an order-independent min/max), positions relative to it in
 //    float and unit `vn` are computed per chunk in parallel; the doubles are freed.
 // 4. The faces' (v, vn, material) corners are deduplicated into vertices, numbered as one
@@ -30,6 +31,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 
+#include "base/arena_threads.h"
 #include "shadecast/base/error.h"
 #include "scene/corner_dedup.h"
 #include "scene/obj_phases.h"
@@ -74,7 +76,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   const auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
   auto t0 = clock::now();
   text = without_byte_order_mark(text, file);
-  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena(arena_threads(options.threads));
   const size_t concurrency = size_t(std::max(1, arena.max_concurrency()));
   tbb::enumerable_thread_specific<ThreadStore> stores;
   std::vector<Chunk> chunks = parse_chunks(text, chunk_size(text.size(), concurrency, options.chunk_bytes), arena,
@@ -92,6 +94,7 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   const auto event_material = resolve_usemtl(chunks, named, default_id, file, mesh.warnings);
   const bool any_maps = !mesh.material_maps.empty();
   warn_skipped(chunks, any_maps, file, mesh.warnings);
+  if (any_maps) warn_faces_without_coordinates(chunks, event_material, default_id, named, file, mesh.warnings);
 
   const bool big = text.size() >= (size_t(8) << 20);
   Coordinates coordinates;

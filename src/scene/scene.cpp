@@ -170,6 +170,7 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
         // ... and its maps: the override's coefficients are constants.
         mesh.material_maps.clear();
         mesh.textures.clear();
+        mesh.missing_textures.clear();
         mesh.uvs.clear();
       }
       apply_transform(o.transform, mesh, scene.origin);
@@ -194,6 +195,11 @@ Scene prepare_scene(SceneDesc desc, const MeshSource& load_mesh, VertexNormals v
   for (Mesh& m : scene.meshes) {
     if (!m.textures.empty() && !first_textured) first_textured = &m;
     gather_textures(scene.textures, m);
+    for (TextureFile& t : m.missing_textures)
+      if (std::none_of(scene.missing_textures.begin(), scene.missing_textures.end(),
+                       [&](const TextureFile& s) { return s.path == t.path; }))
+        scene.missing_textures.push_back(std::move(t));
+    m.missing_textures.clear();
   }
   if (first_textured)
     scene.texture_sampler = open_textures(scene.textures, desc.missing_textures, first_textured->warnings);

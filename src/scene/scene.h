@@ -47,6 +47,7 @@ struct Scene {
   // are any (scene/texture_plugin.h), so a scene without maps never loads the
   // texture system.
   std::vector<TextureFile> textures;
+  std::vector<TextureFile> missing_textures;  // not found under --missing-textures warn (Mesh's)
   std::shared_ptr<const TextureSampler> texture_sampler;
   // What the scene file asks for that is accepted but not used (the meshes keep their
   // own: Mesh::warnings).

@@ -75,23 +75,39 @@ inline bool is_keyword(std::string_view k) {
   return true;
 }
 
-// A token quoted for a message: at most 40 bytes, control bytes escaped.
-inline std::string quote(const char* b, const char* e) {
-  std::string out = "\"";
-  const bool cut = e - b > 40;
-  if (cut) e = b + 40;
-  for (const char* c = b; c < e; ++c) {
-    const unsigned char u = static_cast<unsigned char>(*c);
-    if (u < 0x20 || u == 0x7F || u == '"' || u == '\\') {
+// Text from a file made safe for a message: every byte but printable ASCII (control
+// bytes, DEL, and every byte >= 0x80, so that a binary file's bytes, a stray C1 control
+// or a bidirectional override in UTF-8 never reach the terminal) and the quote and
+// backslash written \xNN. A UTF-8 name is escaped too: readable, if not pretty.
+inline std::string escaped(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7F || u == '"' || u == '\\') {
       static const char* hex = "0123456789abcdef";
       out += "\\x";
       out += hex[u >> 4];
       out += hex[u & 15];
     } else {
-      out += *c;
+      out += c;
     }
   }
-  return out + (cut ? "...\"" : "\"");
+  return out;
+}
+
+// A name for a message that quotes it itself: at most 40 bytes, escaped.
+inline std::string unquoted(std::string_view s) {
+  std::string out = escaped(s.substr(0, 40));
+  if (s.size() > 40) out += "...";
+  return out;
+}
+// A token quoted for a message (built by appending: GCC 12 warns -Wrestrict, falsely,
+// on a chain of operator+ here).
+inline std::string quote(const char* b, const char* e) {
+  std::string out = "\"";
+  out += unquoted(std::string_view(b, size_t(e - b)));
+  out += '"';
+  return out;
 }
 
 enum class NumberStatus { ok, missing, not_a_number, trailing, not_finite };
