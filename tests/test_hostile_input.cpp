@@ -11,11 +11,16 @@
 #include <fstream>
 
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
 #include <fmt/format.h>
 #include <sys/stat.h>
 
 #include "helpers.h"
 #include "shadecast/base/error.h"
+#include "base/arena_threads.h"
 #include "base/input_file.h"
 #include "scene/lights.h"
 #include "scene/mesh_loader.h"
@@ -391,4 +396,87 @@ TEST_CASE("every image is sized before it is decoded: a forged or truncated head
     CHECK(v.exit_code == 1);
     CHECK_THAT(v.output, Contains(dir.file(c.file)) && Contains(c.says) && !Contains("OIIO DEBUG"));
   }
+}
+
+TEST_CASE("a forged or cut PNG is one line naming the file and none of the decoders' own lines",
+          "[hostile][cli][textures]") {
+  // OpenImageIO's open joins what libpng said with newlines: a PNG cut after its
+  // signature was two lines, "Read error: hit end of file" then "PNG read error: ...".
+  testing::TempDir dir;
+  const std::string png = small_image(dir, "small.png");
+  std::string patched = png;  // IHDR's width (bytes 16-19) set to 65500, its CRC left
+  patched[18] = char(0xff), patched[19] = char(0xdc);
+  dir.write("forged.png", patched);
+  dir.write("cut.png", png.substr(0, 8));
+  dir.write("scene.json", R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0],
+    "fov_y": 60, "width": 16, "height": 16}, "objects": [{"mesh": "quad.obj"}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})");
+  dir.write("quad.obj", "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                        "usemtl tex\nf 1/1 2/2 3/3 4/4\n");
+  for (const char* file : {"forged.png", "cut.png"}) {
+    INFO(file);
+    dir.write("quad.mtl", fmt::format("newmtl tex\nKd 0.8 0.8 0.8\nmap_Kd {}\n", file));
+    const auto r = testing::run_shadecast("render " + dir.file("scene.json") + " -o " + dir.file("x.exr") + " --quiet", dir);
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Contains(std::string(file) + "\" cannot be decoded"));
+    CHECK_THAT(r.output, !Contains("OIIO DEBUG") && !Contains("libpng"));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    dir.write("quad.mtl", "newmtl tex\nKd 0.8 0.8 0.8\n");
+    const auto v = testing::run_shadecast("validate " + dir.file("scene.json") + " --image " + dir.file(file), dir);
+    INFO(v.output);
+    CHECK(v.exit_code == 1);
+    std::string error;  // the error line, apart from the notes validate prints
+    for (size_t b = 0, e; b < v.output.size(); b = e + 1) {
+      e = std::min(v.output.find('\n', b), v.output.size());
+      const std::string line = v.output.substr(b, e - b);
+      if (line.find("note:") != 0) error += line + "\n";
+    }
+    CHECK_THAT(error, Contains(dir.file(file) + ": cannot read image:") && !Contains("OIIO DEBUG"));
+    CHECK(std::count(error.begin(), error.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("more threads than TBB runs at once: the arenas take its limit and TBB says nothing",
+          "[hostile][threads]") {
+  const int automatic = tbb::task_arena::automatic;  // a copy: Catch takes its operands by reference
+  CHECK(arena_threads(0) == automatic);
+  CHECK(arena_threads(1) == 1);
+  CHECK(arena_threads(4096) == arena_thread_limit());
+  CHECK(arena_thread_limit() == int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  // TBB prints its "TBB Warning: The number of workers is currently limited to ..." once
+  // per process (each test case runs in its own, under ctest): fd 2 is read back here.
+  testing::TempDir dir;
+  dir.write("quad.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n");
+  const std::string err = dir.file("stderr.txt");
+  std::fflush(stderr);
+  const int saved = ::dup(2);
+  const int file = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  REQUIRE(saved >= 0);
+  REQUIRE(file >= 0);
+  ::dup2(file, 2);
+  ::close(file);
+  size_t lit = 0;
+  {
+    ObjOptions options;
+    options.threads = 4096;
+    options.chunk_bytes = 16;  // some chunks to parse in parallel
+    const Mesh mesh = load_obj(dir.file("quad.obj"), options);
+    const Scene scene = prepare_scene(parse_scene(R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0],
+      "up": [0, 1, 0], "fov_y": 60, "width": 16, "height": 16}, "objects": [{"mesh": "quad.obj"}],
+      "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})", dir.file("s.json")));
+    const Accel accel(scene);
+    RenderSettings s = scene.settings;
+    s.threads = 4096;
+    const Framebuffer fb = render(scene, accel, s);
+    for (size_t i = 0; i < fb.pixels(); ++i) lit += fb.rgba[4 * i] > 0;
+    CHECK(mesh.triangles.size() == 2);
+  }
+  std::fflush(stderr);
+  ::dup2(saved, 2);
+  ::close(saved);
+  CHECK(lit > 0);
+  std::ifstream in(err);
+  const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(said, !Contains("TBB Warning"));
 }

@@ -20,6 +20,12 @@ MutedStderr::MutedStderr() {
   ::close(null);
 }
 
+std::string one_line(std::string e, const char* fallback) {
+  while (!e.empty() && (e.back() == '\n' || e.back() == '\r')) e.pop_back();
+  for (size_t at = e.find('\n'); at != std::string::npos; at = e.find('\n', at)) e.replace(at, 1, "; ");
+  return e.empty() ? std::string(fallback) : e;
+}
+
 MutedStderr::~MutedStderr() {
   if (saved_ < 0) return;
   std::fflush(stderr);

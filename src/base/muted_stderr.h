@@ -6,7 +6,14 @@
 // message. Scoped: restored by the destructor, on every path out.
 #pragma once
 
+#include <string>
+
 namespace shadecast {
+
+// A decoder's message (OpenImageIO's geterror(), which joins what libpng or libjpeg said
+// with newlines) on one line: its lines joined with "; ", the trailing newlines dropped,
+// so that the one error naming the file is one line; empty: `fallback`.
+std::string one_line(std::string message, const char* fallback);
 
 class MutedStderr {
  public:

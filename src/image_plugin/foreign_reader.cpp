@@ -43,10 +43,7 @@ const char* format_by_magic(const std::string& path) {
 
 // What the decoder recorded, on one line.
 std::string decoder_error(OIIO::ImageInput& in) {
-  std::string e = in.geterror();
-  while (!e.empty() && e.back() == '\n') e.pop_back();
-  for (size_t at = e.find('\n'); at != std::string::npos; at = e.find('\n', at)) e.replace(at, 1, "; ");
-  return e.empty() ? std::string("the decoder stopped short of the pixels its header claims") : e;
+  return one_line(in.geterror(), "the decoder stopped short of the pixels its header claims");
 }
 
 }  // namespace
@@ -64,7 +61,8 @@ ImageFile read_image(const std::string& path) {
   auto in = OIIO::ImageInput::create(format);
   OIIO::ImageSpec opened;
   if (!in || !in->open(path, opened))
-    throw std::runtime_error(fmt::format("{}: cannot read image: {}", path, in ? in->geterror() : OIIO::geterror()));
+    throw std::runtime_error(fmt::format("{}: cannot read image: {}", path,
+                                         one_line(in ? in->geterror() : OIIO::geterror(), "the decoder cannot open it")));
   const OIIO::ImageSpec spec = in->spec();
   ImageFile f;
   f.width = spec.width;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "scene/text_scan.h"
 #include "scene/texture_plugin.h"
 #include "textures/mipmap.h"
 #include "textures/texel_reader.h"
@@ -49,7 +50,8 @@ OpenedTextures open_oiio_textures(const std::vector<TextureFile>& files) {
   OpenedTextures out;
   std::vector<std::unique_ptr<const MipMap>> maps;
   for (const TextureFile& file : files) {
-    const std::string where = fmt::format("{}:{}: `{}`: texture file \"{}\"", file.mtl, file.line, file.statement, file.path);
+    const std::string where = fmt::format("{}:{}: `{}`: texture file \"{}\"", file.mtl, file.line, file.statement,
+                                          text::escaped(file.path));  // the MTL's token, escaped as every one is
     ReadMap read = read_map(file.path);
     if (!read.warning.empty()) out.warnings.push_back(where + ": " + read.warning);
     if (read.texels.width == 0) {

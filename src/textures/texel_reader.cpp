@@ -42,10 +42,7 @@ void quiet_openimageio() {
 
 // What a decoder recorded, on one line.
 std::string decoder_error(OIIO::ImageInput& in) {
-  std::string e = in.geterror();
-  while (!e.empty() && e.back() == '\n') e.pop_back();
-  for (size_t at = e.find('\n'); at != std::string::npos; at = e.find('\n', at)) e.replace(at, 1, "; ");
-  return e.empty() ? std::string("the decoder stopped short of the pixels its header claims") : e;
+  return one_line(in.geterror(), "the decoder stopped short of the pixels its header claims");
 }
 
 enum class Stored { srgb8, srgb16, srgb_signed, linear };
@@ -100,7 +97,7 @@ ReadMap read_map(const std::string& path) {
   ReadMap out;
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
   if (!in) {
-    out.error = OIIO::geterror();
+    out.error = one_line(OIIO::geterror(), "the decoder cannot open it");
     return out;
   }
   const OIIO::ImageSpec spec = in->spec();

@@ -16,6 +16,8 @@
 #include <OpenImageIO/texture.h>
 #include <fmt/format.h>
 
+#include "base/muted_stderr.h"
+#include "scene/text_scan.h"
 #include "textures/texel_reader.h"
 
 namespace shadecast {
@@ -106,7 +108,7 @@ class OiioSampler final : public TextureSampler {
       ReadMap read = read_map(files[i].path);
       if (read.texels.width == 0) {
         failures.push_back(fmt::format("{}:{}: `{}`: texture file \"{}\" cannot be decoded: {}", files[i].mtl,
-                                       files[i].line, files[i].statement, files[i].path, read.error));
+                                       files[i].line, files[i].statement, text::escaped(files[i].path), read.error));
         handles_.push_back(nullptr);
         images_.push_back(nullptr);
         continue;
@@ -124,7 +126,8 @@ class OiioSampler final : public TextureSampler {
       TextureSystem::TextureHandle* h = ts_->get_texture_handle(OIIO::ustring(name));
       if (!h || !ts_->good(h)) {
         failures.push_back(fmt::format("{}:{}: `{}`: texture file \"{}\": {}", files[i].mtl, files[i].line,
-                                       files[i].statement, files[i].path, ts_->geterror()));
+                                       files[i].statement, text::escaped(files[i].path),
+                                       one_line(ts_->geterror(), "no texture handle")));
         h = nullptr;
       }
       handles_.push_back(h);

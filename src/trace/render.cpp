@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "base/arena_threads.h"
 #include "shade/point_lighting.h"
 #include "shade/prepass.h"
 #include "trace/frame_plan.h"
@@ -272,7 +273,7 @@ Framebuffer render(const Scene& scene, const Accel& accel, const RenderSettings&
   r.features = f.features;
   r.kernel = f.kernel;
   r.target = accel.target();
-  tbb::task_arena arena(f.threads > 0 ? f.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena(arena_threads(f.threads));
   arena.execute([&] {
     // The one switch on the shading mode.
     switch (settings.shading) {
@@ -294,7 +295,7 @@ double trace_only(const Scene& scene, const Accel& accel, const RenderSettings& 
   f.hit_values = HitValues::embree;
   Framebuffer unused(0, 0, AovSet{});
   const Prepass<ShadingMode::phong> none;
-  tbb::task_arena arena(f.threads > 0 ? f.threads : tbb::task_arena::automatic);
+  tbb::task_arena arena(arena_threads(f.threads));
   const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] { render_tiles<ShadingMode::phong, NoLighting>(f, none, accel, unused, {}); });
   return seconds_since(t0);
