@@ -309,9 +309,10 @@ TEST_CASE("materials resolve across mtllib files and chunks", "[obj_reader][mtl]
     CHECK(m.materials[m.material_ids[2]].kd == Rgb{0.8f, 0.8f, 0.8f});  // OpenGL's default
     CHECK(m.material_ids[3] == m.material_ids[2]);
     CHECK(m.positions.size() == 9);  // three materials: three vertices per position
-    REQUIRE(m.warnings.size() == 2);
+    REQUIRE(m.warnings.size() == 3);
     CHECK_THAT(m.warnings[0], Contains("missing.mtl") && Contains("not found"));
-    CHECK_THAT(m.warnings[1], StartsWith(p + ":9:") && Contains("\"nope\""));
+    CHECK_THAT(m.warnings[1], Contains("b b.mtl:3: material \"red\" is defined again (first at " + dir.file("a.mtl") + ":1)"));
+    CHECK_THAT(m.warnings[2], StartsWith(p + ":9:") && Contains("\"nope\""));
   }
 }
 
