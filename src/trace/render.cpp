@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "base/arena_threads.h"
 #include "shade/point_lighting.h"
 #include "shade/prepass.h"
 #include "trace/frame_plan.h"
@@ -236,7 +237,7 @@ size_t render_tiles(const FramePlan& f, const Prepass<M>& pre, const Accel& acce
   return nonfinite;
 }
 
-// The threads of a frame's arena: its settings' (0: all), or the calling thread alone for
+// The threads of a frame's arena: its settings' (0: all; clamped to TBB's limit, base/arena_threads.h), or the calling thread alone for
 // a frame of at most `serial_samples` samples, where waking the pool costs more than it
 // saves (a 64 x 36 frame is 12 tiles; issue 34 item 5, bench/RESULTS.md). The bits are the
 // same on any number of threads.
@@ -245,7 +246,7 @@ int frame_threads(const FramePlan& f) {
   const size_t samples = size_t(f.window.x1 - f.window.x0) * size_t(f.window.y1 - f.window.y0) *
                          size_t(f.sampling.n) * size_t(f.sampling.n);
   if (samples <= serial_samples) return 1;
-  return f.threads > 0 ? f.threads : tbb::task_arena::automatic;
+  return arena_threads(f.threads);
 }
 
 // A frame in shading mode M: its pre-pass (the mode's own values), then the tile loop
