@@ -65,9 +65,10 @@ def cli_render_options():
 class Keywords(unittest.TestCase):
     def test_every_render_option_of_the_command_line_is_a_keyword(self):
         names = shadecast.option_names()
-        # Not the render's own options: its outputs and what it prints.
-        outputs = {"output", "preview", "exr_compression", "quiet", "stats", "stats_json", "tile", "cameras",
-                   "frame", "frames", "skip_existing", "bvh", "set", "help"}
+        # Not the render's own options: its outputs and what it prints (--exposure scales
+        # the command line's PNG/JPEG preview only; not a keyword yet).
+        outputs = {"output", "preview", "exr_compression", "exposure", "quiet", "stats", "stats_json", "tile",
+                   "cameras", "frame", "frames", "skip_existing", "bvh", "set", "help"}
         want = [n for n in cli_render_options() if n not in outputs]
         self.assertEqual(sorted(names), sorted(want))
         self.assertIn("normals", names)

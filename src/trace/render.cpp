@@ -237,10 +237,11 @@ size_t render_tiles(const FramePlan& f, const Prepass<M>& pre, const Accel& acce
   return nonfinite;
 }
 
-// The threads of a frame's arena: its settings' (0: all; clamped to TBB's limit, base/arena_threads.h), or the calling thread alone for
-// a frame of at most `serial_samples` samples, where waking the pool costs more than it
-// saves (a 64 x 36 frame is 12 tiles; issue 34 item 5, bench/RESULTS.md). The bits are the
-// same on any number of threads.
+// The threads of a frame's arena: its settings' (0: all; clamped to TBB's limit,
+// base/arena_threads.h), or the calling thread alone for a frame of at most
+// `serial_samples` samples, where waking the pool costs more than it saves (a 64 x 36
+// frame is 12 tiles; issue 34 item 5, bench/RESULTS.md). The bits are the same on any
+// number of threads.
 constexpr size_t serial_samples = 64 * 64;
 int frame_threads(const FramePlan& f) {
   const size_t samples = size_t(f.window.x1 - f.window.x0) * size_t(f.window.y1 - f.window.y0) *
