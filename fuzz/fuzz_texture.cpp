@@ -18,6 +18,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "base/exr_header_check.h"
 #include "base/muted_stderr.h"
 #include "scene/scene.h"
 #include "scene/texture_plugin.h"
@@ -41,6 +42,9 @@ bool small_enough(const std::string& path) {
   // "libpng error:" lines on the fuzzer's log (the map reader mutes its own).
   static const bool once = OIIO::attribute("debug", 0) && OIIO::attribute("threads", 1) && OIIO::attribute("exr_threads", 1);
   (void)once;
+  // An EXR header larger than the file is the map reader's refusal, before OpenImageIO
+  // would allocate what it declares (base/exr_header_check.h).
+  if (!shadecast::exr_header_refusal(path).empty()) return true;
   const shadecast::MutedStderr muted;
   auto in = OIIO::ImageInput::open(path);
   if (!in) return true;  // refused by the reader too

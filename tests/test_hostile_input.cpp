@@ -21,6 +21,7 @@
 #include "helpers.h"
 #include "shadecast/base/error.h"
 #include "base/arena_threads.h"
+#include "base/exr_header_check.h"
 #include "base/input_file.h"
 #include "scene/lights.h"
 #include "scene/mesh_loader.h"
@@ -435,6 +436,148 @@ TEST_CASE("a forged or cut PNG is one line naming the file and none of the decod
     CHECK_THAT(error, Contains(dir.file(file) + ": cannot read image:") && !Contains("OIIO DEBUG"));
     CHECK(std::count(error.begin(), error.end(), '\n') == 1);
   }
+}
+
+// Issue 33, family 1, the EXR header: OpenEXR allocates each attribute's declared size
+// before it reads the value, so a 455-byte map whose capDate string claimed 1.1 GB took
+// 7.6 s and 1.2 GB of memory in render before its one-line refusal. base/exr_header_check
+// walks the header first; here a small valid EXR with one string attribute has that
+// attribute's size patched to 1e9 in its bytes, and every front end that hands a user's
+// EXR to OpenEXR or OpenImageIO must refuse it with the walk's line.
+namespace {
+
+// A 16 x 16 float RGB EXR written by OpenImageIO, `parts` subimages, each with a capDate
+// string attribute (OpenImageIO's "DateTime").
+std::string small_exr(const testing::TempDir& dir, const std::string& name, int parts = 1) {
+  std::vector<float> px(16 * 16 * 3);
+  for (size_t i = 0; i < px.size(); ++i) px[i] = float(i % 17) / 16.0f;
+  OIIO::ImageSpec spec(16, 16, 3, OIIO::TypeDesc::FLOAT);
+  spec.attribute("DateTime", "2026:12:22 07:34:01");
+  const std::vector<OIIO::ImageSpec> specs(size_t(parts), spec);
+  auto out = OIIO::ImageOutput::create(dir.file(name));
+  REQUIRE(out);
+  REQUIRE(out->open(dir.file(name), parts, specs.data()));
+  for (int p = 0; p < parts; ++p) {
+    if (p > 0) REQUIRE(out->open(dir.file(name), specs[size_t(p)], OIIO::ImageOutput::AppendSubimage));
+    REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+  }
+  out->close();
+  std::ifstream in(dir.file(name), std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Where the size field of the `nth` capDate attribute starts (the layout: name, null,
+// type "string", null, then the int32 size).
+size_t capdate_size_at(const std::string& exr, int nth = 1) {
+  const std::string key("capDate\0string\0", 15);
+  size_t at = std::string::npos;
+  for (int k = 0; k < nth; ++k) at = exr.find(key, at == std::string::npos ? 0 : at + 1);
+  REQUIRE(at != std::string::npos);
+  return at + key.size();
+}
+
+std::string with_size(std::string exr, size_t size_at, uint32_t size) {
+  for (size_t b = 0; b < 4; ++b) exr[size_at + b] = char((size >> (8 * b)) & 255);
+  return exr;
+}
+
+// The walk's refusal of a capDate declaring `size` bytes with its size field at `size_at`:
+// what is left is the file after the field, counted here from the file's own length.
+std::string capdate_refusal(const std::string& exr, size_t size_at, const char* part = "") {
+  return fmt::format("its OpenEXR header{}'s attribute \"capDate\" (string) declares 1000000000 bytes, but only {} "
+                     "bytes are left in the file",
+                     part, exr.size() - size_at - 4);
+}
+
+}  // namespace
+
+TEST_CASE("an EXR header is walked before OpenEXR reads it: an attribute larger than the file is refused",
+          "[hostile][textures]") {
+  testing::TempDir dir;
+  const std::string exr = small_exr(dir, "small.exr");
+  const size_t at = capdate_size_at(exr);
+  CHECK(exr_header_refusal(dir.file("small.exr")).empty());
+  dir.write("big.exr", with_size(exr, at, 1000000000));
+  CHECK(exr_header_refusal(dir.file("big.exr")) == capdate_refusal(exr, at));
+  // One byte more than is left, and exactly what is left: the bound is the file's end.
+  const uint32_t left = uint32_t(exr.size() - at - 4);
+  dir.write("over.exr", with_size(exr, at, left + 1));
+  CHECK_THAT(exr_header_refusal(dir.file("over.exr")), Contains(fmt::format("declares {} bytes", left + 1)));
+  dir.write("fits.exr", with_size(exr, at, left));
+  CHECK_THAT(exr_header_refusal(dir.file("fits.exr")), Contains("runs off the end of the file") &&
+                                                           Contains(fmt::format("({} bytes)", exr.size())));
+  dir.write("negative.exr", with_size(exr, at, 0x80000000u));
+  CHECK_THAT(exr_header_refusal(dir.file("negative.exr")), Contains("declares -2147483648 bytes"));
+  // Cut inside capDate's type name: the header runs off the end.
+  dir.write("cut.exr", exr.substr(0, at - 3));
+  CHECK(exr_header_refusal(dir.file("cut.exr")) ==
+        fmt::format("its OpenEXR header runs off the end of the file ({} bytes) in attribute \"capDate\"'s type",
+                    at - 3));
+  // A multi-part file: every part's header is walked, the second one's named.
+  const std::string two = small_exr(dir, "two.exr", 2);
+  REQUIRE((unsigned char)two[5] & 0x10);  // the version field's multi-part bit (bit 12)
+  CHECK(exr_header_refusal(dir.file("two.exr")).empty());
+  const size_t second = capdate_size_at(two, 2);
+  dir.write("two-big.exr", with_size(two, second, 1000000000));
+  CHECK(exr_header_refusal(dir.file("two-big.exr")) == capdate_refusal(two, second, " (part 2)"));
+  // Not an EXR (a PNG, a missing file): another reader's business.
+  small_image(dir, "small.png");
+  CHECK(exr_header_refusal(dir.file("small.png")).empty());
+  CHECK(exr_header_refusal(dir.file("missing.exr")).empty());
+}
+
+TEST_CASE("a forged EXR attribute size is one line naming the file and the attribute in every front end",
+          "[hostile][cli][textures]") {
+  testing::TempDir dir;
+  const std::string exr = small_exr(dir, "small.exr");
+  const size_t at = capdate_size_at(exr);
+  dir.write("big.exr", with_size(exr, at, 1000000000));
+  // The same bytes under a PNG's name: OpenImageIO tries the EXR reader by content.
+  dir.write("big-exr.png", with_size(exr, at, 1000000000));
+  const std::string refusal = capdate_refusal(exr, at);
+  dir.write("scene.json", R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0],
+    "fov_y": 60, "width": 16, "height": 16}, "objects": [{"mesh": "quad.obj"}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1]}]})");
+  dir.write("quad.obj", "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                        "usemtl tex\nf 1/1 2/2 3/3 4/4\n");
+  const std::string scene = dir.file("scene.json"), out = dir.file("x.exr");
+  // The valid map renders: the walk accepts what OpenImageIO writes.
+  dir.write("quad.mtl", "newmtl tex\nKd 0.8 0.8 0.8\nmap_Kd small.exr\n");
+  const auto ok = testing::run_shadecast("render " + scene + " -o " + out + " --quiet", dir);
+  INFO(ok.output);
+  REQUIRE(ok.exit_code == 0);
+  std::filesystem::remove(out);
+  for (const char* map : {"big.exr", "big-exr.png"}) {
+    INFO(map);
+    dir.write("quad.mtl", fmt::format("newmtl tex\nKd 0.8 0.8 0.8\nmap_Kd {}\n", map));
+    const auto r = testing::run_shadecast("render " + scene + " -o " + out + " --quiet", dir);
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.output, Contains(std::string(map) + "\" cannot be decoded: " + refusal));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+  // validate --image and assemble read an EXR in the core (io/exr_file).
+  dir.write("quad.mtl", "newmtl tex\nKd 0.8 0.8 0.8\n");
+  const auto v = testing::run_shadecast("validate " + scene + " --image " + dir.file("big.exr"), dir);
+  INFO(v.output);
+  CHECK(v.exit_code == 1);
+  CHECK_THAT(v.output, Contains(dir.file("big.exr") + ": " + refusal));
+  const auto a = testing::run_shadecast(
+      "assemble " + dir.file("big.exr") + " " + dir.file("small.exr") + " -o " + dir.file("full.exr"), dir);
+  INFO(a.output);
+  CHECK(a.exit_code == 1);
+  CHECK_THAT(a.output, Contains(dir.file("big.exr") + ": " + refusal));
+  CHECK(std::count(a.output.begin(), a.output.end(), '\n') == 1);
+  CHECK_FALSE(std::filesystem::exists(dir.file("full.exr")));
+  // --skip-existing reads the existing frame's provenance: a forged one is not the frame,
+  // so it is rendered again, and the reason names the attribute.
+  dir.write("x.exr", with_size(exr, at, 1000000000));
+  const auto s = testing::run_shadecast("render " + scene + " -o " + out + " --skip-existing", dir);
+  INFO(s.output);
+  CHECK(s.exit_code == 0);
+  CHECK_THAT(s.output, Contains(refusal));
+  CHECK(exr_header_refusal(out).empty());
 }
 
 TEST_CASE("more threads than TBB runs at once: the arenas take its limit and TBB says nothing",

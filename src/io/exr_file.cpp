@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include "base/atomic_file.h"
+#include "base/exr_header_check.h"
 #include "io/camera_header.h"
 #include "shadecast/base/error.h"
 #include "io/image_formats.h"
@@ -127,11 +128,15 @@ bool has_exr_magic(const std::string& path) {
 }
 
 namespace {
-// Before OpenEXR reads a byte: the file opens, and starts with the magic number.
+// Before OpenEXR reads a byte: the file opens, starts with the magic number, and its
+// header lies inside it (base/exr_header_check.h: OpenEXR allocates each attribute's
+// declared size before it reads it).
 void require_exr(const std::string& path) {
   if (std::ifstream(path, std::ios::binary).fail())
     throw InputError(fmt::format("{}: cannot read image: {}", path, std::strerror(errno)));
   if (!has_exr_magic(path)) throw InputError(fmt::format("{}: not an OpenEXR image (no EXR magic number)", path));
+  if (const std::string why = exr_header_refusal(path); !why.empty())
+    throw InputError(fmt::format("{}: {}", path, why));
 }
 
 // Runs `read` on a file that passed require_exr, OpenEXR's exceptions (Iex) turned into

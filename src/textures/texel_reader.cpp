@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 #include <fmt/format.h>
 
+#include "base/exr_header_check.h"
 #include "base/image_budget.h"
 #include "base/muted_stderr.h"
 #include "scene/scene.h"
@@ -95,6 +96,10 @@ ReadMap read_map(const std::string& path) {
   quiet_openimageio();
   const MutedStderr muted;  // libpng's own "libpng error:" lines
   ReadMap out;
+  // An EXR's header walked first (base/exr_header_check.h): OpenImageIO picks its reader
+  // by content as well as by name, so the magic number decides, not the extension.
+  out.error = exr_header_refusal(path);
+  if (!out.error.empty()) return out;
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
   if (!in) {
     out.error = one_line(OIIO::geterror(), "the decoder cannot open it");
