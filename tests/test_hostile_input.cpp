@@ -520,6 +520,11 @@ TEST_CASE("an EXR header is walked before OpenEXR reads it: an attribute larger 
   const size_t second = capdate_size_at(two, 2);
   dir.write("two-big.exr", with_size(two, second, 1000000000));
   CHECK(exr_header_refusal(dir.file("two-big.exr")) == capdate_refusal(two, second, " (part 2)"));
+  // A version other than 2 (the version field's low byte) is not walked.
+  std::string v3 = exr;
+  v3[4] = 3;
+  dir.write("v3.exr", v3);
+  CHECK(exr_header_refusal(dir.file("v3.exr")) == "OpenEXR file version 3; OpenEXR reads version 2");
   // Not an EXR (a PNG, a missing file): another reader's business.
   small_image(dir, "small.png");
   CHECK(exr_header_refusal(dir.file("small.png")).empty());
