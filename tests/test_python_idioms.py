@@ -65,8 +65,8 @@ def cli_render_options():
 class Keywords(unittest.TestCase):
     def test_every_render_option_of_the_command_line_is_a_keyword(self):
         names = shadecast.option_names()
-        # Not the render's own options: its outputs and what it prints (--exposure scales
-        # the command line's PNG/JPEG preview only; not a keyword yet).
+        # Not the render's own options: its outputs (exposure too, a keyword of render()
+        # and render_with_stats() only) and what it prints.
         outputs = {"output", "preview", "exr_compression", "exposure", "quiet", "stats", "stats_json", "tile",
                    "cameras", "frame", "frames", "skip_existing", "bvh", "set", "help"}
         want = [n for n in cli_render_options() if n not in outputs]
@@ -343,18 +343,56 @@ class Srgb(unittest.TestCase):
     def test_to_srgb_is_the_formula_in_double(self):
         x = np.concatenate([np.linspace(-0.25, 1.25, 200001), [np.nan, np.inf, -np.inf, 0.0031308, 1.0]])
         rgb = np.repeat(x.astype(np.float32)[:, None], 3, axis=1)
+        for stops in (0, -2, 1.5):
+            with self.subTest(exposure=stops):
+                codes = shadecast.to_srgb(rgb, exposure=stops)
+                self.assertEqual(codes.dtype, np.uint8)
+                self.assertEqual(codes.shape, rgb.shape)
+                c = np.nan_to_num(rgb[:, 0].astype(np.float64), nan=0.0, posinf=1.0, neginf=0.0) * 2.0 ** stops
+                c = np.clip(c, 0, 1)
+                c[np.isinf(rgb[:, 0]) & (rgb[:, 0] > 0)] = 0  # not finite: 0, as the preview writes it
+                v = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055) * 255
+                want = np.floor(v + 0.5)
+                # Exact wherever float's rounding cannot reach a half: within 1e-3 of one, one code either way.
+                near_half = np.abs(v - np.floor(v) - 0.5) < 1e-3
+                self.assertTrue(np.array_equal(codes[~near_half, 0], want[~near_half]))
+                self.assertLessEqual(np.abs(codes[near_half, 0].astype(int) - want[near_half]).max(initial=0), 1)
         codes = shadecast.to_srgb(rgb)
-        self.assertEqual(codes.dtype, np.uint8)
-        self.assertEqual(codes.shape, rgb.shape)
-        c = np.clip(np.nan_to_num(rgb[:, 0].astype(np.float64), nan=0.0, posinf=1.0, neginf=0.0), 0, 1)
-        c[np.isinf(rgb[:, 0]) & (rgb[:, 0] > 0)] = 0  # not finite: 0, as the preview writes it
-        v = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055) * 255
-        want = np.floor(v + 0.5)
-        # Exact wherever float's rounding cannot reach a half: within 1e-3 of one, one code either way.
-        near_half = np.abs(v - np.floor(v) - 0.5) < 1e-3
-        self.assertTrue(np.array_equal(codes[~near_half, 0], want[~near_half]))
-        self.assertLessEqual(np.abs(codes[near_half, 0].astype(int) - want[near_half]).max(initial=0), 1)
         self.assertEqual(list(codes[-5:, 0]), [0, 0, 0, round(0.0031308 * 12.92 * 255), 255])
+
+    def test_exposure_is_the_command_lines(self):
+        # preview= at exposure= is `render --preview P --exposure EV`'s PNG byte for byte,
+        # and to_srgb(frame, exposure=EV) its codes; the EXR is the frame unexposed.
+        import OpenImageIO as oiio
+
+        def codes(path):
+            return np.asarray(oiio.ImageBuf(path).get_pixels(oiio.UINT8))
+        with tempfile.TemporaryDirectory() as tmp:
+            mine, theirs = os.path.join(tmp, "py.png"), os.path.join(tmp, "cli.png")
+            f = shadecast.render(PHONG, width=W, preview=mine, exposure=1.5)
+            r = cli("render", PHONG, "--width", str(W), "-o", os.path.join(tmp, "c.exr"), "--preview", theirs,
+                    "--exposure", "1.5", "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(np.array_equal(codes(mine), codes(theirs)))
+            self.assertTrue(np.array_equal(shadecast.to_srgb(f, exposure=1.5), codes(mine)[..., :3]))
+            self.assertFalse(np.array_equal(shadecast.to_srgb(f), codes(mine)[..., :3]))  # it was exposed
+            self.assertTrue(np.array_equal(f["rgba"], shadecast.render(PHONG, width=W)["rgba"]))
+
+    def test_exposure_is_checked_and_an_unused_one_said(self):
+        with self.assertRaisesRegex(TypeError, "exposure: expected a number"):
+            shadecast.render(PHONG, width=W, exposure=True)
+        with self.assertRaisesRegex(TypeError, "did you mean 'exposure'"):
+            shadecast.render(PHONG, width=W, exposre=1)
+        with self.assertRaisesRegex(shadecast.Error, r"exposure 65: must be a number of stops in \[-64, 64\]"):
+            shadecast.to_srgb(np.zeros((2, 2, 3), np.float32), exposure=65)
+        with tempfile.TemporaryDirectory() as tmp:
+            with self.assertRaisesRegex(shadecast.Error, "exposure inf"):
+                shadecast.render(PHONG, width=W, preview=os.path.join(tmp, "p.png"), exposure=math.inf)
+            self.assertEqual(os.listdir(tmp), [])
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                shadecast.render(PHONG, width=W, output=os.path.join(tmp, "x.exr"), exposure=1)
+            self.assertIn("exposure=1.0 is not used", " ".join(str(w.message) for w in caught))
 
     def test_to_srgb_is_the_png_preview(self):
         import OpenImageIO as oiio

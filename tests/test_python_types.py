@@ -84,10 +84,11 @@ class TypeHints(unittest.TestCase):
         import ast
         with open(os.path.join(os.path.dirname(shadecast.__file__), "__init__.pyi")) as f:
             stub = ast.parse(f.read())
+        # render()'s two also take the preview's exposure.
         want = ["overrides", *shadecast.option_names()]
         functions = {d.name: d for d in stub.body if isinstance(d, ast.FunctionDef)}
-        for name in ("render", "render_with_stats", "validate"):
-            self.assertEqual([a.arg for a in functions[name].args.kwonlyargs], want, name)
+        for name, extra in (("render", ["exposure"]), ("render_with_stats", ["exposure"]), ("validate", [])):
+            self.assertEqual([a.arg for a in functions[name].args.kwonlyargs], [want[0], *extra, *want[1:]], name)
 
     def test_an_ordinary_script_type_checks(self):
         with open(os.path.join(SOURCE, "tests/python_typed_example.py")) as f:

@@ -93,9 +93,12 @@ struct OptionInfo {
 // The render options (with_options's, in the command line's order), then LoadOptions'.
 SHADECAST_API std::vector<OptionInfo> option_table();
 
-// Linear values as the 8-bit sRGB codes a PNG or JPEG preview holds (clamped to
-// [0, 1], IEC 61966-2-1, rounded to nearest): `count` floats from `linear` to `codes`.
-SHADECAST_API void to_srgb8(const float* linear, size_t count, uint8_t* codes);
+// Linear values as the 8-bit sRGB codes a PNG or JPEG preview holds (times 2^exposure,
+// as `--exposure EV`; clamped to [0, 1], IEC 61966-2-1, rounded to nearest): `count`
+// floats from `linear` to `codes`. InputError for an exposure outside [-64, 64] stops.
+SHADECAST_API void to_srgb8(const float* linear, size_t count, uint8_t* codes, double exposure = 0);
+// InputError unless `stops` is an exposure to_srgb8 and write_image take: finite, in [-64, 64].
+SHADECAST_API void check_exposure(double stops);
 
 // `settings` changed by the command line's render options, by their long names without
 // "--" and as text: {"shading", "gouraud"}, {"width", "320"}, {"aov", "z,n,lights"},
@@ -162,7 +165,8 @@ SHADECAST_API Image to_image(const Framebuffer& fb, const Scene& scene, const Re
 // attributes and compression, `.png`/`.jpg` an 8-bit sRGB preview of its R, G, B;
 // written whole or not at all. EXR and PNG are written by the library itself; the first
 // JPEG loads the image plugin (OpenImageIO), as validate_image of a PNG, JPEG or TIFF does.
-SHADECAST_API void write_image(const std::string& path, const Image& image);
+// `exposure`: the stops a PNG or JPEG is exposed at (`--exposure EV`; an EXR is unscaled).
+SHADECAST_API void write_image(const std::string& path, const Image& image, double exposure = 0);
 // write_image(path, to_image(fb, compression)).
 SHADECAST_API void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression = default_exr_compression);
 

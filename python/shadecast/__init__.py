@@ -174,18 +174,27 @@ def load(scene, path=None, *, normals=None, missing_textures=None, overrides=Non
     raise TypeError(f"scene: expected a path, a dict or a shadecast.Scene, not {type(scene).__name__}")
 
 
-def to_srgb(rgba):
+def to_srgb(rgba, exposure=0):
     """Linear RGB(A) as display sRGB: an (..., 3) uint8 array of the codes a PNG preview
-    of it holds (`render --preview`, `preview=`): clamped to [0, 1], IEC 61966-2-1's
-    curve, rounded to nearest; alpha dropped. `rgba`: an (..., 3) or (..., 4) array or
-    a frame from render(). For matplotlib's imshow."""
+    of it holds (`render --preview`, `preview=`): times 2^exposure (`--exposure EV`,
+    `exposure=`), clamped to [0, 1], IEC 61966-2-1's curve, rounded to nearest; alpha
+    dropped. `rgba`: an (..., 3) or (..., 4) array or a frame from render(). For
+    matplotlib's imshow."""
     if isinstance(rgba, dict):
         rgba = _frame_rgba("to_srgb", rgba)
     import numpy as np
     a = np.asarray(rgba)
     if a.ndim < 1 or a.shape[-1] not in (3, 4):
         raise ValueError(f"to_srgb(): expected an (..., 3) or (..., 4) array, not shape {a.shape}")
-    return _shadecast.to_srgb8(np.ascontiguousarray(a[..., :3], dtype=np.float32))
+    return _shadecast.to_srgb8(np.ascontiguousarray(a[..., :3], dtype=np.float32), _stops("to_srgb", exposure))
+
+
+def _stops(function, exposure):
+    # An exposure in stops: a real number (bool is not), in the library's range.
+    if isinstance(exposure, bool) or not isinstance(exposure, _numbers.Real):
+        raise TypeError(f"{function}(): exposure: expected a number of stops, not {type(exposure).__name__}")
+    _shadecast.check_exposure(float(exposure))
+    return float(exposure)
 
 
 def _frame_rgba(function, frame):
@@ -223,6 +232,8 @@ def render_with_stats(scene, output=None, preview=None, exr_compression=None, *,
 
 
 def _render(function, scene, output, preview, exr_compression, overrides, options):
+    _check_keywords(function, options, _RENDER_KEYWORDS)
+    exposure = options.pop("exposure", None)
     render_options, load_options = _split(function, options, _KEYWORDS)
     for name, value in (("output", output), ("preview", preview)):
         if value is not None and not isinstance(value, (str, _os.PathLike)):
@@ -235,6 +246,12 @@ def _render(function, scene, output, preview, exr_compression, overrides, option
         _warn(f"exr_compression={exr_compression!r} is not used: only an EXR output= is compressed (output={output!r})")
     outputs = [p for p in (output, preview) if p is not None]
     exr_compression = DEFAULT_EXR_COMPRESSION if exr_compression is None else exr_compression
+    if exposure is None:
+        exposure = 0.0
+    else:
+        exposure = _stops(function, exposure)
+        if not any(p.lower().endswith((".png", ".jpg", ".jpeg")) for p in outputs):
+            _warn(f"exposure={exposure!r} is not used: only a PNG or JPEG output= or preview= is exposed")
     scene = _scene_of(function, scene, load_options, overrides)
     # Before any work: not an input of the scene, not each other (as the command line).
     _shadecast.check_outputs(scene, [(p, n) for p, n in ((output, "output"), (preview, "preview")) if p is not None])
@@ -249,7 +266,7 @@ def _render(function, scene, output, preview, exr_compression, overrides, option
             for folder in reversed(missing):
                 _os.mkdir(folder)
                 created.append(folder)
-        frame, stats = _call(lambda o: _shadecast.render(scene, o, outputs, exr_compression), render_options)
+        frame, stats = _call(lambda o: _shadecast.render(scene, o, outputs, exr_compression, exposure), render_options)
         stats["features"] = _json.loads(stats["features"])
         return frame, stats
     except BaseException:
@@ -264,8 +281,9 @@ def _render(function, scene, output, preview, exr_compression, overrides, option
 def render(scene, output=None, preview=None, exr_compression=None, *, overrides=None, **options):
     """Renders `scene` (a path, a dict or a Scene) and returns a dict of numpy arrays.
 
-    `output`, `preview` and `exr_compression` write the frame too, as `shadecast render
-    -o OUTPUT --preview PREVIEW --exr-compression C` does (.exr, .png, .jpg).
+    `output`, `preview`, `exr_compression` and `exposure` write the frame too, as
+    `shadecast render -o OUTPUT --preview PREVIEW --exr-compression C --exposure EV`
+    does (.exr, .png, .jpg).
     `overrides={"camera.fov_y": 30}` sets scene keys before the scene is read, as
     `--set camera.fov_y=30` does.
 
@@ -319,27 +337,32 @@ def validate(scene, image=None, max_error=None, mode=None, *, overrides=None, **
 
 # The keywords the three functions take, and what help() shows of them: the table's.
 _KEYWORDS = ["overrides", *_OPTIONS]
+# render()'s and render_with_stats()'s keywords: validate's and the preview's exposure.
+_RENDER_KEYWORDS = ["overrides", "exposure", *_OPTIONS]
 
 
-def _keyword_help():
+def _keyword_help(keywords):
     lines = ["", "Keyword options (None, or left out: the default; the command line's, spelled with '_'):",
              "    overrides: a dict of scene keys set before the scene is read, as --set KEY=VALUE "
              "({'camera.fov_y': 30, 'lights[0].color': [1, 0, 0]})"]
+    if "exposure" in keywords:
+        lines.append("    exposure: EV (default: 0). The stops a PNG/JPEG output or preview is exposed at, "
+                     "as --exposure EV (the EXR is unchanged)")
     for name, o in _OPTIONS.items():
         default = f" (default: {o['default']})" if o["default"] else ""
         lines.append(f"    {name}: {o['value_form']}{default}. {o['help']}")
     return "\n".join("    " + l if l else l for l in lines)  # the docstrings' own indent, for inspect.cleandoc
 
 
-def _signed(function):
+def _signed(function, keywords):
     # help() and inspect.signature() show the keywords (the .pyi stub spells them out
     # for mypy; tests/test_python_types.py holds the two to the table).
     params = list(_inspect.signature(function).parameters.values())[:-2]  # up to **options
     kw = _inspect.Parameter.KEYWORD_ONLY
-    params += [_inspect.Parameter(name, kw, default=None) for name in _KEYWORDS]
+    params += [_inspect.Parameter(name, kw, default=None) for name in keywords]
     function.__signature__ = _inspect.Signature(params)
-    function.__doc__ += _keyword_help()
+    function.__doc__ += _keyword_help(keywords)
 
 
-for _f in (render, render_with_stats, validate):
-    _signed(_f)
+for _f, _k in ((render, _RENDER_KEYWORDS), (render_with_stats, _RENDER_KEYWORDS), (validate, _KEYWORDS)):
+    _signed(_f, _k)

@@ -57,7 +57,7 @@ def load(
     missing_textures: Optional[Literal["error", "warn"]] = ...,
     overrides: Optional[Dict[str, Any]] = ...,
 ) -> Scene: ...
-def to_srgb(rgba: Union[Frame, npt.NDArray[Any]]) -> npt.NDArray[np.uint8]: ...
+def to_srgb(rgba: Union[Frame, npt.NDArray[Any]], exposure: float = ...) -> npt.NDArray[np.uint8]: ...
 def render(
     scene: SceneLike,
     output: Optional[PathLike] = ...,
@@ -65,6 +65,7 @@ def render(
     exr_compression: Optional[Compression] = ...,
     *,
     overrides: Optional[Dict[str, Any]] = ...,
+    exposure: Optional[float] = ...,
     shading: Optional[Literal["none", "flat", "gouraud", "phong"]] = ...,
     specular: Optional[Literal["phong", "blinn"]] = ...,
     polygons: Optional[Literal["lecture", "triangles"]] = ...,
@@ -86,6 +87,7 @@ def render_with_stats(
     exr_compression: Optional[Compression] = ...,
     *,
     overrides: Optional[Dict[str, Any]] = ...,
+    exposure: Optional[float] = ...,
     shading: Optional[Literal["none", "flat", "gouraud", "phong"]] = ...,
     specular: Optional[Literal["phong", "blinn"]] = ...,
     polygons: Optional[Literal["lecture", "triangles"]] = ...,

@@ -233,8 +233,16 @@ std::vector<OptionInfo> option_table() {
   return out;
 }
 
-void to_srgb8(const float* linear, size_t count, uint8_t* codes) {
-  for (size_t i = 0; i < count; ++i) codes[i] = srgb8(linear[i]);
+void check_exposure(double exposure) {
+  if (!exposure_in_range(exposure))
+    throw InputError(fmt::format("exposure {}: must be a number of stops in [-{}, {}]", exposure, max_exposure_stops,
+                                 max_exposure_stops));
+}
+
+void to_srgb8(const float* linear, size_t count, uint8_t* codes, double exposure) {
+  check_exposure(exposure);
+  const Exposure exposed(exposure);
+  for (size_t i = 0; i < count; ++i) codes[i] = srgb8(exposed(linear[i]));
 }
 
 void watch_signals() { remove_temporary_files_on_signals(); }
@@ -299,7 +307,10 @@ Image to_image(const Framebuffer& fb, const Scene& scene, const RenderSettings& 
                      compression);
 }
 
-void write_image(const std::string& path, const Image& image) { shadecast::write_image(path, image, images()); }
+void write_image(const std::string& path, const Image& image, double exposure) {
+  check_exposure(exposure);
+  shadecast::write_image(path, image, images(), exposure);
+}
 
 void write_image(const std::string& path, const Framebuffer& fb, const std::string& compression) {
   write_image(path, to_image(fb, compression));

@@ -9,13 +9,10 @@
 
 #include "shadecast/base/error.h"
 #include "cli/option_checks.h"
+#include "io/frame_image.h"
 
 namespace shadecast::cli {
 namespace {
-
-// --exposure's bound in stops: 2^64 takes the least positive float past 1 and 2^-64 the
-// largest finite one below one code, so a larger |EV| changes no preview.
-constexpr int max_exposure = 64;
 
 // "--tile i/n": part i (0-based) of n bands of rows. That n is at most the image
 // height is checked once the scene is loaded.
@@ -75,8 +72,9 @@ void add_render(CLI::App& app, RenderArgs& r) {
       ->check(CLI::Validator(
           [](const std::string& text) -> std::string {
             double v = 0;
-            if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || std::abs(v) > max_exposure)
-              return fmt::format("{}: must be a number of stops in [-{}, {}]", text, max_exposure, max_exposure);
+            if (!CLI::detail::lexical_cast(text, v) || !exposure_in_range(v))
+              return fmt::format("{}: must be a number of stops in [-{}, {}]", text, max_exposure_stops,
+                                 max_exposure_stops);
             return {};
           },
           ""))

@@ -124,14 +124,12 @@ PreviewImage preview_image(const Image& image, double exposure) {
   }
   PreviewImage p{image.width, image.height, std::vector<uint8_t>(image.pixels() * 3)};
   const size_t nc = image.channels.size();
-  // 2^EV is exact in float for whole stops; the scaled value is rounded once, before
-  // the transfer curve (the EXR keeps the unscaled one).
-  const float scale = float(std::exp2(exposure));
+  const Exposure exposed(exposure);  // the EXR keeps the unscaled values
   for (size_t i = 0; i < image.pixels(); ++i)
     for (size_t c = 0; c < 3; ++c) {
       float v;
       std::memcpy(&v, &image.words[i * nc + size_t(rgb[c])], sizeof v);
-      p.rgb[3 * i + c] = srgb8(exposure == 0 ? v : v * scale);
+      p.rgb[3 * i + c] = srgb8(exposed(v));
     }
   return p;
 }

@@ -4,6 +4,7 @@
 // from aov_table (scene/aovs.h), and no writer knows the renderer's types.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,22 @@ Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes = {},
 // The channels frame_image gives a frame with `aovs` in a scene of `light_names`, in its
 // order, from aov_table alone (what --skip-existing expects an existing frame to hold).
 std::vector<ImageChannel> frame_channels(const AovSet& aovs, const std::vector<std::string>& light_names);
+
+// --exposure's bound in stops: 2^64 takes the least positive float past 1 and 2^-64 the
+// largest finite one below one code, so a larger |EV| changes no preview.
+inline constexpr int max_exposure_stops = 64;
+inline bool exposure_in_range(double stops) { return std::isfinite(stops) && std::abs(stops) <= max_exposure_stops; }
+
+// A linear value at `stops` of exposure, as every preview encodes it (the command line's
+// --exposure, the library's to_srgb8, Python's to_srgb): times float(2^EV), exact in
+// float for whole stops, rounded once before the transfer curve; 0 stops leaves the
+// value as it is, bit for bit.
+struct Exposure {
+  explicit Exposure(double stops) : stops(stops), scale(float(std::exp2(stops))) {}
+  float operator()(float v) const { return stops == 0 ? v : v * scale; }
+  double stops;
+  float scale;
+};
 
 // The preview of an image: its R, G and B channels times 2^exposure (`--exposure EV`,
 // a photographer's stops; 0 leaves the values as they are, bit for bit), clamped to

@@ -255,19 +255,20 @@ PYBIND11_MODULE(_shadecast, m) {
     return out;
   });
   m.def("check_outputs", &api::check_outputs, py::arg("scene"), py::arg("outputs"));
+  m.def("check_exposure", &api::check_exposure, py::arg("stops"));
   m.def(
       "to_srgb8",
-      [](const py::array_t<float, py::array::c_style | py::array::forcecast>& linear) {
+      [](const py::array_t<float, py::array::c_style | py::array::forcecast>& linear, double exposure) {
         py::array_t<uint8_t> codes(std::vector<ssize_t>(linear.shape(), linear.shape() + linear.ndim()));
-        api::to_srgb8(linear.data(), size_t(linear.size()), codes.mutable_data());
+        api::to_srgb8(linear.data(), size_t(linear.size()), codes.mutable_data(), exposure);
         return codes;
       },
-      py::arg("linear"));
+      py::arg("linear"), py::arg("exposure"));
 
   m.def(
       "render",
       [](api::Scene scene, const Options& options, const std::vector<std::string>& outputs,
-         const std::string& compression) {
+         const std::string& compression, double exposure) {
         api::RenderStats stats;
         Framebuffer fb = interruptible([&] {
           return with_python_signals([&] {  // the render runs on TBB's threads, not Python's
@@ -276,7 +277,7 @@ PYBIND11_MODULE(_shadecast, m) {
             // With the provenance the command line records (the scene's --set keys included).
             if (!outputs.empty()) {
               const shadecast::Image image = api::to_image(f, scene, settings, compression);
-              for (const std::string& path : outputs) api::write_image(path, image);
+              for (const std::string& path : outputs) api::write_image(path, image, exposure);
             }
             return f;
           });
@@ -284,7 +285,7 @@ PYBIND11_MODULE(_shadecast, m) {
         py::dict out = frame_dict(std::move(fb));
         return py::make_tuple(out, stats_dict(stats));
       },
-      py::arg("scene"), py::arg("options"), py::arg("outputs"), py::arg("compression"));
+      py::arg("scene"), py::arg("options"), py::arg("outputs"), py::arg("compression"), py::arg("exposure"));
 
   m.def(
       "validate_file",
