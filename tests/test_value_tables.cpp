@@ -160,10 +160,16 @@ TEST_CASE("the Python stub's keywords are the render options' table", "[value_ta
   const std::string stub = source_text("python/shadecast/__init__.pyi");
   for (const char* function : {"render", "render_with_stats", "validate"}) {
     INFO(function);
-    // overrides= (scene keys, --set), the table's options, then how the scene is read
-    // (--normals, --missing-textures: load options, api::option_table's last rows).
-    const auto keywords = keywords_of(stub, function);
+    // overrides= (scene keys, --set), render()'s exposure= (the preview's --exposure),
+    // the table's options, then how the scene is read (--normals, --missing-textures:
+    // load options, api::option_table's last rows).
+    auto keywords = keywords_of(stub, function);
     const size_t n = render_options().size();
+    if (std::string(function) != "validate") {
+      REQUIRE(keywords.size() > 1);
+      CHECK(keywords[1] == std::pair<std::string, std::string>{"exposure", "Optional[float]"});
+      keywords.erase(keywords.begin() + 1);
+    }
     REQUIRE(keywords.size() == n + 3);
     CHECK(keywords[0] == std::pair<std::string, std::string>{"overrides", "Optional[Dict[str, Any]]"});
     CHECK(keywords[n + 1] == std::pair<std::string, std::string>{
