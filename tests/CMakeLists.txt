@@ -63,7 +63,12 @@ add_dependencies(shadecast_tests shadecast)
 # A hang fails the test instead of stalling CI.
 set(_test_env "")
 if(SHADECAST_SANITIZE)
-  set(_test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  # intercept_tls_get_addr=0: GCC 12's sanitizer runtime takes a dynamic TLS block of a
+  # dlopen'ed library (the plugins' OpenImageIO) for a glibc 2.19 header by chance and its
+  # leak tracer dies reading it ("Tracer caught signal 11", google/sanitizers#1322; fixed
+  # after GCC 13). Off, LeakSanitizer does not scan those blocks (lsan.supp says what that
+  # hides); print_suppressions=0 keeps its statistics out of the one-line error checks.
+  set(_test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0")
 endif()
 catch_discover_tests(shadecast_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "${_test_env}")
 
