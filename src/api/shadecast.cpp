@@ -30,6 +30,7 @@
 #include "scene/scene.h"
 #include "shade/features.h"
 #include "scene/scene_info.h"
+#include "scene/scene_json.h"
 #include "scene/normals_rule.h"
 #include "scene/scene_loader.h"
 #include "scene/scene_overrides.h"
@@ -116,35 +117,6 @@ std::string Scene::summary() const {
 
 namespace {
 
-// Numbers in their shortest exact form (fmt's "{}"), so the text reads back bit for bit.
-std::string json_vec(DVec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
-std::string json_vec(Vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
-std::string json_rgb(Rgb c) { return fmt::format("[{}, {}, {}]", c.r, c.g, c.b); }
-
-std::string camera_text(const CameraDesc& c) {
-  return fmt::format(R"({{"position": {}, "look_at": {}, "up": {}, "fov_y": {}, "width": {}, "height": {}}})",
-                     json_vec(c.position), json_vec(c.look_at), json_vec(c.up), c.fov_y, c.width, c.height);
-}
-
-// A light with the keys its type takes (scene_loader.cpp's read_light refuses others),
-// its name where the scene gave one (else its layer is named by its index).
-std::string light_text(const LightDesc& l) {
-  std::string keys = fmt::format(R"("type": "{}")", to_string(l.type));
-  if (!l.name.empty()) keys += fmt::format(R"(, "name": {})", nlohmann::json(l.name).dump());
-  if (l.type != LightType::directional)
-    keys += fmt::format(R"(, "position": {}, "attenuation": [{}, {}, {}])", json_vec(l.position), l.attenuation[0],
-                        l.attenuation[1], l.attenuation[2]);
-  if (l.type != LightType::point) keys += fmt::format(R"(, "direction": {})", json_vec(l.direction));
-  if (l.type == LightType::spot) keys += fmt::format(R"(, "cutoff_deg": {}, "exponent": {})", l.cutoff_deg, l.exponent);
-  return fmt::format(R"({{{}, "color": {}}})", keys, json_rgb(l.color));
-}
-
-std::string lights_text(const std::vector<LightDesc>& lights) {
-  std::string out;
-  for (const LightDesc& l : lights) out += (out.empty() ? "" : ", ") + light_text(l);
-  return "[" + out + "]";
-}
-
 std::vector<SceneOverride> overrides_of(const LoadOptions& o) {
   std::vector<SceneOverride> out;
   // Through --set's parser: the same checks of the key, and the same messages.
@@ -167,9 +139,9 @@ SceneArgument with_normals(SceneArgument a, const LoadOptions& o) {
 
 }  // namespace
 
-std::string Scene::camera_json() const { return camera_text(settings().camera); }
+std::string Scene::camera_json() const { return shadecast::camera_json(settings().camera); }
 
-std::string Scene::lights_json() const { return lights_text(impl_->lights); }
+std::string Scene::lights_json() const { return shadecast::lights_json(impl_->lights); }
 
 Scene Scene::with_camera(const std::string& camera_json) const {
   // Checked as a camera of a --cameras sequence is: the same keys and messages.
@@ -192,7 +164,7 @@ Scene Scene::with_lights(const std::string& lights_json) const {
   impl->prepared = std::move(relit);
   impl->lights = desc.lights;
   // Recorded as `--set lights=[...]` would be: the file's hash no longer says them.
-  impl->preparation += " set:" + describe_overrides({{"lights", lights_text(desc.lights)}});
+  impl->preparation += " set:" + describe_overrides({{"lights", shadecast::lights_json(desc.lights)}});
   return Scene(std::move(impl));
 }
 
@@ -224,12 +196,9 @@ std::vector<OptionInfo> option_table() {
   std::vector<OptionInfo> out;
   for (const RenderOption& o : render_options()) out.push_back({o.name, o.help, o.value_form, o.default_text});
   // What `render` sets about reading the scene (LoadOptions), with the names of their tables.
-  out.push_back({"normals",
-                 "Override where vertex normals average (no vn): " + described<NormalsRule::Kind>() +
-                     ", or a crease angle in degrees",
-                 normals_rule_expected(), "the scene's", true});
-  out.push_back({"missing-textures", "A texture file that cannot be read: " + described<MissingTextures>(),
-                 names_of<MissingTextures>("|", "|"), name_of(MissingTextures{}), true});
+  out.push_back({"normals", normals_option_help(), normals_rule_expected(), "the scene's", true});
+  out.push_back({"missing-textures", missing_textures_help(), names_of<MissingTextures>("|", "|"),
+                 name_of(MissingTextures{}), true});
   return out;
 }
 

@@ -107,7 +107,7 @@ CLI::Option* add_missing_textures(CLI::App& sub, MissingTextures& value) {
   return sub
       .add_option_function<std::string>(
           "--missing-textures", [&value](const std::string& name) { value = *value_named<MissingTextures>(name); },
-          "A texture file that cannot be read: " + described<MissingTextures>())
+          missing_textures_help())
       ->check(one_of<MissingTextures>())
       ->default_str(name_of(MissingTextures::error));
 }

@@ -61,10 +61,7 @@ void add_render(CLI::App& app, RenderArgs& r) {
   render->add_option("--preview", r.cmd.preview, "Also write an sRGB PNG/JPG preview of the same frame");
   for (size_t i = 0; i < render_options().size(); ++i)
     r.setting_option.push_back(add_render_option(*render, render_options()[i].name, r.setting_text[i]));
-  render->add_option("--normals", r.normals,
-                     "Override where vertex normals average (no vn): " + described<NormalsRule::Kind>() +
-                         ", or a crease angle in degrees")
-      ->default_str(from_scene);
+  render->add_option("--normals", r.normals, normals_option_help())->default_str(from_scene);
   add_missing_textures(*render, r.cmd.missing_textures);
   render->add_option("--exposure", r.cmd.exposure,
                      "Scale the PNG/JPEG preview's linear values by 2^EV before the sRGB curve (the EXR is unchanged)")

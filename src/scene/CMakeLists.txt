@@ -5,7 +5,7 @@ shadecast_plugin_abi(texture_plugin_abi SHADECAST_TEXTURE_PLUGIN_ABI
   src/base/padded_vector.h include/shadecast/base/vec3.h include/shadecast/base/index.h
   include/shadecast/base/named_values.h include/shadecast/scene/aovs.h include/shadecast/scene/render_settings.h)
 add_library(shadecast_scene STATIC aovs.cpp corner_dedup.cpp lights.cpp mesh_generator.cpp mesh_loader.cpp
-  mtl_reader.cpp obj_chunk_parser.cpp obj_phases.cpp obj_reader.cpp obj_scene.cpp normals.cpp normals_rule.cpp polygons.cpp
+  mtl_reader.cpp obj_chunk_parser.cpp obj_phases.cpp obj_reader.cpp obj_scene.cpp scene_json.cpp normals.cpp normals_rule.cpp polygons.cpp
   render_settings.cpp scene.cpp scene_info.cpp scene_loader.cpp scene_overrides.cpp texture_plugin.cpp transform.cpp)
 target_include_directories(shadecast_scene PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(shadecast_scene PUBLIC shadecast_base

@@ -53,6 +53,8 @@ inline constexpr NamedValue<MissingTextures> missing_textures_names[] = {
     {MissingTextures::warn, "warn", "the material's constant, with a warning"},
 };
 constexpr ValueTable<MissingTextures> value_table(MissingTextures) { return {"policy", missing_textures_names}; }
+// --missing-textures' help, for every front end that offers it.
+inline std::string missing_textures_help() { return "A texture file that cannot be read: " + described<MissingTextures>(); }
 
 // A texture file an MTL names, and where (for messages: a missing or unreadable file
 // is an error naming the MTL file and line).

@@ -7,6 +7,10 @@
 
 namespace shadecast {
 
+std::string normals_option_help() {
+  return "Override where vertex normals average (no vn): " + described<NormalsRule::Kind>() +
+         ", or a crease angle in degrees";
+}
 std::string normals_rule_expected() { return names_of<NormalsRule::Kind>(", ", ", ") + " or a crease angle in degrees, in (0, 180)"; }
 
 std::optional<NormalsRule> parse_normals_rule(const std::string& s) {

@@ -34,6 +34,9 @@ constexpr ValueTable<NormalsRule::Kind> value_table(NormalsRule::Kind) { return 
 // "obj, all, faces or a crease angle in degrees, in (0, 180)": what the scene key and
 // --normals accept, for their messages.
 std::string normals_rule_expected();
+// --normals' help, for every front end that offers it (the command line, the library's
+// option_table and so Python's help()).
+std::string normals_option_help();
 
 // "obj", "all", "faces" or a crease angle in degrees ("30"), as `--normals` takes it;
 // nullopt for anything else (an angle outside (0, 180) included).

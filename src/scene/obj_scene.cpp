@@ -11,16 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/mesh_loader.h"
+#include "scene/scene_json.h"
 
 namespace shadecast {
-namespace {
-
-std::string number(double v) { return fmt::format("{}", v); }  // shortest exact form
-std::string vec(DVec3 v) { return fmt::format("[{}, {}, {}]", number(v.x), number(v.y), number(v.z)); }
-std::string vec(Vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
-std::string rgb(Rgb c) { return fmt::format("[{}, {}, {}]", c.r, c.g, c.b); }
-
-}  // namespace
 
 bool is_obj_path(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -75,7 +68,6 @@ ObjScene obj_scene(const std::string& obj_path, const ObjOptions& options) {
 }
 
 std::string obj_scene_json(const SceneDesc& d, const std::string& scene_dir) {
-  const CameraDesc& c = d.settings.camera;
   std::string objects, lights;
   namespace fs = std::filesystem;
   for (const ObjectDesc& o : d.objects) {
@@ -84,11 +76,9 @@ std::string obj_scene_json(const SceneDesc& d, const std::string& scene_dir) {
     const std::string mesh = nlohmann::json(ec ? o.mesh_path : rel.string()).dump();  // quoted and escaped
     objects += fmt::format("{}\n    {{\"mesh\": {}}}", objects.empty() ? "" : ",", mesh);
   }
-  for (const LightDesc& l : d.lights)
-    lights += fmt::format("{}\n    {{\"type\": \"directional\", \"name\": \"{}\", \"direction\": {}, \"color\": {}}}",
-                          lights.empty() ? "" : ",", l.name, vec(l.direction), rgb(l.color));
+  for (const LightDesc& l : d.lights) lights += fmt::format("{}\n    {}", lights.empty() ? "" : ",", light_json(l));
   return fmt::format(R"({{
-  "camera": {{"position": {}, "look_at": {}, "up": {}, "fov_y": {}, "width": {}, "height": {}}},
+  "camera": {},
   "ambient": {},
   "objects": [{}
   ],
@@ -96,8 +86,7 @@ std::string obj_scene_json(const SceneDesc& d, const std::string& scene_dir) {
   ]
 }}
 )",
-                     vec(c.position), vec(c.look_at), vec(c.up), c.fov_y, c.width, c.height, rgb(d.ambient), objects,
-                     lights);
+                     camera_json(d.settings.camera), json_rgb(d.ambient), objects, lights);
 }
 
 }  // namespace shadecast
