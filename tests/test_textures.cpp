@@ -53,6 +53,14 @@ void write_png(const std::string& path, const Texture8& t) {
   out->close();
 }
 
+// `t` written as the PNG tex.png in `dir` and opened as one map_Kd through OpenImageIO.
+OpenedTextures opened_map(const testing::TempDir& dir, const Texture8& t) {
+  write_png(dir.file("tex.png"), t);
+  OpenedTextures opened = open_oiio_textures({{dir.file("tex.png"), "m.mtl", 1, "map_Kd"}});
+  REQUIRE(opened.failures.empty());
+  return opened;
+}
+
 // A float RGB EXR of w x h texels (linear: no decode), rows from the top.
 void write_exr(const std::string& path, int w, int h, const std::vector<float>& rgb) {
   auto out = OIIO::ImageOutput::create(path);
@@ -206,9 +214,7 @@ TEST_CASE("vt is carried per corner only where a material has a map", "[textures
 TEST_CASE("the sampler's bilinear texel is the float64 reference (sRGB decode, periodic wrap, clamp)", "[textures]") {
   testing::TempDir dir;
   const Texture8 t = random_texture(5, 3, 7);
-  write_png(dir.file("tex.png"), t);
-  OpenedTextures opened = open_oiio_textures({{dir.file("tex.png"), "m.mtl", 1, "map_Kd"}});
-  REQUIRE(opened.failures.empty());
+  OpenedTextures opened = opened_map(dir, t);
   const TextureSampler& sampler = *opened.sampler;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> coord(-1.5, 2.5);
@@ -485,9 +491,7 @@ TEST_CASE("the core's MIP pyramid filters as OpenImageIO's TextureSystem, within
 TEST_CASE("the pyramid's levels and trilinear blend are the float64 reference's", "[textures]") {
   testing::TempDir dir;
   const Texture8 t = random_texture(8, 8, 17);
-  write_png(dir.file("tex.png"), t);
-  OpenedTextures opened = open_oiio_textures({{dir.file("tex.png"), "m.mtl", 1, "map_Kd"}});
-  REQUIRE(opened.failures.empty());
+  OpenedTextures opened = opened_map(dir, t);
   const TexelsD level0 = decoded(t), level1 = halved(level0);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> coord(-1.0, 2.0);

@@ -34,6 +34,23 @@ Rasterizer& gl() {
   return r;
 }
 
+// scenes/NAME at width x height, with the settings the comparisons below use: no
+// supersampling, and the id AOV that the pixel classes read.
+struct SmallScene {
+  Scene scene;
+  RenderSettings settings;
+};
+SmallScene small_scene(const std::string& name, int width, int height) {
+  SceneDesc desc = load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/" + name);
+  desc.settings.camera.width = width;
+  desc.settings.camera.height = height;
+  SmallScene s{prepare_scene(desc), {}};
+  s.settings = s.scene.settings;
+  s.settings.supersample = 1;
+  s.settings.aovs.id = true;
+  return s;
+}
+
 
 // The verdict against the reason the report gives: held with every compared pixel within
 // its bound, or one of the three stated reasons, each checked on the counts it names.
@@ -131,13 +148,7 @@ TEST_CASE("an MTL material with Ks > 0 and Ns 0 is warned about with its file an
 }
 
 TEST_CASE("snapping excuses no real slip: ns x 1.1 still fails with the allowance", "[validate]") {
-  SceneDesc desc = load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/showcase.json");
-  desc.settings.camera.width = 240;
-  desc.settings.camera.height = 150;
-  const Scene scene = prepare_scene(desc);
-  RenderSettings settings = scene.settings;
-  settings.supersample = 1;
-  settings.aovs.id = true;
+  const auto [scene, settings] = small_scene("showcase.json", 240, 150);
   const RasterFrame truth = gl().render(scene, settings, RasterPipeline::shaders);
   Scene wrong = scene;
   for (Mesh& m : wrong.meshes)
@@ -154,13 +165,7 @@ TEST_CASE("snapping excuses no real slip: ns x 1.1 still fails with the allowanc
 }
 
 TEST_CASE("values above 1 are held to a relative bound: E x max(1, v)", "[validate]") {
-  SceneDesc desc = load_scene(std::string(SHADECAST_SOURCE_DIR) + "/scenes/spotlight.json");
-  desc.settings.camera.width = 160;
-  desc.settings.camera.height = 120;
-  const Scene scene = prepare_scene(desc);
-  RenderSettings settings = scene.settings;
-  settings.supersample = 1;
-  settings.aovs.id = true;
+  const auto [scene, settings] = small_scene("spotlight.json", 160, 120);
   const Accel accel(scene);
   Framebuffer ray = render(scene, accel, settings);
   for (size_t i = 0; i < ray.pixels(); ++i)
