@@ -10,6 +10,12 @@
 // the flags per chunk and a prefix over the chunks number the first corners as one
 // sequential pass would; the other corners take their vertex's number. Every step is
 // per range or per chunk, and no step's result depends on how the work was split.
+//
+// Fresh pages are most of this phase's cost on this project's machines (bench/RESULTS.md,
+// "Issue 34 item 2"), so besides the Mesh's own arrays it makes only a position's first
+// vertex (4 bytes a position, zero in a fresh mapping, so never filled) and the chains
+// (8 bytes a vertex, 16 where materials or maps can split one), whose links are then
+// reused for the vertices' numbers; vertices read their coordinates from the parse.
 #include "scene/corner_dedup.h"
 
 #include <algorithm>
@@ -18,6 +24,7 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "shadecast/base/error.h"
 #include "scene/polygons.h"
@@ -38,15 +45,23 @@ struct FaceTotals {
   size_t triangles = 0, faces = 0, corners = 0;
 };
 
+// The chunks' corner counts summed in parallel, then the prefix over the chunks.
 std::vector<ChunkStart> chunk_starts(const std::vector<Chunk>& chunks,
                                      const std::vector<std::vector<uint32_t>>& event_material, uint32_t default_id,
-                                     FaceTotals& totals) {
+                                     tbb::task_arena& arena, FaceTotals& totals) {
+  std::vector<size_t> corners(chunks.size(), 0);
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
+      for (uint32_t n : chunks[i].face_size) corners[i] += n;
+    });
+  });
   std::vector<ChunkStart> starts(chunks.size());
   ChunkStart s{0, 0, 0, default_id, 0};
   for (size_t i = 0; i < chunks.size(); ++i) {
     const Chunk& c = chunks[i];
     starts[i] = s;
-    for (uint32_t n : c.face_size) s.corner += n, s.triangle += n - 2;
+    s.corner += corners[i];
+    s.triangle += corners[i] - 2 * c.face_size.size();  // n - 2 a face
     s.face += c.face_size.size();
     // The events after the chunk's last face still set the material of the next chunk.
     if (!c.usemtl.empty()) s.material = event_material[i].back();
@@ -77,17 +92,19 @@ class Dedup {
         const std::vector<ChunkStart>& starts, const Coordinates& coordinates, size_t corners, size_t ranges,
         bool big, uint32_t* entries, const Mesh& mesh)
       : chunks_(chunks), event_material_(event_material), starts_(starts), coordinates_(coordinates),
-        keep_coords_(coordinates.coord.size() > 0), mesh_(mesh) {
-    const size_t positions = coordinates.position.size();
+        keep_coords_(coordinates.keep_coords()), mesh_(mesh) {
+    const size_t positions = coordinates.positions();
     ranges = std::max<size_t>(1, std::min(ranges, positions));
     scale_ = (uint64_t(ranges) << 32) / std::max<size_t>(1, positions);
-    for (size_t r = 0; r < ranges; ++r) chains_.emplace_back(big);
-    number_of_ = std::vector<ThpBuffer<uint32_t>>(ranges);
+    // A material or `vt` can split a vertex only where some chunk names a material or a map is in use.
+    const bool keyed = keep_coords_ || std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) {
+                         return !c.usemtl.empty();
+                       });
+    for (size_t r = 0; r < ranges; ++r) chains_.emplace_back(big, keyed);
     fresh_.assign(ranges, std::vector<uint32_t>(chunks.size(), 0));
     first_of_.use_huge_pages(big);
     own_entries_.use_huge_pages(big);
-    first_of_.resize_for_overwrite(positions);
-    std::fill(first_of_.data(), first_of_.data() + positions, none);
+    first_of_.resize_for_overwrite(positions);  // zero (no vertex yet): its range's thread touches it first
     if (!entries) own_entries_.resize_for_overwrite(corners);
     entry_ = entries ? entries : own_entries_.data();
   }
@@ -130,7 +147,6 @@ class Dedup {
       });
       fresh_[r][i] = made;
     }
-    number_of_[r].resize_for_overwrite(chains.size());
   }
 
   // Chunk i's first corners numbered from `first` on, in order, their vertices made.
@@ -140,14 +156,14 @@ class Dedup {
     for_each_corner(i, [&](size_t k, uint32_t material) {
       if (!(entry[k] & first_corner)) return;
       const uint32_t v = c.corner_v[k], vn = c.corner_vn[k], id = first++;
-      number_of_[range_of(v)][entry[k] & ~first_corner] = id;
+      chains_[range_of(v)].numbers()[entry[k] & ~first_corner] = id;
       entry[k] = id | first_corner;
-      mesh.positions[id] = coordinates_.position[v];
-      mesh.normals[id] = vn != none ? coordinates_.normal[vn] : Vec3{0, 0, 0};
+      mesh.positions[id] = coordinates_.position(v);
+      mesh.normals[id] = vn != none ? coordinates_.normal(vn) : Vec3{0, 0, 0};
       mesh.position_id[id] = v;
       if (keep_coords_) {
         const uint32_t vt = corner_vt(c, material, k);
-        mesh.uvs[id] = vt != none ? coordinates_.coord[vt] : TexCoord{};
+        mesh.uvs[id] = vt != none ? coordinates_.coord(vt) : TexCoord{};
       }
     });
   }
@@ -156,8 +172,10 @@ class Dedup {
   void resolve_chunk(size_t i) {
     const Chunk& c = chunks_[i];
     uint32_t* entry = entry_ + starts_[i].corner;
-    for (size_t k = 0; k < c.corner_v.size(); ++k)
-      entry[k] = entry[k] & first_corner ? entry[k] & ~first_corner : number_of_[range_of(c.corner_v[k])][entry[k]];
+    for (size_t k = 0; k < c.corner_v.size(); ++k) {
+      const uint32_t e = entry[k];
+      entry[k] = e & first_corner ? e & ~first_corner : chains_[range_of(c.corner_v[k])].numbers()[e];
+    }
   }
   // Chunk i's first corners, over every range.
   size_t first_corners(size_t i) const {
@@ -177,9 +195,9 @@ class Dedup {
   // The range of position v: monotonic, below the range count (a multiply, not a division).
   size_t range_of(uint32_t v) const { return size_t((uint64_t(v) * scale_) >> 32); }
   uint64_t scale_ = 0;
+  // Per range: its chains, then (numbers()) range-local vertex -> number.
   std::deque<VertexChains> chains_;
   std::vector<std::vector<uint32_t>> fresh_;  // per range and chunk: the first corners
-  std::vector<ThpBuffer<uint32_t>> number_of_;  // per range: range-local vertex -> number
   // Per corner in file order: its vertex, range-local with the first flag until numbered.
   // Where every face is a triangle, the Mesh's own triangles (corners in the same order).
   uint32_t* entry_ = nullptr;
@@ -203,10 +221,18 @@ void add_face(const std::vector<uint32_t>& corners, uint32_t material, Mesh& mes
   polygons.corners.insert(polygons.corners.end(), corners.begin(), corners.end());
 }
 
-// `v` resized to n on the arena's threads (thp_buffer.h, resize_faulted_in).
+// Arrays resized on the arena's threads side by side: each one's pages faulted in a
+// 2 MiB slice a task (thp_buffer.h, resize_faulted_in), and their value-initialisations,
+// each serial, run at once rather than one after another on one thread.
+template <class... Resize>
+void sized_together(tbb::task_arena& arena, const Resize&... resize) {
+  arena.execute([&] { tbb::parallel_invoke(resize...); });
+}
 template <class Vector>
-void sized(Vector& v, size_t n, tbb::task_arena& arena) {
-  arena.execute([&] { resize_faulted_in(v, n); });
+auto resized(Vector& v, size_t n, bool wanted = true) {
+  return [&v, n, wanted] {
+    if (wanted) resize_faulted_in(v, n);
+  };
 }
 
 // The vertices made: numbered per chunk from the prefix of the first corners before it.
@@ -217,10 +243,8 @@ void make_vertices(Dedup& dedup, size_t chunk_count, bool keep_coords, tbb::task
   });
   for (size_t i = 0; i < chunk_count; ++i) first[i + 1] = first[i] + dedup.first_corners(i);
   const size_t vertices = first[chunk_count];
-  sized(mesh.positions, vertices, arena);
-  sized(mesh.normals, vertices, arena);
-  sized(mesh.position_id, vertices, arena);
-  if (keep_coords) sized(mesh.uvs, vertices, arena);
+  sized_together(arena, resized(mesh.positions, vertices), resized(mesh.normals, vertices),
+                 resized(mesh.position_id, vertices), resized(mesh.uvs, vertices, keep_coords));
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunk_count, [&](size_t i) { dedup.number_chunk(i, uint32_t(first[i]), mesh); });
     tbb::parallel_for(size_t(0), chunk_count, [&](size_t i) { dedup.resolve_chunk(i); });
@@ -228,12 +252,10 @@ void make_vertices(Dedup& dedup, size_t chunk_count, bool keep_coords, tbb::task
 }
 
 // Triangles alone: the dedup wrote the triangles in place; each face's material and group
-// are written in parallel.
+// are written in parallel (the arrays sized with the triangles, build_faces).
 bool triangles_in_parallel(const std::vector<Chunk>& chunks, const std::vector<std::vector<uint32_t>>& event_material,
                            const std::vector<ChunkStart>& starts, uint32_t default_id,
-                           bool smoothing, size_t triangles, tbb::task_arena& arena, Mesh& mesh) {
-  sized(mesh.material_ids, triangles, arena);
-  if (smoothing) sized(mesh.face_groups, triangles, arena);
+                           bool smoothing, tbb::task_arena& arena, Mesh& mesh) {
   std::atomic<bool> uses_default{false};
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
@@ -282,22 +304,24 @@ bool polygons_in_order(const std::vector<Chunk>& chunks, const std::vector<std::
 bool build_faces(const std::vector<Chunk>& chunks, const std::vector<std::vector<uint32_t>>& event_material,
                  uint32_t default_id, const Coordinates& coordinates, bool big, tbb::task_arena& arena, Mesh& mesh) {
   FaceTotals totals;
-  const std::vector<ChunkStart> starts = chunk_starts(chunks, event_material, default_id, totals);
+  const std::vector<ChunkStart> starts = chunk_starts(chunks, event_material, default_id, arena, totals);
   if (totals.corners >= first_corner)
     throw InputError(fmt::format("{}: more than {} face corners", mesh.source, first_corner - 1));
   const bool triangles_only = totals.triangles == totals.faces;
+  // Smoothing groups, per OBJ face, where some `s` line exists; faces before the first
+  // are off (0), as the OBJ format's default.
+  const bool smoothing = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return !c.smoothing.empty(); });
   static_assert(sizeof(Triangle) == 3 * sizeof(uint32_t));
-  if (triangles_only) sized(mesh.triangles, totals.triangles, arena);
+  const size_t t = totals.triangles;
+  if (triangles_only)
+    sized_together(arena, resized(mesh.triangles, t), resized(mesh.material_ids, t),
+                   resized(mesh.face_groups, t, smoothing));
   Dedup dedup(chunks, event_material, starts, coordinates, totals.corners,
               size_t(std::max(1, arena.max_concurrency())), big,
               // No member access through data() of an empty array (UBSan: a file with no faces).
               triangles_only && !mesh.triangles.empty() ? mesh.triangles.data()->v : nullptr, mesh);
-  make_vertices(dedup, chunks.size(), coordinates.coord.size() > 0, arena, mesh);
-  // Smoothing groups, per OBJ face, where some `s` line exists; faces before the first
-  // are off (0), as the OBJ format's default.
-  const bool smoothing = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return !c.smoothing.empty(); });
-  if (triangles_only)
-    return triangles_in_parallel(chunks, event_material, starts, default_id, smoothing, totals.triangles, arena, mesh);
+  make_vertices(dedup, chunks.size(), coordinates.keep_coords(), arena, mesh);
+  if (triangles_only) return triangles_in_parallel(chunks, event_material, starts, default_id, smoothing, arena, mesh);
   return polygons_in_order(chunks, event_material, starts, dedup, default_id, smoothing, totals, mesh);
 }
 

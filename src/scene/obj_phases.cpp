@@ -356,14 +356,30 @@ void warn_skipped(std::vector<Chunk>& chunks, bool any_maps, const std::string& 
         colours == 1 ? "" : "s"));
 }
 
+ChunkOfIndex::ChunkOfIndex(const std::vector<Ranges>& ranges, Kind kind) {
+  const size_t n = ranges.size();
+  const uint64_t total = n ? ranges[0].total[kind] : 0;
+  start_.resize(n);
+  end_.resize(n);
+  for (size_t c = 0; c < n; ++c) {
+    start_[c] = uint32_t(ranges[c].prefix[kind]);
+    end_[c] = uint32_t(c + 1 < n ? ranges[c + 1].prefix[kind] : total);
+  }
+  block_first_.resize(size_t(total >> block_bits) + 1);
+  size_t c = 0;
+  for (size_t b = 0; b < block_first_.size(); ++b) {
+    while (c + 1 < n && end_[c] <= (uint64_t(b) << block_bits)) ++c;
+    block_first_[b] = uint32_t(c);
+  }
+}
+
 // 3. The bounding-box centre (min and max are exact, so the merge order cannot change
-// them) as Mesh::offset, positions relative to it in float, unit normals, (u, v) where
-// `keep_coords`; computed per chunk in parallel.
-void make_coordinates(const std::vector<Chunk>& chunks, const std::vector<Ranges>& ranges, bool keep_coords,
-                      bool big, tbb::task_arena& arena, Mesh& mesh, Coordinates& out) {
+// them) as Mesh::offset; each chunk's coordinates found where the parse left them (the
+// vertices compute their positions relative to the centre, unit normals and (u, v) from
+// them, Coordinates).
+void make_coordinates(const std::vector<Chunk>& chunks, const std::vector<Ranges>& ranges, bool keep_coords, Mesh& mesh,
+                      Coordinates& out) {
   const uint64_t* const total = ranges.empty() ? nullptr : ranges[0].total;
-  const size_t nv = total ? size_t(total[kv]) : 0, nn = total ? size_t(total[kvn]) : 0;
-  const size_t nt = total && keep_coords ? size_t(total[kvt]) : 0;
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   bool any = false;
   for (const Chunk& c : chunks) {
@@ -375,29 +391,21 @@ void make_coordinates(const std::vector<Chunk>& chunks, const std::vector<Ranges
     any = true;
   }
   mesh.offset = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
-  const double centre[3] = {mesh.offset.x, mesh.offset.y, mesh.offset.z};
-  mesh.position_count = uint32_t(nv);
-  mesh.normal_count = uint32_t(nn);
-  out.position.use_huge_pages(big);
-  out.normal.use_huge_pages(big);
-  out.position.resize_for_overwrite(nv);
-  out.normal.resize_for_overwrite(nn);
-  out.coord.resize_for_overwrite(nt);
-  arena.execute([&] {
-    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
-      const Chunk& c = chunks[i];
-      Vec3* pos = out.position.data() + ranges[i].prefix[kv];
-      for (size_t j = 0; j < c.v.size() / 3; ++j)
-        pos[j] = {float(c.v[3 * j] - centre[0]), float(c.v[3 * j + 1] - centre[1]), float(c.v[3 * j + 2] - centre[2])};
-      Vec3* nrm = out.normal.data() + ranges[i].prefix[kvn];
-      // A `vn` of zero or non-finite length is "no normal": the averaged one is used.
-      for (size_t j = 0; j < c.vn.size() / 3; ++j)
-        nrm[j] = normalize_or(Vec3{c.vn[3 * j], c.vn[3 * j + 1], c.vn[3 * j + 2]}, Vec3{0, 0, 0});
-      if (nt == 0) return;
-      TexCoord* uv = out.coord.data() + ranges[i].prefix[kvt];
-      for (size_t j = 0; j < c.uv.size() / 2; ++j) uv[j] = {c.uv[2 * j], c.uv[2 * j + 1]};
-    });
-  });
+  out.centre_[0] = mesh.offset.x;
+  out.centre_[1] = mesh.offset.y;
+  out.centre_[2] = mesh.offset.z;
+  out.positions_ = total ? size_t(total[kv]) : 0;
+  out.keep_coords_ = keep_coords && total && total[kvt] > 0;
+  mesh.position_count = uint32_t(out.positions_);
+  mesh.normal_count = uint32_t(total ? total[kvn] : 0);
+  for (const Chunk& c : chunks) {
+    out.v_.push_back(c.v.begin());
+    out.vn_.push_back(c.vn.begin());
+    out.uv_.push_back(c.uv.begin());
+  }
+  out.v_chunk_ = ChunkOfIndex(ranges, kv);
+  out.vn_chunk_ = ChunkOfIndex(ranges, kvn);
+  out.vt_chunk_ = ChunkOfIndex(ranges, kvt);
 }
 
 }  // namespace shadecast::obj

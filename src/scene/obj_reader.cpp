@@ -12,8 +12,9 @@
 //    again, sequentially, to name its line), relative indices are resolved, the MTL files
 //    loaded, `usemtl` names resolved, and the faces of a mapped material without `vt`
 //    counted for a warning.
-// 3. The bounding-box centre (an order-independent min/max), positions relative to it in
-//    float and unit `vn` are computed per chunk in parallel; the doubles are freed.
+// 3. The bounding-box centre (an order-independent min/max); no coordinate array is made:
+//    a vertex takes its position relative to the centre in float, its unit `vn` and its
+//    `vt` from the parse's arrays (Coordinates), which are freed after the build.
 // 4. The faces' (v, vn, material) corners are deduplicated into vertices, numbered as one
 //    pass in file order would (first-seen numbering, as tinyobjloader, the tests' oracle,
 //    numbers them): per range of positions in parallel, then numbered per chunk from a
@@ -97,13 +98,8 @@ Mesh read_obj(std::string_view text, const std::string& file, const MtlLookup& m
   if (any_maps) warn_faces_without_coordinates(chunks, event_material, default_id, named, file, mesh.warnings);
 
   const bool big = text.size() >= (size_t(8) << 20);
-  Coordinates coordinates;
-  make_coordinates(chunks, ranges, any_maps, big, arena, mesh, coordinates);
-  for (ThreadStore& st : stores) {
-    st.v.release();
-    st.vn.release();
-    st.vt.release();
-  }
+  Coordinates coordinates;  // reads the parse's arrays: they live until the build is done
+  make_coordinates(chunks, ranges, any_maps, mesh, coordinates);
   if (options.times) options.times->resolve = since(t0);
   t0 = clock::now();
 

@@ -17,7 +17,7 @@ namespace shadecast {
 // Where a load's time went (bench/load.cpp), in seconds.
 struct ObjTimes {
   double parse = 0;    // the chunks, parsed in parallel (numbers, indices, statements)
-  double resolve = 0;  // prefix counts, index ranges, MTL files, positions relative to the centre
+  double resolve = 0;  // prefix counts, index ranges, MTL files, the centre
   double build = 0;    // vertex dedup and triangulation, in file order
   size_t bytes = 0, chunks = 0;
 };
