@@ -111,8 +111,9 @@ class Dedup {
 
   // The texture coordinate a corner's vertex is split by: none where its material has no map.
   uint32_t corner_vt(const Chunk& c, uint32_t material, size_t corner) const {
+    if (!keep_coords_) return none;
     const bool textured = material < mesh_.material_maps.size() && mesh_.material_maps[material].any();
-    return keep_coords_ && textured && corner < c.corner_vt.size() ? c.corner_vt[corner] : none;
+    return textured && corner < c.corner_vt.size() ? c.corner_vt[corner] : none;
   }
 
   // Chunk i's corners in order: f(corner, its face's material); without a face walk where
@@ -130,17 +131,23 @@ class Dedup {
   }
 
   // Range r's corners in file order, each given its range-local vertex and first flag.
+  // (The loops read through local pointers: most corners are another range's, skipped,
+  // and the arrays' own members would be loaded again for each.)
   void dedup_range(size_t r) {
     VertexChains& chains = chains_[r];
+    uint32_t* const first_of = first_of_.data();
+    const uint64_t scale = scale_;
     for (size_t i = 0; i < chunks_.size(); ++i) {
       const Chunk& c = chunks_[i];
-      uint32_t* entry = entry_ + starts_[i].corner;
+      const uint32_t* const corner_v = c.corner_v.begin();
+      const uint32_t* const corner_vn = c.corner_vn.begin();
+      uint32_t* const entry = entry_ + starts_[i].corner;
       uint32_t made = 0;
       for_each_corner(i, [&](size_t k, uint32_t material) {
-        const uint32_t v = c.corner_v[k];
-        if (range_of(v) != r) return;
+        const uint32_t v = corner_v[k];
+        if (range_of(v, scale) != r) return;
         bool fresh;
-        const uint32_t id = chains.find(first_of_.data(), v, c.corner_vn[k], material, corner_vt(c, material, k), fresh);
+        const uint32_t id = chains.find(first_of, v, corner_vn[k], material, corner_vt(c, material, k), fresh);
         entry[k] = id | (fresh ? first_corner : 0);
         made += fresh;
       });
@@ -151,15 +158,23 @@ class Dedup {
   // Chunk i's first corners numbered from `first` on, in order, their vertices made.
   void number_chunk(size_t i, uint32_t first, Mesh& mesh) {
     const Chunk& c = chunks_[i];
-    uint32_t* entry = entry_ + starts_[i].corner;
+    const uint32_t* const corner_v = c.corner_v.begin();
+    const uint32_t* const corner_vn = c.corner_vn.begin();
+    uint32_t* const entry = entry_ + starts_[i].corner;
+    uint32_t* const* const numbers = numbers_.data();
+    const uint64_t scale = scale_;
+    Vec3* const positions = mesh.positions.data();
+    Vec3* const normals = mesh.normals.data();
+    uint32_t* const position_id = mesh.position_id.data();
     for_each_corner(i, [&](size_t k, uint32_t material) {
-      if (!(entry[k] & first_corner)) return;
-      const uint32_t v = c.corner_v[k], vn = c.corner_vn[k], id = first++;
-      chains_[range_of(v)].numbers()[entry[k] & ~first_corner] = id;
+      const uint32_t e = entry[k];
+      if (!(e & first_corner)) return;
+      const uint32_t v = corner_v[k], vn = corner_vn[k], id = first++;
+      numbers[range_of(v, scale)][e & ~first_corner] = id;
       entry[k] = id | first_corner;
-      mesh.positions[id] = coordinates_.position(v);
-      mesh.normals[id] = vn != none ? coordinates_.normal(vn) : Vec3{0, 0, 0};
-      mesh.position_id[id] = v;
+      positions[id] = coordinates_.position(v);
+      normals[id] = vn != none ? coordinates_.normal(vn) : Vec3{0, 0, 0};
+      position_id[id] = v;
       if (keep_coords_) {
         const uint32_t vt = corner_vt(c, material, k);
         mesh.uvs[id] = vt != none ? coordinates_.coord(vt) : TexCoord{};
@@ -170,11 +185,18 @@ class Dedup {
   // Chunk i's corners as vertex numbers (after every chunk's number_chunk).
   void resolve_chunk(size_t i) {
     const Chunk& c = chunks_[i];
-    uint32_t* entry = entry_ + starts_[i].corner;
-    for (size_t k = 0; k < c.corner_v.size(); ++k) {
+    const uint32_t* const corner_v = c.corner_v.begin();
+    uint32_t* const entry = entry_ + starts_[i].corner;
+    uint32_t* const* const numbers = numbers_.data();
+    const uint64_t scale = scale_;
+    for (size_t k = 0, n = c.corner_v.size(); k < n; ++k) {
       const uint32_t e = entry[k];
-      entry[k] = e & first_corner ? e & ~first_corner : chains_[range_of(c.corner_v[k])].numbers()[e];
+      entry[k] = e & first_corner ? e & ~first_corner : numbers[range_of(corner_v[k], scale)][e];
     }
+  }
+  // Once every range's corners are found: where each range's vertices get their numbers.
+  void start_numbering() {
+    for (VertexChains& chains : chains_) numbers_.push_back(chains.numbers());
   }
   // Chunk i's first corners, over every range.
   size_t first_corners(size_t i) const {
@@ -192,10 +214,11 @@ class Dedup {
   const bool keep_coords_;
   const Mesh& mesh_;
   // The range of position v: monotonic, below the range count (a multiply, not a division).
-  size_t range_of(uint32_t v) const { return size_t((uint64_t(v) * scale_) >> 32); }
+  static size_t range_of(uint32_t v, uint64_t scale) { return size_t((uint64_t(v) * scale) >> 32); }
   uint64_t scale_ = 0;
   // Per range: its chains, then (numbers()) range-local vertex -> number.
   std::deque<VertexChains> chains_;
+  std::vector<uint32_t*> numbers_;
   std::vector<std::vector<uint32_t>> fresh_;  // per range and chunk: the first corners
   // Per corner in file order: its vertex, range-local with the first flag until numbered.
   // Where every face is a triangle, the Mesh's own triangles (corners in the same order).
@@ -233,6 +256,7 @@ void make_vertices(Dedup& dedup, size_t chunk_count, bool keep_coords, tbb::task
   arena.execute([&] {
     tbb::parallel_for(size_t(0), dedup.ranges(), [&](size_t r) { dedup.dedup_range(r); });
   });
+  dedup.start_numbering();
   for (size_t i = 0; i < chunk_count; ++i) first[i + 1] = first[i] + dedup.first_corners(i);
   const size_t vertices = first[chunk_count];
   sized(mesh.positions, vertices, arena);
