@@ -21,9 +21,11 @@
 #include <algorithm>
 #include <atomic>
 #include <deque>
+#include <utility>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "shadecast/base/error.h"
 #include "scene/polygons.h"
@@ -243,11 +245,15 @@ void add_face(const std::vector<uint32_t>& corners, uint32_t material, Mesh& mes
   polygons.corners.insert(polygons.corners.end(), corners.begin(), corners.end());
 }
 
-// `v` resized to n on the arena's threads (thp_buffer.h, resize_faulted_in). (Two arrays
-// value-initialised side by side, tbb::parallel_invoke, measured no faster here.)
-template <class Vector>
-void sized(Vector& v, size_t n, tbb::task_arena& arena) {
-  arena.execute([&] { resize_faulted_in(v, n); });
+// Arrays resized at once (v.first to v.second elements): each reserved here, in the
+// caller's malloc arena, then faulted in a 2 MiB slice a task (thp_buffer.h,
+// resize_faulted_in), their value-initialisations side by side on the arena's threads:
+// each is a serial pass that runs at about 2 GB/s here (16 MB of a million triangles' Mesh
+// took 8 ms one after the other).
+template <class... Vectors>
+void sized_together(tbb::task_arena& arena, std::pair<Vectors*, size_t>... v) {
+  (v.first->reserve(v.second), ...);
+  arena.execute([&] { tbb::parallel_invoke([&] { resize_faulted_in(*v.first, v.second); }...); });
 }
 
 // The vertices made: numbered per chunk from the prefix of the first corners before it.
@@ -259,10 +265,8 @@ void make_vertices(Dedup& dedup, size_t chunk_count, bool keep_coords, tbb::task
   dedup.start_numbering();
   for (size_t i = 0; i < chunk_count; ++i) first[i + 1] = first[i] + dedup.first_corners(i);
   const size_t vertices = first[chunk_count];
-  sized(mesh.positions, vertices, arena);
-  sized(mesh.normals, vertices, arena);
-  sized(mesh.position_id, vertices, arena);
-  if (keep_coords) sized(mesh.uvs, vertices, arena);
+  sized_together(arena, std::pair(&mesh.positions, vertices), std::pair(&mesh.normals, vertices),
+                 std::pair(&mesh.position_id, vertices), std::pair(&mesh.uvs, keep_coords ? vertices : 0));
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunk_count, [&](size_t i) { dedup.number_chunk(i, uint32_t(first[i]), mesh); });
     tbb::parallel_for(size_t(0), chunk_count, [&](size_t i) { dedup.resolve_chunk(i); });
@@ -270,12 +274,10 @@ void make_vertices(Dedup& dedup, size_t chunk_count, bool keep_coords, tbb::task
 }
 
 // Triangles alone: the dedup wrote the triangles in place; each face's material and group
-// are written in parallel.
+// are written in parallel (the arrays sized with the triangles, build_faces).
 bool triangles_in_parallel(const std::vector<Chunk>& chunks, const std::vector<std::vector<uint32_t>>& event_material,
                            const std::vector<ChunkStart>& starts, uint32_t default_id,
-                           bool smoothing, size_t triangles, tbb::task_arena& arena, Mesh& mesh) {
-  sized(mesh.material_ids, triangles, arena);
-  if (smoothing) sized(mesh.face_groups, triangles, arena);
+                           bool smoothing, tbb::task_arena& arena, Mesh& mesh) {
   std::atomic<bool> uses_default{false};
   arena.execute([&] {
     tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
@@ -328,18 +330,20 @@ bool build_faces(const std::vector<Chunk>& chunks, const std::vector<std::vector
   if (totals.corners >= first_corner)
     throw InputError(fmt::format("{}: more than {} face corners", mesh.source, first_corner - 1));
   const bool triangles_only = totals.triangles == totals.faces;
+  // Smoothing groups, per OBJ face, where some `s` line exists; faces before the first
+  // are off (0), as the OBJ format's default.
+  const bool smoothing = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return !c.smoothing.empty(); });
   static_assert(sizeof(Triangle) == 3 * sizeof(uint32_t));
-  if (triangles_only) sized(mesh.triangles, totals.triangles, arena);
+  const size_t t = totals.triangles;
+  if (triangles_only)
+    sized_together(arena, std::pair(&mesh.triangles, t), std::pair(&mesh.material_ids, t),
+                   std::pair(&mesh.face_groups, smoothing ? t : 0));
   Dedup dedup(chunks, event_material, starts, coordinates, totals.corners,
               size_t(std::max(1, arena.max_concurrency())), big,
               // No member access through data() of an empty array (UBSan: a file with no faces).
               triangles_only && !mesh.triangles.empty() ? mesh.triangles.data()->v : nullptr, mesh);
   make_vertices(dedup, chunks.size(), coordinates.keep_coords(), arena, mesh);
-  // Smoothing groups, per OBJ face, where some `s` line exists; faces before the first
-  // are off (0), as the OBJ format's default.
-  const bool smoothing = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return !c.smoothing.empty(); });
-  if (triangles_only)
-    return triangles_in_parallel(chunks, event_material, starts, default_id, smoothing, totals.triangles, arena, mesh);
+  if (triangles_only) return triangles_in_parallel(chunks, event_material, starts, default_id, smoothing, arena, mesh);
   return polygons_in_order(chunks, event_material, starts, dedup, default_id, smoothing, totals, mesh);
 }
 
