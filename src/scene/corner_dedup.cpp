@@ -12,10 +12,11 @@
 // per range or per chunk, and no step's result depends on how the work was split.
 //
 // Fresh pages are most of this phase's cost on this project's machines (bench/RESULTS.md,
-// "Issue 34 item 2"), so besides the Mesh's own arrays it makes only a position's first
-// vertex (4 bytes a position, zero in a fresh mapping, so never filled) and the chains
-// (8 bytes a vertex, 16 where materials or maps can split one), whose links are then
-// reused for the vertices' numbers; vertices read their coordinates from the parse.
+// "Issue 34 item 2: the load, quiet and at 10M"), so besides the Mesh's own arrays it
+// makes only a position's first vertex (4 bytes a position, zero in a fresh mapping, so
+// never filled) and the chains (8 bytes a vertex, 16 where materials or maps can split
+// one), whose links are then reused for the vertices' numbers; vertices read their
+// coordinates from the parse.
 #include "scene/corner_dedup.h"
 
 #include <algorithm>

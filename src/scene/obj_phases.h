@@ -56,8 +56,9 @@ class ChunkOfIndex {
 };
 
 // The file's coordinates as the mesh's vertices take them (phase 3), read from where the
-// parse left them: no array of them is made (each MB of fresh pages costs ~2.5 ms on this
-// project's machines, bench/RESULTS.md, "Issue 34 item 2"), a vertex computes its own.
+// parse left them: no array of them is made (a MB of fresh pages costs 0.4-2.5 ms of CPU
+// on this project's machines, more the bigger the load: bench/RESULTS.md, "Issue 34 item
+// 2: the load, quiet and at 10M"), a vertex computes its own.
 class Coordinates {
  public:
   // Positions relative to Mesh::offset in float, as one pass over the `v` would make them.
