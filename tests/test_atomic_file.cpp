@@ -8,6 +8,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 
 #include <sys/mount.h>
@@ -343,7 +344,7 @@ TEST_CASE("CheckedFile gathers pieces that follow one another into large writes,
     file.close_or_throw();
   });
   const size_t writes = sc::checked_file_system_writes() - before;
-  // ceil(10.5 MB / 4 MiB) = 3 gathered writes, then the table: 4 (a piece a call was 150,001).
+  // ceil(10.5 MB / 1 MiB) = 11 gathered writes, then the table: 12 (a piece a call was 150,001).
   CHECK(writes == expected.size() / sc::CheckedFile::write_piece + 2);
   std::ifstream in(target, std::ios::binary);
   CHECK(std::string(std::istreambuf_iterator<char>(in), {}) == expected);
@@ -352,6 +353,27 @@ TEST_CASE("CheckedFile gathers pieces that follow one another into large writes,
   const size_t before_large = sc::checked_file_system_writes();
   sc::write_bytes_atomically(target, expected.data(), expected.size());
   CHECK(sc::checked_file_system_writes() - before_large == 1);
+
+  // Files gathering at once each have a buffer of their own, and a file after them gets
+  // one back (the process keeps its buffers): three files' pieces interleaved, twice.
+  for (int round = 0; round < 2; ++round) {
+    std::vector<std::string> paths, contents;
+    std::vector<std::unique_ptr<sc::CheckedFile>> files;
+    for (int f = 0; f < 3; ++f) {
+      paths.push_back(dir.file("many" + std::to_string(f) + ".bin"));
+      contents.push_back(expected.substr(size_t(f) * 1000, 3 * sc::CheckedFile::write_piece / 2 + size_t(f)));
+      files.push_back(std::make_unique<sc::CheckedFile>(paths.back(), paths.back()));
+    }
+    for (size_t at = 0; at < contents[0].size() + 2; at += piece)
+      for (size_t f = 0; f < 3; ++f)
+        if (at < contents[f].size())
+          files[f]->write_at(contents[f].data() + at, std::min(piece, contents[f].size() - at), at);
+    for (size_t f = 0; f < 3; ++f) {
+      files[f]->close_or_throw();
+      std::ifstream back(paths[f], std::ios::binary);
+      CHECK(std::string(std::istreambuf_iterator<char>(back), {}) == contents[f]);
+    }
+  }
 
   // A stream still refuses a piece out of order, gathered bytes or not.
   int fds[2];

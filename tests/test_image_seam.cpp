@@ -493,6 +493,40 @@ TEST_CASE("the EXR writer hands the checked file a few large pieces, the bytes O
   }
 }
 
+TEST_CASE("a frame written from its own arrays is the file its interleaved words give, byte for byte",
+          "[image][exr][writes]") {
+  testing::TempDir dir;
+  const Framebuffer fb = render_all(dir);
+  const ImageMetadata attributes = {{"shadecast:version", "0.1.0"}};
+  for (const std::string& compression : exr_compressions()) {
+    INFO(compression);
+    // frame_image interleaves the words with its own loop; frame_view hands OpenEXR the
+    // framebuffer's arrays with their strides (RGBA 4, N 3, uv 2, the layers 3L words).
+    const std::string copied = dir.file("copied-" + compression + ".exr"), viewed = dir.file("viewed-" + compression + ".exr");
+    write_exr(copied, frame_image(fb, attributes, compression));
+    write_exr(viewed, frame_view(fb, attributes, compression));
+    CHECK(file_bytes(viewed) == file_bytes(copied));
+    CHECK(file_bytes(viewed).size() > fb.pixels() * (compression == "none" ? 30 * 4 : 1));
+  }
+  // A band in its display window, and the PNG preview from either.
+  Framebuffer band(9, 4, AovSet{});
+  band.x0 = 3, band.y0 = 6, band.full_width = 17, band.full_height = 13;
+  for (size_t i = 0; i < band.rgba.size(); ++i) band.rgba[i] = float(i % 13) * 0.125f - 0.25f;
+  write_exr(dir.file("band-copied.exr"), frame_image(band));
+  write_exr(dir.file("band-viewed.exr"), frame_view(band));
+  CHECK(file_bytes(dir.file("band-viewed.exr")) == file_bytes(dir.file("band-copied.exr")));
+  const Image back = read_exr(dir.file("band-viewed.exr"), true);
+  CHECK((back.x0 == 3 && back.y0 == 6 && back.width == 9 && back.height == 4));
+  const int g = back.channel_index("G");  // (the file's channels are in name order)
+  REQUIRE(g >= 0);
+  CHECK(as_float(back.words[4 * 5 + size_t(g)]) == band.rgba[4 * 5 + 1]);
+  for (double ev : {0.0, 1.5}) {
+    const PreviewImage a = preview_image(frame_view(band), ev), b = preview_image(frame_image(band), ev);
+    CHECK(a.rgb == b.rgb);
+    CHECK(a.rgb[3 * 5 + 1] == srgb8(Exposure(ev)(band.rgba[4 * 5 + 1])));
+  }
+}
+
 TEST_CASE("the PNG writer hands the checked file the whole preview in one piece", "[image][png][writes]") {
   testing::TempDir dir;
   PreviewImage p;

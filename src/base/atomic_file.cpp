@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <unordered_map>
@@ -15,9 +16,11 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/resource.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/huge_pages.h"
 #include "shadecast/base/error.h"
 
 namespace shadecast {
@@ -106,6 +109,37 @@ void unlink_temporary_files(int sig, siginfo_t* info, void* context) {
 
 // Every CheckedFile's write(2) and pwrite(2) calls (checked_file_system_writes).
 std::atomic<size_t> system_writes{0};
+
+// The gather buffers of files no longer open, kept for the next file: a process writes
+// its frames one after another, so one buffer (two when a Python thread writes beside
+// another) serves them all, faulted in once. A plain array, never freed (a few MiB at
+// most), so the buffers stay reachable to the end (LeakSanitizer scans globals).
+std::mutex spare_mutex;
+char* spare_buffers[4] = {};  // under spare_mutex: the first spare_count are kept buffers
+size_t spare_count = 0;
+
+char* take_buffer() {
+  {
+    const std::lock_guard lock(spare_mutex);
+    if (spare_count > 0) return spare_buffers[--spare_count];
+  }
+  // One huge page (base/huge_pages.h): one fault where 1 MiB of 4 KiB pages was 256, a
+  // quarter of a 640x400 frame's process's faults (~9 us each here).
+  static_assert(CheckedFile::write_piece <= huge_page_bytes);
+  return static_cast<char*>(map_huge_pages(huge_page_bytes));
+}
+
+void give_back_buffer(char* b) {
+  if (!b) return;
+  {
+    const std::lock_guard lock(spare_mutex);
+    if (spare_count < std::size(spare_buffers)) {
+      spare_buffers[spare_count++] = b;
+      return;
+    }
+  }
+  ::munmap(b, huge_page_bytes);
+}
 
 // Keeps the errno of a failed call for the message built after the cleanup.
 std::string reason(int error) { return std::strerror(error); }
@@ -203,6 +237,7 @@ CheckedFile::CheckedFile(const std::string& tmp, const std::string& path)
 
 CheckedFile::~CheckedFile() {
   if (fd_ >= 0) ::close(fd_);
+  give_back_buffer(buffer_);
 }
 
 void CheckedFile::write_at(const void* data, size_t size, size_t offset) {
@@ -212,25 +247,24 @@ void CheckedFile::write_at(const void* data, size_t size, size_t offset) {
     error_ = EINTR;  // a signal whose handler let the process go on (Python's): stop here
     return;
   }
-  if (!failed() && stream_ && offset != streamed_ + gathered_.size()) {
+  if (!failed() && stream_ && offset != streamed_ + gathered_) {
     failed_step_ = "seek";  // the format goes back to fill in a table: a stream cannot
     error_ = ESPIPE;
     return;
   }
-  if (failed()) return;
-  if (!gathered_.empty() && offset != gathered_at_ + gathered_.size()) write_out();  // a seek
-  if (gathered_.size() + size > write_piece) write_out();
+  if (failed() || size == 0) return;
+  if (gathered_ && offset != gathered_at_ + gathered_) write_out();  // a seek
+  if (gathered_ + size > write_piece) write_out();
   if (size >= write_piece) return write_through(p, size, offset);
-  if (gathered_.empty()) {
-    gathered_at_ = offset;
-    gathered_.reserve(write_piece);  // once: the pages are touched only as they fill
-  }
-  gathered_.insert(gathered_.end(), p, p + size);
+  if (!buffer_) buffer_ = take_buffer();
+  if (!gathered_) gathered_at_ = offset;
+  std::memcpy(buffer_ + gathered_, p, size);
+  gathered_ += size;
 }
 
 void CheckedFile::write_out() {
-  if (!gathered_.empty()) write_through(gathered_.data(), gathered_.size(), gathered_at_);
-  gathered_.clear();
+  if (gathered_) write_through(buffer_, gathered_, gathered_at_);
+  gathered_ = 0;
 }
 
 void CheckedFile::write_through(const char* p, size_t size, size_t offset) {
@@ -252,7 +286,9 @@ void CheckedFile::write_through(const char* p, size_t size, size_t offset) {
 
 void CheckedFile::close_or_throw() {
   if (fd_ >= 0 && !failed()) write_out();
-  gathered_ = {};
+  gathered_ = 0;
+  give_back_buffer(buffer_);
+  buffer_ = nullptr;
   // close reports what a network or quota-limited file system found only now.
   if (fd_ >= 0 && ::close(fd_) != 0 && !failed()) {
     failed_step_ = "close";

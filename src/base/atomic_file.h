@@ -41,9 +41,11 @@ void write_atomically(const std::string& path, const std::function<void(const st
 class CheckedFile {
  public:
   // The most bytes gathered before one write(2): large enough that the calls cost
-  // nothing beside the copy into the page cache, small enough to stay in the cache
-  // between the writer's copy and the kernel's.
-  static constexpr size_t write_piece = size_t(4) << 20;
+  // nothing beside the copy into the page cache (bench/writes: 1 MiB pieces write a
+  // 1080p frame as fast as 4 MiB ones), small enough to stay in the cache between the
+  // writer's copy and the kernel's, and few fresh pages: the buffers are the process's,
+  // reused file after file (a fresh 4 MiB a file was ~10 ms of page faults here).
+  static constexpr size_t write_piece = size_t(1) << 20;
 
   // Opens `tmp` (write_atomically's temporary path) for writing; `path` is for messages.
   CheckedFile(const std::string& tmp, const std::string& path);
@@ -68,7 +70,8 @@ class CheckedFile {
   unsigned signals_before_ = 0;
   bool stream_ = false;  // a pipe or terminal: written in order, never at an offset
   size_t streamed_ = 0;
-  std::vector<char> gathered_;  // bytes for [gathered_at_, gathered_at_ + size), not yet written
+  char* buffer_ = nullptr;  // write_piece bytes, taken from the process's spare buffers on the first gather
+  size_t gathered_ = 0;     // bytes for [gathered_at_, gathered_at_ + gathered_) in buffer_, not yet written
   size_t gathered_at_ = 0;
 };
 

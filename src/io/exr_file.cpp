@@ -95,12 +95,18 @@ int exr_threads(const std::string& compression) {
   return threads;
 }
 
-Imf::FrameBuffer slices(const Image& image, const Imath::Box2i& window, uint32_t* words) {
+// OpenEXR's slices onto an image's words wherever they lie (io/image_view.h): each
+// channel's own stride, rows `width` pixels apart. OpenEXR reads through them when it
+// writes and writes through them when it reads (the cast is its API's: Slice takes a
+// non-const base).
+Imf::FrameBuffer slices(const ImageView& view, const Imath::Box2i& window) {
   Imf::FrameBuffer fb;
-  const size_t stride = image.channels.size() * sizeof(uint32_t);
-  for (size_t c = 0; c < image.channels.size(); ++c)
-    fb.insert(image.channels[c].name, Imf::Slice::Make(pixel_type(image.channels[c].type), words + c, window, stride,
-                                                        stride * size_t(image.width)));
+  const std::vector<ImageChannel>& channels = view.header.channels;
+  for (size_t c = 0; c < channels.size(); ++c) {
+    const size_t stride = view.words[c].stride * sizeof(uint32_t);
+    fb.insert(channels[c].name, Imf::Slice::Make(pixel_type(channels[c].type), const_cast<unsigned char*>(view.words[c].first),
+                                                 window, stride, stride * size_t(view.header.width)));
+  }
   return fb;
 }
 
@@ -167,6 +173,13 @@ std::array<float, 16> from_imath(const Imath::M44f& m) {
 void write_exr(const std::string& path, const Image& image) {
   if (image.words.size() != image.pixels() * image.channels.size())
     throw std::invalid_argument(fmt::format("{}: write_exr: the pixels do not fit the header", path));
+  write_exr(path, view_of(image));
+}
+
+void write_exr(const std::string& path, const ImageView& view) {
+  const Image& image = view.header;
+  if (view.words.size() != image.channels.size())
+    throw std::invalid_argument(fmt::format("{}: write_exr: the channels do not fit the header", path));
   const Imath::Box2i display({0, 0}, {image.full_width - 1, image.full_height - 1});
   const Imath::Box2i data({image.x0, image.y0}, {image.x0 + image.width - 1, image.y0 + image.height - 1});
   Imf::Header header(display, data);
@@ -174,8 +187,7 @@ void write_exr(const std::string& path, const Image& image) {
   for (const ImageChannel& c : image.channels) header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
   for (const ImageAttribute& a : image.attributes) header.insert(a.name, Imf::StringAttribute(a.value));
   for (const ImageMatrix& m : image.matrices) header.insert(m.name, Imf::M44fAttribute(to_imath(m.m)));
-  // OpenEXR only reads the pixels; the cast is its API's (Slice takes a non-const base).
-  const Imf::FrameBuffer fb = slices(image, data, const_cast<uint32_t*>(image.words.data()));
+  const Imf::FrameBuffer fb = slices(view, data);
   write_atomically(path, [&](const std::string& tmp) {
     CheckedFile file(tmp, path);
     try {
@@ -221,7 +233,7 @@ Image read_exr(const std::string& path, bool pixels) {
     if (pixels) {
       if (!in.isComplete()) throw InputError(fmt::format("{}: incomplete: a chunk of its pixels is missing", path));
       image.words.resize(image.pixels() * image.channels.size());
-      in.setFrameBuffer(slices(image, w, image.words.data()));
+      in.setFrameBuffer(slices(view_of(image), w));
       in.readPixels(w.min.y, w.max.y);
     }
     return image;

@@ -10,6 +10,7 @@
 
 #include "shadecast/io/image.h"
 #include "io/image_file.h"
+#include "io/image_view.h"
 
 namespace shadecast {
 
@@ -18,7 +19,9 @@ namespace shadecast {
 // channels and attributes, its compression (none, rle, zips, zip or piz), compressed
 // on OpenEXR's threads (one per core, started on the first compressed file), handed to
 // the CheckedFile in OpenEXR's pieces, which it gathers into a few large writes.
+// The view's words are read where they lie (a framebuffer's arrays: io/image_view.h).
 void write_exr(const std::string& path, const Image& image);
+void write_exr(const std::string& path, const ImageView& image);
 
 // One of shadecast's own EXR files: the header, and the pixels when `pixels` is set.
 // Refuses, before any pixel is allocated, a file that does not start with OpenEXR's

@@ -2,6 +2,7 @@
 #include "io/frame_image.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -13,22 +14,10 @@
 namespace shadecast {
 namespace {
 
-// Where a channel's values come from: the words of one framebuffer array, with the
-// stride and offset of this channel in it.
-struct ChannelSource {
-  const unsigned char* words;  // read with memcpy: floats, uint32s and Rgbs alike
-  size_t stride, offset;
-};
-
-void add_channel(Image& image, std::vector<ChannelSource>& sources, std::string name, ChannelType type,
-                 ChannelSource source) {
-  image.channels.push_back({std::move(name), type});
-  sources.push_back(source);
-}
-
-// The layer k's words in the framebuffer's interleaved layers.
-ChannelSource layer_source(const Framebuffer& fb, size_t layer, int component) {
-  return {reinterpret_cast<const unsigned char*>(fb.layers.data()), 3 * fb.layer_set.count(), 3 * layer + size_t(component)};
+// The channel whose pixel 0 is word `offset` of an array of `stride` words a pixel (an
+// empty frame's arrays may be null: no offset is applied to a null pointer).
+ChannelWords words_at(const void* array, size_t offset, size_t stride) {
+  return {array ? static_cast<const unsigned char*>(array) + 4 * offset : nullptr, stride};
 }
 
 // Every channel of a frame with `aovs` and `layers` in a scene of `light_names`, in the
@@ -75,9 +64,10 @@ std::vector<ImageChannel> frame_channels(const AovSet& aovs, const std::vector<s
   return channels;
 }
 
-Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes, const std::string& compression) {
+ImageView frame_view(const Framebuffer& fb, const ImageMetadata& attributes, const std::string& compression) {
   static_assert(sizeof(Rgb) == 3 * sizeof(uint32_t) && sizeof(float) == sizeof(uint32_t));
-  Image image;
+  ImageView view;
+  Image& image = view.header;
   image.full_width = fb.full_width;
   image.full_height = fb.full_height;
   image.x0 = fb.x0;
@@ -88,24 +78,26 @@ Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes, const 
   image.attributes = attributes;
   if (fb.camera) image.matrices = camera_matrices(*fb.camera);
 
-  std::vector<ChannelSource> sources;
-  const auto* rgba = reinterpret_cast<const unsigned char*>(fb.rgba.data());
   for_each_channel(fb.aovs, fb.layer_set, fb.light_names, [&](std::string name, ChannelType type, ChannelOrigin o) {
-    ChannelSource source;
-    if (o.array == ChannelOrigin::rgba) source = {rgba, 4, o.index};
-    else if (o.array == ChannelOrigin::layer) source = layer_source(fb, o.index, o.component);
+    image.channels.push_back({std::move(name), type});
+    if (o.array == ChannelOrigin::rgba) view.words.push_back(words_at(fb.rgba.data(), o.index, 4));
+    else if (o.array == ChannelOrigin::layer)
+      view.words.push_back(words_at(fb.layers.data(), 3 * o.index + size_t(o.component), 3 * fb.layer_set.count()));
     else
-      source = {static_cast<const unsigned char*>(fb.sampled_words(*o.info)), size_t(o.info->components),
-                size_t(o.component)};
-    add_channel(image, sources, std::move(name), type, source);
+      view.words.push_back(words_at(fb.sampled_words(*o.info), size_t(o.component), size_t(o.info->components)));
   });
+  return view;
+}
 
-  const size_t nc = sources.size(), n = fb.pixels();
+Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes, const std::string& compression) {
+  ImageView view = frame_view(fb, attributes, compression);
+  Image image = std::move(view.header);
+  const size_t nc = view.words.size(), n = fb.pixels();
   obj::resize_faulted_in(image.words, n * nc);  // in huge pages, on every thread (scene/thp_buffer.h)
   for (size_t c = 0; c < nc; ++c) {
-    const ChannelSource& s = sources[c];
+    const ChannelWords& s = view.words[c];
     uint32_t* out = image.words.data() + c;
-    for (size_t i = 0; i < n; ++i) std::memcpy(out + i * nc, s.words + 4 * (i * s.stride + s.offset), 4);
+    for (size_t i = 0; i < n; ++i) std::memcpy(out + i * nc, s.first + 4 * i * s.stride, 4);
   }
   return image;
 }
@@ -115,23 +107,22 @@ uint8_t srgb8(float linear) {
   return uint8_t(std::clamp(code, 0.0f, 255.0f));
 }
 
-PreviewImage preview_image(const Image& image, double exposure) {
-  int rgb[3];
+PreviewImage preview_image(const ImageView& view, double exposure) {
+  const Image& image = view.header;
+  size_t rgb[3];
   for (int c = 0; c < 3; ++c) {
-    rgb[c] = image.channel_index(std::string(1, "RGB"[c]));
-    if (rgb[c] < 0 || image.channels[size_t(rgb[c])].type != ChannelType::float32)
+    const int k = image.channel_index(std::string(1, "RGB"[c]));
+    if (k < 0 || image.channels[size_t(k)].type != ChannelType::float32)
       throw std::invalid_argument("preview_image: the image has no float R, G and B");
+    rgb[c] = size_t(k);
   }
   PreviewImage p{image.width, image.height, std::vector<uint8_t>(image.pixels() * 3)};
-  const size_t nc = image.channels.size();
   const Exposure exposed(exposure);  // the EXR keeps the unscaled values
   for (size_t i = 0; i < image.pixels(); ++i)
-    for (size_t c = 0; c < 3; ++c) {
-      float v;
-      std::memcpy(&v, &image.words[i * nc + size_t(rgb[c])], sizeof v);
-      p.rgb[3 * i + c] = srgb8(exposed(v));
-    }
+    for (size_t c = 0; c < 3; ++c) p.rgb[3 * i + c] = srgb8(exposed(std::bit_cast<float>(view.word(i, rgb[c]))));
   return p;
 }
+
+PreviewImage preview_image(const Image& image, double exposure) { return preview_image(view_of(image), exposure); }
 
 }  // namespace shadecast

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/image_view.h"
 #include "shadecast/io/image.h"
 #include "shadecast/trace/framebuffer.h"
 
@@ -21,6 +22,10 @@ namespace shadecast {
 // it has one, becomes the worldToCamera and worldToNDC matrices (io/camera_header.h).
 Image frame_image(const Framebuffer& fb, const ImageMetadata& attributes = {},
                   const std::string& compression = default_exr_compression);
+// The same image as a view of the framebuffer's own arrays (valid while `fb` lives and
+// is unchanged): what a render writes, with no copy of the words (io/image_view.h).
+ImageView frame_view(const Framebuffer& fb, const ImageMetadata& attributes = {},
+                     const std::string& compression = default_exr_compression);
 
 // The channels frame_image gives a frame with `aovs` in a scene of `light_names`, in its
 // order, from aov_table alone (what --skip-existing expects an existing frame to hold).
@@ -46,6 +51,7 @@ struct Exposure {
 // a photographer's stops; 0 leaves the values as they are, bit for bit), clamped to
 // [0, 1], sRGB-encoded (image_formats.h, srgb_encode) and rounded to 8 bits (srgb8).
 // Throws std::invalid_argument for an image without float R, G and B.
+PreviewImage preview_image(const ImageView& image, double exposure = 0);
 PreviewImage preview_image(const Image& image, double exposure = 0);
 
 // One linear value as an 8-bit sRGB code: round(255 * srgb_encode(v)), to nearest with

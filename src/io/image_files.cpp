@@ -17,6 +17,11 @@ bool plugin_writes(const std::string& path) { return image_kind(path) == ImageKi
 bool plugin_reads(const std::string& path) { return !has_exr_magic(path); }
 
 void write_image(const std::string& path, const Image& image, ImagePlugin& plugin, double exposure) {
+  if (image_kind(path) == ImageKind::exr) return write_exr(path, image);  // (its words checked against its header)
+  write_image(path, view_of(image), plugin, exposure);
+}
+
+void write_image(const std::string& path, const ImageView& image, ImagePlugin& plugin, double exposure) {
   switch (image_kind(path)) {
     case ImageKind::exr: return write_exr(path, image);
     case ImageKind::png: return write_png(path, preview_image(image, exposure));
@@ -44,7 +49,7 @@ void use_linked_image_plugin(const ImageFunctions& linked) {
 }
 
 void write_frame(const std::string& path, const Framebuffer& fb, const std::string& compression) {
-  write_image(path, frame_image(fb, {}, compression), process_image_plugin());
+  write_image(path, frame_view(fb, {}, compression), process_image_plugin());
 }
 
 ImageFile read_image_file(const std::string& path) { return read_image_file(path, process_image_plugin()); }

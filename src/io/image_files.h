@@ -9,6 +9,7 @@
 
 #include "shadecast/io/image.h"
 #include "io/image_file.h"
+#include "io/image_view.h"
 #include "io/image_plugin.h"
 #include "shadecast/trace/framebuffer.h"
 
@@ -23,6 +24,8 @@ bool plugin_reads(const std::string& path);
 // 8-bit sRGB preview at `exposure` stops (frame_image.h, preview_image; no attributes).
 // Written whole or not at all.
 void write_image(const std::string& path, const Image& image, ImagePlugin& plugin, double exposure = 0);
+// The same from words where they lie (a framebuffer's arrays: io/frame_image.h, frame_view).
+void write_image(const std::string& path, const ImageView& image, ImagePlugin& plugin, double exposure = 0);
 
 // Another renderer's image for validate --image: an EXR read by the core, anything
 // else by the plugin.

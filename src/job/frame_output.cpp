@@ -15,7 +15,7 @@ void make_parent(const std::string& path) {
 
 void write_frame(const FrameJob& f, const Framebuffer& fb, const ImageMetadata& provenance,
                  const std::string& compression, ImagePlugin& images, double exposure) {
-  const Image image = frame_image(fb, provenance, compression);
+  const ImageView image = frame_view(fb, provenance, compression);  // no copy of the words
   make_parent(f.output);
   write_image(f.output, image, images, exposure);
   if (!f.preview.empty()) {

@@ -12,6 +12,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "base/huge_pages.h"
+
 namespace shadecast::obj {
 
 // A growable array in its own anonymous mapping, advised for transparent huge pages.
@@ -63,14 +65,7 @@ class ThpBuffer {
     const size_t bytes = (want + step - 1) / step * step;
     void* p;
     if (!data_ && huge_) {
-      // Over-map by 2 MiB and trim, so the array starts on a huge-page boundary.
-      void* raw = ::mmap(nullptr, bytes + huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-      if (raw == MAP_FAILED) throw std::bad_alloc();
-      const uintptr_t a = (uintptr_t(raw) + huge - 1) & ~uintptr_t(huge - 1);
-      if (a > uintptr_t(raw)) ::munmap(raw, a - uintptr_t(raw));
-      const uintptr_t tail = uintptr_t(raw) + bytes + huge - (a + bytes);
-      if (tail) ::munmap(reinterpret_cast<void*>(a + bytes), tail);
-      p = reinterpret_cast<void*>(a);
+      p = map_huge_pages(bytes);  // 2 MiB-aligned (base/huge_pages.h)
     } else if (!data_) {
       p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
       if (p == MAP_FAILED) throw std::bad_alloc();
