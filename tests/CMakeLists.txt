@@ -11,6 +11,7 @@ add_executable(shadecast_tests
   test_camera.cpp
   test_foreign_inputs.cpp
   test_heat_map.cpp
+  test_huge_pages.cpp
   test_hostile_input.cpp
   test_camera_header.cpp
   test_ignored_inputs.cpp

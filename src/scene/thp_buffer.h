@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <vector>
 
 #include <sys/mman.h>
 
@@ -50,7 +51,8 @@ class ThpBuffer {
     size_ = n;
   }
   void release() {
-    if (data_) ::munmap(data_, bytes_);
+    if (data_ && huge_) release_huge_pages(data_, bytes_);  // kept for a later array (base/huge_pages.h)
+    else if (data_) ::munmap(data_, bytes_);
     data_ = nullptr;
     size_ = capacity_ = bytes_ = 0;
   }
@@ -138,6 +140,19 @@ void resize_faulted_in(Vector& v, size_t n) {
   tbb::parallel_for(size_t(0), (bytes + slice - 1) / slice,
                     [&](size_t s) { populate(base + s * slice, std::min(slice, bytes - s * slice)); });
   v.resize(n);
+}
+
+// The same for an empty std::vector that takes its whole 2 MiB pages from the pages
+// released by earlier arrays (base/huge_pages.h, recycle_huge_pages) before any fresh
+// one: moved under it, not faulted in. They are not zero: resize value-initialises
+// every element, so the array's values are what a fresh one's would be.
+template <class T>
+void resize_recycled(std::vector<T>& v, size_t n) {
+  v.reserve(n);
+  constexpr uintptr_t huge = huge_page_bytes;
+  const uintptr_t lo = (uintptr_t(v.data()) + huge - 1) & ~(huge - 1), hi = (uintptr_t(v.data()) + n * sizeof(T)) & ~(huge - 1);
+  if (v.empty() && hi > lo) recycle_huge_pages(reinterpret_cast<void*>(lo), hi - lo);
+  resize_faulted_in(v, n);
 }
 
 }  // namespace shadecast::obj

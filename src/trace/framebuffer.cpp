@@ -14,7 +14,7 @@ namespace {
 // (bench/RESULTS.md, issue 34 item 4).
 template <class Vector, class T>
 void filled(Vector& v, size_t n, const T& value) {
-  obj::resize_faulted_in(v, n);
+  obj::resize_recycled(v, n);
   std::fill(v.begin(), v.end(), value);
 }
 
