@@ -46,8 +46,10 @@ for tag in ("old", "new"):
           f"CPU {med['render'][1] / med['info'][1]:.2f}")
 
 seq = ["render", "seq.json", "--cameras", "cams.json", "--supersample", "2", "--quiet"]
+# Wall and CPU (user+sys: less moved by other sessions' load on a shared machine).
 for _ in range(3):
     for tag, exe in (("old", old), ("new", new)):
-        many = sum(run([exe] + seq + ["--frame", str(f), "-o", "f_#.exr"])[0] for f in range(12))
-        one = run([exe] + seq + ["--frames", "0:11", "-o", "g_#.exr"])[0]
-        print(f"{tag}: 12 x --frame {many / 1e3:.2f} s, one --frames 0:11 {one / 1e3:.2f} s, ratio {many / one:.2f}")
+        many = [sum(x) for x in zip(*(run([exe] + seq + ["--frame", str(f), "-o", "f_#.exr"]) for f in range(12)))]
+        one = run([exe] + seq + ["--frames", "0:11", "-o", "g_#.exr"])
+        print(f"{tag}: 12 x --frame {many[0] / 1e3:.2f} s ({many[1] / 1e3:.2f} CPU), one --frames 0:11 "
+              f"{one[0] / 1e3:.2f} s ({one[1] / 1e3:.2f} CPU), ratio {many[0] / one[0]:.2f} (CPU {many[1] / one[1]:.2f})")
