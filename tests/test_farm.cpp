@@ -23,6 +23,7 @@
 #include "io/exr_file.h"
 #include "io/png_file.h"
 #include "io/provenance.h"
+#include "shadecast/base/error.h"
 #include "trace/accel.h"
 
 using namespace shadecast;
@@ -120,6 +121,36 @@ TEST_CASE("sha256_of_file gives FIPS 180-2's test vectors", "[farm][provenance]"
   const std::string big = dir.write("big", std::string(3 << 20, 'x') + "tail");
   CHECK(sha256_of_file(big) == sha256sum(big));
   CHECK_THROWS_WITH(sha256_of_file(dir.file("nothere")), Contains("nothere: cannot read"));
+}
+
+// The render job hashes its inputs on a thread of its own while the frames render
+// (io/provenance.h, hash_inputs_later): the same digests as coreutils', whichever thread
+// makes them, and a file that cannot be read is said by name when they are asked for.
+TEST_CASE("the inputs' hashes made on their own thread are the files' SHA-256, or an error naming the file",
+          "[farm][provenance]") {
+  testing::TempDir dir;
+  InputFiles files;
+  files.scene = dir.write("s.json", "{}");
+  files.meshes = {dir.write("a.obj", "v 0 0 0\n"), dir.write("b.obj", std::string(3 << 20, 'v') + "\n")};
+  files.materials = {dir.write("a.mtl", "newmtl m\n")};
+  files.missing_maps = {"maps/gone.png"};
+  files.cameras = dir.write("cams.json", "[]");
+  for (int threads : {0, 1, 2}) {
+    INFO("threads " << threads);
+    const InputHashes h = hash_inputs_later(files, threads).get();
+    CHECK(h.scene == sha256sum(files.scene));
+    CHECK(h.meshes == std::vector<std::string>{sha256sum(files.meshes[0]), sha256sum(files.meshes[1])});
+    CHECK(h.materials == std::vector<std::string>{sha256sum(files.materials[0])});
+    CHECK(h.missing_maps == files.missing_maps);
+    CHECK(h.cameras == sha256sum(files.cameras));
+  }
+  files.meshes.push_back(dir.file("gone.obj"));
+  for (int threads : {0, 1}) {
+    INFO("threads " << threads);
+    const PendingHashes pending = hash_inputs_later(files, threads);
+    CHECK_THROWS_WITH(pending.get(), Contains("gone.obj: cannot read"));
+    CHECK_THROWS_AS(pending.get(), InputError);  // asked again: the same error, not a broken future
+  }
 }
 
 TEST_CASE("render --frames renders exactly frames A, A+S, ... <= B, each as --frame N does", "[farm][frames]") {

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <system_error>
 
 #include <fmt/format.h>
 
+#include "base/arena_threads.h"
 #include "base/content_hash.h"
 
 namespace shadecast {
@@ -38,22 +40,55 @@ std::string first_difference(const std::string& found, const std::string& expect
 
 }  // namespace
 
-InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path, const std::string* scene_text) {
-  InputHashes h;
-  h.scene = scene_text ? sha256_of_text(*scene_text) : sha256_of_file(scene.path);
+InputFiles input_files(const Scene& scene, const std::string& cameras_path, const std::string* scene_text) {
+  InputFiles f;
+  f.scene = scene.path;
+  if (scene_text) f.scene_text = *scene_text;
   for (const Mesh& m : scene.meshes) {
-    h.meshes.push_back(sha256_of_file(m.source));
-    for (const std::string& mtl : m.material_files) h.materials.push_back(sha256_of_file(mtl));
+    f.meshes.push_back(m.source);
+    f.materials.insert(f.materials.end(), m.material_files.begin(), m.material_files.end());
   }
-  for (const TextureFile& t : scene.textures) h.maps.push_back(sha256_of_file(t.path));
+  for (const TextureFile& t : scene.textures) f.maps.push_back(t.path);
   // A map not found has no content to hash: its name, relative to its MTL as the MTL
   // writes it, so that the record does not depend on where the scene is mounted.
   for (const TextureFile& t : scene.missing_textures) {
     const std::filesystem::path map(t.path), relative = map.lexically_relative(std::filesystem::path(t.mtl).parent_path());
-    h.missing_maps.push_back((relative.empty() ? map : relative).generic_string());
+    f.missing_maps.push_back((relative.empty() ? map : relative).generic_string());
   }
-  if (!cameras_path.empty()) h.cameras = sha256_of_file(cameras_path);
+  f.cameras = cameras_path;
+  return f;
+}
+
+InputHashes hash_inputs(const InputFiles& f) {
+  const auto hashed = [](const std::vector<std::string>& paths) {
+    std::vector<std::string> out;
+    for (const std::string& p : paths) out.push_back(sha256_of_file(p));
+    return out;
+  };
+  InputHashes h;
+  h.scene = f.scene_text ? sha256_of_text(*f.scene_text) : sha256_of_file(f.scene);
+  h.meshes = hashed(f.meshes);
+  h.materials = hashed(f.materials);
+  h.maps = hashed(f.maps);
+  h.missing_maps = f.missing_maps;
+  if (!f.cameras.empty()) h.cameras = sha256_of_file(f.cameras);
   return h;
+}
+
+InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path, const std::string* scene_text) {
+  return hash_inputs(input_files(scene, cameras_path, scene_text));
+}
+
+PendingHashes hash_inputs_later(InputFiles files, int threads) {
+  auto work = [files = std::move(files)] { return hash_inputs(files); };
+  if (threads != 1 && arena_thread_limit() > 1) {
+    try {
+      return PendingHashes(std::async(std::launch::async, work).share());
+    } catch (const std::system_error&) {
+      // No thread to be had (a process limit): hashed when asked for, as below.
+    }
+  }
+  return PendingHashes(std::async(std::launch::deferred, work).share());
 }
 
 std::string settings_text(const RenderSettings& s) {

@@ -24,6 +24,7 @@
 // Content, not paths: parts rendered where the scene is mounted elsewhere agree.
 #pragma once
 
+#include <future>
 #include <optional>
 #include <string>
 #include <utility>
@@ -43,10 +44,41 @@ struct InputHashes {
   std::string cameras;  // empty without a camera sequence
 };
 
-// Hashes the scene file, every mesh's OBJ and MTL files (Mesh::source, material_files),
-// every texture map (Scene::textures) and the camera sequence, if any. Throws InputError naming a file it cannot read.
-// `scene_text`: the scene's text where it is no file (read from standard input).
+// What hash_inputs reads: the scene file (or its text, read from standard input), every
+// mesh's OBJ and MTL files (Mesh::source, material_files), every texture map
+// (Scene::textures), the maps not found, and the camera sequence, if any. Paths and text
+// only, copied from the scene, so another thread can hash them while it is rendered.
+struct InputFiles {
+  std::string scene;
+  std::optional<std::string> scene_text;
+  std::vector<std::string> meshes, materials, maps;
+  std::vector<std::string> missing_maps;  // as InputHashes::missing_maps (not hashed)
+  std::string cameras;
+};
+InputFiles input_files(const Scene& scene, const std::string& cameras_path, const std::string* scene_text = nullptr);
+
+// Hashes them. Throws InputError naming a file it cannot read.
+InputHashes hash_inputs(const InputFiles& files);
+// The same for a scene: hash_inputs(input_files(...)).
 InputHashes hash_inputs(const Scene& scene, const std::string& cameras_path, const std::string* scene_text = nullptr);
+
+// The inputs' hashes being made on a thread of their own (hash_inputs_later). SHA-256
+// reads about 1 GB/s here, so a 1M-triangle OBJ's (86 MB) takes 70-90 ms, a fifth of
+// the whole render; made while the BVH is built and the frame traced, it costs the
+// process only what those leave of a core (issue 34 item 6, bench/RESULTS.md). get()
+// waits for them and throws what hash_inputs threw.
+class PendingHashes {
+ public:
+  PendingHashes() = default;
+  explicit PendingHashes(std::shared_future<InputHashes> f) : future_(std::move(f)) {}
+  const InputHashes& get() const { return future_.get(); }
+
+ private:
+  std::shared_future<InputHashes> future_;
+};
+// On another thread where `threads` (the frames' count, 0: all) lets the process use
+// more than one; otherwise when first asked for, on the asking thread.
+PendingHashes hash_inputs_later(InputFiles files, int threads);
 
 // The settings that decide a pixel's bits, as one line of `key=value` pairs: the
 // camera, shading, specular model, interpolation, two-sided rule, supersampling, AOVs,

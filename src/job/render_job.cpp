@@ -117,7 +117,8 @@ RenderJob load_render_job(const RenderRequest& r) {
   // Now that every input is known (the meshes and their MTL files), every frame's files,
   // before any work.
   check_job_outputs(job_outputs(r, job.frames), job.scene, {r.cameras});
-  job.hashes = hash_inputs(job.scene, r.cameras, r.scene == stdin_path ? &scene_text : nullptr);
+  job.hashes = hash_inputs_later(input_files(job.scene, r.cameras, r.scene == stdin_path ? &scene_text : nullptr),
+                                 settings.threads);
   for (const FrameJob& f : job.frames)
     check_frame_memory(f.settings, job.scene.lights.size(), !f.preview.empty(), f.where,
                        job.scene.texture_sampler ? job.scene.texture_sampler->memory_bytes() : 0);
@@ -125,7 +126,7 @@ RenderJob load_render_job(const RenderRequest& r) {
 }
 
 ImageMetadata RenderJob::provenance(const FrameJob& f, bool fast_bvh) const {
-  return provenance_metadata({SHADECAST_VERSION, hashes, f.settings, preparation, tile,
+  return provenance_metadata({SHADECAST_VERSION, hashes.get(), f.settings, preparation, tile,
                               sequence ? std::optional<int>(f.frame) : std::nullopt, fast_bvh ? "fast" : "quality"});
 }
 

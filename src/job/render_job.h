@@ -59,7 +59,7 @@ struct FrameJob {
 struct RenderJob {
   Scene scene;
   std::vector<FrameJob> frames;
-  InputHashes hashes;
+  PendingHashes hashes;  // made while the frames render; provenance() waits for them
   std::string preparation;  // how the scene was prepared (Provenance::preparation)
   bool sequence = false;
   std::optional<std::pair<int, int>> tile;
@@ -69,9 +69,11 @@ struct RenderJob {
 };
 
 // Loads the scene (preparing what the frames' settings need: needs(), shade/features.h)
-// and the camera sequence, plans every frame, hashes the inputs, and checks, before any
-// frame is rendered, every frame's outputs against every input and each other (once)
-// and every frame's memory. Throws InputError naming the file, option or frame.
+// and the camera sequence, plans every frame, starts hashing the inputs (the first
+// provenance() waits for them, and says a file that could not be read), and checks,
+// before any frame is rendered, every frame's outputs against every input and each
+// other (once) and every frame's memory. Throws InputError naming the file, option or
+// frame.
 RenderJob load_render_job(const RenderRequest& request);
 
 // How the scene is prepared, as far as it changes pixels ("normals=... missing_textures=...
