@@ -60,8 +60,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(FastFloat REQUIRED)
-# SHA-256 of the inputs an image records (base/content_hash.h).
-find_package(OpenSSL REQUIRED)
+# SHA-256 of the inputs an image records (base/content_hash.h): GNU Nettle, found through
+# its pkg-config file (it ships no CMake package).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 # The core writes EXR (OpenEXR's own library) and the PNG preview (libpng) itself;
 # OpenImageIO is only the image plugin's (src/image_plugin/).
 find_package(OpenEXR 3 REQUIRED)
@@ -83,10 +85,7 @@ file(RELATIVE_PATH SHADECAST_PLUGIN_FROM_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}" "
 # their .cpp files (included as "stage/unit.h" from src/); include/shadecast/ holds
 # only what is installed (cmake/library.cmake).
 include(cmake/plugins.cmake)
-find_package(PkgConfig)
-if(PkgConfig_FOUND)
-  pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
-endif()
+pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
 set(SHADECAST_HAVE_GL ${EPOXY_FOUND})
 if(NOT SHADECAST_HAVE_GL)
   message(STATUS "libepoxy (OpenGL/EGL) not found: the rasterizer validation is skipped "

@@ -108,5 +108,5 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libc6, libstdc++6, libgcc-s1, libembree3-3 (>= 3.13), libopenimageio2.4, libtbb12, libfmt9, libssl3, libopenexr-3-1-30, libimath-3-1-29, libpng16-16, libepoxy0, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+  "libc6, libstdc++6, libgcc-s1, libembree3-3 (>= 3.13), libopenimageio2.4, libtbb12, libfmt9, libnettle8, libopenexr-3-1-30, libimath-3-1-29, libpng16-16, libepoxy0, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
 include(CPack)

@@ -24,8 +24,8 @@ packages=(
   gnuplot-nox
   # OBJ files nobody here wrote (good, odd and malformed), for tests/test_foreign_inputs.cpp
   assimp-testmodels
-  # SHA-256 of the inputs every EXR records (base/content_hash.h)
-  libssl-dev
+  # SHA-256 of the inputs every EXR records (base/content_hash.h): GNU Nettle
+  nettle-dev
   # the render farms tests/farm/ drives: a one-node Slurm cluster, GNU parallel;
   # exrheader, to read the provenance attributes
   slurm-wlm munge parallel openexr

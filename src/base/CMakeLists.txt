@@ -9,5 +9,5 @@ add_library(shadecast_base STATIC allocator.cpp arena_threads.cpp atomic_file.cp
 # include/: the installed API; src/: every stage's internal headers ("scene/mesh.h").
 target_include_directories(shadecast_base PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src
   PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(shadecast_base PUBLIC TBB::tbb fmt::fmt ${CMAKE_DL_LIBS} PRIVATE OpenSSL::Crypto)
+target_link_libraries(shadecast_base PUBLIC TBB::tbb fmt::fmt ${CMAKE_DL_LIBS} PRIVATE PkgConfig::NETTLE)
 set_target_properties(shadecast_base PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,42 +5,35 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
-// The SHA-256 functions themselves, not EVP: EVP's first digest initialises OpenSSL's
-// providers and reads openssl.cnf, about 2 ms of a 64 x 36 render's 13 ms (issue 34
-// item 5, bench/RESULTS.md). Deprecated in OpenSSL 3.0, still built and still on the
-// CPU's SHA extensions.
-#define OPENSSL_SUPPRESS_DEPRECATED
-#include <openssl/sha.h>
+#include <nettle/sha2.h>
 
 #include "shadecast/base/error.h"
 
 namespace shadecast {
 namespace {
 
-// OpenSSL's SHA-256 (it uses the CPU's SHA extensions where there are some: about
-// 2 GB/s here, so hashing an OBJ costs a fraction of parsing it).
+// GNU Nettle's SHA-256 (FIPS 180-4), on the CPU's SHA extensions where there are some
+// (about 1 GB/s here). Not OpenSSL's: libcrypto's relocations and data pages cost every
+// process about 115 page faults and 1.5-3 ms at start (issue 34 item 5,
+// bench/RESULTS.md), Nettle's a few dozen, and OpenSSL 3 deprecates its SHA256_*
+// functions while EVP's first digest loads providers and openssl.cnf.
 class Sha256 {
  public:
-  Sha256() {
-    if (SHA256_Init(&ctx_) != 1) throw std::runtime_error("SHA-256: OpenSSL could not start a digest");
-  }
-  void add(const void* data, size_t size) {
-    if (SHA256_Update(&ctx_, data, size) != 1) throw std::runtime_error("SHA-256: OpenSSL digest failed");
-  }
+  Sha256() { sha256_init(&ctx_); }
+  void add(const void* data, size_t size) { sha256_update(&ctx_, size, static_cast<const uint8_t*>(data)); }
   std::string hex() {
-    unsigned char digest[SHA256_DIGEST_LENGTH];
-    if (SHA256_Final(digest, &ctx_) != 1) throw std::runtime_error("SHA-256: OpenSSL digest failed");
+    uint8_t digest[SHA256_DIGEST_SIZE];
+    sha256_digest(&ctx_, sizeof digest, digest);
     std::string out;
-    for (unsigned char byte : digest) out += fmt::format("{:02x}", byte);
+    for (uint8_t byte : digest) out += fmt::format("{:02x}", byte);
     return out;
   }
 
  private:
-  SHA256_CTX ctx_;
+  sha256_ctx ctx_;
 };
 
 }  // namespace
