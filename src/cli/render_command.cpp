@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "base/huge_pages.h"
 #include "base/memory_stats.h"
 #include "cli/command_output.h"
 #include "cli/commands.h"
@@ -170,6 +171,7 @@ int run_render(const RenderCommand& c, ImagePlugin& images) {
     RenderReport report;
     frame_stats.push_back(render_one(c, job, accel, f, shared, images, report));
     last = report;
+    set_recycled_pages_budget(0);  // the first frame took what the load left it (load_render_job)
   }
   if (!c.stats_json.empty())
     write_machine_output(c.stats_json, stats_json(job.scene.path, last.features, last.kernel, last.target, frame_stats));

@@ -9,12 +9,15 @@
 
 namespace shadecast {
 
+size_t framebuffer_bytes(const RenderSettings& s, size_t lights) {
+  const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
+  return Framebuffer::bytes_for(c.x1 - c.x0, c.y1 - c.y0, s.aovs, lights);
+}
+
 size_t frame_memory_bytes(const RenderSettings& s, size_t lights, bool preview) {
   const Crop c = s.crop.value_or(Crop{0, 0, s.camera.width, s.camera.height});
-  const int w = c.x1 - c.x0, h = c.y1 - c.y0;
-  const size_t fb = Framebuffer::bytes_for(w, h, s.aovs, lights);
-  const size_t preview_bytes = size_t(w) * size_t(h) * 3;
-  return 2 * fb + (preview ? preview_bytes : 0);
+  const size_t preview_bytes = size_t(c.x1 - c.x0) * size_t(c.y1 - c.y0) * 3;
+  return 2 * framebuffer_bytes(s, lights) + (preview ? preview_bytes : 0);
 }
 
 void check_frame_memory(const RenderSettings& s, size_t lights, bool preview, const std::string& where,

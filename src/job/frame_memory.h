@@ -16,6 +16,8 @@ namespace shadecast {
 // file) and, with `preview`, an 8-bit preview. Supersampling adds nothing: samples are
 // box-filtered per 4x4 packet, never stored.
 size_t frame_memory_bytes(const RenderSettings& s, size_t lights, bool preview);
+// Its framebuffer alone (Framebuffer::bytes_for of the crop, or the whole frame).
+size_t framebuffer_bytes(const RenderSettings& s, size_t lights);
 
 // Refuses, before anything is allocated, a frame that cannot fit in what the process
 // may still allocate (a bad_alloc after seconds of rendering otherwise, or the OOM

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "base/huge_pages.h"
 #include "job/frame_memory.h"
 #include "scene/texture_sampler.h"
 #include "job/job_inputs.h"
@@ -107,6 +108,9 @@ RenderJob load_render_job(const RenderRequest& r) {
   // their camera).
   const RenderSettings settings = r.overrides.applied_to(desc.settings);
   RenderJob job;
+  // The load's released arrays are kept for the first frame's framebuffer instead of
+  // fresh pages (base/huge_pages.h; the command line gives the rest back after it).
+  set_recycled_pages_budget(framebuffer_bytes(settings, desc.lights.size()));
   job.scene = prepare_scene_argument(std::move(argument), needs(settings).vertex_normals);
   if (r.warn)
     for (const std::string& w : loader_warnings(job.scene)) r.warn(w);

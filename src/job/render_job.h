@@ -72,8 +72,10 @@ struct RenderJob {
 // and the camera sequence, plans every frame, starts hashing the inputs (the first
 // provenance() waits for them, and says a file that could not be read), and checks,
 // before any frame is rendered, every frame's outputs against every input and each
-// other (once) and every frame's memory. Throws InputError naming the file, option or
-// frame.
+// other (once) and every frame's memory. The load's released arrays are kept for the
+// first frame's framebuffer (set_recycled_pages_budget, base/huge_pages.h): the front
+// end sets the budget back to 0 once that frame is made. Throws InputError naming the
+// file, option or frame.
 RenderJob load_render_job(const RenderRequest& request);
 
 // How the scene is prepared, as far as it changes pixels ("normals=... missing_textures=...
