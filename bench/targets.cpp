@@ -12,13 +12,17 @@
 //
 //   build/bench/targets [--out FILE] [--repeats R] [--smoke]
 //   build/bench/targets --bvh [--repeats R]     (Accel's builds against Embree's own)
+//   build/bench/targets --profile MODE [--profile-threads 1]   (40 frames for perf record;
+//                           with one thread also the CPU-time ratio, the least noisy)
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -190,6 +194,51 @@ void compare_builds(const Scene& s, int threads, int repeats) {
   }
 }
 
+// The calling thread's CPU time in ms. With --profile-threads 1 a frame runs on that
+// thread alone (a one-thread arena, render.cpp), so the time other processes take from
+// the core does not count: on a shared machine the least noisy measure of the work.
+double thread_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+// --profile: 40 frames of the reference scene in `mode`, for perf record, and a floor
+// every second frame; the medians and minimums of both (the minimums are the least
+// disturbed on a shared machine) and the frame's pre-pass; with one thread also their
+// CPU times (thread_cpu_ms: the whole render() and trace_only() calls, the frame plan
+// and the framebuffer included).
+void profile_frames(const Scene& base, const Accel& accel, const std::string& mode, int threads) {
+  RenderSettings o = base.settings;
+  o.shading = value_named<ShadingMode>(mode).value_or(ShadingMode::phong);
+  o.threads = threads;
+  std::vector<double> frame, floor, frame_cpu, floor_cpu, prepass;
+  for (int i = 0; i < 40; ++i) {
+    RenderReport t;
+    double c0 = thread_cpu_ms();
+    (void)render(base, accel, o, &t);
+    frame_cpu.push_back(thread_cpu_ms() - c0);
+    frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
+    prepass.push_back(t.prepass_s * 1e3);
+    if (i % 2 != 0) continue;
+    c0 = thread_cpu_ms();
+    floor.push_back(trace_only(base, accel, o) * 1e3);
+    floor_cpu.push_back(thread_cpu_ms() - c0);
+  }
+  const double mf = bench::median(frame), ml = bench::median(floor), nf = minimum(frame), nl = minimum(floor);
+  std::printf("%s: frame %.1f ms (pre-pass %.1f), floor %.1f ms, ratio %.3f (medians); frame %.1f, floor %.1f, "
+              "ratio %.3f (minimums)",
+              mode.c_str(), mf, bench::median(prepass), ml, mf / ml, nf, nl, nf / nl);
+  if (threads == 1) {
+    const double cf = bench::median(frame_cpu), cl = bench::median(floor_cpu);
+    std::printf("; CPU: frame %.1f ms, floor %.1f ms, ratio %.3f (medians), ratio %.3f (minimums)", cf, cl, cf / cl,
+                minimum(frame_cpu) / minimum(floor_cpu));
+  }
+  std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -201,6 +250,8 @@ int main(int argc, char** argv) {
   bool bvh = false;
   app.add_flag("--bvh", bvh, "Only: Accel's BVH builds against Embree's own build of the same triangles");
   app.add_option("--profile", profile, "Only render the reference scene in this shading mode, 40 frames, for perf record");
+  int profile_threads = 2;
+  app.add_option("--profile-threads", profile_threads, "--profile's threads (1: a shared machine's noise shows less)");
   CLI11_PARSE(app, argc, argv);
   keep_freed_memory();  // the command line's allocation policy (allocator.h)
   if (smoke) repeats = 1;
@@ -215,18 +266,7 @@ int main(int argc, char** argv) {
   }
   const Accel accel(base);
   if (!profile.empty()) {  // perf record -g build/bench/targets --profile phong
-    RenderSettings o = base.settings;
-    o.shading = value_named<ShadingMode>(profile).value_or(ShadingMode::phong);
-    o.threads = T;
-    std::vector<double> frame, floor;
-    for (int i = 0; i < 40; ++i) {
-      RenderReport t;
-      (void)render(base, accel, o, &t);
-      frame.push_back((t.prepass_s + t.trace_shade_s) * 1e3);
-      if (i % 4 == 0) floor.push_back(trace_only(base, accel, o) * 1e3);
-    }
-    std::printf("%s: frame %.1f ms, floor %.1f ms, ratio %.3f (medians)\n", profile.c_str(), bench::median(frame),
-                bench::median(floor), bench::median(frame) / bench::median(floor));
+    profile_frames(base, accel, profile, profile_threads);
     return 0;
   }
   emit("Machine: {}; Embree chose {}. {} x {}, {} triangles, {} threads; each number is the median of {} "
