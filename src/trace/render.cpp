@@ -2,9 +2,14 @@
 #include "trace/render.h"
 
 #include <atomic>
+#include <cfloat>
 #include <chrono>
 #include <stdexcept>
 #include <type_traits>
+
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
@@ -82,17 +87,34 @@ void write_aovs(Framebuffer& fb, size_t pixel, const Hit& h, const Surface& s, c
   }
 }
 
-// The box filter: a pixel's value is the mean of its n x n samples, through the last
-// guard (numerics.h). Returns whether some value was not finite.
-SHADECAST_INLINE bool resolve(Framebuffer& fb, size_t pixel, Rgb sum, int covered, const Rgb* layer_sum, size_t nl,
-                              float inv) {
-  bool nonfinite = false;
-  float* out = &fb.rgba[4 * pixel];
+// A pixel's RGBA: inv x (sum, covered), the colour through the last guard (numerics.h,
+// stored_value: finite and > 0, else +0). On x86-64 in four SSE lanes (its baseline:
+// every x86-64 CPU runs these instructions), the same products and choices as
+// stored_value per channel, so the same bits, in a third of the instructions:
+// frame/floor 0.01-0.02 lower on none and Phong (bench/RESULTS.md, issue 34 item 4).
+SHADECAST_INLINE void store_rgba(float* out, Rgb sum, int covered, float inv, bool& nonfinite) {
+#if defined(__x86_64__)
+  const __m128 v = _mm_mul_ps(_mm_set1_ps(inv), _mm_setr_ps(sum.r, sum.g, sum.b, float(covered)));
+  const __m128 finite = _mm_cmple_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), v), _mm_set1_ps(FLT_MAX));
+  const __m128 alpha = _mm_castsi128_ps(_mm_setr_epi32(0, 0, 0, -1));
+  const __m128 keep = _mm_or_ps(_mm_and_ps(finite, _mm_cmpgt_ps(v, _mm_setzero_ps())), alpha);
+  _mm_storeu_ps(out, _mm_and_ps(keep, v));
+  nonfinite = nonfinite | ((_mm_movemask_ps(finite) & 7) != 7);
+#else
   const Rgb mean = stored_value(inv * sum, nonfinite);
   out[0] = mean.r;
   out[1] = mean.g;
   out[2] = mean.b;
   out[3] = float(covered) * inv;
+#endif
+}
+
+// The box filter: a pixel's value is the mean of its n x n samples, through the last
+// guard (numerics.h). Returns whether some value was not finite.
+SHADECAST_INLINE bool resolve(Framebuffer& fb, size_t pixel, Rgb sum, int covered, const Rgb* layer_sum, size_t nl,
+                              float inv) {
+  bool nonfinite = false;
+  store_rgba(&fb.rgba[4 * pixel], sum, covered, inv, nonfinite);
   Rgb* layers = fb.layers.data() + pixel * nl;
   for (size_t l = 0; l < nl; ++l) layers[l] = stored_value(inv * layer_sum[l], nonfinite);
   return nonfinite;
