@@ -58,7 +58,7 @@ class ThpBuffer {
   }
 
  private:
-  static constexpr size_t huge = size_t(2) << 20, small = size_t(64) << 10;
+  static constexpr size_t huge = huge_page_bytes, small = size_t(64) << 10;
   void grow(size_t need) {
     // Huge pages: at least 2 MiB, 2 MiB-aligned, in 2 MiB steps. Otherwise (a small
     // file, use_huge_pages(false)) 64 KiB steps and 4 KiB pages.
@@ -109,20 +109,29 @@ struct Span {
   const T* end() const { return count ? buffer->data() + first + count : nullptr; }
 };
 
+// The whole `unit`-aligned pages inside [p, p + bytes) (a power of two): [lo, hi), empty
+// where hi <= lo.
+struct WholePages {
+  uintptr_t lo, hi;
+  WholePages(const void* p, size_t bytes, uintptr_t unit)
+      : lo((uintptr_t(p) + unit - 1) & ~(unit - 1)), hi((uintptr_t(p) + bytes) & ~(unit - 1)) {}
+  bool empty() const { return hi <= lo; }
+  void* start() const { return reinterpret_cast<void*>(lo); }
+  size_t bytes() const { return hi - lo; }
+};
+
 // Advises the whole 2 MiB pages inside an array the reader is about to fill (the Mesh's
 // own vectors, from the heap) for transparent huge pages.
 inline void advise_huge(const void* p, size_t bytes) {
-  constexpr uintptr_t huge = uintptr_t(2) << 20;
-  const uintptr_t lo = (uintptr_t(p) + huge - 1) & ~(huge - 1), hi = (uintptr_t(p) + bytes) & ~(huge - 1);
-  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  const WholePages w(p, bytes, huge_page_bytes);
+  if (!w.empty()) ::madvise(w.start(), w.bytes(), MADV_HUGEPAGE);
 }
 
 // Faults the whole pages of [p, p + bytes) in for writing (MADV_POPULATE_WRITE, Linux
 // 5.14; on an older kernel the call fails and the first write faults them as before).
 inline void populate(const void* p, size_t bytes) {
-  constexpr uintptr_t page = 4096;
-  const uintptr_t lo = (uintptr_t(p) + page - 1) & ~(page - 1), hi = (uintptr_t(p) + bytes) & ~(page - 1);
-  if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE);
+  const WholePages w(p, bytes, 4096);
+  if (!w.empty()) ::madvise(w.start(), w.bytes(), MADV_POPULATE_WRITE);
 }
 
 // An array (the Mesh's, the framebuffer's) resized to n, its memory advised for huge pages and faulted in, a 2 MiB
@@ -149,9 +158,8 @@ void resize_faulted_in(Vector& v, size_t n) {
 template <class T>
 void resize_recycled(std::vector<T>& v, size_t n) {
   v.reserve(n);
-  constexpr uintptr_t huge = huge_page_bytes;
-  const uintptr_t lo = (uintptr_t(v.data()) + huge - 1) & ~(huge - 1), hi = (uintptr_t(v.data()) + n * sizeof(T)) & ~(huge - 1);
-  if (v.empty() && hi > lo) recycle_huge_pages(reinterpret_cast<void*>(lo), hi - lo);
+  const WholePages w(v.data(), n * sizeof(T), huge_page_bytes);
+  if (v.empty() && !w.empty()) recycle_huge_pages(w.start(), w.bytes());
   resize_faulted_in(v, n);
 }
 
